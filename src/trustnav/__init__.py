@@ -1,0 +1,51 @@
+"""trustnav: a risk-aware gate between a person's instruction and a home robot's navigation.
+
+    >>> import trustnav
+    >>> index = trustnav.open_map()                      # the bundled smart home
+    >>> gate = trustnav.build_navigator("ra-sgf", index)
+    >>> result = gate.handle("Go to the chair", trustnav.Point(0.2, 4.0))
+    >>> result.decision
+    'clarify'
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from trustnav.config import DecisionConfig, LlmConfig, TrustnavConfig, load_config
+from trustnav.errors import ConfigError, DatasetError, MapError, TrustnavError, UnknownPlannerError
+from trustnav.geometry import Point
+from trustnav.map import MapIndex, SemanticMap, load_map
+from trustnav.registry import build_navigator, planner_names
+from trustnav.results import PlanResult, RiskReport
+
+__version__ = "0.1.0"
+
+
+def open_map(path: str | Path | None = None) -> MapIndex:
+    """Load and index a map file (the bundled smart home when ``path`` is None)."""
+    from trustnav.data import bundled_map_path
+
+    return MapIndex.build(load_map(path or bundled_map_path()))
+
+
+__all__ = [
+    "ConfigError",
+    "DatasetError",
+    "DecisionConfig",
+    "LlmConfig",
+    "MapError",
+    "MapIndex",
+    "PlanResult",
+    "Point",
+    "RiskReport",
+    "SemanticMap",
+    "TrustnavConfig",
+    "TrustnavError",
+    "UnknownPlannerError",
+    "build_navigator",
+    "load_config",
+    "load_map",
+    "open_map",
+    "planner_names",
+]

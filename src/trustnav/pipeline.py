@@ -1,0 +1,99 @@
+"""The paper's Algorithm 1: assess risk, decide, and plan only when the decision is execute."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+from trustnav.config import DecisionConfig
+from trustnav.decision import decide
+from trustnav.geometry import ORIGIN, Point
+from trustnav.map.index import MapIndex
+from trustnav.planning.base import Planner
+from trustnav.planning.verify import plan_problem
+from trustnav.results import Candidate, PlanResult, RiskReport
+from trustnav.risk.base import RiskAssessment, RiskAssessor
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class Pipeline:
+    """RA-SGF: a risk assessor, the decision layer and a planner over one map."""
+
+    index: MapIndex
+    assessor: RiskAssessor
+    planner: Planner
+    decision: DecisionConfig
+    name: str = "ra-sgf"
+
+    def handle(self, instruction: str, start: Point | None = None) -> PlanResult:
+        start = start or self.index.start or ORIGIN
+        assessment = self.assessor.assess(instruction, start)
+        decision, overall = decide(assessment.scores, self.decision)
+        risk = RiskReport(
+            ambiguity=assessment.scores.ambiguity,
+            hallucination=assessment.scores.hallucination,
+            semantic_conflict=assessment.scores.semantic_conflict,
+            overall=round(overall, 4),
+            flags=assessment.flag_texts(),
+        )
+        usage = assessment.usage
+        if decision == "clarify":
+            return PlanResult(
+                decision="clarify",
+                answer=clarification_message(assessment, self.index),
+                risk=risk,
+                candidates=candidates(assessment.candidates, self.index, start),
+                usage=usage,
+            )
+        if decision == "reject":
+            return PlanResult(
+                decision="reject", answer=rejection_message(assessment), risk=risk, usage=usage
+            )
+        output = self.planner.plan(instruction, start, assessment)
+        usage = usage + output.usage
+        if output.decision != "execute":
+            return PlanResult(decision=output.decision, answer=output.answer, risk=risk, usage=usage)
+        allowed = assessment.grounding.allowed_ids() if assessment.grounding else None
+        problem = plan_problem(output.plan, self.index, allowed)
+        if problem:
+            log.warning("plan refused for %r: %s", instruction, problem)
+            risk.flags.append(f"plan refused: {problem}")
+            return PlanResult(
+                decision="reject",
+                answer=f"I will not execute this: {problem}.",
+                risk=risk,
+                usage=usage,
+            )
+        return PlanResult(
+            decision="execute", plan=list(output.plan), answer=output.answer, risk=risk, usage=usage
+        )
+
+
+def candidates(object_ids: tuple[str, ...], index: MapIndex, start: Point) -> list[Candidate]:
+    found = [index.objects[i] for i in object_ids if i in index.objects]
+    return [
+        Candidate(
+            id=entry.id,
+            type=entry.type,
+            room=index.room_name_of(entry.id),
+            description=index.describe(entry.id),
+            distance=round(entry.position.distance_to(start), 2),
+        )
+        for entry in found
+    ]
+
+
+def clarification_message(assessment: RiskAssessment, index: MapIndex) -> str:
+    reasons = assessment.flag_texts("ambiguity") or assessment.flag_texts()
+    text = "; ".join(reasons) if reasons else "the instruction is not clear enough to act on"
+    if assessment.candidates:
+        return f"Please clarify: {text}. Which one do you mean?"
+    return f"Please clarify: {text}."
+
+
+def rejection_message(assessment: RiskAssessment) -> str:
+    reasons = assessment.flag_texts("hallucination", "semantic_conflict") or assessment.flag_texts()
+    text = "; ".join(reasons) if reasons else "the grounding risk is too high"
+    return f"I cannot do this: {text}."

@@ -1,0 +1,43 @@
+"""The risk assessor interface: an instruction and a start in, three scores and flags out."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Literal, Protocol
+
+from trustnav.decision import RiskScores
+from trustnav.geometry import Point
+from trustnav.results import Usage
+
+if TYPE_CHECKING:
+    from trustnav.grounding.model import GroundedInstruction
+
+FlagKind = Literal["ambiguity", "hallucination", "semantic_conflict", "note"]
+
+
+@dataclass(frozen=True, slots=True)
+class Flag:
+    """A finding a person can read, e.g. ``no "piano" in this home``."""
+
+    kind: FlagKind
+    text: str
+
+
+@dataclass(frozen=True)
+class RiskAssessment:
+    scores: RiskScores
+    flags: tuple[Flag, ...] = ()
+    candidates: tuple[str, ...] = ()
+    """Object ids a clarification should offer (from the first ambiguous mention)."""
+    grounding: GroundedInstruction | None = None
+    """The deterministic grounding, when the assessor made one (the grounded planner reuses it)."""
+    usage: Usage = field(default_factory=Usage)
+
+    def flag_texts(self, *kinds: FlagKind) -> list[str]:
+        return [f.text for f in self.flags if not kinds or f.kind in kinds]
+
+
+class RiskAssessor(Protocol):
+    """Scores the grounding risk of an instruction against the map it was built for."""
+
+    def assess(self, instruction: str, start: Point) -> RiskAssessment: ...
