@@ -18,7 +18,7 @@ import math
 import os
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
@@ -68,6 +68,9 @@ class LlmConfig(BaseModel):
     temperature: float = Field(0.0, ge=0.0, le=2.0)
     cache_dir: str | None = None
     use_cache: bool = True
+    output_mode: Literal["native", "tool", "prompted"] = "native"
+    """How structured answers are asked for: the server's JSON-schema response format (native),
+    a final-answer tool call (tool), or the schema in the prompt (prompted, for servers with neither)."""
 
 
 class TrustnavConfig(BaseModel):
