@@ -110,3 +110,8 @@ def map_show(map_path: MapOption = None) -> None:
 
 def main() -> None:  # pragma: no cover - the console script calls app directly
     app()
+
+
+from trustnav.service.commands import serve  # noqa: E402  (imports no web framework)
+
+app.command()(serve)
