@@ -186,13 +186,18 @@ def _add_error_handlers(app: FastAPI) -> None:
 
 
 def describe_problems(problems: list[Any]) -> str:
-    """``instruction: String should have at most 1000 characters (and 1 more problem)``."""
+    """``start.x: must be a finite number (and 1 more)``: the first problem, where it is."""
     first = problems[0]
-    path = [str(p) for p in first.get("loc", ()) if p != "body"]
-    where = ".".join(path)
+    where = "".join(
+        f"[{part}]" if isinstance(part, int) else f".{part}"
+        for part in first.get("loc", ())
+        if part != "body"
+    ).lstrip(".")
     message = str(first.get("msg", "invalid value")).removeprefix("Value error, ")
     if first.get("type") == "missing":
         message = "required field is missing"
+    if not where and first.get("type") in {"model_attributes_type", "dict_type"}:
+        message = "must be a JSON object (sent with Content-Type: application/json)"
     text = f"{where}: {message}" if where else f"request body: {message}"
     if len(problems) > 1:
         text += f" (and {len(problems) - 1} more)"

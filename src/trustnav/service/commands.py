@@ -85,7 +85,6 @@ def serve(
 
 def build_app(map_path: Path | None, config_path: Path | None, token: str | None) -> FastAPI:
     """The app over the given (or bundled) map with the RA-SGF pipeline."""
-    from trustnav.assembly import build_ra_sgf
     from trustnav.config import load_config
     from trustnav.data import bundled_map_path
     from trustnav.map import MapIndex, load_map
@@ -95,6 +94,8 @@ def build_app(map_path: Path | None, config_path: Path | None, token: str | None
     semantic_map = load_map(map_path or bundled_map_path())
 
     def factory(index: MapIndex) -> Gate:
+        from trustnav.assembly import build_ra_sgf
+
         return build_ra_sgf(index, settings)
 
     return create_app(semantic_map, factory, token)
