@@ -5,6 +5,7 @@
 const SVG_NS = "http://www.w3.org/2000/svg";
 const SCALE = 60; // pixels per map metre
 const PAD = 0.6; // metres of margin around the home
+const LABEL_ROOM = 1.6; // extra metres on the right, where the labels of the last objects go
 
 const state = {
   token: "",
@@ -71,6 +72,24 @@ function roomOutline(room, objectsById) {
   return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
 }
 
+function centroid(points) {
+  // The area centroid of a simple polygon, where its name is least likely to hit a wall.
+  let area = 0;
+  let cx = 0;
+  let cy = 0;
+  points.forEach(([x0, y0], i) => {
+    const [x1, y1] = points[(i + 1) % points.length];
+    const cross = x0 * y1 - x1 * y0;
+    area += cross;
+    cx += (x0 + x1) * cross;
+    cy += (y0 + y1) * cross;
+  });
+  if (Math.abs(area) < 1e-9) {
+    return [points.reduce((s, p) => s + p[0], 0) / points.length, points.reduce((s, p) => s + p[1], 0) / points.length];
+  }
+  return [cx / (3 * area), cy / (3 * area)];
+}
+
 function roomNames(rooms) {
   // Rooms that share a type are told apart by their id, as the server's messages do.
   const counts = new Map();
@@ -93,7 +112,7 @@ function drawMap() {
   for (const [, outline] of outlines) for (const [x, y] of outline || []) { xs.push(x); ys.push(y); }
   for (const o of map.objects) { xs.push(o.position.x); ys.push(o.position.y); }
   const minX = Math.min(...xs) - PAD;
-  const maxX = Math.max(...xs) + PAD;
+  const maxX = Math.max(...xs) + LABEL_ROOM;
   const minY = Math.min(...ys) - PAD;
   const maxY = Math.max(...ys) + PAD;
   state.toPixels = (x, y) => [(x - minX) * SCALE, (maxY - y) * SCALE]; // map y grows upwards
@@ -107,9 +126,8 @@ function drawMap() {
     const pixels = outline.map(([x, y]) => state.toPixels(x, y));
     const shape = svg("polygon", { class: "room", "data-id": room.id, points: pixels.map((p) => p.join(",")).join(" ") }, roomLayer);
     svg("title", {}, shape).textContent = names.get(room.id);
-    const left = Math.min(...pixels.map((p) => p[0]));
-    const top = Math.min(...pixels.map((p) => p[1]));
-    svg("text", { class: "room-label", x: left + 6, y: top + 16 }, roomLayer).textContent = names.get(room.id);
+    const [cx, cy] = centroid(pixels);
+    svg("text", { class: "room-label", x: cx, y: cy }, roomLayer).textContent = names.get(room.id);
   }
   const objectLayer = svg("g", { id: "objects" }, floor);
   for (const o of map.objects) {
@@ -148,6 +166,14 @@ function drawRoute(plan, candidateIds) {
   });
 }
 
+function describeObject(id) {
+  const object = state.map.objects.find((o) => o.id === id);
+  if (!object) return id;
+  const room = state.map.rooms.find((r) => r.objects.includes(id));
+  const where = room ? ` in ${roomNames(state.map.rooms).get(room.id)}` : "";
+  return `${id}: ${object.type.replace(/_/g, " ")}${where}`;
+}
+
 // ---- the gate -------------------------------------------------------------------------------
 
 function showResult(result) {
@@ -166,7 +192,7 @@ function showResult(result) {
   routeList.replaceChildren();
   for (const id of result.plan) {
     const item = document.createElement("li");
-    item.textContent = id;
+    item.textContent = describeObject(id);
     routeList.appendChild(item);
   }
   const candidates = result.decision === "clarify" ? result.candidates || [] : [];
