@@ -68,9 +68,10 @@ class LlmConfig(BaseModel):
     temperature: float = Field(0.0, ge=0.0, le=2.0)
     cache_dir: str | None = None
     use_cache: bool = True
-    output_mode: Literal["native", "tool", "prompted"] = "native"
+    output_mode: Literal["native", "tool", "prompted", "json_object"] = "native"
     """How structured answers are asked for: the server's JSON-schema response format (native),
-    a final-answer tool call (tool), or the schema in the prompt (prompted, for servers with neither)."""
+    a final-answer tool call (tool), the schema in the prompt (prompted, for servers with neither),
+    or the prompt plus a ``json_object`` response format carrying the schema (llama.cpp's server)."""
 
 
 class TrustnavConfig(BaseModel):
