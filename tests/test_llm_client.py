@@ -272,3 +272,19 @@ def test_the_cache_works_against_a_real_endpoint(serve, tmp_path) -> None:
     again = LlmClient.from_config(settings).run(TASK, "five?")
     assert again.output.value == 5 and again.usage.cached_calls == 1
     assert len(server.requests) == 1
+
+
+def test_json_object_mode_sends_the_schema_the_way_llama_cpp_reads_it(serve) -> None:
+    server = serve([(200, completion('{"value": 5}'), 0)])
+    settings = LlmConfig(
+        model="scripted",
+        base_url=server.base_url,
+        output_mode="json_object",
+        max_output_tokens=64,
+        use_cache=False,
+    )
+    assert LlmClient.from_config(settings).run(TASK, "five?").output.value == 5
+    sent = server.requests[0]
+    assert sent["response_format"] == {"type": "json_object", "schema": Answer.model_json_schema()}
+    assert sent["max_tokens"] == 64
+    assert "value" in json.dumps(sent["messages"])  # the schema is in the prompt as well

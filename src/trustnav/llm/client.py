@@ -172,10 +172,7 @@ class LlmClient:
                     instructions=task.instructions,
                     tools=task.tools,
                     retries=_OUTPUT_RETRIES,
-                    model_settings=ModelSettings(
-                        temperature=self.settings.temperature,
-                        max_tokens=self.settings.max_output_tokens,
-                    ),
+                    model_settings=self._model_settings(task.output_type),
                     name=task.name,
                 )
                 # The task is kept with its agent so that its id cannot be reused by another.
@@ -187,8 +184,25 @@ class LlmClient:
             "native": NativeOutput,
             "tool": ToolOutput,
             "prompted": PromptedOutput,
+            "json_object": PromptedOutput,
         }
         return wrappers[self.settings.output_mode](output_type)
+
+    def _model_settings(self, output_type: type[BaseModel]) -> ModelSettings:
+        settings = ModelSettings(
+            temperature=self.settings.temperature, max_tokens=self.settings.max_output_tokens
+        )
+        if self.settings.output_mode == "json_object":
+            # llama.cpp's server constrains its sampling to a schema given this way; it reads
+            # max_tokens, not max_completion_tokens.
+            settings["extra_body"] = {
+                "response_format": {
+                    "type": "json_object",
+                    "schema": output_type.model_json_schema(),
+                },
+                "max_tokens": self.settings.max_output_tokens,
+            }
+        return settings
 
     def _key(self, task: LlmTask[Any], prompt: str, context: str) -> str:
         return cache_key(
