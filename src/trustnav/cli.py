@@ -115,3 +115,9 @@ def main() -> None:  # pragma: no cover - the console script calls app directly
 from trustnav.service.commands import serve  # noqa: E402  (imports no web framework)
 
 app.command()(serve)
+
+
+from trustnav.bench.commands import bench, generate  # noqa: E402
+
+app.command()(bench)
+app.command()(generate)
