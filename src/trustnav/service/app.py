@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from importlib.resources import files
 from typing import Any, Protocol
 
+import anyio
 from fastapi import APIRouter, Depends, FastAPI, HTTPException, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse
@@ -34,6 +35,9 @@ log = logging.getLogger(__name__)
 
 MAX_REQUEST_BYTES = 64 * 1024
 MAX_MAP_BYTES = 4 * 1024 * 1024
+PIPELINE_THREADS = 4
+"""Grounding is CPU work under the GIL: a few threads keep the event loop free without the
+convoy that dozens of threads contending for the GIL cause under load."""
 STATIC_DIR = files("trustnav.service") / "static"
 
 
@@ -95,9 +99,11 @@ def create_app(
     *,
     max_request_bytes: int = MAX_REQUEST_BYTES,
     max_map_bytes: int = MAX_MAP_BYTES,
+    pipeline_threads: int = PIPELINE_THREADS,
 ) -> FastAPI:
     """The service over ``semantic_map``; ``token=None`` leaves /v1 open (loopback use only)."""
     slot = MapSlot(semantic_map, factory)
+    workers = anyio.CapacityLimiter(pipeline_threads)
     app = FastAPIOffline(
         title="trustnav",
         summary="Risk-aware gate between an instruction and a home robot: execute, clarify or reject.",
@@ -112,15 +118,18 @@ def create_app(
     api = APIRouter(prefix="/v1", dependencies=[Depends(bearer_check(token))], responses=errors)
 
     @api.post("/plan", response_model=PlanResult, tags=["gate"])
-    def plan(body: PlanRequest) -> PlanResult:
+    async def plan(body: PlanRequest) -> PlanResult:
         """Decide execute, clarify or reject for one instruction, and plan it when executing.
 
         A clarify reply lists its candidates; send the same instruction again with the chosen
         candidate id (or a phrase such as "the one in the kitchen") appended to ``answers``.
         """
         start = body.start.point() if body.start else None
+        gate = slot.current.gate
         try:
-            return slot.current.gate.handle(body.instruction, start, tuple(body.answers))
+            return await anyio.to_thread.run_sync(
+                gate.handle, body.instruction, start, tuple(body.answers), limiter=workers
+            )
         except TrustnavError as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
 
