@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from trustnav.config import DecisionConfig
@@ -27,9 +28,12 @@ class Pipeline:
     decision: DecisionConfig
     name: str = "ra-sgf"
 
-    def handle(self, instruction: str, start: Point | None = None) -> PlanResult:
+    def handle(
+        self, instruction: str, start: Point | None = None, answers: Sequence[str] = ()
+    ) -> PlanResult:
+        """Algorithm 1 for one instruction; ``answers`` reply to earlier clarification questions."""
         start = start or self.index.start or ORIGIN
-        assessment = self.assessor.assess(instruction, start)
+        assessment = self.assessor.assess(instruction, start, answers)
         decision, overall = decide(assessment.scores, self.decision)
         risk = RiskReport(
             ambiguity=assessment.scores.ambiguity,

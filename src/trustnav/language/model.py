@@ -42,6 +42,7 @@ class Mention(_Frozen):
     quantity: Quantity = Field(
         "one", description='"one": the (must be unique); "any": a/any (nearest will do); "all": every/plural'
     )
+    count: int | None = Field(None, description='"two chairs", "both sinks": how many are meant')
     anaphoric: bool = Field(False, description='"it", "there": the previous target again')
 
     @property

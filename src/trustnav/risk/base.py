@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Literal, Protocol
 
@@ -38,6 +39,10 @@ class RiskAssessment:
 
 
 class RiskAssessor(Protocol):
-    """Scores the grounding risk of an instruction against the map it was built for."""
+    """Scores the grounding risk of an instruction against the map it was built for.
 
-    def assess(self, instruction: str, start: Point) -> RiskAssessment: ...
+    ``answers`` are the person's replies to earlier clarification questions, in order (a
+    candidate id or free text such as "the one in the kitchen").
+    """
+
+    def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment: ...

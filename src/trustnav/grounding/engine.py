@@ -1,0 +1,424 @@
+"""Grounding: resolve each mention of a parsed instruction to map objects, with evidence.
+
+For every mention the engine narrows the objects of its kind by room, properties, exclusions and
+spatial relation, then applies its quantity ("the" must leave exactly one). What is left, or why
+nothing is, becomes a :class:`MentionGrounding`. Steps are grounded in visiting order, so
+"nearest" and "it" refer to where the robot is at that point of the plan.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from trustnav.geometry import Point
+from trustnav.grounding.model import GroundedInstruction, MentionGrounding, Status
+from trustnav.grounding.vocabulary import Phrase, Vocabulary, phrase_of
+from trustnav.language import lexicon
+from trustnav.language.model import Mention, ParsedInstruction, RoomRef
+
+TIE_METRES = 0.01
+"""Two candidates closer than this to the reference distance are a tie: ask, don't guess."""
+NEAR_SAME_ROOM_METRES = 3.0
+NEAR_ANY_ROOM_METRES = 1.0
+""""Next to X": in X's room within 3 m, or anywhere within 1 m (through a doorway)."""
+NEAR_CLEAR_RATIO = 1.3
+"""For "next to X" the nearest candidate must be clearly nearer than the second one."""
+
+
+class _Failure(Exception):
+    """A mention cannot be grounded; carries the finding."""
+
+    def __init__(self, status: Status, reason: str, severity: float, candidates: Sequence[str] = ()):
+        super().__init__(reason)
+        self.status = status
+        self.reason = reason
+        self.severity = severity
+        self.candidates = tuple(candidates)
+
+
+@dataclass
+class _State:
+    position: Point
+    previous: str | None = None
+    room_hint: tuple[str, ...] | None = None
+    answers: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+
+def ground(
+    parsed: ParsedInstruction,
+    vocabulary: Vocabulary,
+    start: Point,
+    answers: Sequence[str] = (),
+) -> GroundedInstruction:
+    """Ground every target of ``parsed`` from ``start``; ``answers`` resolve ambiguities in turn."""
+    grounder = _Grounder(vocabulary)
+    state = _State(position=start, answers=list(answers))
+    excluded = grounder.excluded_ids(parsed.excluded, state)
+    groundings: list[MentionGrounding] = []
+    plan: list[str] = []
+    mentions = [m for step in parsed.steps for m in step.targets]
+    seen = 0
+    for step in parsed.steps:
+        step_start = state.position
+        chosen: list[str] = []
+        for mention in step.targets:
+            seen += 1
+            if mention.names_room_only and seen < len(mentions) and not mentions[seen].names_room_only:
+                hint = grounder.room_hint(mention)
+                if hint is not None:
+                    state.room_hint = hint
+                    continue
+            state.position = step_start
+            result = grounder.resolve(mention, state, excluded)
+            groundings.append(result)
+            state.room_hint = None
+            if result.chosen:
+                chosen.extend(i for i in result.chosen if i not in chosen)
+                state.previous = result.chosen[-1]
+        ordered = grounder.nearest_first(chosen, step_start)
+        if plan and ordered and plan[-1] == ordered[0]:
+            ordered = ordered[1:]
+        plan.extend(ordered)
+        state.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
+    return GroundedInstruction(
+        parsed=parsed,
+        groundings=tuple(groundings),
+        plan=tuple(plan),
+        notes=tuple(parsed.notes) + tuple(state.notes),
+    )
+
+
+class _Grounder:
+    def __init__(self, vocabulary: Vocabulary) -> None:
+        self.vocabulary = vocabulary
+        self.index = vocabulary.index
+
+    # --- whole mentions ----------------------------------------------------------------
+    def resolve(self, mention: Mention, state: _State, excluded: frozenset[str]) -> MentionGrounding:
+        notes: list[str] = []
+        try:
+            candidates = self.candidates(mention, state, notes)
+            candidates = [c for c in candidates if c not in excluded]
+            if not candidates:
+                raise _Failure(Status.CONFLICT, f'nothing is left of "{mention.text}" after the exclusions', 0.9)
+            chosen = self.choose(mention, candidates, state, notes)
+        except _Failure as failure:
+            return MentionGrounding(
+                mention=mention,
+                status=failure.status,
+                candidates=failure.candidates,
+                reason=failure.reason,
+                severity=failure.severity,
+                notes=tuple(notes),
+            )
+        return MentionGrounding(mention=mention, status=Status.GROUNDED, chosen=tuple(chosen), notes=tuple(notes))
+
+    def excluded_ids(self, mentions: Sequence[Mention], state: _State) -> frozenset[str]:
+        found: set[str] = set()
+        for mention in mentions:
+            try:
+                found.update(self.candidates(mention, state, []))
+            except _Failure:
+                continue
+        return frozenset(found)
+
+    def candidates(self, mention: Mention, state: _State, notes: list[str]) -> list[str]:
+        """Objects that meet the mention's kind, room, properties and relation (not quantity)."""
+        if mention.anaphoric:
+            if state.previous is None:
+                raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not refer to anything before it', 1.0)
+            return [state.previous]
+        object_id = self.vocabulary.object_id_by_lower("_".join(mention.head)) if len(mention.head) == 1 else None
+        if object_id is not None:
+            return [object_id]
+        if mention.names_room_only:
+            rooms = self.rooms(mention.room, state, mention)  # type: ignore[arg-type]
+            inside = [i for r in rooms for i in self.index.rooms[r].object_ids]
+            names = ", ".join(self.index.rooms[r].name for r in rooms)
+            if len(inside) == 1:
+                return inside
+            raise _Failure(
+                Status.UNRESOLVED,
+                f'"{mention.text}" names a room ({names}), not an object: which object there?',
+                1.0,
+                self.by_distance(inside, state.position),
+            )
+        if not mention.head:
+            raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
+        keys, prefix = self.kinds(mention.head)
+        kind_name = " ".join(mention.head)
+        candidates = [i for key in keys for i in self.vocabulary.kind_objects[key]]
+        rooms = self.room_filter(mention, state)
+        if rooms is not None:
+            inside = [c for c in candidates if self.index.objects[c].room_id in rooms]
+            if not inside:
+                if mention.room is None and state.room_hint is not None:
+                    inside = candidates  # a room the robot was sent to is a hint, not a demand
+                else:
+                    raise _Failure(Status.CONFLICT, self.room_conflict(kind_name, candidates, rooms), 1.0)
+            candidates = inside
+        for word in prefix:
+            candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=True)
+        for word in mention.modifiers:
+            candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=False)
+        return candidates
+
+    def choose(self, mention: Mention, candidates: list[str], state: _State, notes: list[str]) -> list[str]:
+        """Apply the relation and the quantity: which of the candidates to visit."""
+        relation = mention.relation
+        if relation is not None:
+            candidates = self.apply_relation(mention, candidates, state)
+        if mention.quantity == "all":
+            if mention.count is not None and mention.count != len(candidates):
+                if mention.count > len(candidates):
+                    raise _Failure(
+                        Status.CONFLICT,
+                        f'"{mention.text}" asks for {mention.count}, but only {len(candidates)} match',
+                        0.9,
+                    )
+                return self.disambiguate(mention, candidates, state)
+            return candidates
+        if len(candidates) == 1:
+            return candidates
+        if mention.quantity == "any":
+            nearest = self.by_distance(candidates, state.position)[0]
+            notes.append(f'"{mention.text}": chose the nearest, {nearest}')
+            return [nearest]
+        return self.disambiguate(mention, candidates, state)
+
+    def disambiguate(self, mention: Mention, candidates: list[str], state: _State) -> list[str]:
+        """Use the person's answer to a clarification, if there is one left; else it is ambiguous."""
+        ordered = self.by_distance(candidates, state.position)
+        if state.answers:
+            answer = state.answers.pop(0)
+            narrowed = self.apply_answer(answer, ordered, state)
+            if len(narrowed) == 1:
+                return narrowed
+            ordered = narrowed or ordered
+        listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if len(ordered) > 6 else "")
+        raise _Failure(
+            Status.AMBIGUOUS,
+            f'{len(ordered)} objects match "{mention.text}": {listing}',
+            1.0 - 1.0 / len(ordered),
+            ordered,
+        )
+
+    def apply_answer(self, answer: str, candidates: list[str], state: _State) -> list[str]:
+        from trustnav.language.parser import parse_fragment
+
+        lowered = answer.strip().lower()
+        exact = [c for c in candidates if c.lower() == lowered]
+        if exact:
+            return exact
+        fragment = parse_fragment(answer, self.vocabulary)
+        if fragment is None:
+            return candidates
+        narrowed = candidates
+        try:
+            if fragment.room is not None:
+                rooms = set(self.rooms(fragment.room, state, fragment))
+                narrowed = [c for c in narrowed if self.index.objects[c].room_id in rooms]
+            for word in fragment.modifiers + tuple(fragment.head[:-1]):
+                narrowed = self.apply_modifier(word, narrowed, "it", [], compound=False)
+            if fragment.relation is not None and narrowed:
+                narrowed = self.apply_relation(fragment, narrowed, state)
+        except _Failure:
+            return []
+        return narrowed
+
+    # --- kinds -------------------------------------------------------------------------
+    def kinds(self, head: Phrase) -> tuple[frozenset[str], Phrase]:
+        """Kind keys of a head phrase, and the leading words that are modifiers, not kind.
+
+        "coffee table" is a kind if the map has it; otherwise "table" is the kind and "coffee"
+        must qualify it (a property value, a room) or the phrase names something absent.
+        """
+        head = tuple(lexicon.canonical_adjective(w) for w in head)
+        phrases = self.vocabulary.kind_phrases
+        for k in range(len(head)):
+            suffix = head[k:]
+            if suffix in phrases:
+                return phrases[suffix], head[:k]
+        last = head[-1]
+        if last in self.vocabulary.head_words:
+            return self.vocabulary.head_words[last], head[:-1]
+        raise _Failure(Status.HALLUCINATION, f'no "{" ".join(head)}" in this home', 1.0)
+
+    def apply_modifier(
+        self, word: str, candidates: list[str], kind_name: str, notes: list[str], compound: bool
+    ) -> list[str]:
+        vocabulary = self.vocabulary
+        word = lexicon.canonical_adjective(word)
+        having = vocabulary.value_objects.get(word, frozenset())
+        matched = [c for c in candidates if c in having]
+        if matched:
+            return matched
+        room_ids = {r.id for r in vocabulary.rooms if word in r.words}
+        if room_ids:
+            inside = [c for c in candidates if self.index.objects[c].room_id in room_ids]
+            if not inside:
+                raise _Failure(Status.CONFLICT, self.room_conflict(kind_name, candidates, room_ids), 1.0)
+            return inside
+        attribute = lexicon.adjective_class(word)
+        if attribute is not None or (word in lexicon.OTHER_ADJECTIVES and not compound):
+            recorded = [c for c in candidates if attribute in vocabulary.object_value_words.get(c, {})]
+            if attribute is not None and recorded and len(recorded) == len(candidates):
+                values = "; ".join(
+                    f"{c}: {', '.join(sorted(vocabulary.object_value_words[c][attribute]))}" for c in recorded[:4]
+                )
+                raise _Failure(Status.CONFLICT, f'no {kind_name} is {word} ({values})', 0.95)
+            unknown = [c for c in candidates if c not in recorded]
+            notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
+            return unknown
+        if compound:
+            similar = ", ".join(sorted({vocabulary.object_kind[c] for c in candidates}))
+            raise _Failure(
+                Status.HALLUCINATION,
+                f'no "{word} {kind_name}" in this home (there is: {similar})',
+                0.9,
+            )
+        notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
+        return candidates
+
+    # --- rooms -------------------------------------------------------------------------
+    def room_filter(self, mention: Mention, state: _State) -> set[str] | None:
+        if mention.room is not None:
+            return set(self.rooms(mention.room, state, mention))
+        if state.room_hint is not None:
+            return set(state.room_hint)
+        return None
+
+    def room_hint(self, mention: Mention) -> tuple[str, ...] | None:
+        """The rooms of "go to the kitchen and check the sink", if they exist."""
+        try:
+            return self.rooms(mention.room, _State(position=Point(0, 0)), mention)  # type: ignore[arg-type]
+        except _Failure:
+            return None
+
+    def rooms(self, ref: RoomRef, state: _State, mention: Mention) -> tuple[str, ...]:
+        if ref.anaphoric:
+            if state.previous is None:
+                raise _Failure(Status.UNRESOLVED, f'"{mention.text}": which room is "that room"?', 1.0)
+            room_id = self.index.objects[state.previous].room_id
+            if room_id is None:
+                raise _Failure(Status.UNRESOLVED, f"{state.previous} is in no room", 1.0)
+            return (room_id,)
+        words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC) or ref.words
+        wanted = set(phrase_of(" ".join(words))) or set(words)
+        matching = [r for r in self.vocabulary.rooms if wanted <= r.words]
+        if not matching and len(words) > 1:
+            matching = [r for r in self.vocabulary.rooms if any(w in r.words for w in words if w not in _WEAK_ROOM_WORDS)]
+        spoken = " ".join(ref.words)
+        if not matching:
+            raise _Failure(Status.HALLUCINATION, f'no room "{spoken}" in this home', 0.9)
+        if ref.number is not None:
+            numbered = [r for r in matching if r.number == ref.number or str(ref.number) in r.identifiers]
+            if not numbered and all(r.number is None for r in matching) and ref.number <= len(matching):
+                numbered = [matching[ref.number - 1]]
+            if not numbered:
+                names = ", ".join(self.index.rooms[r.id].name for r in matching)
+                raise _Failure(Status.HALLUCINATION, f"no {spoken} {ref.number} in this home (there is: {names})", 0.9)
+            matching = numbered
+        return tuple(r.id for r in matching)
+
+    def room_conflict(self, kind_name: str, candidates: list[str], rooms: set[str]) -> str:
+        where = sorted({self.index.room_name_of(c) for c in candidates})
+        wanted = ", ".join(sorted(self.index.rooms[r].name for r in rooms))
+        return f'"{kind_name}" exists, but in {", ".join(where)}, not in {wanted}'
+
+    # --- space -------------------------------------------------------------------------
+    def apply_relation(self, mention: Mention, candidates: list[str], state: _State) -> list[str]:
+        relation = mention.relation
+        assert relation is not None
+        reference_id: str | None = None
+        if relation.reference_is_previous:
+            if state.previous is None:
+                raise _Failure(Status.UNRESOLVED, f'"{mention.text}": "it" refers to nothing before it', 1.0)
+            reference_id = state.previous
+        elif relation.reference is not None:
+            reference_id = self.reference(relation.reference, mention, state)
+        origin = self.index.objects[reference_id].position if reference_id else state.position
+        pool = [c for c in candidates if c != reference_id] or candidates
+        ordered = self.by_distance(pool, origin)
+        if relation.kind == "farthest":
+            ordered.reverse()
+        if relation.kind in {"nearest", "farthest"}:
+            best = ordered[0]
+            best_distance = self.distance(best, origin)
+            tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
+            if len(tied) > 1 and mention.quantity == "one":
+                return self.disambiguate(mention, tied, state)
+            return ordered[: mention.count or 1] if mention.quantity == "all" else [best]
+        assert reference_id is not None
+        near = [c for c in ordered if self.is_near(c, reference_id)]
+        if not near:
+            closest = ordered[0]
+            raise _Failure(
+                Status.CONFLICT,
+                f'no {mention.text.split(" next")[0]} is near {reference_id} '
+                f"(closest: {closest}, {self.distance(closest, origin):.1f} m)",
+                0.9,
+            )
+        if mention.quantity == "all" or len(near) == 1:
+            return near
+        first, second = self.distance(near[0], origin), self.distance(near[1], origin)
+        if second > first * NEAR_CLEAR_RATIO + TIE_METRES:
+            return near[:1]
+        return near
+
+    def reference(self, reference: Mention, mention: Mention, state: _State) -> str:
+        """The one object a relation is measured from; its failure is the mention's failure."""
+        try:
+            candidates = self.candidates(reference, state, [])
+        except _Failure as failure:
+            raise _Failure(
+                failure.status, f'{failure.reason} (the reference of "{mention.text}")', failure.severity, failure.candidates
+            ) from None
+        if len(candidates) == 1:
+            return candidates[0]
+        if reference.quantity == "any":
+            return self.by_distance(candidates, state.position)[0]
+        ordered = self.by_distance(candidates, state.position)
+        listing = ", ".join(self.label(i) for i in ordered[:6])
+        raise _Failure(
+            Status.AMBIGUOUS,
+            f'{len(ordered)} objects match "{reference.text}", the reference of "{mention.text}": {listing}',
+            1.0 - 1.0 / len(ordered),
+            ordered,
+        )
+
+    def is_near(self, object_id: str, reference_id: str) -> bool:
+        a, b = self.index.objects[object_id], self.index.objects[reference_id]
+        distance = a.position.distance_to(b.position)
+        same_room = a.room_id is not None and a.room_id == b.room_id
+        return distance <= NEAR_ANY_ROOM_METRES or (same_room and distance <= NEAR_SAME_ROOM_METRES)
+
+    def distance(self, object_id: str, origin: Point) -> float:
+        return self.index.objects[object_id].position.distance_to(origin)
+
+    def by_distance(self, object_ids: Sequence[str], origin: Point) -> list[str]:
+        return sorted(object_ids, key=lambda i: (self.distance(i, origin), i))
+
+    def nearest_first(self, object_ids: Sequence[str], origin: Point) -> list[str]:
+        """The paper's greedy order: repeatedly the nearest unvisited target."""
+        remaining = list(dict.fromkeys(object_ids))
+        ordered: list[str] = []
+        position = origin
+        while remaining:
+            nearest = min(remaining, key=lambda i: (self.distance(i, position), i))
+            ordered.append(nearest)
+            remaining.remove(nearest)
+            position = self.index.objects[nearest].position
+        return ordered
+
+    def label(self, object_id: str) -> str:
+        entry = self.index.objects[object_id]
+        values = self.vocabulary.object_value_words.get(object_id, {})
+        details = [self.index.room_name_of(object_id)]
+        details.extend(sorted(w for key in ("color", "material", "size", "shape") for w in values.get(key, ())))
+        return f"{object_id} ({', '.join(details)})"
+
+
+_WEAK_ROOM_WORDS = frozenset({"room", "area", "space", "zone", "hall"})

@@ -1,0 +1,198 @@
+"""What a map can be called: its object kinds, room names and property values as words.
+
+Built once per map from the :class:`MapIndex` and the map-independent lexicon. The parser uses
+it to recognise multi-word kinds and room words; the grounding engine uses it to turn words into
+candidate objects; prompts of the LLM agents use its word lists (bounded by the map's variety,
+not its size).
+"""
+
+from __future__ import annotations
+
+import re
+from collections import defaultdict
+from dataclasses import dataclass
+
+from trustnav.language import lexicon
+from trustnav.language.text import singular, words_of_label
+from trustnav.map.index import MapIndex
+
+Phrase = tuple[str, ...]
+
+
+def phrase_of(text: str) -> Phrase:
+    """The canonical words of a phrase: singular, lower case, adjectives canonical."""
+    return tuple(lexicon.canonical_adjective(w) for w in words_of_label(text))
+
+
+def _number_of(words: Phrase) -> int | None:
+    numbers = [int(w) for w in words if w.isdigit()]
+    return numbers[-1] if numbers else None
+
+
+@dataclass(frozen=True)
+class RoomVocabulary:
+    id: str
+    words: frozenset[str]
+    """Every word that can name this room: from its id, its type and their synonyms."""
+    identifiers: frozenset[str]
+    """Numbers and single letters that tell rooms of one type apart ("2" in bedroom_2)."""
+    number: int | None
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    index: MapIndex
+    kind_phrases: dict[Phrase, frozenset[str]]
+    """A phrase (own name, synonym or alias) -> the kind keys it names."""
+    kind_objects: dict[str, tuple[str, ...]]
+    """Kind key -> object ids of that kind."""
+    kind_names: dict[str, str]
+    """Kind key -> how to say it ("coffee table")."""
+    head_words: dict[str, frozenset[str]]
+    """Last word of a kind's name -> kind keys ("rack" -> shoe rack), for "the rack"."""
+    absent_phrases: frozenset[Phrase]
+    """Household things and rooms the lexicon knows that this map does not have."""
+    rooms: tuple[RoomVocabulary, ...]
+    room_words: frozenset[str]
+    value_objects: dict[str, frozenset[str]]
+    """A property value word -> objects having it."""
+    value_phrases: dict[Phrase, frozenset[str]]
+    object_kind: dict[str, str]
+    object_value_words: dict[str, dict[str, frozenset[str]]]
+    """Object id -> attribute class (color, material, ... or the property name) -> value words."""
+    object_ids: frozenset[str]
+    """Lower-case object ids, so that an instruction may name an object directly."""
+    known_words: frozenset[str]
+    """Every word of the map's vocabulary: the targets a typo may be corrected to."""
+    max_phrase_length: int
+
+    @classmethod
+    def build(cls, index: MapIndex) -> Vocabulary:
+        kind_phrases: dict[Phrase, set[str]] = defaultdict(set)
+        kind_objects: dict[str, list[str]] = defaultdict(list)
+        kind_names: dict[str, str] = {}
+        object_kind: dict[str, str] = {}
+        own_phrases: set[Phrase] = set()
+        for entry in index.objects.values():
+            phrase = phrase_of(entry.type) or (entry.type.lower(),)
+            key = " ".join(phrase)
+            kind_objects[key].append(entry.id)
+            kind_names.setdefault(key, key)
+            object_kind[entry.id] = key
+            kind_phrases[phrase].add(key)
+            own_phrases.add(phrase)
+            for alias in entry.aliases:
+                alias_phrase = phrase_of(alias)
+                if alias_phrase:
+                    kind_phrases[alias_phrase].add(key)
+        synonym_groups = [tuple(phrase_of(p) for p in group) for group in lexicon.KIND_SYNONYMS]
+        for key in list(kind_objects):
+            phrase = tuple(key.split())
+            for group in synonym_groups:
+                if phrase in group:
+                    for synonym in group:
+                        if synonym not in own_phrases:
+                            kind_phrases[synonym].add(key)
+        head_words: dict[str, set[str]] = defaultdict(set)
+        for phrase in own_phrases:
+            head_words[phrase[-1]].add(" ".join(phrase))
+
+        rooms = tuple(_room_vocabulary(index, room_id) for room_id in index.rooms)
+        room_words = frozenset(w for room in rooms for w in room.words)
+
+        value_objects: dict[str, set[str]] = defaultdict(set)
+        value_phrases: dict[Phrase, set[str]] = defaultdict(set)
+        object_value_words: dict[str, dict[str, frozenset[str]]] = {}
+        for entry in index.objects.values():
+            by_class: dict[str, set[str]] = defaultdict(set)
+            for name, value in entry.properties:
+                if isinstance(value, bool):
+                    continue
+                words = phrase_of(str(value))
+                if not words:
+                    continue
+                value_phrases[words].add(entry.id)
+                attribute = _attribute_of(name, words)
+                for word in words:
+                    value_objects[word].add(entry.id)
+                    by_class[attribute].add(word)
+            object_value_words[entry.id] = {k: frozenset(v) for k, v in by_class.items()}
+
+        present = set(kind_phrases)
+        absent: set[Phrase] = set()
+        for group in synonym_groups:
+            absent.update(p for p in group if p not in present)
+        absent.update(phrase_of(p) for p in lexicon.KNOWN_COMPOUNDS)
+        absent.update((w,) for w in lexicon.HOUSEHOLD_NOUNS)
+        absent -= present
+        known_words = (
+            {w for phrase in kind_phrases for w in phrase}
+            | set(room_words)
+            | set(value_objects)
+        )
+        lengths = [len(p) for p in present | absent] or [1]
+        return cls(
+            index=index,
+            kind_phrases={p: frozenset(k) for p, k in kind_phrases.items()},
+            kind_objects={k: tuple(v) for k, v in kind_objects.items()},
+            kind_names=kind_names,
+            head_words={w: frozenset(k) for w, k in head_words.items()},
+            absent_phrases=frozenset(p for p in absent if p),
+            rooms=rooms,
+            room_words=room_words,
+            value_objects={w: frozenset(v) for w, v in value_objects.items()},
+            value_phrases={p: frozenset(v) for p, v in value_phrases.items()},
+            object_kind=object_kind,
+            object_value_words=object_value_words,
+            object_ids=frozenset(i.lower() for i in index.objects),
+            known_words=frozenset(w for w in known_words if w.isalpha() and len(w) > 2),
+            max_phrase_length=max(lengths),
+        )
+
+    # --- what the LLM prompts show -------------------------------------------------------
+    def kinds(self) -> list[str]:
+        return sorted(self.kind_names.values())
+
+    def room_names(self) -> list[str]:
+        return [room.name for room in self.index.rooms.values()]
+
+    def property_values(self) -> list[str]:
+        return sorted(self.value_objects)
+
+    def object_id_by_lower(self, lowered: str) -> str | None:
+        for object_id in self.index.objects:
+            if object_id.lower() == lowered:
+                return object_id
+        return None
+
+
+def _attribute_of(property_name: str, value_words: Phrase) -> str:
+    """Which attribute a property records: by its name, else by what its value looks like."""
+    name = property_name.strip().lower()
+    if name in lexicon.PROPERTY_NAME_CLASSES:
+        return lexicon.PROPERTY_NAME_CLASSES[name]
+    for word in value_words:
+        attribute = lexicon.adjective_class(word)
+        if attribute:
+            return attribute
+    return re.sub(r"\W+", "_", name) or "property"
+
+
+def _room_vocabulary(index: MapIndex, room_id: str) -> RoomVocabulary:
+    room = index.rooms[room_id]
+    own = phrase_of(room.id) + phrase_of(room.type) + phrase_of(room.name)
+    words = {w for w in own if w.isalpha() and len(w) > 1}
+    identifiers = {w for w in own if w.isdigit() or len(w) == 1}
+    type_phrase = phrase_of(room.type)
+    joined = tuple(w for w in type_phrase if not w.isdigit())
+    for group in lexicon.ROOM_SYNONYMS:
+        phrases = [phrase_of(p) for p in group]
+        if joined in phrases or tuple(w for w in phrase_of(room.id) if w.isalpha()) in phrases:
+            for phrase in phrases:
+                words.update(phrase)
+    return RoomVocabulary(
+        id=room.id,
+        words=frozenset(words),
+        identifiers=frozenset(identifiers),
+        number=_number_of(own),
+    )

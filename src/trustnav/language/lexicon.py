@@ -1,0 +1,243 @@
+"""English words the parser needs to know, independent of any map.
+
+Map vocabulary (object kinds, room names, property values) is learned from the map itself; this
+module only holds what no map says: function words, verbs, ordering cues, synonyms, adjectives
+and the common household nouns that let the parser recognise a thing that is *absent*.
+"""
+
+from __future__ import annotations
+
+DETERMINERS_DEFINITE = frozenset(
+    "the this that these those my our your his her their its".split()
+)
+DETERMINERS_INDEFINITE = frozenset("a an any some another".split())
+QUANTIFIERS_ALL = frozenset("all every each both".split())
+
+NUMBER_WORDS = {
+    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5,
+    "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+}
+ORDINAL_WORDS = {
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
+    "sixth": 6, "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10,
+    "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6,
+}
+
+PREPOSITIONS = frozenset(
+    "to in into inside within at on of from by near beside behind under over above below "
+    "toward towards for with without across through around past via onto upon against "
+    "between along off out up down opposite".split()
+)
+ROOM_PREPOSITIONS = frozenset("in into inside within".split())
+CONJUNCTIONS = frozenset("and or plus also as well".split())
+PRONOUNS_ANAPHORIC = frozenset("it there them".split())
+PRONOUNS_OTHER = frozenset(
+    "i me you we us he she they one ones yourself itself myself here somewhere something "
+    "thing things what which who whose whatever whichever where when how why".split()
+)
+ROBOT_WORDS = frozenset("me you robot yourself here".split())
+
+NEGATIONS = frozenset("not never except excluding avoid skip dont don't nor but".split()) - {"but"}
+
+FILLER = frozenset(
+    """please kindly could can would will shall should may might must need want like let lets
+    let's hey hi hello ok okay now just quickly slowly carefully away immediately also too
+    again over there thanks thank sure way make your way quick look glance peek trip
+    is are be been being was were am do does did done have has had having get got going gone
+    so very really then yes no maybe perhaps actually up out around about ever soon once more
+    time moment minute while robot buddy mate checked visited inspected cleaned seen reached
+    covered handled examined looked verified made taken done finished completed like prefer
+    said mentioned listed given wish wanted""".split()
+)
+
+NAVIGATION_VERBS = frozenset(
+    """go goes going went head heading navigate navigating move moving walk walking drive driving
+    proceed travel come return returning visit visiting inspect inspecting check checking find
+    finding approach approaching reach reaching locate locating examine examining see seeing
+    look looking stop stopping pass passing swing pop take taking bring lead guide drop patrol
+    explore investigate scan verify visit make show roll run hurry rush wander pay continue
+    start starting begin beginning end ending finish finishing stay wait clean tidy open close
+    turn switch survey observe review monitor audit confirm ensure""".split()
+)
+
+PURPOSE_VERBS = frozenset(
+    """watch grab fetch pick get put sit lie read cook eat drink use wash charge sleep work
+    play store keep leave hang feed water dust vacuum mop collect deliver""".split()
+)
+"""Verbs of a purpose clause ("to watch TV"): what follows them is not a navigation target."""
+
+# --- ordering cues -----------------------------------------------------------------------
+SEQUENCE_CUES = frozenset(
+    "then next afterwards afterward later subsequently finally lastly eventually thereafter".split()
+)
+SEQUENCE_ORDINAL_ADVERBS = frozenset("secondly thirdly fourthly fifthly".split())
+FIRST_CUES = frozenset("first firstly initially".split())
+ANY_ORDER_WORDS = frozenset("order sequence".split())
+
+# --- spatial relations -------------------------------------------------------------------
+NEAREST_WORDS = frozenset("nearest closest".split())
+FARTHEST_WORDS = frozenset("farthest furthest".split())
+NEAR_WORDS = frozenset("near beside by next close adjacent alongside at behind under beneath on opposite".split())
+
+# --- synonyms: the first phrase of each group is its canonical name ------------------------
+KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
+    ("tv", "television", "telly", "tv set", "television set", "smart tv"),
+    ("sofa", "couch", "settee"),
+    ("refrigerator", "fridge", "icebox", "fridge freezer"),
+    ("wardrobe", "closet", "armoire", "clothes closet"),
+    ("sink", "wash basin", "washbasin", "basin", "hand basin"),
+    ("bookshelf", "bookcase", "book shelf", "book case", "bookshelves"),
+    ("toilet", "wc", "loo", "lavatory", "water closet"),
+    ("bathtub", "bath tub", "tub", "bath"),
+    ("nightstand", "night stand", "bedside table", "night table", "bedside cabinet"),
+    ("trash can", "trash bin", "garbage can", "garbage bin", "rubbish bin", "waste bin",
+     "dustbin", "bin", "wastebasket"),
+    ("armchair", "arm chair"),
+    ("microwave", "microwave oven"),
+    ("washing machine", "washer", "laundry machine", "clothes washer"),
+    ("dryer", "tumble dryer", "clothes dryer"),
+    ("dresser", "chest of drawers", "chest of drawer"),
+    ("plant", "houseplant", "house plant", "potted plant", "pot plant"),
+    ("painting", "picture", "artwork"),
+    ("rug", "carpet"),
+    ("stove", "cooktop", "hob", "range", "cooker"),
+    ("computer", "pc", "desktop computer"),
+    ("laptop", "notebook computer"),
+    ("charging station", "charging dock", "charger", "dock", "docking station", "charging base"),
+    ("coffee machine", "coffee maker", "espresso machine", "coffeemaker"),
+    ("trash can",),
+    ("shower", "shower cabin", "shower stall"),
+    ("cupboard", "cabinet"),
+    ("curtain", "drape"),
+    ("door", "doorway"),
+    ("desk", "writing desk"),
+    ("lamp", "light"),
+    ("shoe rack", "shoe shelf"),
+    ("coat rack", "coat hanger", "coat stand"),
+    ("tv stand", "tv unit", "tv cabinet", "media console"),
+    ("radiator", "heater"),
+    ("air conditioner", "ac", "air conditioning", "aircon"),
+    ("fan", "ceiling fan"),
+)
+
+ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
+    ("living room", "lounge", "sitting room", "family room", "livingroom"),
+    ("bathroom", "restroom", "washroom"),
+    ("bedroom", "sleeping room"),
+    ("office", "study", "workroom"),
+    ("corridor", "hallway", "passage", "passageway", "hall"),
+    ("entrance hall", "entrance", "entry", "entryway", "foyer", "hall", "vestibule", "lobby"),
+    ("kitchen", "kitchenette"),
+    ("dining room", "dining area"),
+    ("laundry room", "laundry", "utility room"),
+    ("kids room", "children room", "nursery", "playroom"),
+)
+
+ROOM_NOUNS = frozenset(
+    """kitchen bedroom bathroom office corridor hall hallway entrance foyer lobby garage basement
+    attic balcony patio terrace garden yard backyard porch pantry laundry nursery study library
+    gym cellar loft dining lounge den conservatory sunroom veranda deck staircase stairway
+    landing workshop storeroom mudroom playroom washroom restroom kitchenette vestibule entryway
+    livingroom shed greenhouse sauna""".split()
+)
+"""Nouns that name rooms; with the generic word "room" they let the parser see absent rooms."""
+
+ROOM_GENERIC = frozenset("room area space zone".split())
+
+HOUSEHOLD_NOUNS = frozenset(
+    """piano fireplace treadmill aquarium fish tank pool jacuzzi hot tub sauna bar counter island
+    chandelier clock vase statue sculpture guitar drum drums harp violin trampoline crib cradle
+    stroller pram bicycle bike motorcycle car boat grill barbecue bbq hammock swing slide
+    ladder stairs staircase elevator lift escalator fountain pond safe vault printer scanner
+    projector speaker stereo radio console xbox playstation router modem server rack
+    microwave toaster kettle blender mixer freezer dishwasher oven stove sink fridge table chair
+    stool bench sofa couch bed bunk crib desk shelf cabinet cupboard drawer dresser wardrobe
+    mirror lamp light window door curtain blind rug carpet mat cushion pillow blanket towel
+    toilet bidet shower bathtub tub basin tap faucet plant tree flower painting picture poster
+    frame photo tv television monitor computer laptop tablet phone telephone camera alarm
+    detector sensor thermostat heater radiator fan conditioner vent boiler washer dryer iron
+    ironing board vacuum cleaner broom mop bucket bin can basket box crate chest trunk suitcase
+    bag umbrella coat hat shoe shoes boot rack hanger hook key keys wallet bowl plate cup mug
+    glass bottle jar pan pot knife fork spoon trophy globe map book books magazine newspaper
+    candle candles ornament plushie toy toys doll puzzle game board whiteboard blackboard
+    easel sewing machine typewriter pinball jukebox billiard pool snooker dartboard telescope
+    microscope workbench anvil generator pump tank heater charger dock socket outlet switch
+    doorbell intercom mailbox letterbox wine cellar cooler minibar cot playpen highchair
+    wheelchair walker treadmill rowing weights dumbbell barbell punching bag yoga mat
+    sculpture mannequin gramophone organ keyboard cello saxophone trumpet flute accordion
+    armchair recliner ottoman footstool beanbag futon loveseat sideboard buffet credenza
+    hutch bookshelf bookcase nightstand vanity hamper""".split()
+)
+"""Household nouns: known words, so that a typo fixer never turns an absent thing into a present one."""
+
+KNOWN_COMPOUNDS: tuple[str, ...] = (
+    "fish tank", "hot tub", "swimming pool", "pool table", "server rack", "wine rack",
+    "wine cellar", "coffee table", "coffee machine", "dining table", "kitchen island",
+    "ironing board", "vacuum cleaner", "sewing machine", "punching bag", "yoga mat",
+    "smoke detector", "alarm clock", "grandfather clock", "rocking chair", "office chair",
+    "bunk bed", "sofa bed", "water heater", "washing machine", "fire extinguisher",
+    "fire alarm", "trash can", "shoe rack", "coat rack", "towel rack", "spice rack",
+    "bar stool", "high chair", "filing cabinet", "file cabinet", "medicine cabinet",
+    "gaming console", "game console", "ceiling fan", "floor lamp", "desk lamp", "reading lamp",
+    "bedside lamp", "wall clock", "dish rack", "laundry basket", "toy box", "litter box",
+    "dog bed", "cat tree", "bird cage", "bookshelf", "power outlet", "light switch",
+    "air purifier", "air conditioner", "tv stand", "side table", "end table", "console table",
+    "changing table", "picnic table", "study desk", "standing desk", "computer desk",
+)
+
+# --- adjectives, by the attribute they describe --------------------------------------------
+ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
+    "color": frozenset(
+        """red blue green yellow white black grey gray brown orange purple pink beige silver gold
+        golden cream navy teal turquoise violet maroon olive tan ivory charcoal cyan magenta
+        lilac lavender mint crimson burgundy khaki copper bronze transparent multicolored
+        colorful colourful dark""".split()
+    ),
+    "material": frozenset(
+        """wood wooden oak pine walnut birch teak mahogany bamboo metal metallic steel stainless
+        iron aluminium aluminum chrome brass plastic glass ceramic porcelain leather fabric
+        velvet cotton wool linen marble stone granite concrete wicker rattan mesh rubber
+        cardboard paper vinyl suede""".split()
+    ),
+    "size": frozenset(
+        """big large small little tiny huge giant tall short long wide narrow medium double
+        single king queen twin mini compact massive enormous high low""".split()
+    ),
+    "shape": frozenset(
+        "round square rectangular oval circular triangular curved straight".split()
+    ),
+}
+
+ADJECTIVE_CANONICAL = {
+    "wooden": "wood", "metallic": "metal", "golden": "gold", "gray": "grey",
+    "big": "large", "huge": "large", "giant": "large", "massive": "large", "enormous": "large",
+    "little": "small", "tiny": "small", "mini": "small", "compact": "small",
+    "circular": "round", "aluminum": "aluminium", "colourful": "colorful",
+}
+
+OTHER_ADJECTIVES = frozenset(
+    """old new modern vintage antique broken open closed empty full clean dirty soft hard
+    electric smart digital portable folding front back main left right upper lower top bottom
+    corner middle central inner outer spare guest master kids kid children childrens baby
+    shared private extra favorite favourite usual same other different nice beautiful ugly
+    comfortable cosy cozy fancy plain simple""".split()
+)
+
+
+def canonical_adjective(word: str) -> str:
+    return ADJECTIVE_CANONICAL.get(word, word)
+
+
+def adjective_class(word: str) -> str | None:
+    """The attribute ("color", "material", "size", "shape") an adjective describes, if known."""
+    word = canonical_adjective(word)
+    for name, words in ADJECTIVE_CLASSES.items():
+        if word in words or any(canonical_adjective(w) == word for w in words):
+            return name
+    return None
+
+
+PROPERTY_NAME_CLASSES = {
+    "color": "color", "colour": "color", "material": "material", "fabric": "material",
+    "finish": "material", "size": "size", "shape": "shape",
+}

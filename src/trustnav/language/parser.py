@@ -1,0 +1,469 @@
+"""The deterministic parser: instruction text -> ordered steps of target mentions.
+
+Two stages. Clauses are cut at punctuation, conjunctions and ordering cues, each remembering how
+it is ordered against its neighbours (then / before / after / first / no cue). Inside a clause,
+noun phrases become mentions with their head, modifiers, room qualifier and spatial relation.
+Clauses with no cue between them form one unordered step, visited nearest-first.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+from trustnav.grounding.vocabulary import Vocabulary
+from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
+from trustnav.language.model import Mention, ParsedInstruction, Quantity, Relation, RoomRef, Step
+from trustnav.language.tokens import NOUNISH, T, Token, tokenize
+
+
+class Cue(Enum):
+    NONE = "none"  # joined by "and" or a comma: same unordered step
+    SEQUENCE = "sequence"  # then, next, a new sentence: after the previous clause
+    CONTRAST = "contrast"  # "but ...": a new step, unless a cue says otherwise
+    BEFORE_PREVIOUS = "before_previous"  # "but before that": just before the previous clause
+    AFTER_PREVIOUS = "after_previous"  # "X after Y": Y goes before X
+    SUBORDINATE_BEFORE = "subordinate_before"  # "Before Y, X": Y goes after X
+    SUBORDINATE_AFTER = "subordinate_after"  # "After Y, X" / "Once Y, X": Y, then X
+
+
+@dataclass
+class Clause:
+    cue: Cue
+    sentence: int
+    tokens: list[Token] = field(default_factory=list)
+    first: bool = False
+
+
+_ANY_ORDER_TRIGGERS = frozenset(
+    "any whatever whichever particular best efficient optimal convenient shortest quickest "
+    "fastest sensible smart".split()
+)
+_AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
+_NP_START = NOUNISH | {
+    T.DEFINITE, T.INDEFINITE, T.ALL, T.ORDINAL, T.NEAREST, T.FARTHEST, T.ADJECTIVE, T.ROOM,
+    T.ROOM_GENERIC,
+}
+
+
+def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
+    """Parse ``text`` against the words of one map; never raises for any string."""
+    tokens, notes = tokenize(text, vocabulary)
+    tokens, as_written = _drop_order_phrases(tokens)
+    clauses = _split_clauses(tokens)
+    steps, excluded = _linearise(clauses, as_written)
+    return ParsedInstruction(
+        steps=tuple(Step(targets=tuple(group)) for group in steps if group),
+        excluded=tuple(excluded),
+        notes=tuple(notes),
+    )
+
+
+def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
+    """The first mention in a short answer such as "the one in the kitchen" or "the red one"."""
+    tokens, _ = tokenize(text, vocabulary)
+    targets, _ = _ClauseParser(tokens).parse(keep_headless=True)
+    return targets[0] if targets else None
+
+
+def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
+    """Remove "in any order", "whichever is closer first"; note sentences "in this order"."""
+    kept: list[Token] = []
+    as_written: set[int] = set()
+    sentence = 0
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token.cls is T.PUNCT and token.text in ".!?;":
+            sentence += 1
+        if token.text == "whichever":
+            j = i + 1
+            while j < len(tokens) and tokens[j].cls is not T.PUNCT and tokens[j].cls is not T.FIRST:
+                j += 1
+            i = j + 1 if j < len(tokens) and tokens[j].cls is T.FIRST else j
+            continue
+        if token.text in {"order", "sequence"}:
+            window = [t.text for t in kept[-3:]]
+            if any(w in _AS_WRITTEN_TRIGGERS for w in window):
+                as_written.add(sentence)
+            while kept and kept[-1].text in _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {
+                "in", "the", "no", "an", "a", "of",
+            }:
+                kept.pop()
+            i += 1
+            continue
+        kept.append(token)
+        i += 1
+    return kept, as_written
+
+
+def _split_clauses(tokens: list[Token]) -> list[Clause]:
+    clauses: list[Clause] = []
+    sentence = 0
+    current = Clause(Cue.NONE, sentence)
+
+    def has_content(clause: Clause) -> bool:
+        return any(t.cls in _NP_START or t.cls is T.ANAPHOR for t in clause.tokens)
+
+    def close(next_cue: Cue) -> None:
+        nonlocal current
+        if current.tokens or current.first:
+            clauses.append(current)
+            current = Clause(next_cue, sentence)
+        elif next_cue is not Cue.NONE and current.cue in {Cue.NONE, Cue.CONTRAST}:
+            current.cue = next_cue
+
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        cls = token.cls
+        if cls is T.PUNCT:
+            if token.text in ".!?;":
+                sentence += 1
+                close(Cue.SEQUENCE)
+                current.sentence = sentence
+            elif token.text in ",:":
+                close(Cue.NONE)
+        elif cls is T.CONJUNCTION:
+            close(Cue.NONE)
+        elif cls is T.SEQUENCE:
+            close(Cue.SEQUENCE)
+        elif cls is T.FIRST:
+            current.first = True
+            if has_content(current):
+                close(Cue.NONE)
+        elif cls is T.BUT:
+            close(Cue.CONTRAST)
+        elif cls is T.BEFORE:
+            if following is not None and following.text in {"that", "this", "then", "it"}:
+                i += 1
+                close(Cue.BEFORE_PREVIOUS)
+            elif has_content(current):
+                close(Cue.SEQUENCE)
+            else:
+                close(Cue.SUBORDINATE_BEFORE)
+        elif cls in {T.AFTER, T.ONCE}:
+            if following is not None and following.text in {"that", "this", "which", "it", "then"}:
+                i += 1
+                close(Cue.SEQUENCE)
+            elif has_content(current):
+                close(Cue.AFTER_PREVIOUS)
+            else:
+                close(Cue.SUBORDINATE_AFTER)
+        elif cls in {T.VERB, T.PURPOSE_VERB} and has_content(current) and not _after_to(current):
+            close(Cue.NONE)
+            current.tokens.append(token)
+        else:
+            current.tokens.append(token)
+        i += 1
+    close(Cue.NONE)
+    return clauses
+
+
+def _after_to(clause: Clause) -> bool:
+    return bool(clause.tokens) and clause.tokens[-1].text == "to"
+
+
+def _linearise(clauses: list[Clause], as_written: set[int]) -> tuple[list[list[Mention]], list[Mention]]:
+    """Place each clause's mentions into ordered steps according to the clause cues."""
+    steps: list[list[Mention]] = []
+    excluded: list[Mention] = []
+    deferred: list[list[Mention]] = []
+    carried = Cue.NONE
+    last: int | None = None
+    front = 0  # steps moved to the front by "first"
+    force_new = False
+    for clause in clauses:
+        targets, negated = _ClauseParser(clause.tokens).parse()
+        excluded.extend(negated)
+        cue = clause.cue if clause.cue is not Cue.NONE else carried
+        if not targets:
+            carried = cue if cue is not Cue.NONE else carried
+            if clause.first and last is not None:
+                steps.insert(front, steps.pop(last))
+                last, front = front, front + 1
+            continue
+        carried = Cue.NONE
+        if cue is Cue.NONE and clause.sentence in as_written:
+            cue = Cue.SEQUENCE
+        if cue is Cue.SUBORDINATE_BEFORE:
+            deferred.append(targets)
+            continue
+        if cue is Cue.SUBORDINATE_AFTER:
+            steps.append(targets)
+            last, force_new = len(steps) - 1, True
+            continue
+        if clause.first and cue is not Cue.NONE or clause.first and last is None:
+            steps.insert(front, targets)
+            last, front = front, front + 1
+        elif cue is Cue.NONE and last is not None and not force_new:
+            steps[last].extend(targets)
+            if clause.first:
+                steps.insert(front, steps.pop(last))
+                last, front = front, front + 1
+        elif cue is Cue.BEFORE_PREVIOUS and last is not None:
+            steps.insert(last, targets)
+        elif cue is Cue.AFTER_PREVIOUS and last is not None:
+            steps.insert(last, targets)
+            last += 1
+        else:
+            steps.append(targets)
+            last = len(steps) - 1
+        force_new = False
+        if deferred:
+            for group in deferred:
+                steps.insert(last + 1, group)
+                last += 1
+            deferred = []
+    steps.extend(deferred)
+    return steps, excluded
+
+
+class _ClauseParser:
+    """Noun phrases of one clause, left to right."""
+
+    def __init__(self, tokens: list[Token]) -> None:
+        self.tokens = tokens
+        self.i = 0
+
+    def peek(self, offset: int = 0) -> Token | None:
+        j = self.i + offset
+        return self.tokens[j] if 0 <= j < len(self.tokens) else None
+
+    def parse(self, keep_headless: bool = False) -> tuple[list[Mention], list[Mention]]:
+        targets: list[Mention] = []
+        excluded: list[Mention] = []
+        negated = False
+        while (token := self.peek()) is not None:
+            if token.cls is T.NEGATION:
+                negated = True
+                self.i += 1
+            elif token.text == "to" and (nxt := self.peek(1)) is not None and nxt.cls is T.PURPOSE_VERB:
+                break  # "to watch TV": the rest of the clause is a purpose, not a target
+            elif token.cls in _NP_START:
+                mention = self.noun_phrase()
+                if mention is not None and (keep_headless or _is_target(mention)):
+                    (excluded if negated else targets).append(mention)
+            elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
+                self.i += 1
+                (excluded if negated else targets).append(Mention(text=token.text, anaphoric=True))
+            else:
+                self.i += 1
+        return targets, excluded
+
+    def noun_phrase(self, with_relations: bool = True) -> Mention | None:
+        start = self.i
+        quantity: Quantity = "one"
+        count: int | None = None
+        modifiers: list[str] = []
+        room_words: list[str] = []
+        room_number: int | None = None
+        ordinal: int | None = None
+        superlative: str | None = None
+        head: list[str] = []
+        plural = False
+        while (token := self.peek()) is not None:
+            cls = token.cls
+            if cls is T.DEFINITE:
+                if head or room_words:
+                    break
+            elif cls is T.INDEFINITE:
+                quantity = "any"
+            elif cls is T.ALL:
+                quantity = "all"
+                if token.text == "both":
+                    count = 2
+            elif cls is T.NUMBER:
+                nxt = self.peek(1)
+                if token.text == "one" and nxt is not None and nxt.text == "of":
+                    quantity = "any"
+                    self.i += 1
+                elif room_words and not head:
+                    room_number = token.number
+                elif nxt is not None and nxt.cls in NOUNISH | {T.ADJECTIVE, T.ROOM}:
+                    count = token.number
+                else:
+                    break
+            elif cls is T.ORDINAL:
+                ordinal = token.number
+            elif cls in {T.NEAREST, T.FARTHEST}:
+                if head:
+                    break
+                superlative = "nearest" if cls is T.NEAREST else "farthest"
+            elif cls is T.ADJECTIVE:
+                if head:
+                    break
+                modifiers.append(token.word)
+            elif cls in {T.ROOM, T.ROOM_GENERIC}:
+                if head:
+                    break
+                room_words.append(token.word)
+            elif cls in {T.KIND, T.UNKNOWN}:
+                head.extend(token.phrase or (token.word,))
+                plural = token.plural
+            elif cls is T.OBJECT_ID:
+                if head or room_words:
+                    break
+                head = [token.text]
+                self.i += 1
+                break
+            elif cls is T.PRONOUN and token.text in {"one", "ones"}:
+                plural = token.text == "ones"
+            else:
+                break
+            self.i += 1
+        if self.i == start:
+            self.i += 1
+            return None
+        room = _room_ref(room_words, room_number if room_number is not None else ordinal)
+        if ordinal is not None and not room_words and not head:
+            return None
+        relation: Relation | None = None
+        if with_relations:
+            room, relation, extra = self.post_modifiers(room, superlative)
+            modifiers.extend(extra)
+        elif superlative:
+            relation = Relation(kind=superlative)  # type: ignore[arg-type]
+        if plural and quantity == "one":
+            quantity = "all"
+        text = " ".join(t.text for t in self.tokens[start : self.i])
+        return Mention(
+            text=text,
+            head=tuple(head),
+            modifiers=tuple(modifiers),
+            room=room,
+            relation=relation,
+            quantity=quantity,
+            count=count,
+        )
+
+    def post_modifiers(
+        self, room: RoomRef | None, superlative: str | None
+    ) -> tuple[RoomRef | None, Relation | None, list[str]]:
+        relation: Relation | None = Relation(kind=superlative) if superlative else None  # type: ignore[arg-type]
+        modifiers: list[str] = []
+        while (token := self.peek()) is not None:
+            if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
+                parsed = self.room_phrase(self.i + 1)
+                if parsed is None:
+                    if token.text == "in" and self._front_of():
+                        self.i += 3
+                        relation = self.reference("near") or relation
+                        continue
+                    break
+                room, self.i = parsed
+            elif token.cls is T.ANAPHOR and token.text == "there":
+                room = RoomRef(anaphoric=True)
+                self.i += 1
+            elif token.cls in {T.NEAREST, T.FARTHEST}:
+                self.i += 1
+                kind = "nearest" if token.cls is T.NEAREST else "farthest"
+                relation = self.reference(kind) or Relation(kind=kind)  # type: ignore[arg-type]
+            elif relation is not None and relation.reference is None and not relation.reference_is_previous and token.text in {"to", "from"}:
+                found = self.reference(relation.kind)
+                if found is None:
+                    break
+                relation = found
+            elif token.cls is T.NEAR:
+                self.i += 1
+                if (nxt := self.peek()) is not None and nxt.text in {"to", "by", "of"}:
+                    self.i += 1
+                parsed = self.room_phrase(self.i)
+                if parsed is not None:
+                    room, self.i = parsed
+                    continue
+                relation = self.reference("near", skip_preposition=False) or relation
+            elif token.text in {"with", "made"} or (token.text in {"that", "which"}):
+                j = self.i + 1
+                while j < len(self.tokens) and self.tokens[j].cls in {T.FILLER, T.PREPOSITION, T.INDEFINITE}:
+                    j += 1
+                words = []
+                while j < len(self.tokens) and self.tokens[j].cls is T.ADJECTIVE:
+                    words.append(self.tokens[j].word)
+                    j += 1
+                if not words:
+                    break
+                modifiers.extend(words)
+                self.i = j
+            else:
+                break
+        return room, relation, modifiers
+
+    def _front_of(self) -> bool:
+        a, b = self.peek(1), self.peek(2)
+        return a is not None and b is not None and a.text == "front" and b.text == "of"
+
+    def reference(self, kind: str, skip_preposition: bool = True) -> Relation | None:
+        """The reference point after "closest to", "next to", "farthest from"."""
+        if skip_preposition and (token := self.peek()) is not None and token.text in {"to", "from", "of"}:
+            self.i += 1
+        token = self.peek()
+        if token is None:
+            return None
+        if token.cls is T.ANAPHOR and token.text in {"it", "them"}:
+            self.i += 1
+            return Relation(kind=kind, reference_is_previous=True)  # type: ignore[arg-type]
+        if token.text in ROBOT_WORDS or token.text in {"my", "your"} and self._robot_position_follows():
+            self.i += 1
+            while (nxt := self.peek()) is not None and nxt.text in {"position", "location", "current", "robot", "are", "where"}:
+                self.i += 1
+            return Relation(kind=kind)  # type: ignore[arg-type]
+        if token.cls in _NP_START:
+            saved = self.i
+            mention = self.noun_phrase(with_relations=False)
+            if mention is not None and mention.head:
+                room = self.peek()
+                if room is not None and room.cls is T.PREPOSITION and room.text in ROOM_PREPOSITIONS:
+                    parsed = self.room_phrase(self.i + 1)
+                    if parsed is not None:
+                        mention = mention.model_copy(update={"room": parsed[0]})
+                        self.i = parsed[1]
+                return Relation(kind=kind, reference=mention)  # type: ignore[arg-type]
+            self.i = saved
+        return None
+
+    def _robot_position_follows(self) -> bool:
+        nxt = self.peek(1)
+        return nxt is not None and nxt.text in {"position", "location", "current"}
+
+    def room_phrase(self, j: int) -> tuple[RoomRef, int] | None:
+        """A room after a preposition: "the kitchen", "bedroom 2", "the second bedroom", "that room"."""
+        words: list[str] = []
+        number: int | None = None
+        anaphoric = False
+        k = j
+        while k < len(self.tokens):
+            token = self.tokens[k]
+            if token.cls is T.DEFINITE or token.text in {"same", "this", "that"}:
+                if token.text in {"that", "same", "this"}:
+                    anaphoric = True
+            elif token.cls is T.ORDINAL:
+                number = token.number
+            elif token.cls is T.NUMBER and words:
+                number = token.number
+            elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
+                words.append(token.word)
+            elif token.cls is T.ANAPHOR and token.text == "there":
+                return RoomRef(anaphoric=True), k + 1
+            else:
+                break
+            k += 1
+        if not words:
+            return None
+        nxt = self.tokens[k] if k < len(self.tokens) else None
+        if nxt is not None and nxt.cls in {T.KIND, T.UNKNOWN}:
+            return None  # "in the kitchen sink": a kind follows, this is not a room phrase
+        if anaphoric and all(w in {"room", "area", "space"} for w in words):
+            return RoomRef(anaphoric=True), k
+        return RoomRef(words=tuple(words), number=number), k
+
+
+def _room_ref(words: list[str], number: int | None) -> RoomRef | None:
+    if not words:
+        return None
+    return RoomRef(words=tuple(words), number=number)
+
+
+def _is_target(mention: Mention) -> bool:
+    return bool(mention.head) or mention.room is not None or mention.anaphoric

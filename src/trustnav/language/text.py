@@ -1,0 +1,84 @@
+"""Normalising and splitting raw instruction text into words, and English singular forms.
+
+Any string is accepted: unicode is folded (NFKC), control characters become spaces, and the
+result is lower case. Nothing here knows about maps.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+MAX_INSTRUCTION_CHARS = 2000
+"""Longer input is cut here before parsing: no real instruction is longer, and parsing stays bounded."""
+
+_TOKEN = re.compile(r"[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
+_ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
+_LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
+
+_IRREGULAR_PLURALS = {
+    "shelves": "shelf", "knives": "knife", "children": "child", "people": "person",
+    "men": "man", "women": "woman", "feet": "foot", "mice": "mouse", "teeth": "tooth",
+    "leaves": "leaf", "halves": "half", "wives": "wife", "lives": "life", "loaves": "loaf",
+    "scarves": "scarf", "wolves": "wolf", "calves": "calf", "dice": "die", "geese": "goose",
+    "bookshelves": "bookshelf", "radii": "radius", "cacti": "cactus", "kids": "kid",
+}
+_UNCHANGED_S = frozenset(
+    """glass grass class boss bus gas lens canvas atlas chaos series species news cactus
+    radius status bonus campus virus iris tennis chassis its this his hers yes plus always
+    towards afterwards backwards upwards downwards forwards sometimes perhaps whereas
+    besides across thus us is was has does goes analysis basis axis ethernet mattress
+    dress cross moss press chess compass""".split()
+)
+
+
+def normalize(text: str) -> str:
+    """Fold unicode, replace control characters by spaces, lower-case, cap the length."""
+    text = unicodedata.normalize("NFKC", text[: MAX_INSTRUCTION_CHARS * 2])
+    text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
+    text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    return text.lower()[:MAX_INSTRUCTION_CHARS]
+
+
+def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str]:
+    """Words and punctuation of normalised text; map object ids (lower case) stay whole."""
+    words: list[str] = []
+    for raw in _TOKEN.findall(text):
+        if raw in object_ids or raw in ".,;:!?()":
+            words.append(raw)
+            continue
+        if raw.endswith("'s"):
+            raw = raw[:-2]
+        elif "'" in raw and not raw.startswith(("don", "let")):
+            raw = raw.split("'")[0]
+        for part in re.split(r"[_\-]+", raw):
+            if not part:
+                continue
+            if _ORDINAL_SUFFIX.match(part) or part.isalpha() or part.isdigit() or "'" in part:
+                words.append(part)
+            else:
+                words.extend(_LETTERS_DIGITS.findall(part))
+    return words
+
+
+def singular(word: str) -> str:
+    """A conservative English singular: ``chairs`` -> ``chair``, ``boxes`` -> ``box``."""
+    if word in _IRREGULAR_PLURALS:
+        return _IRREGULAR_PLURALS[word]
+    if len(word) <= 3 or not word.isalpha() or word in _UNCHANGED_S:
+        return word
+    if word.endswith(("ss", "us", "is")):
+        return word
+    if word.endswith("ies") and len(word) > 4:
+        return word[:-3] + "y"
+    if word.endswith(("ches", "shes", "xes", "sses", "zzes")):
+        return word[:-2]
+    if word.endswith("s"):
+        return word[:-1]
+    return word
+
+
+def words_of_label(label: str) -> tuple[str, ...]:
+    """Words of a map label in any style: ``CoffeeTable``, ``coffee_table``, ``Bedroom 2``."""
+    spaced = re.sub(r"(?<=[a-z])(?=[A-Z])|(?<=[A-Za-z])(?=[0-9])|(?<=[0-9])(?=[A-Za-z])", " ", label)
+    return tuple(singular(w) for w in split_words(normalize(spaced)) if w not in ".,;:!?()")

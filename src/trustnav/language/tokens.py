@@ -1,0 +1,222 @@
+"""Classify the words of an instruction: what each word does in a navigation sentence.
+
+Classification uses the map's vocabulary (so that "coffee table" is one kind and "office" a room
+word in *this* home) and the lexicon (so that absent things, verbs and cues are recognised).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+from trustnav.grounding.vocabulary import Phrase, Vocabulary
+from trustnav.language import lexicon
+from trustnav.language.text import normalize, singular, split_words
+from trustnav.language.typos import correct_typo
+
+
+class T(Enum):
+    """Token classes."""
+
+    PUNCT = "punct"
+    OBJECT_ID = "object_id"
+    KIND = "kind"  # a kind of object (present in the map, or a known household noun)
+    ROOM = "room"  # a word naming a room (present or not)
+    ROOM_GENERIC = "room_generic"  # "room", "area"
+    ADJECTIVE = "adjective"
+    DEFINITE = "definite"
+    INDEFINITE = "indefinite"
+    ALL = "all"
+    NUMBER = "number"
+    ORDINAL = "ordinal"
+    NEAREST = "nearest"
+    FARTHEST = "farthest"
+    NEAR = "near"
+    PREPOSITION = "preposition"
+    CONJUNCTION = "conjunction"
+    ANAPHOR = "anaphor"
+    PRONOUN = "pronoun"
+    NEGATION = "negation"
+    VERB = "verb"
+    PURPOSE_VERB = "purpose_verb"
+    SEQUENCE = "sequence"
+    FIRST = "first"
+    BEFORE = "before"
+    AFTER = "after"
+    ONCE = "once"
+    BUT = "but"
+    FILLER = "filler"
+    UNKNOWN = "unknown"
+
+
+NOUNISH = frozenset({T.KIND, T.UNKNOWN, T.OBJECT_ID})
+_NOUN_STARTS = frozenset({T.KIND, T.UNKNOWN, T.ROOM, T.ROOM_GENERIC, T.ADJECTIVE})
+
+
+@dataclass
+class Token:
+    text: str
+    """The words as written (lower case)."""
+    word: str
+    """Canonical form: singular, typo fixed; for a multi-word kind, its words joined by spaces."""
+    cls: T
+    plural: bool = False
+    number: int | None = None
+    phrase: Phrase = field(default_factory=tuple)
+
+
+_LEXICON_WORDS: frozenset[str] = frozenset().union(
+    lexicon.DETERMINERS_DEFINITE, lexicon.DETERMINERS_INDEFINITE, lexicon.QUANTIFIERS_ALL,
+    lexicon.NUMBER_WORDS, lexicon.ORDINAL_WORDS, lexicon.PREPOSITIONS, lexicon.CONJUNCTIONS,
+    lexicon.PRONOUNS_ANAPHORIC, lexicon.PRONOUNS_OTHER, lexicon.NEGATIONS, lexicon.FILLER,
+    lexicon.NAVIGATION_VERBS, lexicon.PURPOSE_VERBS, lexicon.SEQUENCE_CUES,
+    lexicon.SEQUENCE_ORDINAL_ADVERBS, lexicon.FIRST_CUES, lexicon.ANY_ORDER_WORDS,
+    lexicon.NEAREST_WORDS, lexicon.FARTHEST_WORDS, lexicon.NEAR_WORDS, lexicon.ROOM_NOUNS,
+    lexicon.ROOM_GENERIC, lexicon.HOUSEHOLD_NOUNS, lexicon.OTHER_ADJECTIVES,
+    *lexicon.ADJECTIVE_CLASSES.values(), lexicon.ADJECTIVE_CANONICAL,
+    {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
+    {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
+    {w for g in lexicon.ROOM_SYNONYMS for p in g for w in p.split()},
+    {"but", "before", "after", "once", "order", "whichever", "followed", "sure", "start", "end",
+     "don't", "let's", "doesn't", "can't", "won't", "shouldn't", "please", "thing"},
+)
+
+
+def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]:
+    """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
+    words = split_words(normalize(text), vocabulary.object_ids)
+    notes: list[str] = []
+    canonical: list[str] = []
+    for word in words:
+        form = singular(word)
+        if _is_unknown(word, form, vocabulary):
+            fixed = correct_typo(form, vocabulary.known_words)
+            if fixed:
+                notes.append(f'read "{word}" as "{fixed}"')
+                form = fixed
+        canonical.append(form)
+    plurals = [singular(w) != w for w in words]
+    tokens = _group_phrases(words, canonical, plurals, vocabulary)
+    return [_contextual(tokens, i) for i in range(len(tokens))], notes
+
+
+def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
+    if not word.isalpha() or word in vocabulary.object_ids:
+        return False
+    return not any(
+        w in _LEXICON_WORDS or w in vocabulary.known_words or w in vocabulary.room_words
+        for w in (word, form)
+    ) and not word.endswith("ly")
+
+
+def _group_phrases(
+    words: list[str], canonical: list[str], plurals: list[bool], vocabulary: Vocabulary
+) -> list[Token]:
+    """Join multi-word kinds ("coffee table", "chest of drawers") into one token, longest first."""
+    tokens: list[Token] = []
+    i = 0
+    longest = max(vocabulary.max_phrase_length, 1)
+    while i < len(words):
+        for n in range(min(longest, len(words) - i), 1, -1):
+            phrase = tuple(lexicon.canonical_adjective(w) for w in canonical[i : i + n])
+            if phrase in vocabulary.kind_phrases or phrase in vocabulary.absent_phrases:
+                tokens.append(
+                    Token(
+                        text=" ".join(words[i : i + n]),
+                        word=" ".join(phrase),
+                        cls=T.KIND,
+                        plural=plurals[i + n - 1],
+                        phrase=phrase,
+                    )
+                )
+                i += n
+                break
+        else:
+            tokens.append(_classify(words[i], canonical[i], plurals[i], vocabulary))
+            i += 1
+    return tokens
+
+
+def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:
+    def token(cls: T, **extra: object) -> Token:
+        return Token(text=word, word=form, cls=cls, **extra)  # type: ignore[arg-type]
+
+    if word in ".,;:!?()":
+        return token(T.PUNCT)
+    if word in vocabulary.object_ids:
+        return token(T.OBJECT_ID)
+    if word.isdigit():
+        return token(T.NUMBER, number=int(word))
+    if word in lexicon.ORDINAL_WORDS:
+        return token(T.ORDINAL, number=lexicon.ORDINAL_WORDS[word])
+    if word in lexicon.NUMBER_WORDS:
+        return token(T.NUMBER, number=lexicon.NUMBER_WORDS[word])
+    for cls, words in _FIXED_CLASSES:
+        if word in words:
+            return token(cls)
+    adjective = lexicon.canonical_adjective(form)
+    if (form,) in vocabulary.kind_phrases:
+        return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
+    if form in vocabulary.room_words or word in vocabulary.room_words:
+        return token(T.ROOM)
+    if adjective in vocabulary.value_objects:
+        return Token(text=word, word=adjective, cls=T.ADJECTIVE)
+    if lexicon.adjective_class(adjective) or adjective in lexicon.OTHER_ADJECTIVES:
+        return Token(text=word, word=adjective, cls=T.ADJECTIVE)
+    if form in lexicon.ROOM_NOUNS:
+        return token(T.ROOM)
+    if form in lexicon.ROOM_GENERIC:
+        return token(T.ROOM_GENERIC)
+    if (form,) in vocabulary.absent_phrases:
+        return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
+    if word in lexicon.NAVIGATION_VERBS:
+        return token(T.VERB)
+    if word in lexicon.PURPOSE_VERBS:
+        return token(T.PURPOSE_VERB)
+    if word in lexicon.FILLER or word in lexicon.PRONOUNS_OTHER or word.endswith("ly"):
+        return token(T.PRONOUN if word in lexicon.PRONOUNS_OTHER else T.FILLER)
+    if word in _LEXICON_WORDS:
+        return token(T.FILLER)
+    return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
+
+
+_FIXED_CLASSES: tuple[tuple[T, frozenset[str]], ...] = (
+    (T.SEQUENCE, lexicon.SEQUENCE_CUES | lexicon.SEQUENCE_ORDINAL_ADVERBS),
+    (T.FIRST, lexicon.FIRST_CUES),
+    (T.BEFORE, frozenset({"before"})),
+    (T.AFTER, frozenset({"after"})),
+    (T.ONCE, frozenset({"once"})),
+    (T.BUT, frozenset({"but"})),
+    (T.NEGATION, lexicon.NEGATIONS),
+    (T.DEFINITE, lexicon.DETERMINERS_DEFINITE),
+    (T.INDEFINITE, lexicon.DETERMINERS_INDEFINITE),
+    (T.ALL, lexicon.QUANTIFIERS_ALL),
+    (T.NEAREST, lexicon.NEAREST_WORDS),
+    (T.FARTHEST, lexicon.FARTHEST_WORDS),
+    (T.ANAPHOR, lexicon.PRONOUNS_ANAPHORIC),
+    (T.CONJUNCTION, lexicon.CONJUNCTIONS),
+    (T.NEAR, lexicon.NEAR_WORDS - {"next", "close", "at", "on", "by"}),
+    (T.PREPOSITION, lexicon.PREPOSITIONS),
+)
+
+
+def _contextual(tokens: list[Token], i: int) -> Token:
+    """Words whose role depends on their neighbours: next, close, first, second, by, at, on."""
+    token = tokens[i]
+    after = tokens[i + 1] if i + 1 < len(tokens) else None
+    before = tokens[i - 1] if i > 0 else None
+    word = token.text
+    if word in {"next", "close"} and after is not None and after.text in {"to", "by"}:
+        token.cls = T.NEAR
+    elif word == "close" and token.cls is not T.NEAR:
+        token.cls = T.VERB
+    elif word in {"by", "at", "on"}:
+        followed = before is not None and before.text == "followed"
+        token.cls = T.SEQUENCE if followed else (T.NEAR if _after_noun(tokens, i) else T.PREPOSITION)
+    elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
+        token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
+    return token
+
+
+def _after_noun(tokens: list[Token], i: int) -> bool:
+    return i > 0 and tokens[i - 1].cls in NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}

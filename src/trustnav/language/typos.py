@@ -1,0 +1,47 @@
+"""Typo correction that never turns an absent thing into a present one.
+
+A word is corrected only if it is unknown to the lexicon and the map, is not a common English
+word (wordfreq), and lies within a small edit distance of exactly one map word. "piano" stays
+"piano" even in a home with a "pan"; "refridgerator" becomes "refrigerator".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from functools import lru_cache
+
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+COMMON_WORD_ZIPF = 3.0
+"""Words at least this frequent (about once per 100,000 words of English) are real words, not typos."""
+
+
+def max_edits(word: str) -> int:
+    if len(word) < 4:
+        return 0
+    return 1 if len(word) < 8 else 2
+
+
+@lru_cache(maxsize=4096)
+def is_common_english_word(word: str) -> bool:
+    from wordfreq import zipf_frequency  # loaded only when a typo candidate appears
+
+    return zipf_frequency(word, "en") >= COMMON_WORD_ZIPF
+
+
+def correct_typo(word: str, vocabulary_words: Iterable[str]) -> str | None:
+    """The one map word ``word`` is a typo of, or None."""
+    limit = max_edits(word)
+    if not limit or not word.isalpha():
+        return None
+    matches = process.extract(word, vocabulary_words, scorer=OSA.distance, score_cutoff=limit, limit=3)
+    if not matches:
+        return None
+    best_distance = matches[0][1]
+    best = [m[0] for m in matches if m[1] == best_distance]
+    if len(set(best)) != 1 or best[0] == word:
+        return None
+    if is_common_english_word(word):
+        return None
+    return best[0]
