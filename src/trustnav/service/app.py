@@ -113,7 +113,7 @@ def create_app(
     _add_error_handlers(app)
 
     errors: dict[int | str, dict[str, Any]] = {
-        code: {"model": ErrorBody} for code in (400, 401, 413, 422)
+        code: {"model": ErrorBody} for code in (400, 401, 413, 422, 500)
     }
     api = APIRouter(prefix="/v1", dependencies=[Depends(bearer_check(token))], responses=errors)
 
@@ -134,7 +134,7 @@ def create_app(
             raise HTTPException(status_code=422, detail=str(exc)) from None
 
     @api.get("/map", tags=["map"])
-    def get_map() -> JSONResponse:
+    async def get_map() -> JSONResponse:
         """The map in service, in the paper's JSON format (what PUT /v1/map accepts)."""
         return JSONResponse(slot.current.document)
 
@@ -150,11 +150,11 @@ def create_app(
     app.include_router(api)
 
     @app.get("/healthz", response_model=Health, tags=["service"])
-    def healthz() -> Health:
+    async def healthz() -> Health:
         return Health()
 
     @app.get("/", include_in_schema=False)
-    def page() -> FileResponse:
+    async def page() -> FileResponse:
         return FileResponse(str(STATIC_DIR / "index.html"), media_type="text/html")
 
     app.mount("/static", StaticFiles(directory=str(STATIC_DIR)), name="static")

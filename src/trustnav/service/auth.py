@@ -4,11 +4,10 @@ The token comes from ``TRUSTNAV_API_TOKEN`` or a token file; it is compared in c
 that response timing does not reveal how much of a guess was right.
 """
 
-from __future__ import annotations
-
 import hmac
 from collections.abc import Awaitable, Callable, Mapping
 from pathlib import Path
+from typing import Annotated
 
 from fastapi import Depends, HTTPException, status
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
@@ -51,8 +50,10 @@ def bearer_check(token: str | None) -> Callable[..., Awaitable[None]]:
     """
     expected = token.encode("ascii") if token else None
     scheme = HTTPBearer(auto_error=False, description="The server's API token.")
+    Credentials = Annotated[HTTPAuthorizationCredentials | None, Depends(scheme)]
 
-    async def check(credentials: HTTPAuthorizationCredentials | None = Depends(scheme)) -> None:
+    # No ``from __future__ import annotations`` in this module: FastAPI must see ``scheme``.
+    async def check(credentials: Credentials) -> None:
         if expected is None:
             return
         given = credentials.credentials.encode("utf-8", "replace") if credentials else b""

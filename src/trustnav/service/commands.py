@@ -8,7 +8,7 @@ from __future__ import annotations
 import ipaddress
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Optional
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -42,12 +42,12 @@ def check_exposure(host: str, token: str | None, insecure_local: bool) -> None:
 
 def serve(
     map_path: Annotated[
-        Optional[Path], typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
+        Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
     ] = None,
     host: Annotated[str, typer.Option("--host", help="Address to listen on.")] = "127.0.0.1",
     port: Annotated[int, typer.Option("--port", min=1, max=65535, help="TCP port.")] = 8000,
     token_file: Annotated[
-        Optional[Path],
+        Path | None,
         typer.Option("--token-file", help="File holding the API token (else TRUSTNAV_API_TOKEN)."),
     ] = None,
     insecure_local: Annotated[
@@ -55,7 +55,7 @@ def serve(
         typer.Option("--insecure-local", help="Allow no token; then serve on loopback only."),
     ] = False,
     config: Annotated[
-        Optional[Path], typer.Option("--config", help="TOML file of decision and LLM settings.")
+        Path | None, typer.Option("--config", help="TOML file of decision and LLM settings.")
     ] = None,
     log_level: Annotated[str, typer.Option("--log-level", help="uvicorn log level.")] = "info",
 ) -> None:
