@@ -283,7 +283,7 @@ class _ClauseParser:
                     room_number = token.number
                 elif nxt is not None and nxt.cls in NOUNISH | {T.ADJECTIVE, T.ROOM}:
                     count = token.number
-                else:
+                elif token.text != "one":  # "the one in the kitchen": a pronoun
                     break
             elif cls is T.ORDINAL:
                 ordinal = token.number
