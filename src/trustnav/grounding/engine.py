@@ -249,10 +249,13 @@ class _Grounder:
     def apply_modifier(
         self, word: str, candidates: list[str], kind_name: str, notes: list[str], compound: bool
     ) -> list[str]:
+        """Keep the candidates a modifier word fits: a property value, a room, or else fail."""
         vocabulary = self.vocabulary
         word = lexicon.canonical_adjective(word)
-        having = vocabulary.value_objects.get(word, frozenset())
-        matched = [c for c in candidates if c in having]
+        accepted = {word} | lexicon.VALUE_FAMILIES.get(word, frozenset())
+        matched = [
+            c for c in candidates if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
+        ]
         if matched:
             return matched
         room_ids = {r.id for r in vocabulary.rooms if word in r.words}
@@ -262,18 +265,20 @@ class _Grounder:
                 raise _Failure(Status.CONFLICT, self.room_conflict(kind_name, candidates, room_ids), 1.0)
             return inside
         attribute = lexicon.adjective_class(word)
-        if attribute is not None or (word in lexicon.OTHER_ADJECTIVES and not compound):
+        if attribute is not None:
             recorded = [c for c in candidates if attribute in vocabulary.object_value_words.get(c, {})]
-            if attribute is not None and recorded and len(recorded) == len(candidates):
+            if recorded and len(recorded) == len(candidates):
                 values = "; ".join(
-                    f"{c}: {', '.join(sorted(vocabulary.object_value_words[c][attribute]))}" for c in recorded[:4]
+                    f"{c}: {', '.join(sorted(vocabulary.object_value_words[c][attribute]))}"
+                    for c in recorded[:4]
                 )
-                raise _Failure(Status.CONFLICT, f'no {kind_name} is {word} ({values})', 0.95)
-            unknown = [c for c in candidates if c not in recorded]
+                raise _Failure(Status.CONFLICT, f"no {kind_name} is {word} ({values})", 0.95)
+            if attribute in lexicon.FACTUAL_ATTRIBUTES:
+                raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
             notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
-            return unknown
-        if compound:
-            similar = ", ".join(sorted({vocabulary.object_kind[c] for c in candidates}))
+            return [c for c in candidates if c not in recorded]
+        if compound and word not in lexicon.OTHER_ADJECTIVES:
+            similar = ", ".join(sorted({vocabulary.kind_names[vocabulary.object_kind[c]] for c in candidates}))
             raise _Failure(
                 Status.HALLUCINATION,
                 f'no "{word} {kind_name}" in this home (there is: {similar})',
@@ -307,9 +312,7 @@ class _Grounder:
             return (room_id,)
         words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC) or ref.words
         wanted = set(phrase_of(" ".join(words))) or set(words)
-        matching = [r for r in self.vocabulary.rooms if wanted <= r.words]
-        if not matching and len(words) > 1:
-            matching = [r for r in self.vocabulary.rooms if any(w in r.words for w in words if w not in _WEAK_ROOM_WORDS)]
+        matching = [r for r in self.vocabulary.rooms if wanted <= r.words | r.identifiers]
         spoken = " ".join(ref.words)
         if not matching:
             raise _Failure(Status.HALLUCINATION, f'no room "{spoken}" in this home', 0.9)
@@ -420,5 +423,3 @@ class _Grounder:
         details.extend(sorted(w for key in ("color", "material", "size", "shape") for w in values.get(key, ())))
         return f"{object_id} ({', '.join(details)})"
 
-
-_WEAK_ROOM_WORDS = frozenset({"room", "area", "space", "zone", "hall"})

@@ -54,6 +54,8 @@ class Vocabulary:
     """Household things and rooms the lexicon knows that this map does not have."""
     rooms: tuple[RoomVocabulary, ...]
     room_words: frozenset[str]
+    room_identifiers: frozenset[str]
+    """Single letters that tell rooms apart ("Bedroom B")."""
     value_objects: dict[str, frozenset[str]]
     """A property value word -> objects having it."""
     value_phrases: dict[Phrase, frozenset[str]]
@@ -83,8 +85,11 @@ class Vocabulary:
             own_phrases.add(phrase)
             for alias in entry.aliases:
                 alias_phrase = phrase_of(alias)
-                if alias_phrase:
-                    kind_phrases[alias_phrase].add(key)
+                if alias_phrase:  # an alias names this object, not its whole kind
+                    alias_key = f"{key} called {' '.join(alias_phrase)}"
+                    kind_phrases[alias_phrase].add(alias_key)
+                    kind_objects[alias_key].append(entry.id)
+                    kind_names.setdefault(alias_key, key)
         synonym_groups = [tuple(phrase_of(p) for p in group) for group in lexicon.KIND_SYNONYMS]
         for key in list(kind_objects):
             phrase = tuple(key.split())
@@ -123,7 +128,7 @@ class Vocabulary:
         for group in synonym_groups:
             absent.update(p for p in group if p not in present)
         absent.update(phrase_of(p) for p in lexicon.KNOWN_COMPOUNDS)
-        absent.update((w,) for w in lexicon.HOUSEHOLD_NOUNS)
+        absent.update(phrase_of(w) for w in lexicon.HOUSEHOLD_NOUNS)
         absent -= present
         known_words = (
             {w for phrase in kind_phrases for w in phrase}
@@ -140,6 +145,7 @@ class Vocabulary:
             absent_phrases=frozenset(p for p in absent if p),
             rooms=rooms,
             room_words=room_words,
+            room_identifiers=frozenset(w for r in rooms for w in r.identifiers if w.isalpha()),
             value_objects={w: frozenset(v) for w, v in value_objects.items()},
             value_phrases={p: frozenset(v) for p, v in value_phrases.items()},
             object_kind=object_kind,

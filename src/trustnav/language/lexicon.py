@@ -130,7 +130,7 @@ ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("kitchen", "kitchenette"),
     ("dining room", "dining area"),
     ("laundry room", "laundry", "utility room"),
-    ("kids room", "children room", "nursery", "playroom"),
+    ("kids room", "children room", "childrens room"),
 )
 
 ROOM_NOUNS = frozenset(
@@ -212,8 +212,20 @@ ADJECTIVE_CANONICAL = {
     "wooden": "wood", "metallic": "metal", "golden": "gold", "gray": "grey",
     "big": "large", "huge": "large", "giant": "large", "massive": "large", "enormous": "large",
     "little": "small", "tiny": "small", "mini": "small", "compact": "small",
-    "circular": "round", "aluminum": "aluminium", "colourful": "colorful",
+    "circular": "round", "aluminum": "aluminium", "colourful": "colorful", "stainless": "steel",
+    "timber": "wood", "metalic": "metal",
 }
+
+VALUE_FAMILIES = {
+    "wood": frozenset("oak pine walnut birch teak mahogany beech cherry maple ash bamboo plywood".split()),
+    "metal": frozenset("steel iron aluminium chrome brass copper bronze tin zinc".split()),
+    "stone": frozenset("marble granite slate".split()),
+    "fabric": frozenset("cotton wool linen velvet suede".split()),
+}
+"""A material word also matches its kinds: a "wooden" table may be recorded as oak."""
+
+FACTUAL_ATTRIBUTES = frozenset({"color", "material", "shape"})
+"""Attributes a person states as fact: an object the map cannot confirm it for does not match."""
 
 OTHER_ADJECTIVES = frozenset(
     """old new modern vintage antique broken open closed empty full clean dirty soft hard

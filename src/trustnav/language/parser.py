@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 from trustnav.grounding.vocabulary import Vocabulary
+from trustnav.language import lexicon
 from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
 from trustnav.language.model import Mention, ParsedInstruction, Quantity, Relation, RoomRef, Step
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
@@ -25,6 +26,7 @@ class Cue(Enum):
     AFTER_PREVIOUS = "after_previous"  # "X after Y": Y goes before X
     SUBORDINATE_BEFORE = "subordinate_before"  # "Before Y, X": Y goes after X
     SUBORDINATE_AFTER = "subordinate_after"  # "After Y, X" / "Once Y, X": Y, then X
+    AFTER_SENTENCE = "after_sentence"  # "X, but only after Y": Y before the whole sentence
 
 
 @dataclass
@@ -40,6 +42,9 @@ _ANY_ORDER_TRIGGERS = frozenset(
     "fastest sensible smart".split()
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
+_END_VERBS = frozenset("finish finishing end ending".split())
+_START_VERBS = frozenset("start starting begin beginning".split())
+_END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
     T.DEFINITE, T.INDEFINITE, T.ALL, T.ORDINAL, T.NEAREST, T.FARTHEST, T.ADJECTIVE, T.ROOM,
     T.ROOM_GENERIC,
@@ -149,8 +154,17 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
                 close(Cue.SEQUENCE)
             elif has_content(current):
                 close(Cue.AFTER_PREVIOUS)
+            elif any(c.sentence == sentence for c in clauses):
+                close(Cue.AFTER_SENTENCE)  # "X, but only after Y": Y before all of X
             else:
                 close(Cue.SUBORDINATE_AFTER)
+        elif token.text in _END_VERBS and following is not None and following.text in _END_LINKS:
+            close(Cue.SEQUENCE)  # "and finish at the toilet": the last step
+            i += 1
+        elif token.text in _START_VERBS and following is not None and following.text in _END_LINKS:
+            close(Cue.NONE)
+            current.first = True  # "start with the sofa"
+            i += 1
         elif cls in {T.VERB, T.PURPOSE_VERB} and has_content(current) and not _after_to(current):
             close(Cue.NONE)
             current.tokens.append(token)
@@ -174,7 +188,10 @@ def _linearise(clauses: list[Clause], as_written: set[int]) -> tuple[list[list[M
     last: int | None = None
     front = 0  # steps moved to the front by "first"
     force_new = False
+    sentence, sentence_start = -1, 0
     for clause in clauses:
+        if clause.sentence != sentence:
+            sentence, sentence_start = clause.sentence, len(steps)
         targets, negated = _ClauseParser(clause.tokens).parse()
         excluded.extend(negated)
         cue = clause.cue if clause.cue is not Cue.NONE else carried
@@ -204,6 +221,9 @@ def _linearise(clauses: list[Clause], as_written: set[int]) -> tuple[list[list[M
                 last, front = front, front + 1
         elif cue is Cue.BEFORE_PREVIOUS and last is not None:
             steps.insert(last, targets)
+        elif cue is Cue.AFTER_SENTENCE:
+            steps.insert(sentence_start, targets)
+            last = sentence_start
         elif cue is Cue.AFTER_PREVIOUS and last is not None:
             steps.insert(last, targets)
             last += 1
@@ -316,6 +336,10 @@ class _ClauseParser:
         if self.i == start:
             self.i += 1
             return None
+        if room_words and not head:  # "the guest room": unknown adjectives are part of its name
+            naming = [m for m in modifiers if lexicon.adjective_class(m) is None]
+            room_words = naming + room_words
+            modifiers = [m for m in modifiers if m not in naming]
         room = _room_ref(room_words, room_number if room_number is not None else ordinal)
         if ordinal is not None and not room_words and not head:
             return None

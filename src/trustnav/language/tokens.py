@@ -97,7 +97,11 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         canonical.append(form)
     plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
-    return [_contextual(tokens, i) for i in range(len(tokens))], notes
+    tokens = [_contextual(tokens, i) for i in range(len(tokens))]
+    for previous, token in zip(tokens, tokens[1:]):
+        if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
+            token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
+    return tokens, notes
 
 
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
