@@ -148,7 +148,7 @@ class _Grounder:
         if not mention.head:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
         keys, prefix = self.kinds(mention.head)
-        kind_name = " ".join(mention.head)
+        kind_name = " ".join(mention.head[len(prefix):])
         candidates = [i for key in keys for i in self.vocabulary.kind_objects[key]]
         rooms = self.room_filter(mention, state)
         if rooms is not None:

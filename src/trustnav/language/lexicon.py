@@ -145,26 +145,26 @@ ROOM_NOUNS = frozenset(
 ROOM_GENERIC = frozenset("room area space zone".split())
 
 HOUSEHOLD_NOUNS = frozenset(
-    """piano fireplace treadmill aquarium fish tank pool jacuzzi hot tub sauna bar counter island
+    """piano fireplace treadmill aquarium fish tank pool jacuzzi hot tub sauna  counter island
     chandelier clock vase statue sculpture guitar drum drums harp violin trampoline crib cradle
-    stroller pram bicycle bike motorcycle car boat grill barbecue bbq hammock swing slide
-    ladder stairs staircase elevator lift escalator fountain pond safe vault printer scanner
-    projector speaker stereo radio console xbox playstation router modem server rack
-    microwave toaster kettle blender mixer freezer dishwasher oven stove sink fridge table chair
+    stroller pram bicycle bike motorcycle car boat grill barbecue bbq hammock  
+    ladder stairs staircase elevator  escalator fountain pond  vault printer scanner
+    projector  stereo radio console xbox playstation router modem server rack
+    microwave toaster kettle blender  freezer dishwasher oven stove sink fridge table chair
     stool bench sofa couch bed bunk crib desk shelf cabinet cupboard drawer dresser wardrobe
     mirror lamp light window door curtain blind rug carpet mat cushion pillow blanket towel
     toilet bidet shower bathtub tub basin tap faucet plant tree flower painting picture poster
-    frame photo tv television monitor computer laptop tablet phone telephone camera alarm
-    detector sensor thermostat heater radiator fan conditioner vent boiler washer dryer iron
-    ironing board vacuum cleaner broom mop bucket bin can basket box crate chest trunk suitcase
-    bag umbrella coat hat shoe shoes boot rack hanger hook key keys wallet bowl plate cup mug
-    glass bottle jar pan pot knife fork spoon trophy globe map book books magazine newspaper
-    candle candles ornament plushie toy toys doll puzzle game board whiteboard blackboard
+     photo tv television monitor computer laptop tablet phone telephone camera alarm
+    detector sensor thermostat heater radiator fan conditioner vent boiler washer dryer 
+    ironing  vacuum cleaner broom mop bucket bin  basket box crate chest trunk suitcase
+    bag umbrella coat hat shoe shoes boot rack hanger hook   wallet bowl plate cup mug
+     bottle jar pan pot knife fork spoon trophy globe  book books magazine newspaper
+    candle candles ornament plushie toy toys doll puzzle   whiteboard blackboard
     easel sewing machine typewriter pinball jukebox billiard pool snooker dartboard telescope
-    microscope workbench anvil generator pump tank heater charger dock socket outlet switch
+    microscope workbench anvil generator pump tank heater charger dock socket outlet 
     doorbell intercom mailbox letterbox wine cellar cooler minibar cot playpen highchair
-    wheelchair walker treadmill rowing weights dumbbell barbell punching bag yoga mat
-    sculpture mannequin gramophone organ keyboard cello saxophone trumpet flute accordion
+    wheelchair  treadmill rowing weights dumbbell barbell punching bag yoga mat
+    sculpture mannequin gramophone  keyboard cello saxophone trumpet flute accordion
     armchair recliner ottoman footstool beanbag futon loveseat sideboard buffet credenza
     hutch bookshelf bookcase nightstand vanity hamper""".split()
 )
