@@ -19,9 +19,8 @@ from trustnav.language.model import Mention, ParsedInstruction, RoomRef
 
 TIE_METRES = 0.01
 """Two candidates closer than this to the reference distance are a tie: ask, don't guess."""
-NEAR_SAME_ROOM_METRES = 3.0
-NEAR_ANY_ROOM_METRES = 1.0
-""""Next to X": in X's room within 3 m, or anywhere within 1 m (through a doorway)."""
+NEAR_METRES = 3.0
+""""Next to X" / "near X": within 3 m of X (room scale); farther is not near."""
 NEAR_CLEAR_RATIO = 1.3
 """For "next to X" the nearest candidate must be clearly nearer than the second one."""
 
@@ -394,9 +393,7 @@ class _Grounder:
 
     def is_near(self, object_id: str, reference_id: str) -> bool:
         a, b = self.index.objects[object_id], self.index.objects[reference_id]
-        distance = a.position.distance_to(b.position)
-        same_room = a.room_id is not None and a.room_id == b.room_id
-        return distance <= NEAR_ANY_ROOM_METRES or (same_room and distance <= NEAR_SAME_ROOM_METRES)
+        return a.position.distance_to(b.position) <= NEAR_METRES
 
     def distance(self, object_id: str, origin: Point) -> float:
         return self.index.objects[object_id].position.distance_to(origin)

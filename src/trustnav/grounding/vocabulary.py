@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from trustnav.language import lexicon
 from trustnav.language.text import singular, words_of_label
-from trustnav.map.index import MapIndex
+from trustnav.map.index import MapIndex, RoomEntry
 
 Phrase = tuple[str, ...]
 
@@ -102,7 +102,8 @@ class Vocabulary:
         for phrase in own_phrases:
             head_words[phrase[-1]].add(" ".join(phrase))
 
-        rooms = tuple(_room_vocabulary(index, room_id) for room_id in index.rooms)
+        own_room_words = {w for room in index.rooms.values() for w in _own_room_words(room)}
+        rooms = tuple(_room_vocabulary(index, room_id, own_room_words) for room_id in index.rooms)
         room_words = frozenset(w for room in rooms for w in room.words)
 
         value_objects: dict[str, set[str]] = defaultdict(set)
@@ -184,18 +185,23 @@ def _attribute_of(property_name: str, value_words: Phrase) -> str:
     return re.sub(r"\W+", "_", name) or "property"
 
 
-def _room_vocabulary(index: MapIndex, room_id: str) -> RoomVocabulary:
+def _own_room_words(room: RoomEntry) -> Phrase:
+    return phrase_of(room.id) + phrase_of(room.type) + phrase_of(room.name)
+
+
+def _room_vocabulary(index: MapIndex, room_id: str, owned: set[str]) -> RoomVocabulary:
+    """A room's words; a synonym joins only if no room of the map is called by it itself."""
     room = index.rooms[room_id]
-    own = phrase_of(room.id) + phrase_of(room.type) + phrase_of(room.name)
+    own = _own_room_words(room)
     words = {w for w in own if w.isalpha() and len(w) > 1}
     identifiers = {w for w in own if w.isdigit() or len(w) == 1}
-    type_phrase = phrase_of(room.type)
-    joined = tuple(w for w in type_phrase if not w.isdigit())
+    type_phrase = tuple(w for w in phrase_of(room.type) if not w.isdigit())
+    id_phrase = tuple(w for w in phrase_of(room.id) if w.isalpha() and len(w) > 1)
     for group in lexicon.ROOM_SYNONYMS:
         phrases = [phrase_of(p) for p in group]
-        if joined in phrases or tuple(w for w in phrase_of(room.id) if w.isalpha()) in phrases:
+        if type_phrase in phrases or id_phrase in phrases:
             for phrase in phrases:
-                words.update(phrase)
+                words.update(w for w in phrase if w not in owned or w in own)
     return RoomVocabulary(
         id=room.id,
         words=frozenset(words),

@@ -61,7 +61,7 @@ NAVIGATION_VERBS = frozenset(
 )
 
 PURPOSE_VERBS = frozenset(
-    """watch grab fetch pick get put sit lie read cook eat drink use wash charge sleep work
+    """watch grab fetch pick put sit lie read cook eat drink use wash charge sleep work
     play store keep leave hang feed water dust vacuum mop collect deliver""".split()
 )
 """Verbs of a purpose clause ("to watch TV"): what follows them is not a navigation target."""
@@ -224,8 +224,8 @@ VALUE_FAMILIES = {
 }
 """A material word also matches its kinds: a "wooden" table may be recorded as oak."""
 
-FACTUAL_ATTRIBUTES = frozenset({"color", "material", "shape"})
-"""Attributes a person states as fact: an object the map cannot confirm it for does not match."""
+FACTUAL_ATTRIBUTES = frozenset({"color", "material", "shape", "size"})
+"""A colour, material, shape or size must be confirmed by the map: unrecorded is not a match."""
 
 OTHER_ADJECTIVES = frozenset(
     """old new modern vintage antique broken open closed empty full clean dirty soft hard

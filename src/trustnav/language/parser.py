@@ -46,8 +46,8 @@ _END_VERBS = frozenset("finish finishing end ending".split())
 _START_VERBS = frozenset("start starting begin beginning".split())
 _END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
-    T.DEFINITE, T.INDEFINITE, T.ALL, T.ORDINAL, T.NEAREST, T.FARTHEST, T.ADJECTIVE, T.ROOM,
-    T.ROOM_GENERIC,
+    T.DEFINITE, T.INDEFINITE, T.ALL, T.NUMBER, T.ORDINAL, T.NEAREST, T.FARTHEST, T.ADJECTIVE,
+    T.ROOM, T.ROOM_GENERIC,
 }
 
 
@@ -318,6 +318,8 @@ class _ClauseParser:
             elif cls in {T.ROOM, T.ROOM_GENERIC}:
                 if head:
                     break
+                while modifiers and lexicon.adjective_class(modifiers[-1]) is None:
+                    room_words.insert(0, modifiers.pop())  # "the kids room desk", "guest room"
                 room_words.append(token.word)
             elif cls in {T.KIND, T.UNKNOWN}:
                 head.extend(token.phrase or (token.word,))
@@ -336,10 +338,6 @@ class _ClauseParser:
         if self.i == start:
             self.i += 1
             return None
-        if room_words and not head:  # "the guest room": unknown adjectives are part of its name
-            naming = [m for m in modifiers if lexicon.adjective_class(m) is None]
-            room_words = naming + room_words
-            modifiers = [m for m in modifiers if m not in naming]
         room = _room_ref(room_words, room_number if room_number is not None else ordinal)
         if ordinal is not None and not room_words and not head:
             return None

@@ -214,6 +214,8 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         token.cls = T.NEAR
     elif word == "close" and token.cls is not T.NEAR:
         token.cls = T.VERB
+    elif word in {"round", "around"} and before is not None and before.cls is T.VERB:
+        token.cls = T.PREPOSITION  # "go round the mirrors" 
     elif word in {"by", "at", "on"}:
         followed = before is not None and before.text == "followed"
         token.cls = T.SEQUENCE if followed else (T.NEAR if _after_noun(tokens, i) else T.PREPOSITION)
