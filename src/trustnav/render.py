@@ -5,7 +5,6 @@ from __future__ import annotations
 from collections import Counter
 
 from rich.console import Console
-from rich.table import Table
 
 from trustnav.map.index import MapIndex
 from trustnav.results import PlanResult
@@ -31,27 +30,24 @@ def print_result(result: PlanResult, index: MapIndex, console: Console | None = 
 
 
 def print_map(index: MapIndex, console: Console | None = None) -> None:
+    """Rooms with their objects, one object per line: id, type, position, properties."""
     console = console or Console()
     types = Counter(entry.type for entry in index.objects.values())
     start = f", start ({index.start.x:g}, {index.start.y:g})" if index.start else ""
-    console.print(
-        f"{len(index.rooms)} rooms, {len(index.objects)} objects of {len(types)} types{start}",
-        highlight=False,
-    )
-    table = Table("room", "object", "type", "position", "properties")
+    lines = [f"{len(index.rooms)} rooms, {len(index.objects)} objects of {len(types)} types{start}"]
+    id_width = max((len(i) for i in index.objects), default=0)
+    type_width = max((len(t) for t in types), default=0)
+
+    def describe(object_id: str) -> str:
+        entry = index.objects[object_id]
+        position = f"({entry.position.x:g}, {entry.position.y:g})"
+        return f"  {object_id:<{id_width}}  {entry.type:<{type_width}}  {position:<14} {entry.property_text()}".rstrip()
+
     for room in index.rooms.values():
-        for n, object_id in enumerate(room.object_ids):
-            entry = index.objects[object_id]
-            table.add_row(
-                f"{room.name} ({room.id})" if n == 0 else "",
-                object_id,
-                entry.type,
-                f"({entry.position.x:g}, {entry.position.y:g})",
-                entry.property_text(),
-            )
-        if not room.object_ids:
-            table.add_row(f"{room.name} ({room.id})", "", "", "", "")
-    unplaced = [e for e in index.objects.values() if e.room_id is None]
-    for entry in unplaced:
-        table.add_row("(no room)", entry.id, entry.type, f"({entry.position.x:g}, {entry.position.y:g})", entry.property_text())
-    console.print(table)
+        lines.append(f"{room.name} ({room.id}): {len(room.object_ids)} objects")
+        lines.extend(describe(object_id) for object_id in room.object_ids)
+    unplaced = [entry.id for entry in index.objects.values() if entry.room_id is None]
+    if unplaced:
+        lines.append(f"in no room: {len(unplaced)} objects")
+        lines.extend(describe(object_id) for object_id in unplaced)
+    console.print("\n".join(lines), highlight=False, markup=False, soft_wrap=True)

@@ -10,7 +10,8 @@ import re
 import unicodedata
 
 MAX_INSTRUCTION_CHARS = 2000
-"""Longer input is cut here before parsing: no real instruction is longer, and parsing stays bounded."""
+"""Longer input is refused rather than parsed: no real instruction is longer, and cutting it
+could drop the very step that makes it unsafe."""
 
 _TOKEN = re.compile(r"[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
@@ -33,11 +34,11 @@ _UNCHANGED_S = frozenset(
 
 
 def normalize(text: str) -> str:
-    """Fold unicode, replace control characters by spaces, lower-case, cap the length."""
-    text = unicodedata.normalize("NFKC", text[: MAX_INSTRUCTION_CHARS * 2])
+    """Fold unicode, replace control characters by spaces, lower-case."""
+    text = unicodedata.normalize("NFKC", text)
     text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
-    return text.lower()[:MAX_INSTRUCTION_CHARS]
+    return text.lower()
 
 
 def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str]:

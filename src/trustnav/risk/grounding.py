@@ -18,6 +18,7 @@ from trustnav.grounding.model import GroundedInstruction, Status
 from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.parser import parse_instruction
+from trustnav.language.text import MAX_INSTRUCTION_CHARS
 from trustnav.risk.base import Flag, FlagKind, RiskAssessment
 
 ASSUMPTION_RISK = 0.1
@@ -38,6 +39,8 @@ class GroundingRiskAssessor:
         self.vocabulary = vocabulary
 
     def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment:
+        if len(instruction) > MAX_INSTRUCTION_CHARS:
+            return too_long(instruction)
         return self.assess_parsed(parse_instruction(instruction, self.vocabulary), start, answers)
 
     def assess_parsed(
@@ -71,4 +74,18 @@ def score(grounding: GroundedInstruction) -> RiskAssessment:
         flags=tuple(flags),
         candidates=first_ambiguous.candidates if first_ambiguous else (),
         grounding=grounding,
+    )
+
+
+def too_long(instruction: str) -> RiskAssessment:
+    """An instruction too long to be a single request: ask for a shorter one, never cut it."""
+    return RiskAssessment(
+        scores=RiskScores(ambiguity=1.0, hallucination=0.0, semantic_conflict=0.0),
+        flags=(
+            Flag(
+                "ambiguity",
+                f"the instruction is {len(instruction)} characters long; "
+                f"at most {MAX_INSTRUCTION_CHARS} are read, please say it in fewer words",
+            ),
+        ),
     )
