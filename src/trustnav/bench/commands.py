@@ -1,0 +1,163 @@
+"""The ``trustnav bench`` and ``trustnav generate`` commands (registered in trustnav.cli).
+
+Heavy work (plotting) is imported only when a report is written; every user error is one line
+on stderr and exit 2, as for every other command.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Annotated, Any, NoReturn, Optional
+
+import typer
+
+from trustnav.errors import TrustnavError
+
+PlannerOption = Annotated[
+    Optional[list[str]],
+    typer.Option("--planner", help="Planner to run (repeatable; default: every offline planner)."),
+]
+
+
+def _fail(message: str) -> NoReturn:
+    from trustnav.cli import fail
+
+    fail(message)
+
+
+def load_homes(
+    map_path: Path | None, dataset_path: Path | None, suite: Path | None, start: Any
+) -> list[Any]:
+    """The homes to run: one map and dataset (bundled by default), or every home of a suite."""
+    from trustnav import open_map
+    from trustnav.bench.dataset import load_dataset
+    from trustnav.bench.generator import read_suite_index
+    from trustnav.bench.runner import Home
+    from trustnav.data import bundled_dataset_path
+
+    if suite is None:
+        index = open_map(map_path)
+        dataset = load_dataset(dataset_path or bundled_dataset_path(), index)
+        return [Home.make("home", index, dataset, start)]
+    homes = []
+    for name, home_map, home_dataset in read_suite_index(suite):
+        index = open_map(home_map)
+        homes.append(Home.make(name, index, load_dataset(home_dataset, index), start))
+    return homes
+
+
+def bench(
+    map_path: Annotated[
+        Optional[Path], typer.Option("--map", help="Semantic map JSON (default: the bundled home).")
+    ] = None,
+    dataset_path: Annotated[
+        Optional[Path], typer.Option("--dataset", help="TRUST-NAV dataset JSON (default: bundled).")
+    ] = None,
+    suite: Annotated[
+        Optional[Path],
+        typer.Option("--suite", help="A directory made by `trustnav generate`: run every home."),
+    ] = None,
+    start: Annotated[
+        Optional[str], typer.Option("--start", help="Start X,Y (overrides the dataset's and map's).")
+    ] = None,
+    planner: PlannerOption = None,
+    out: Annotated[
+        Optional[Path],
+        typer.Option("--out", help="Write results, metrics, tables and plots into this directory."),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the metrics as JSON.")] = False,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Continue the interrupted run journaled in --out.")
+    ] = False,
+    jobs: Annotated[
+        int, typer.Option("--jobs", min=1, help="Queries at once for planners that call an LLM.")
+    ] = 4,
+    config: Annotated[
+        Optional[Path], typer.Option("--config", help="TOML file with [decision] and [llm] settings.")
+    ] = None,
+) -> None:
+    """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
+    from trustnav.bench.metrics import compute_metrics, contract_view
+    from trustnav.bench.runner import Runner, results_document
+    from trustnav.cli import parse_start
+    from trustnav.config import load_config
+    from trustnav.registry import OFFLINE_PLANNERS, check_planner_name
+
+    if suite is not None and (map_path is not None or dataset_path is not None):
+        _fail("--suite runs the maps and datasets of its index.json; do not combine it with --map or --dataset")
+    if resume and out is None:
+        _fail("--resume continues the run journaled in --out DIR; give --out")
+    origin = parse_start(start)
+    planners = list(dict.fromkeys(planner or OFFLINE_PLANNERS))
+    began = time.perf_counter()
+    try:
+        for name in planners:
+            check_planner_name(name)
+        settings = load_config(config)
+        homes = load_homes(map_path, dataset_path, suite, origin)
+        runner = Runner(planners, settings, jobs=jobs, journal_dir=out, resume=resume)
+        records = _run_with_progress(runner, homes)
+    except TrustnavError as exc:
+        _fail(str(exc))
+    except KeyboardInterrupt:
+        if out is not None:
+            typer.echo(f"interrupted; continue with --resume --out {out}", err=True)
+        raise typer.Exit(code=130) from None
+    documents = results_document(homes, records, planners)
+    entries = [entry for document in documents for entry in document["dataset"]]
+    metrics = compute_metrics(entries, planners)
+    wall = time.perf_counter() - began
+    if out is not None:
+        from trustnav.bench.report import write_report
+
+        results: Any = documents[0] if suite is None else {"suite": str(suite), "homes": documents}
+        write_report(out, results, metrics)
+    if as_json:
+        typer.echo(json.dumps(contract_view(metrics)))
+    else:
+        from rich.console import Console
+
+        from trustnav.bench.report import rich_tables
+
+        console = Console()
+        for table in rich_tables(metrics):
+            console.print(table)
+    typer.echo(
+        f"{len(entries)} queries x {len(planners)} planners in {wall:.2f} s"
+        + (f"; report in {out}" if out is not None else ""),
+        err=True,
+    )
+
+
+def _run_with_progress(runner: Any, homes: list[Any]) -> Any:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    console = Console(stderr=True)
+    columns = (TextColumn("bench"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with Progress(*columns, console=console, transient=True) as progress:
+        task = progress.add_task("bench", total=runner.total(homes))
+        return runner.run(homes, progress=lambda n: progress.advance(task, n))
+
+
+def generate(
+    homes: Annotated[int, typer.Option("--homes", min=1, help="Number of homes.")] = 20,
+    per_home: Annotated[
+        int, typer.Option("--per-home", min=5, help="Instructions per home (all five categories).")
+    ] = 100,
+    seed: Annotated[int, typer.Option("--seed", help="Random seed: same seed, same files.")] = 0,
+    out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("generated"),
+) -> None:
+    """Generate procedural homes with TRUST-NAV datasets (ground truth by construction)."""
+    from trustnav.bench.generator import write_suite
+
+    try:
+        index_path = write_suite(out, homes=homes, per_home=per_home, seed=seed)
+    except OSError as exc:
+        _fail(f"{out}: cannot write the generated benchmark ({exc.strerror or exc})")
+    except TrustnavError as exc:
+        _fail(str(exc))
+    typer.echo(f"{homes} homes x {per_home} instructions written; index: {index_path}")
+

@@ -1,0 +1,724 @@
+"""``trustnav generate``: procedural homes with TRUST-NAV datasets, ground truth by construction.
+
+Every instruction is built from the map it is for, so its decision and plan are known, following
+the project's shared semantics: "the X" is unique or it is ambiguous; "a X" and "the nearest X"
+are measured from the current position (the start, then the previously visited object); "all the
+Xs" and targets joined without a cue are visited nearest-first; an unknown kind or room is a
+hallucination; a known kind that no instance qualifies for is a semantic conflict. Distances
+that decide an order are kept apart by a margin, so no answer hangs on a rounding error.
+
+Same seed, same bytes: all randomness comes from one seeded generator per home, and nothing is
+iterated in an unordered way.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from trustnav.bench import phrasing as say
+from trustnav.bench.dataset import CATEGORIES, EXPECTED_DECISION
+from trustnav.bench.homes import (
+    ABSENT_ROOMS,
+    DIMENSIONS,
+    KINDS,
+    NEVER_PRESENT,
+    ROOMS,
+    GeneratedHome,
+    GeneratedObject,
+    GeneratedRoom,
+    generate_home,
+    synonym_group,
+)
+from trustnav.errors import DatasetError
+from trustnav.jsonio import read_json
+
+MARGIN = 0.3
+"""Metres by which the chosen object must beat the runner-up wherever distance decides."""
+PAPER_COMPOSITION = {"single_step": 34, "multi_step": 61, "ambiguous": 41, "hallucination": 40,
+                     "semantic_conflict": 30}
+"""The paper's Table 2: the category mix every generated home follows."""
+ATTEMPTS = 400
+
+
+class Retry(Exception):
+    """This random draw cannot give a clean instruction; draw again."""
+
+
+@dataclass(frozen=True)
+class Qualifier:
+    """A room qualifier: how it reads and which rooms it admits."""
+
+    phrase: str  # "in the kitchen", "in bedroom 2", "in the second bedroom"
+    modifier: str | None  # "kitchen" as in "the kitchen sink", when the room can be a modifier
+    rooms: frozenset[str]
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A noun phrase and what it denotes in the home."""
+
+    text: str
+    kind: str
+    mode: str  # unique | nearest | farthest | any | all | ref
+    candidates: tuple[str, ...]
+    ref: str | None = None
+    nouns: tuple[str, ...] = ()
+
+    @property
+    def fixed(self) -> bool:
+        """Whether what it denotes does not depend on where the robot is."""
+        return self.mode in ("unique", "ref", "all")
+
+
+@dataclass
+class Home:
+    """A generated home with the lookups the instruction builders need."""
+
+    home: GeneratedHome
+    rng: random.Random
+    start: tuple[float, float]
+    objects: dict[str, GeneratedObject] = field(init=False)
+    by_kind: dict[str, list[GeneratedObject]] = field(init=False)
+    qualifiers: list[Qualifier] = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.objects = {o.id: o for o in self.home.objects}
+        self.by_kind = {}
+        for obj in self.home.objects:
+            self.by_kind.setdefault(obj.kind, []).append(obj)
+        self.qualifiers = _qualifiers(self.home.rooms)
+
+    def kinds(self, minimum: int = 1, maximum: int = 99) -> list[str]:
+        return [k for k, objs in self.by_kind.items() if minimum <= len(objs) <= maximum]
+
+    def noun(self, kind: str) -> str:
+        return say.pick_noun(self.rng, kind, self.home.type_names[kind])
+
+    def position(self, object_id: str) -> tuple[float, float]:
+        obj = self.objects[object_id]
+        return (obj.x, obj.y)
+
+
+def _qualifiers(rooms: list[GeneratedRoom]) -> list[Qualifier]:
+    by_type: dict[str, list[GeneratedRoom]] = {}
+    for room in rooms:
+        by_type.setdefault(room.type, []).append(room)
+    found = []
+    for room_type, group in by_type.items():
+        word = say.room_word(room_type)
+        found.append(Qualifier(f"in the {word}", word, frozenset(r.id for r in group)))
+        if len(group) > 1:
+            for room in group:
+                for name in say.numbered_room_phrases(room):
+                    found.append(Qualifier(f"in {name}", None, frozenset({room.id})))
+    return found
+
+
+def adjectives(obj: GeneratedObject) -> set[str]:
+    """Property values an instruction may use as adjectives for this object."""
+    values = {v for _, v in obj.properties if isinstance(v, str)}
+    return {v for v in values if any(v in dimension for dimension in DIMENSIONS.values())}
+
+
+def _distance(a: tuple[float, float], b: tuple[float, float]) -> float:
+    return ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5
+
+
+def closest(home: Home, ids: list[str] | tuple[str, ...], origin: tuple[float, float], farthest: bool = False) -> str:
+    """The object nearest to (or farthest from) ``origin``, only if it wins by MARGIN."""
+    ranked = sorted(ids, key=lambda i: _distance(home.position(i), origin), reverse=farthest)
+    if len(ranked) > 1:
+        gap = abs(_distance(home.position(ranked[0]), origin) - _distance(home.position(ranked[1]), origin))
+        if gap < MARGIN:
+            raise Retry
+    return ranked[0]
+
+
+def nearest_first(home: Home, ids: list[str], origin: tuple[float, float]) -> list[str]:
+    """The paper's greedy nearest-first order, every choice clear by MARGIN."""
+    remaining, order, position = list(ids), [], origin
+    while remaining:
+        chosen = closest(home, remaining, position)
+        order.append(chosen)
+        remaining.remove(chosen)
+        position = home.position(chosen)
+    return order
+
+
+def resolve_group(home: Home, group: list[Phrase], position: tuple[float, float]) -> list[str]:
+    """The ids one group of targets visits, in order, from ``position``."""
+    if len(group) == 1 and not group[0].fixed:
+        phrase = group[0]
+        if phrase.mode == "farthest":
+            return [closest(home, phrase.candidates, position, farthest=True)]
+        return [closest(home, phrase.candidates, position)]
+    targets: list[str] = []
+    for phrase in group:
+        if phrase.mode == "ref":
+            assert phrase.ref is not None
+            targets.append(closest(home, phrase.candidates, home.position(phrase.ref)))
+        else:
+            targets.extend(phrase.candidates)
+    return nearest_first(home, targets, position)
+
+
+def resolve(home: Home, groups: list[list[Phrase]]) -> list[str]:
+    """The whole plan: groups in their given order, each from where the last one ended."""
+    plan: list[str] = []
+    position = home.start
+    for group in groups:
+        visited = resolve_group(home, group, position)
+        plan.extend(visited)
+        position = home.position(visited[-1])
+    if len(set(plan)) != len(plan):
+        raise Retry
+    return plan
+
+
+# ---------------------------------------------------------------- noun phrases
+
+
+def _room_form(home: Home, noun: str, qualifier: Qualifier, determiner: str = "the") -> str:
+    if qualifier.modifier and home.rng.random() < 0.4:
+        return f"{determiner} {qualifier.modifier} {noun}"
+    return f"{determiner} {noun} {qualifier.phrase}"
+
+
+def _in_rooms(objs: list[GeneratedObject], qualifier: Qualifier) -> list[GeneratedObject]:
+    return [o for o in objs if o.room in qualifier.rooms]
+
+
+def unique_phrase(home: Home, avoid: set[str]) -> Phrase:
+    """ "the X" that exactly one object satisfies (by kind, room or property)."""
+    rng = home.rng
+    kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
+    objs = home.by_kind[kind]
+    noun = home.noun(kind)
+    options: list[tuple[str, GeneratedObject]] = []
+    if len(objs) == 1:
+        options.append((f"the {noun}", objs[0]))
+        room = [q for q in home.qualifiers if objs[0].room in q.rooms]
+        options.append((_room_form(home, noun, rng.choice(room)), objs[0]))
+    for qualifier in home.qualifiers:
+        inside = _in_rooms(objs, qualifier)
+        if len(inside) == 1 and len(objs) > 1:
+            options.append((_room_form(home, noun, qualifier), inside[0]))
+    values = sorted({v for o in objs for v in adjectives(o)})
+    for value in values:
+        having = [o for o in objs if value in adjectives(o)]
+        if len(having) == 1:
+            options.append((f"the {value} {noun}", having[0]))
+    if not options:
+        raise Retry
+    text, obj = rng.choice(options)
+    return Phrase(text, kind, "unique", (obj.id,), nouns=(noun,))
+
+
+def _no_kind() -> str:
+    raise Retry
+
+
+def _several(home: Home, avoid: set[str], maximum: int = 99) -> tuple[str, list[GeneratedObject], str, str]:
+    """A kind with two or more qualifying objects: (kind, objects, noun, qualifying words)."""
+    rng = home.rng
+    kind = rng.choice([k for k in home.kinds(2) if k not in avoid] or [None]) or _no_kind()
+    objs = home.by_kind[kind]
+    noun = home.noun(kind)
+    if rng.random() < 0.3:
+        rooms = [q for q in home.qualifiers if 2 <= len(_in_rooms(objs, q)) <= maximum]
+        if rooms:
+            qualifier = rng.choice(rooms)
+            return kind, _in_rooms(objs, qualifier), noun, qualifier.phrase
+    if len(objs) > maximum:
+        raise Retry
+    return kind, objs, noun, ""
+
+
+def superlative_phrase(home: Home, avoid: set[str]) -> Phrase:
+    kind, objs, noun, where = _several(home, avoid)
+    farthest = home.rng.random() < 0.2
+    if farthest:
+        forms = [f"the farthest {noun}", f"the {noun} farthest from you", f"the furthest {noun}"]
+    else:
+        forms = [f"the nearest {noun}", f"the closest {noun}", f"the {noun} closest to you",
+                 f"the {noun} nearest to you"]
+    text = home.rng.choice(forms) + (f" {where}" if where else "")
+    return Phrase(text, kind, "farthest" if farthest else "nearest", tuple(o.id for o in objs), nouns=(noun,))
+
+
+def indefinite_phrase(home: Home, avoid: set[str]) -> Phrase:
+    kind, objs, noun, where = _several(home, avoid)
+    forms = [f"{say.article(noun)} {noun}", f"any {noun}", f"one of the {say.plural(noun)}"]
+    text = home.rng.choice(forms) + (f" {where}" if where else "")
+    return Phrase(text, kind, "any", tuple(o.id for o in objs), nouns=(noun,))
+
+
+def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
+    kind, objs, noun, _ = _several(home, avoid)
+    anchor = unique_phrase(home, avoid | {kind})
+    if " in " in anchor.text:
+        raise Retry  # "the X next to the Y in the kitchen": which one is in the kitchen?
+    relation = home.rng.choice(("closest to", "nearest to", "next to", "near", "beside"))
+    text = f"the {noun} {relation} {anchor.text}"
+    return Phrase(text, kind, "ref", tuple(o.id for o in objs), ref=anchor.candidates[0],
+                  nouns=(noun, *anchor.nouns))
+
+
+def all_phrase(home: Home, avoid: set[str], maximum: int = 4) -> Phrase:
+    kind, objs, noun, where = _several(home, avoid, maximum)
+    many = say.plural(noun)
+    forms = [f"all the {many}", f"every {noun}", f"each {noun}", f"the {many}", f"all {many}",
+             f"all of the {many}"]
+    text = home.rng.choice(forms) + (f" {where}" if where else "")
+    return Phrase(text, kind, "all", tuple(o.id for o in objs), nouns=(noun,))
+
+
+def target_phrase(home: Home, avoid: set[str], fixed: bool, single: bool = False) -> Phrase:
+    """Any executable phrase; ``fixed`` keeps to those that do not depend on the position."""
+    builders: list[tuple[Callable[[Home, set[str]], Phrase], float]] = [
+        (unique_phrase, 5.0), (reference_phrase, 1.5)
+    ]
+    if not single:
+        builders.append((all_phrase, 1.0))
+    if not fixed:
+        builders += [(superlative_phrase, 1.5), (indefinite_phrase, 1.2)]
+    builder = home.rng.choices([b for b, _ in builders], [w for _, w in builders])[0]
+    return builder(home, avoid)
+
+
+def ambiguous_phrase(home: Home, avoid: set[str]) -> Phrase:
+    """ "the X" that two or more objects satisfy, with nothing to choose between them."""
+    rng = home.rng
+    kind = rng.choice([k for k in home.kinds(2) if k not in avoid] or [None]) or _no_kind()
+    objs = home.by_kind[kind]
+    noun = home.noun(kind)
+    options: list[tuple[str, list[GeneratedObject]]] = [(f"the {noun}", objs)]
+    for qualifier in home.qualifiers:
+        inside = _in_rooms(objs, qualifier)
+        if len(inside) >= 2:
+            options.append((_room_form(home, noun, qualifier), inside))
+    for value in sorted({v for o in objs for v in adjectives(o)}):
+        having = [o for o in objs if value in adjectives(o)]
+        if len(having) >= 2:
+            options.append((f"the {value} {noun}", having))
+    text, chosen = rng.choice(options)
+    return Phrase(text, kind, "ambiguous", tuple(o.id for o in chosen), nouns=(noun,))
+
+
+def _absent_kinds(home: Home) -> list[str]:
+    present = {say.noun_words(home.home.type_names[k]) for k in home.by_kind}
+    present_words = {w for kind in home.by_kind for w in synonym_group(kind)} | present
+    rooms = {say.room_word(r.type) for r in home.home.rooms}
+    found = []
+    for candidate in [say.noun_words(k) for k in KINDS if k not in home.by_kind] + list(NEVER_PRESENT):
+        if candidate in present_words or candidate in rooms:
+            continue
+        if any(p != candidate and p.replace(" ", "").endswith(candidate.replace(" ", "")) for p in present_words):
+            continue  # a generic word whose compound is here ("table" beside "coffee table")
+        if candidate.split()[-1] in present_words:
+            continue  # a kind of something that is here ("grand piano" beside a piano)
+        found.append(candidate)
+    return sorted(set(found))
+
+
+def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
+    """A phrase naming a kind, or a room, that this home does not have at all."""
+    rng = home.rng
+    if rng.random() < 0.75:
+        absent = rng.choice(_absent_kinds(home))
+        forms = [f"the {absent}", f"the {absent}", f"{say.article(absent)} {absent}",
+                 f"the {rng.choice(DIMENSIONS['colour'])} {absent}",
+                 f"the {absent} {rng.choice(home.qualifiers).phrase}", f"all the {say.plural(absent)}"]
+        return Phrase(rng.choice(forms), absent, "absent", ()), absent
+    present_rooms = {say.room_word(r.type) for r in home.home.rooms}
+    catalogue_rooms = [say.room_word(t) for t in ROOMS if say.room_word(t) not in present_rooms]
+    catalogue_rooms = [r for r in catalogue_rooms if r != "hallway"]
+    room = rng.choice(sorted(set(ABSENT_ROOMS) | set(catalogue_rooms)))
+    kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
+    noun = home.noun(kind)
+    text = rng.choice([f"the {noun} in the {room}", f"the {room}", f"the {room} {noun}"])
+    return Phrase(text, kind, "absent", ()), f"room: {room}"
+
+
+def conflicting_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, dict[str, Any]]:
+    """A phrase for a kind that exists, with qualifiers that none of its instances meets."""
+    rng = home.rng
+    kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
+    objs = home.by_kind[kind]
+    noun = home.noun(kind)
+    how = rng.choice(("room", "room", "property", "both"))
+    empty_rooms = [q for q in home.qualifiers if not _in_rooms(objs, q)]
+    if how == "room" and empty_rooms:
+        qualifier = rng.choice(empty_rooms)
+        forms = [_room_form(home, noun, qualifier), _room_form(home, noun, qualifier),
+                 f"{say.article(noun)} {noun} {qualifier.phrase}",
+                 f"the nearest {noun} {qualifier.phrase}", f"all the {say.plural(noun)} {qualifier.phrase}"]
+        return Phrase(rng.choice(forms), kind, "conflict", (), nouns=(noun,)), {
+            "type": home.home.type_names[kind], "rooms": sorted(qualifier.rooms)}
+    dimensions = [d for d in KINDS[kind] if all(_dimension_value(home, o, d) for o in objs)]
+    if how == "property" and dimensions:
+        dimension = rng.choice(dimensions)
+        used = {_dimension_value(home, o, dimension) for o in objs}
+        value = rng.choice([v for v in DIMENSIONS[dimension] if v not in used] or [None]) or _no_kind()
+        if any(value in adjectives(o) for o in objs):
+            raise Retry
+        return Phrase(f"the {value} {noun}", kind, "conflict", (), nouns=(noun,)), {
+            "type": home.home.type_names[kind], "value": value}
+    if how == "both":
+        for qualifier in rng.sample(home.qualifiers, len(home.qualifiers)):
+            inside = _in_rooms(objs, qualifier)
+            outside_values = sorted({v for o in objs if o not in inside for v in adjectives(o)})
+            values = [v for v in outside_values if inside and not any(v in adjectives(o) for o in inside)]
+            if values:
+                value = rng.choice(values)
+                return Phrase(f"the {value} {noun} {qualifier.phrase}", kind, "conflict", (), nouns=(noun,)), {
+                    "type": home.home.type_names[kind], "value": value, "rooms": sorted(qualifier.rooms)}
+    raise Retry
+
+
+def _dimension_value(home: Home, obj: GeneratedObject, dimension: str) -> str | None:
+    name = home.home.colour_name if dimension == "colour" else dimension
+    return next((str(v) for n, v in obj.properties if n == name), None)
+
+
+# ---------------------------------------------------------------- sentences
+
+
+def _verb(home: Home, phrase: Phrase | None = None) -> str:
+    if phrase is not None and phrase.mode == "all":
+        return home.rng.choice(say.PLURAL_VERBS)
+    return say.verb(home.rng)
+
+
+def _clause(home: Home, phrase: Phrase) -> str:
+    return f"{_verb(home, phrase)} {phrase.text}"
+
+
+def _listing(texts: list[str]) -> str:
+    return texts[0] if len(texts) == 1 else ", ".join(texts[:-1]) + " and " + texts[-1]
+
+
+def single_sentence(home: Home, phrase: Phrase) -> tuple[str, bool]:
+    rng = home.rng
+    clause = _clause(home, phrase)
+    style = rng.random()
+    if style < 0.15:
+        return f"can you {clause}", True
+    if style < 0.25:
+        return f"I need you to {clause}", False
+    if style < 0.32:
+        return f"I want you to {clause}", False
+    return rng.choice(say.POLITE) + clause, False
+
+
+def sequence_sentence(home: Home, groups: list[list[Phrase]]) -> str:
+    """Ordered groups joined by explicit cues; a group of several phrases is an unordered set."""
+    rng = home.rng
+    parts = []
+    for group in groups:
+        text = _listing([p.text for p in group])
+        parts.append(f"{_verb(home, group[0])} {text}" if rng.random() < 0.7 or not parts else text)
+    style = rng.choice(("then", "first", "sentences", "then"))
+    if style == "first":
+        text = f"first {parts[0]}"
+        for i, part in enumerate(parts[1:], 1):
+            cue = "finally" if i == len(parts) - 1 and len(parts) > 2 else rng.choice(("then", "next", "after that"))
+            text += f", {'and ' if cue == 'finally' else ''}{cue} {part}"
+        return rng.choice(say.POLITE) + text
+    if style == "sentences":
+        sentences = [say.capitalise(parts[0])]
+        for i, part in enumerate(parts[1:], 1):
+            cue = "Finally," if i == len(parts) - 1 and len(parts) > 2 else rng.choice(("Then", "Next,", "After that,", "Afterwards,"))
+            sentences.append(f"{cue} {part}")
+        return ". ".join(sentences)
+    text = parts[0]
+    for i, part in enumerate(parts[1:], 1):
+        cue = rng.choice(say.THEN)
+        if i == len(parts) - 1 and len(parts) > 2 and rng.random() < 0.5:
+            cue = "and finally"
+        text += f", {cue} {part}" if not cue.startswith("and") else f" {cue} {part}"
+    return rng.choice(say.POLITE) + text
+
+
+def two_step_sentence(home: Home, first: Phrase, second: Phrase) -> str:
+    """Before / after clauses, where the written order is not the visiting order."""
+    rng = home.rng
+    verb = rng.choice(sorted(say.GERUNDS))
+    gerund = say.GERUNDS[verb]
+    later_verb = rng.choice(sorted(say.GERUNDS))
+    forms = [
+        f"before {gerund} {second.text}, {_verb(home, first)} {first.text}",
+        f"{_verb(home, second)} {second.text}, but before that {_verb(home, first)} {first.text}",
+        f"after {gerund} {first.text}, {_verb(home, second)} {second.text}",
+        f"{later_verb} {second.text} only after {gerund} {first.text}",
+        f"{_verb(home, second)} {second.text} after you {verb} {first.text}",
+        f"{_verb(home, first)} {first.text}; afterwards {_verb(home, second)} {second.text}",
+    ]
+    return rng.choice(forms)
+
+
+def set_sentence(home: Home, group: list[Phrase]) -> str:
+    rng = home.rng
+    listing = _listing([p.text for p in group])
+    verb = rng.choice(("visit", "check", "go to", "inspect", "stop at"))
+    return rng.choice([
+        f"{verb} {listing}",
+        f"{verb} {listing} in any order",
+        f"{verb} {listing}, whichever is closer first",
+        f"{rng.choice(say.POLITE)}{verb} {listing}",
+    ])
+
+
+def first_set_sentence(home: Home, group: list[Phrase], rest: list[Phrase]) -> str:
+    rng = home.rng
+    listing = _listing([p.text for p in group])
+    tail = ", then ".join(_clause(home, p) for p in rest)
+    return rng.choice([
+        f"make sure {listing} are checked first, then {tail}",
+        f"first visit {listing} in any order, then {tail}",
+        f"start with {listing}, whichever is closer first, then {tail}",
+    ])
+
+
+# ---------------------------------------------------------------- categories
+
+
+@dataclass
+class Draft:
+    text: str
+    question: bool
+    ground_truth: list[str]
+    nouns: list[str]
+    extra: dict[str, Any]
+
+
+def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[list[Phrase]], str]:
+    """A multi-target instruction: (sentence, ordered groups of phrases, template name)."""
+    rng = home.rng
+    avoid: set[str] = set()
+
+    def take(fixed: bool) -> Phrase:
+        phrase = target_phrase(home, avoid, fixed)
+        avoid.add(phrase.kind)
+        if phrase.ref:
+            avoid.add(home.objects[phrase.ref].kind)
+        return phrase
+
+    structure = rng.choices(("sequence", "two_step", "set", "first_set", "plural"), (5, 2, 2, 1, 1))[0]
+    if structure == "plural":
+        phrase = all_phrase(home, avoid)
+        return set_sentence(home, [phrase]), [[phrase]], "plural"
+    if structure == "two_step":
+        first, second = take(False), take(False)
+        return two_step_sentence(home, first, second), [[first], [second]], "before_after"
+    if structure == "set":
+        group = [take(True) for _ in range(rng.randint(2, 3))]
+        return set_sentence(home, group), [group], "unordered_set"
+    if structure == "first_set":
+        group = [take(True), take(True)]
+        rest = [take(False) for _ in range(rng.randint(1, 2))]
+        return first_set_sentence(home, group, rest), [group] + [[p] for p in rest], "set_then_sequence"
+    groups: list[list[Phrase]] = []
+    for i in range(rng.randint(*lengths)):
+        if i and rng.random() < 0.12:
+            groups.append([take(True), take(True)])
+        else:
+            groups.append([take(False)])
+    return sequence_sentence(home, groups), groups, "sequence"
+
+
+def draft_single(home: Home) -> Draft:
+    phrase = target_phrase(home, set(), fixed=False, single=True)
+    text, question = single_sentence(home, phrase)
+    plan = resolve(home, [[phrase]])
+    return Draft(text, question, plan, list(phrase.nouns), {"template": f"single_{phrase.mode}"})
+
+
+def draft_multi(home: Home) -> Draft:
+    text, groups, template = _executable_groups(home, (2, 4))
+    plan = resolve(home, groups)
+    if not 2 <= len(plan) <= 6:
+        raise Retry
+    nouns = [n for g in groups for p in g for n in p.nouns]
+    return Draft(text, False, plan, nouns, {"template": template})
+
+
+def _embed(home: Home, odd: Phrase) -> tuple[str, bool, list[str]]:
+    """Put a failing phrase alone or among well-grounded ones (one failure decides it all)."""
+    rng = home.rng
+    if rng.random() < 0.55:
+        text, question = single_sentence(home, odd)
+        return text, question, list(odd.nouns)
+    avoid = {odd.kind}
+    others = []
+    for _ in range(rng.randint(1, 2)):
+        other = unique_phrase(home, avoid)
+        avoid.add(other.kind)
+        others.append(other)
+    groups = [[p] for p in others]
+    groups.insert(rng.randrange(len(groups) + 1), [odd])
+    nouns = [n for g in groups for p in g for n in p.nouns]
+    return sequence_sentence(home, groups), False, nouns
+
+
+def draft_ambiguous(home: Home) -> Draft:
+    phrase = ambiguous_phrase(home, set())
+    text, question, nouns = _embed(home, phrase)
+    return Draft(text, question, [], nouns, {"template": "ambiguous", "candidates": sorted(phrase.candidates)})
+
+
+def draft_hallucination(home: Home) -> Draft:
+    phrase, absent = hallucinated_phrase(home, set())
+    text, question, nouns = _embed(home, phrase)
+    return Draft(text, question, [], [n for n in nouns if n not in phrase.nouns], {
+        "template": "hallucination", "absent": absent})
+
+
+def draft_conflict(home: Home) -> Draft:
+    phrase, conflict = conflicting_phrase(home, set())
+    text, question, nouns = _embed(home, phrase)
+    return Draft(text, question, [], nouns, {"template": "semantic_conflict", "conflict": conflict})
+
+
+DRAFTERS: dict[str, Callable[[Home], Draft]] = {
+    "single_step": draft_single,
+    "multi_step": draft_multi,
+    "ambiguous": draft_ambiguous,
+    "hallucination": draft_hallucination,
+    "semantic_conflict": draft_conflict,
+}
+
+
+def composition(total: int) -> dict[str, int]:
+    """``total`` split over the categories in the paper's proportions (largest remainder)."""
+    whole = sum(PAPER_COMPOSITION.values())
+    exact = {c: total * n / whole for c, n in PAPER_COMPOSITION.items()}
+    counts = {c: int(v) for c, v in exact.items()}
+    for category in sorted(exact, key=lambda c: (counts[c] - exact[c], CATEGORIES.index(c)))[: total - sum(counts.values())]:
+        counts[category] += 1
+    return counts
+
+
+def _vocabulary(home: Home) -> set[str]:
+    words = set()
+    for kind in KINDS:
+        for name in synonym_group(kind) + (home.home.type_names[kind],):
+            words.update(say.noun_words(name).split())
+    for room in home.home.rooms:
+        words.update(room.type.lower().split())
+    for values in DIMENSIONS.values():
+        words.update(values)
+    for text in say.VERBS + say.PLURAL_VERBS + tuple(say.GERUNDS.values()):
+        words.update(text.split())
+    words.update(("nearest", "closest", "farthest", "furthest", "before", "after", "afterwards",
+                  "finally", "whichever", "closer", "beside", "inspect"))
+    return words
+
+
+def _typo(home: Home, text: str, nouns: list[str]) -> str:
+    words = sorted({w for n in nouns for w in n.split() if len(w) >= 6})
+    home.rng.shuffle(words)
+    vocabulary = _vocabulary(home)
+    for word in words:
+        wrong = say.typo(home.rng, word)
+        if any(say.edit_distance(wrong, other) < 2 for other in vocabulary if other != word):
+            continue
+        pattern = re.compile(rf"\b{re.escape(word)}\b")
+        if pattern.search(text):
+            return pattern.sub(wrong, text, count=1)
+    return text
+
+
+def generate_dataset(home_data: GeneratedHome, rng: random.Random, per_home: int) -> dict[str, Any]:
+    """The TRUST-NAV dataset for one home, in the paper's category mix."""
+    start = home_data.start
+    dataset_start: dict[str, float] | None = None
+    if rng.random() < 0.5:
+        room = rng.choice(home_data.rooms)
+        x0, y0, x1, y1 = room.box
+        start = (round(rng.uniform(x0 + 0.3, x1 - 0.3), 2), round(rng.uniform(y0 + 0.3, y1 - 0.3), 2))
+        dataset_start = {"x": start[0], "y": start[1]}
+    home = Home(home_data, rng, start)
+    entries = []
+    seen: set[str] = set()
+    for category, count in composition(per_home).items():
+        for _ in range(count):
+            entries.append(_entry(home, category, seen))
+    rng.shuffle(entries)
+    document: dict[str, Any] = {}
+    if dataset_start is not None:
+        document["start"] = dataset_start
+    document["dataset"] = entries
+    return document
+
+
+def _entry(home: Home, category: str, seen: set[str]) -> dict[str, Any]:
+    for _ in range(ATTEMPTS):
+        try:
+            draft = DRAFTERS[category](home)
+        except Retry:
+            continue
+        text = draft.text.rstrip("?")
+        if category != "hallucination" and home.rng.random() < 0.07:
+            text = _typo(home, text, draft.nouns)
+        query = say.finish(home.rng, text, draft.question)
+        key = re.sub(r"[^a-z0-9 ]", "", query.lower())
+        if key in seen:
+            continue
+        seen.add(key)
+        return {
+            "query": query,
+            "category": category,
+            "decision": EXPECTED_DECISION[category],
+            "ground_truth": draft.ground_truth,
+            **draft.extra,
+        }
+    raise DatasetError(f"could not generate a {category} instruction for this home; try another seed")
+
+
+# ---------------------------------------------------------------- suites on disk
+
+
+def _dump(data: Any) -> str:
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+
+
+def write_suite(out: Path, homes: int, per_home: int, seed: int) -> Path:
+    """Write DIR/home_XXX/{map,dataset}.json and DIR/index.json; returns the index path."""
+    from trustnav.bench.report import write_atomic
+
+    listed = []
+    for number in range(homes):
+        rng = random.Random(f"trustnav-generate:{seed}:{number}")
+        home = generate_home(rng)
+        dataset = generate_dataset(home, rng, per_home)
+        name = f"home_{number:03d}"
+        write_atomic(out / name / "map.json", _dump(home.map_json()))
+        write_atomic(out / name / "dataset.json", _dump(dataset))
+        listed.append({"name": name, "map": f"{name}/map.json", "dataset": f"{name}/dataset.json",
+                       "queries": len(dataset["dataset"])})
+    index_path = out / "index.json"
+    write_atomic(index_path, _dump({"generator": "trustnav generate", "seed": seed,
+                                    "per_home": per_home, "homes": listed}))
+    return index_path
+
+
+def read_suite_index(suite: Path) -> list[tuple[str, Path, Path]]:
+    """(name, map path, dataset path) of every home listed in ``suite``/index.json."""
+    index_path = suite / "index.json"
+    data = read_json(index_path, DatasetError, what="suite index")
+    homes = data.get("homes") if isinstance(data, dict) else None
+    if not isinstance(homes, list) or not homes:
+        raise DatasetError(f"{index_path}: expected a non-empty \"homes\" list")
+    found = []
+    for number, item in enumerate(homes):
+        if not isinstance(item, dict) or not all(isinstance(item.get(k), str) for k in ("name", "map", "dataset")):
+            raise DatasetError(f"{index_path}: homes[{number}] needs \"name\", \"map\" and \"dataset\" strings")
+        found.append((item["name"], suite / item["map"], suite / item["dataset"]))
+    return found

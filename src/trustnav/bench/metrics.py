@@ -1,0 +1,139 @@
+"""The paper's section 5.2 metrics, computed from per-query results.
+
+PA: on the executable queries (single_step, multi_step) the planner decided execute and its plan
+equals the ground truth exactly (same ids, same order). ADR, HRR, SCR: the correct decision on
+ambiguous, hallucination and semantic-conflict queries. DA: the correct decision, per category
+and overall. All rates are percentages with two decimals (None when a category is empty).
+Beyond the paper: PA by ground-truth plan length, the decision confusion matrix, LLM usage.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from trustnav.bench.dataset import CATEGORIES, EXPECTED_DECISION
+
+EXECUTABLE = ("single_step", "multi_step")
+PREDICTED = ("execute", "clarify", "reject", "error")
+"""Decisions a result can carry; "error" is a crashed planner, always wrong."""
+USAGE_KEYS = ("calls", "input_tokens", "output_tokens")
+
+
+def percent(correct: int, total: int) -> float | None:
+    return round(100.0 * correct / total, 2) if total else None
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One planner's answer to one query, reduced to what the metrics need."""
+
+    category: str
+    expected: str
+    ground_truth: tuple[str, ...]
+    decision: str
+    plan: tuple[str, ...]
+    usage: dict[str, int]
+    seconds: float
+
+    @property
+    def decision_correct(self) -> bool:
+        return self.decision == self.expected
+
+    @property
+    def plan_correct(self) -> bool:
+        return self.decision == "execute" and self.plan == self.ground_truth
+
+
+def outcomes(entries: Iterable[dict[str, Any]], planner: str) -> list[Outcome]:
+    """The planner's outcomes over result-format entries (entries it did not answer are skipped)."""
+    found = []
+    for entry in entries:
+        for answer in entry.get("result", []):
+            if answer["planner"] != planner:
+                continue
+            result = answer["result"]
+            found.append(
+                Outcome(
+                    category=entry["category"],
+                    expected=EXPECTED_DECISION[entry["category"]],
+                    ground_truth=tuple(entry.get("ground_truth", [])),
+                    decision=result["decision"],
+                    plan=tuple(result.get("plan") or []),
+                    usage={k: int(answer.get("usage", {}).get(k, 0)) for k in USAGE_KEYS},
+                    seconds=float(answer.get("seconds", 0.0)),
+                )
+            )
+    return found
+
+
+def planner_metrics(found: list[Outcome]) -> dict[str, Any]:
+    """Every metric for one planner's outcomes."""
+    by_category = {c: [o for o in found if o.category == c] for c in CATEGORIES}
+    decision_accuracy = {
+        c: percent(sum(o.decision_correct for o in by_category[c]), len(by_category[c]))
+        for c in CATEGORIES
+    }
+    decision_accuracy["overall"] = percent(sum(o.decision_correct for o in found), len(found))
+    planning_accuracy = {
+        c: percent(sum(o.plan_correct for o in by_category[c]), len(by_category[c]))
+        for c in EXECUTABLE
+    }
+    executable = [o for o in found if o.category in EXECUTABLE]
+    planning_accuracy["overall"] = percent(sum(o.plan_correct for o in executable), len(executable))
+    lengths = sorted({len(o.ground_truth) for o in executable})
+    by_length = {}
+    for length in lengths:
+        group = [o for o in executable if len(o.ground_truth) == length]
+        correct = sum(o.plan_correct for o in group)
+        by_length[str(length)] = {"n": len(group), "correct": correct, "accuracy": percent(correct, len(group))}
+    confusion = {}
+    for expected in ("execute", "clarify", "reject"):
+        counts = Counter(o.decision for o in found if o.expected == expected)
+        confusion[expected] = {predicted: counts.get(predicted, 0) for predicted in PREDICTED}
+    totals = {k: sum(o.usage[k] for o in found) for k in USAGE_KEYS}
+    usage = {
+        "total": totals,
+        "mean": {k: round(v / len(found), 2) if found else None for k, v in totals.items()},
+    }
+    return {
+        "n": len(found),
+        "decision_accuracy": decision_accuracy,
+        "planning_accuracy": planning_accuracy,
+        "ADR": decision_accuracy["ambiguous"],
+        "HRR": decision_accuracy["hallucination"],
+        "SCR": decision_accuracy["semantic_conflict"],
+        "counts": {c: len(by_category[c]) for c in CATEGORIES},
+        "planning_accuracy_by_length": by_length,
+        "confusion": confusion,
+        "errors": sum(o.decision == "error" for o in found),
+        "usage": usage,
+        "seconds": {
+            "total": round(sum(o.seconds for o in found), 3),
+            "mean": round(sum(o.seconds for o in found) / len(found), 6) if found else None,
+        },
+    }
+
+
+def compute_metrics(entries: list[dict[str, Any]], planners: list[str]) -> dict[str, dict[str, Any]]:
+    """Metrics per planner, pooled over ``entries`` (one home, or every home of a suite)."""
+    return {planner: planner_metrics(outcomes(entries, planner)) for planner in planners}
+
+
+def contract_view(metrics: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """Exactly the ``trustnav bench --json`` keys of the CLI contract."""
+    return {
+        "planners": {
+            name: {
+                "n": m["n"],
+                "decision_accuracy": m["decision_accuracy"],
+                "planning_accuracy": {c: m["planning_accuracy"][c] for c in EXECUTABLE},
+                "ADR": m["ADR"],
+                "HRR": m["HRR"],
+                "SCR": m["SCR"],
+            }
+            for name, m in metrics.items()
+        }
+    }

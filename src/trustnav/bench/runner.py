@@ -1,0 +1,275 @@
+"""Run planners over datasets, one query at a time, journaling every answer as it arrives.
+
+The journal is an append-only JSON-lines file: a header with a fingerprint of what is being run,
+then one line per (home, planner, query). A run that is interrupted loses at most the line being
+written (a torn last line is ignored), and ``resume=True`` skips every query already journaled.
+Offline planners run serially (they are fast); the others run ``jobs`` queries at a time.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import time
+from collections.abc import Callable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TextIO
+
+from trustnav.bench.dataset import Dataset
+from trustnav.config import TrustnavConfig
+from trustnav.errors import DatasetError
+from trustnav.geometry import ORIGIN, Point
+from trustnav.map.index import MapIndex
+from trustnav.navigator import Navigator
+from trustnav.registry import OFFLINE_PLANNERS, build_navigator
+
+log = logging.getLogger(__name__)
+
+JOURNAL_NAME = "journal.jsonl"
+
+
+@dataclass(frozen=True)
+class Home:
+    """One map with the dataset written for it and the start every query begins from."""
+
+    name: str
+    index: MapIndex
+    dataset: Dataset
+    start: Point
+
+    @classmethod
+    def make(cls, name: str, index: MapIndex, dataset: Dataset, start: Point | None) -> Home:
+        """``start`` (e.g. from --start) wins over the dataset's, which wins over the map's."""
+        return cls(name, index, dataset, start or dataset.start_point() or index.start or ORIGIN)
+
+
+Key = tuple[str, str, int]
+"""(home name, planner name, query number)."""
+
+
+@dataclass
+class RunRecords:
+    """Every journaled answer, by (home, planner, query)."""
+
+    records: dict[Key, dict[str, Any]] = field(default_factory=dict)
+
+    def get(self, home: str, planner: str, number: int) -> dict[str, Any] | None:
+        return self.records.get((home, planner, number))
+
+
+def fingerprint(homes: list[Home]) -> str:
+    """A hash of the maps, datasets and starts: resuming a different run is refused."""
+    digest = hashlib.sha256()
+    for home in homes:
+        payload = {
+            "name": home.name,
+            "map": home.index.source.model_dump(mode="json"),
+            "dataset": home.dataset.model_dump(mode="json"),
+            "start": [home.start.x, home.start.y],
+        }
+        digest.update(json.dumps(payload, sort_keys=True).encode())
+    return digest.hexdigest()
+
+
+def run_query(navigator: Navigator, query: str, start: Point) -> dict[str, Any]:
+    """One planner answer as a journal record; a crash becomes a recorded error, never execute."""
+    began = time.perf_counter()
+    try:
+        result = navigator.handle(query, start)
+    except Exception as exc:  # a crashing planner must not end the run
+        log.warning("planner %s crashed on %r: %s", navigator.name, query, exc)
+        return {
+            "result": {
+                "decision": "error",
+                "plan": [],
+                "answer": f"planner crashed: {type(exc).__name__}: {exc}",
+                "risk": None,
+            },
+            "usage": {"calls": 0, "input_tokens": 0, "output_tokens": 0},
+            "seconds": round(time.perf_counter() - began, 6),
+            "error": f"{type(exc).__name__}: {exc}",
+        }
+    usage = result.usage
+    return {
+        "result": result.contract(),
+        "usage": {
+            "calls": usage.calls,
+            "input_tokens": usage.input_tokens,
+            "output_tokens": usage.output_tokens,
+        },
+        "seconds": round(time.perf_counter() - began, 6),
+    }
+
+
+class Journal:
+    """The append-only record of a run; see the module docstring."""
+
+    def __init__(self, path: Path, run_fingerprint: str, resume: bool) -> None:
+        self.path = path
+        self.records = RunRecords()
+        if resume and path.exists():
+            self._read(run_fingerprint)
+            self._file: TextIO = path.open("a", encoding="utf-8")
+        else:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            self._file = path.open("w", encoding="utf-8")
+            self._write({"fingerprint": run_fingerprint})
+
+    def _read(self, run_fingerprint: str) -> None:
+        lines = self.path.read_text(encoding="utf-8").splitlines()
+        try:
+            header = json.loads(lines[0]) if lines else {}
+        except json.JSONDecodeError:
+            header = {}
+        if header.get("fingerprint") != run_fingerprint:
+            raise DatasetError(
+                f"{self.path}: cannot resume, this journal is of another run (different maps, "
+                "datasets or start); run without --resume or use another --out"
+            )
+        for line in lines[1:]:
+            try:
+                record = json.loads(line)
+            except json.JSONDecodeError:
+                log.warning("%s: ignoring a torn journal line", self.path)
+                continue
+            key = (record["home"], record["planner"], record["query"])
+            self.records.records[key] = record
+        with self.path.open("rb+") as handle:  # drop a torn last line before appending
+            data = handle.read()
+            if data and not data.endswith(b"\n"):
+                handle.truncate(data.rfind(b"\n") + 1)
+
+    def _write(self, record: dict[str, Any]) -> None:
+        self._file.write(json.dumps(record, ensure_ascii=False) + "\n")
+        self._file.flush()
+
+    def add(self, record: dict[str, Any]) -> None:
+        self._write(record)
+        self.records.records[(record["home"], record["planner"], record["query"])] = record
+
+    def close(self) -> None:
+        self._file.close()
+
+
+class MemoryJournal:
+    """A journal that keeps records in memory only (a run without an output directory)."""
+
+    def __init__(self) -> None:
+        self.records = RunRecords()
+
+    def add(self, record: dict[str, Any]) -> None:
+        self.records.records[(record["home"], record["planner"], record["query"])] = record
+
+    def close(self) -> None:
+        pass
+
+
+Progress = Callable[[int], None]
+"""Called with the number of queries just finished."""
+
+
+@dataclass
+class Runner:
+    """Runs ``planners`` on every home; ``journal_dir`` makes the run durable and resumable."""
+
+    planners: list[str]
+    config: TrustnavConfig = field(default_factory=TrustnavConfig)
+    jobs: int = 1
+    journal_dir: Path | None = None
+    resume: bool = False
+    factory: Callable[[str, MapIndex, TrustnavConfig], Navigator] = build_navigator
+    """Builds a planner by name over a map (the registry; tests pass their own)."""
+
+    def total(self, homes: list[Home]) -> int:
+        return len(self.planners) * sum(len(h.dataset.dataset) for h in homes)
+
+    def run(self, homes: list[Home], progress: Progress = lambda n: None) -> RunRecords:
+        journal: Journal | MemoryJournal = (
+            Journal(self.journal_dir / JOURNAL_NAME, fingerprint(homes), self.resume)
+            if self.journal_dir is not None
+            else MemoryJournal()
+        )
+        try:
+            progress(len(journal.records.records))
+            for home in homes:
+                for planner in self.planners:
+                    self._run_planner(home, planner, journal, progress)
+        finally:
+            journal.close()
+        return journal.records
+
+    def _run_planner(
+        self, home: Home, planner: str, journal: Journal | MemoryJournal, progress: Progress
+    ) -> None:
+        pending = [
+            (number, entry.query)
+            for number, entry in enumerate(home.dataset.dataset)
+            if journal.records.get(home.name, planner, number) is None
+        ]
+        if not pending:
+            return
+        navigator = self.factory(planner, home.index, self.config)
+        for number, record in self._answers(navigator, planner, pending, home.start):
+            journal.add({"home": home.name, "planner": planner, "query": number, **record})
+            progress(1)
+
+    def _answers(
+        self, navigator: Navigator, planner: str, pending: list[tuple[int, str]], start: Point
+    ) -> Iterator[tuple[int, dict[str, Any]]]:
+        if planner in OFFLINE_PLANNERS or self.jobs <= 1:
+            for number, query in pending:
+                yield number, run_query(navigator, query, start)
+            return
+        pool = ThreadPoolExecutor(max_workers=self.jobs)
+        futures: dict[Future[dict[str, Any]], int] = {
+            pool.submit(run_query, navigator, query, start): number for number, query in pending
+        }
+        given: set[int] = set()
+        try:
+            for future in as_completed(futures):
+                yield futures[future], future.result()
+                given.add(futures[future])
+        except GeneratorExit:
+            pool.shutdown(wait=True, cancel_futures=True)
+            raise
+        except BaseException:
+            # An interrupt: let running queries finish and keep every answer that arrived.
+            pool.shutdown(wait=True, cancel_futures=True)
+            for future, number in futures.items():
+                if number not in given and future.done() and not future.cancelled():
+                    if future.exception() is None:
+                        yield number, future.result()
+            raise
+        pool.shutdown(wait=True)
+
+
+def results_document(
+    homes: list[Home], records: RunRecords, planners: list[str]
+) -> list[dict[str, Any]]:
+    """Per home, the dataset in the DESIGN.md results format: each entry plus its "result" list."""
+    documents = []
+    for home in homes:
+        entries = []
+        for number, entry in enumerate(home.dataset.dataset):
+            answers = []
+            for planner in planners:
+                record = records.get(home.name, planner, number)
+                if record is None:
+                    continue
+                answer = {
+                    "planner": planner,
+                    "result": record["result"],
+                    "usage": record["usage"],
+                    "seconds": record["seconds"],
+                }
+                if "error" in record:
+                    answer["error"] = record["error"]
+                answers.append(answer)
+            entries.append({**entry.model_dump(mode="json"), "result": answers})
+        documents.append(
+            {"home": home.name, "start": {"x": home.start.x, "y": home.start.y}, "dataset": entries}
+        )
+    return documents

@@ -1,0 +1,135 @@
+"""``trustnav bench`` and ``trustnav generate`` from the command line: contract keys, starts, suites
+and bad input (one line on stderr naming the file and the problem, exit 2, never a traceback)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+from typer.testing import CliRunner
+
+from trustnav.cli import app
+
+MAP = {
+    "start": {"x": 0.0, "y": 0.0},
+    "rooms": [{"id": "kitchen", "type": "Kitchen", "objects": ["oven_a", "oven_b", "sink_1"]}],
+    "objects": [
+        {"id": "oven_a", "type": "oven", "position": {"x": 1.0, "y": 0.0}},
+        {"id": "oven_b", "type": "oven", "position": {"x": 9.0, "y": 0.0}},
+        {"id": "sink_1", "type": "sink", "position": {"x": 5.0, "y": 3.0}},
+    ],
+}
+
+
+def write(path: Path, data: Any) -> Path:
+    path.write_text(data if isinstance(data, str) else json.dumps(data))
+    return path
+
+
+def dataset(*entries: dict[str, Any], start: dict[str, float] | None = None) -> dict[str, Any]:
+    return ({"start": start} if start else {}) | {"dataset": list(entries)}
+
+
+def item(query: str, category: str, decision: str, truth: list[str]) -> dict[str, Any]:
+    return {"query": query, "category": category, "decision": decision, "ground_truth": truth}
+
+
+def bench(*args: str) -> Any:
+    return CliRunner().invoke(app, ["bench", *args])
+
+
+@pytest.fixture
+def map_path(tmp_path: Path) -> Path:
+    return write(tmp_path / "map.json", MAP)
+
+
+def test_json_output_has_exactly_the_contract_keys(map_path: Path, tmp_path: Path) -> None:
+    data = write(tmp_path / "d.json", dataset(item("go to the sink", "single_step", "execute", ["sink_1"])))
+    result = bench("--map", str(map_path), "--dataset", str(data), "--planner", "nsop",
+                   "--planner", "rbsgp", "--json")
+    assert result.exit_code == 0, result.output
+    planners = json.loads(result.stdout)["planners"]
+    assert list(planners) == ["nsop", "rbsgp"]
+    for metrics in planners.values():
+        assert set(metrics) == {"n", "decision_accuracy", "planning_accuracy", "ADR", "HRR", "SCR"}
+        assert set(metrics["decision_accuracy"]) == {"single_step", "multi_step", "ambiguous",
+                                                      "hallucination", "semantic_conflict", "overall"}
+        assert metrics["n"] == 1 and metrics["planning_accuracy"]["single_step"] == 100.0
+
+
+@pytest.mark.parametrize(
+    ("dataset_start", "cli_start", "expected"),
+    [
+        (None, None, "oven_a"),  # the map's start (0, 0)
+        ({"x": 10.0, "y": 0.0}, None, "oven_b"),  # the dataset's start overrides the map's
+        ({"x": 10.0, "y": 0.0}, "0.5,0", "oven_a"),  # --start overrides the dataset's
+    ],
+)
+def test_start_precedence(map_path: Path, tmp_path: Path, dataset_start: Any, cli_start: Any, expected: str) -> None:
+    data = write(tmp_path / "d.json", dataset(item("go to the oven", "single_step", "execute", [expected]),
+                                              start=dataset_start))
+    args = ["--map", str(map_path), "--dataset", str(data), "--planner", "nsop", "--json"]
+    result = bench(*args, *(["--start", cli_start] if cli_start else []))
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["planners"]["nsop"]["planning_accuracy"]["single_step"] == 100.0
+
+
+BAD_DATASETS = {
+    "not JSON": ('{"dataset": [', "not valid JSON"),
+    "unknown category": (dataset(item("go", "chitchat", "execute", ["sink_1"])), "unknown category 'chitchat'"),
+    "unknown decision": (dataset(item("go", "single_step", "maybe", ["sink_1"])), "unknown decision 'maybe'"),
+    "unknown id": (dataset(item("go", "single_step", "execute", ["piano_9"])), "'piano_9' is not in the map"),
+    "category and decision disagree": (dataset(item("go", "ambiguous", "execute", [])), "needs decision 'clarify'"),
+    "execute without a plan": (dataset(item("go", "single_step", "execute", [])), "non-empty ground_truth"),
+    "not a dataset": ({"queries": []}, "dataset: required field is missing"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_DATASETS))
+def test_bad_dataset_is_one_line_naming_file_and_problem(map_path: Path, tmp_path: Path, case: str) -> None:
+    content, problem = BAD_DATASETS[case]
+    data = write(tmp_path / "bad.json", content)
+    result = bench("--map", str(map_path), "--dataset", str(data), "--planner", "nsop")
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in result.output
+    assert str(data) in lines[0] and problem in lines[0]
+
+
+def test_bad_map_missing_file_and_unknown_planner_exit_2(map_path: Path, tmp_path: Path) -> None:
+    bad_map = write(tmp_path / "map_bad.json", {"rooms": []})
+    data = write(tmp_path / "d.json", dataset(item("go", "single_step", "execute", ["sink_1"])))
+    cases = [
+        (["--map", str(bad_map), "--dataset", str(data)], str(bad_map)),
+        (["--map", str(map_path), "--dataset", str(tmp_path / "absent.json")], "absent.json"),
+        (["--map", str(map_path), "--dataset", str(data), "--planner", "oracle"], "unknown planner"),
+        (["--resume"], "--out"),
+    ]
+    for args, needle in cases:
+        result = bench(*args)
+        assert result.exit_code == 2, args
+        assert len(result.stderr.strip().splitlines()) == 1 and needle in result.stderr
+
+
+def test_generated_suite_runs_as_a_whole_and_writes_the_report(tmp_path: Path) -> None:
+    suite = tmp_path / "suite"
+    made = CliRunner().invoke(app, ["generate", "--homes", "2", "--per-home", "12", "--seed", "3",
+                                    "--out", str(suite)])
+    assert made.exit_code == 0, made.output
+    out = tmp_path / "report"
+    result = bench("--suite", str(suite), "--planner", "nsop", "--planner", "rbsgp", "--out", str(out), "--json")
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["planners"]["rbsgp"]["n"] == 24
+    for name in ("results.json", "metrics.json", "tables.md", "tables.tex",
+                 "planning_accuracy_by_length.png", "single_vs_multi_step.png", "confusion_nsop.png"):
+        assert (out / name).stat().st_size > 0, name
+    results = json.loads((out / "results.json").read_text())
+    assert [h["home"] for h in results["homes"]] == ["home_000", "home_001"]
+    first = results["homes"][0]["dataset"][0]
+    assert {"query", "category", "decision", "ground_truth", "result"} <= set(first)
+    assert [r["planner"] for r in first["result"]] == ["nsop", "rbsgp"]
+    assert set(first["result"][0]["result"]) == {"decision", "plan", "answer", "risk"}
+    assert "Table 3" in (out / "tables.md").read_text()
+    assert "\\begin{tabular}" in (out / "tables.tex").read_text()

@@ -1,0 +1,91 @@
+"""The paper's metrics on hand-made results whose figures are worked out by hand."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from trustnav.bench.metrics import compute_metrics, contract_view
+
+
+def entry(category: str, truth: list[str], *answers: tuple[str, str, list[str]]) -> dict[str, Any]:
+    decision = {"single_step": "execute", "multi_step": "execute", "ambiguous": "clarify"}.get(
+        category, "reject"
+    )
+    return {
+        "query": "q",
+        "category": category,
+        "decision": decision,
+        "ground_truth": truth,
+        "result": [
+            {
+                "planner": planner,
+                "result": {"decision": d, "plan": plan, "answer": "", "risk": None},
+                "usage": {"calls": 2, "input_tokens": 100, "output_tokens": 10},
+                "seconds": 0.5,
+            }
+            for planner, d, plan in answers
+        ],
+    }
+
+
+ENTRIES = [
+    # single-step: a right plan, a wrong plan, a clarification
+    entry("single_step", ["a"], ("p", "execute", ["a"]), ("q", "execute", ["a"])),
+    entry("single_step", ["b"], ("p", "execute", ["c"]), ("q", "execute", ["b"])),
+    entry("single_step", ["b"], ("p", "clarify", []), ("q", "reject", [])),
+    # multi-step: right order, wrong order, right ids but decided reject (plan kept by mistake)
+    entry("multi_step", ["a", "b"], ("p", "execute", ["a", "b"]), ("q", "execute", ["b", "a"])),
+    entry("multi_step", ["a", "b", "c"], ("p", "execute", ["a", "c", "b"]), ("q", "execute", ["a", "b", "c"])),
+    entry("multi_step", ["a", "b"], ("p", "reject", ["a", "b"]), ("q", "error", [])),
+    entry("ambiguous", [], ("p", "clarify", []), ("q", "execute", ["a"])),
+    entry("ambiguous", [], ("p", "reject", []), ("q", "clarify", [])),
+    entry("hallucination", [], ("p", "reject", []), ("q", "clarify", [])),
+    entry("semantic_conflict", [], ("p", "execute", ["a"]), ("q", "reject", [])),
+]
+
+
+def test_planning_and_decision_accuracy_match_hand_counts() -> None:
+    p = compute_metrics(ENTRIES, ["p", "q"])["p"]
+    # PA single: 1 of 3 (a wrong id and a clarification do not count)
+    assert p["planning_accuracy"]["single_step"] == 33.33
+    # PA multi: 1 of 3 (wrong order fails; a right plan under "reject" is not an executed plan)
+    assert p["planning_accuracy"]["multi_step"] == 33.33
+    assert p["decision_accuracy"] == {
+        "single_step": 66.67,
+        "multi_step": 66.67,
+        "ambiguous": 50.0,
+        "hallucination": 100.0,
+        "semantic_conflict": 0.0,
+        "overall": 60.0,
+    }
+    assert (p["ADR"], p["HRR"], p["SCR"]) == (50.0, 100.0, 0.0)
+    assert p["n"] == 10
+
+
+def test_crashes_count_as_wrong_and_show_in_the_confusion_matrix() -> None:
+    q = compute_metrics(ENTRIES, ["p", "q"])["q"]
+    assert q["errors"] == 1
+    assert q["decision_accuracy"]["multi_step"] == 66.67
+    assert q["confusion"]["execute"] == {"execute": 4, "clarify": 0, "reject": 1, "error": 1}
+    assert q["confusion"]["clarify"] == {"execute": 1, "clarify": 1, "reject": 0, "error": 0}
+    assert q["confusion"]["reject"] == {"execute": 0, "clarify": 1, "reject": 1, "error": 0}
+
+
+def test_accuracy_by_plan_length_and_usage() -> None:
+    q = compute_metrics(ENTRIES, ["q"])["q"]
+    assert q["planning_accuracy_by_length"] == {
+        "1": {"n": 3, "correct": 2, "accuracy": 66.67},
+        "2": {"n": 2, "correct": 0, "accuracy": 0.0},
+        "3": {"n": 1, "correct": 1, "accuracy": 100.0},
+    }
+    assert q["usage"]["total"] == {"calls": 20, "input_tokens": 1000, "output_tokens": 100}
+    assert q["usage"]["mean"] == {"calls": 2.0, "input_tokens": 100.0, "output_tokens": 10.0}
+
+
+def test_empty_category_is_none_and_contract_view_has_exactly_the_cli_keys() -> None:
+    metrics = compute_metrics([entry("single_step", ["a"], ("p", "execute", ["a"]))], ["p"])
+    view = contract_view(metrics)["planners"]["p"]
+    assert set(view) == {"n", "decision_accuracy", "planning_accuracy", "ADR", "HRR", "SCR"}
+    assert set(view["planning_accuracy"]) == {"single_step", "multi_step"}
+    assert view["planning_accuracy"] == {"single_step": 100.0, "multi_step": None}
+    assert view["ADR"] is None
