@@ -76,7 +76,7 @@ def broken(change) -> dict:  # type: ignore[no-untyped-def]
         (broken(lambda d: d["objects"][0]["position"].update(x="8.4")), "objects[0].position.x"),
         (broken(lambda d: d["objects"][0]["position"].pop("y")), "objects[0].position.y: required field is missing"),
         ('{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": NaN, "y": 0}}]}', "NaN is not a valid JSON number"),
-        ('{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": 1e999, "y": 0}}]}', "must be a finite number"),
+        ('{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": 1e999, "y": 0}}]}', "objects[0].position.x: Input should be a finite number"),
         (broken(lambda d: d["objects"][0].update(id="")), "objects[0].id"),
     ],
 )

@@ -75,8 +75,12 @@ class Pipeline:
         )
 
 
+MAX_CANDIDATES = 10
+"""A clarification offers at most this many candidates (the nearest); more is no help to a person."""
+
+
 def candidates(object_ids: tuple[str, ...], index: MapIndex, start: Point) -> list[Candidate]:
-    found = [index.objects[i] for i in object_ids if i in index.objects]
+    found = [index.objects[i] for i in object_ids[:MAX_CANDIDATES] if i in index.objects]
     return [
         Candidate(
             id=entry.id,

@@ -257,7 +257,7 @@ class _Grounder:
         ]
         if matched:
             return matched
-        room_ids = {r.id for r in vocabulary.rooms if word in r.words}
+        room_ids = {r.id for r in vocabulary.rooms_named({word})}
         if room_ids:
             inside = [c for c in candidates if self.index.objects[c].room_id in room_ids]
             if not inside:
@@ -311,7 +311,7 @@ class _Grounder:
             return (room_id,)
         words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC) or ref.words
         wanted = set(phrase_of(" ".join(words))) or set(words)
-        matching = [r for r in self.vocabulary.rooms if wanted <= r.words | r.identifiers]
+        matching = self.vocabulary.rooms_named(wanted)
         spoken = " ".join(ref.words)
         if not matching:
             raise _Failure(Status.HALLUCINATION, f'no room "{spoken}" in this home', 0.9)

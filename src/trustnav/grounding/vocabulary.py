@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from collections import defaultdict
 from dataclasses import dataclass
+from functools import lru_cache
 
 from trustnav.language import lexicon
 from trustnav.language.text import singular, words_of_label
@@ -19,6 +20,7 @@ from trustnav.map.index import MapIndex, RoomEntry
 Phrase = tuple[str, ...]
 
 
+@lru_cache(maxsize=65536)
 def phrase_of(text: str) -> Phrase:
     """The canonical words of a phrase: singular, lower case, adjectives canonical."""
     return tuple(lexicon.canonical_adjective(w) for w in words_of_label(text))
@@ -64,6 +66,9 @@ class Vocabulary:
     """Object id -> attribute class (color, material, ... or the property name) -> value words."""
     object_ids: frozenset[str]
     """Lower-case object ids, so that an instruction may name an object directly."""
+    id_of_lower: dict[str, str]
+    rooms_with_word: dict[str, frozenset[str]]
+    """A room word or identifier -> ids of the rooms it can name."""
     known_words: frozenset[str]
     """Every word of the map's vocabulary: the targets a typo may be corrected to."""
     max_phrase_length: int
@@ -152,6 +157,8 @@ class Vocabulary:
             object_kind=object_kind,
             object_value_words=object_value_words,
             object_ids=frozenset(i.lower() for i in index.objects),
+            id_of_lower={i.lower(): i for i in index.objects},
+            rooms_with_word=_rooms_by_word(rooms),
             known_words=frozenset(w for w in known_words if w.isalpha() and len(w) > 2),
             max_phrase_length=max(lengths),
         )
@@ -167,10 +174,15 @@ class Vocabulary:
         return sorted(self.value_objects)
 
     def object_id_by_lower(self, lowered: str) -> str | None:
-        for object_id in self.index.objects:
-            if object_id.lower() == lowered:
-                return object_id
-        return None
+        return self.id_of_lower.get(lowered)
+
+    def rooms_named(self, words: set[str]) -> list[RoomVocabulary]:
+        """Rooms that every one of ``words`` can name, in map order."""
+        found: frozenset[str] | None = None
+        for word in words:
+            ids = self.rooms_with_word.get(word, frozenset())
+            found = ids if found is None else found & ids
+        return [room for room in self.rooms if found and room.id in found]
 
 
 def _attribute_of(property_name: str, value_words: Phrase) -> str:
@@ -183,6 +195,14 @@ def _attribute_of(property_name: str, value_words: Phrase) -> str:
         if attribute:
             return attribute
     return re.sub(r"\W+", "_", name) or "property"
+
+
+def _rooms_by_word(rooms: tuple[RoomVocabulary, ...]) -> dict[str, frozenset[str]]:
+    found: dict[str, set[str]] = defaultdict(set)
+    for room in rooms:
+        for word in room.words | room.identifiers:
+            found[word].add(room.id)
+    return {word: frozenset(ids) for word, ids in found.items()}
 
 
 def _own_room_words(room: RoomEntry) -> Phrase:

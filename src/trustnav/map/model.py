@@ -8,11 +8,22 @@ map written for another tool still loads.
 
 from __future__ import annotations
 
-import math
+from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    StrictBool,
+    StrictInt,
+    StrictStr,
+    model_validator,
+)
 
 from trustnav.geometry import Point
+
+
+FiniteFloat = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 
 
 class _Model(BaseModel):
@@ -20,15 +31,8 @@ class _Model(BaseModel):
 
 
 class Position(_Model):
-    x: float = Field(strict=True)
-    y: float = Field(strict=True)
-
-    @field_validator("x", "y")
-    @classmethod
-    def _finite(cls, value: float) -> float:
-        if not math.isfinite(value):
-            raise ValueError("must be a finite number")
-        return value
+    x: float = Field(strict=True, allow_inf_nan=False)
+    y: float = Field(strict=True, allow_inf_nan=False)
 
     def point(self) -> Point:
         return Point(self.x, self.y)
@@ -36,14 +40,7 @@ class Position(_Model):
 
 class Property(_Model):
     name: str
-    value: str | int | float | bool
-
-    @field_validator("value")
-    @classmethod
-    def _finite_number(cls, value: str | int | float | bool) -> str | int | float | bool:
-        if isinstance(value, float) and not math.isfinite(value):
-            raise ValueError("must be a finite number or a string")
-        return value
+    value: StrictStr | StrictBool | StrictInt | FiniteFloat
 
 
 class MapObject(_Model):
