@@ -175,7 +175,8 @@ def test_a_reference_that_is_absent_rejects() -> None:
 def test_a_room_alone_asks_which_object_there() -> None:
     result = run("Go to the kitchen")
     assert result.decision == "clarify"
-    assert {c.id for c in result.candidates} == set(open_map().by_room["kitchen"])
+    offered = {c.id for c in result.candidates}
+    assert offered < set(open_map().by_room["kitchen"]) and len(offered) == 10  # the 10 nearest
 
 
 def test_a_room_the_robot_is_sent_to_narrows_the_next_target() -> None:
