@@ -8,17 +8,20 @@ the cause in the flags.
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from typing import Literal
 
 from pydantic import BaseModel, Field
 
 from trustnav.decision import RiskScores
 from trustnav.geometry import Point
+from trustnav.language.text import MAX_INSTRUCTION_CHARS
 from trustnav.llm.client import LlmClient, LlmError, LlmTask
 from trustnav.llm.summary import map_summary
 from trustnav.map.index import MapIndex
 from trustnav.results import Usage
 from trustnav.risk.base import Flag, RiskAssessment, RiskAssessor
+from trustnav.risk.grounding import too_long
 
 log = logging.getLogger(__name__)
 
@@ -74,8 +77,10 @@ def fail_safe(cause: str, usage: Usage) -> RiskAssessment:
     )
 
 
-def instruction_prompt(instruction: str, start: Point) -> str:
-    return f"Robot start: ({start.x:g}, {start.y:g})\nInstruction: {instruction}"
+def instruction_prompt(instruction: str, start: Point, answers: Sequence[str] = ()) -> str:
+    lines = [f"Robot start: ({start.x:g}, {start.y:g})", f"Instruction: {instruction}"]
+    lines.extend(f"The user clarified: {answer}" for answer in answers)
+    return "\n".join(lines)
 
 
 class LlmRiskAssessor:
@@ -98,14 +103,20 @@ class LlmRiskAssessor:
             output_type=RiskOutput,
         )
 
-    def assess(self, instruction: str, start: Point) -> RiskAssessment:
+    def assess(
+        self, instruction: str, start: Point, answers: Sequence[str] = ()
+    ) -> RiskAssessment:
+        if len(instruction) > MAX_INSTRUCTION_CHARS:
+            return too_long(instruction)
         try:
-            reply = self.client.run(self.task, instruction_prompt(instruction, start))
+            reply = self.client.run(self.task, instruction_prompt(instruction, start, answers))
         except LlmError as exc:
             log.warning("LLM risk assessment failed: %s", exc)
             return fail_safe(str(exc), exc.usage)
         out = reply.output
-        grounding = self.verifier.assess(instruction, start).grounding if self.verifier else None
+        grounding = None
+        if self.verifier is not None:
+            grounding = self.verifier.assess(instruction, start, answers).grounding
         return RiskAssessment(
             scores=RiskScores(out.ambiguity, out.hallucination, out.semantic_conflict),
             flags=tuple(Flag(f.kind, f.text) for f in out.flags),

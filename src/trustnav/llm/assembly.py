@@ -1,0 +1,48 @@
+"""The named LLM configurations of the pipeline (registry names ``ra-sgf-llm`` and ``hybrid``)."""
+
+from __future__ import annotations
+
+from trustnav.config import TrustnavConfig
+from trustnav.grounding.vocabulary import Vocabulary
+from trustnav.llm.client import LlmClient
+from trustnav.llm.mention_parser import HybridRiskAssessor
+from trustnav.llm.planner_agent import LlmToolsPlanner
+from trustnav.llm.risk_agent import LlmRiskAssessor
+from trustnav.map.index import MapIndex
+from trustnav.pipeline import Pipeline
+from trustnav.planning.grounded import GroundedPlanner
+from trustnav.risk.grounding import GroundingRiskAssessor
+
+
+def ra_sgf_llm(index: MapIndex, client: LlmClient, config: TrustnavConfig) -> Pipeline:
+    """The paper's method as published: llm assessor + decision layer + llm-tools planner.
+
+    The deterministic grounding rides along only to verify the planner's plan.
+    """
+    verifier = GroundingRiskAssessor(Vocabulary.build(index))
+    return Pipeline(
+        index=index,
+        assessor=LlmRiskAssessor(index, client, verifier=verifier),
+        planner=LlmToolsPlanner(index, client),
+        decision=config.decision,
+        name="ra-sgf-llm",
+    )
+
+
+def hybrid(index: MapIndex, client: LlmClient, config: TrustnavConfig) -> Pipeline:
+    """Hybrid assessor + decision layer + grounded planner."""
+    return Pipeline(
+        index=index,
+        assessor=HybridRiskAssessor(Vocabulary.build(index), client),
+        planner=GroundedPlanner(index),
+        decision=config.decision,
+        name="hybrid",
+    )
+
+
+def build_ra_sgf_llm(index: MapIndex, config: TrustnavConfig) -> Pipeline:
+    return ra_sgf_llm(index, LlmClient.from_config(config.llm), config)
+
+
+def build_hybrid(index: MapIndex, config: TrustnavConfig) -> Pipeline:
+    return hybrid(index, LlmClient.from_config(config.llm), config)
