@@ -20,7 +20,7 @@ VALUES = st.one_of(
 )
 INSTRUCTION_WORDS = st.sampled_from(
     KIND_WORDS + ROOM_WORDS + "go to the a any all then and after before first next closest "
-    "farthest to it that room in near not but , . ? red wooden 2 second".split()
+    "farthest to it that room in near not but , . ? red wooden 2 second me you next by of one".split()
 )
 
 

@@ -10,10 +10,11 @@ from trustnav.config import DecisionConfig
 from trustnav.decision import decide
 from trustnav.geometry import ORIGIN, Point
 from trustnav.map.index import MapIndex
-from trustnav.planning.base import Planner
+from trustnav.decision import RiskScores
+from trustnav.planning.base import Planner, PlannerOutput
 from trustnav.planning.verify import plan_problem
 from trustnav.results import Candidate, PlanResult, RiskReport
-from trustnav.risk.base import RiskAssessment, RiskAssessor
+from trustnav.risk.base import Flag, RiskAssessment, RiskAssessor
 
 log = logging.getLogger(__name__)
 
@@ -33,7 +34,11 @@ class Pipeline:
     ) -> PlanResult:
         """Algorithm 1 for one instruction; ``answers`` reply to earlier clarification questions."""
         start = start or self.index.start or ORIGIN
-        assessment = self.assessor.assess(instruction, start, answers)
+        try:
+            assessment = self.assessor.assess(instruction, start, answers)
+        except Exception as exc:  # noqa: BLE001 - a gate that fails must fail closed
+            log.exception("risk assessment failed for %r", instruction)
+            assessment = fail_safe(f"{type(exc).__name__}: {exc}")
         decision, overall = decide(assessment.scores, self.decision)
         risk = RiskReport(
             ambiguity=assessment.scores.ambiguity,
@@ -55,7 +60,11 @@ class Pipeline:
             return PlanResult(
                 decision="reject", answer=rejection_message(assessment), risk=risk, usage=usage
             )
-        output = self.planner.plan(instruction, start, assessment)
+        try:
+            output = self.planner.plan(instruction, start, assessment)
+        except Exception as exc:  # noqa: BLE001
+            log.exception("planning failed for %r", instruction)
+            output = PlannerOutput(decision="reject", plan=(), answer=f"I cannot plan this: {type(exc).__name__}.")
         usage = usage + output.usage
         if output.decision != "execute":
             return PlanResult(decision=output.decision, answer=output.answer, risk=risk, usage=usage)
@@ -105,3 +114,11 @@ def rejection_message(assessment: RiskAssessment) -> str:
     reasons = assessment.flag_texts("hallucination", "semantic_conflict") or assessment.flag_texts()
     text = "; ".join(reasons) if reasons else "the grounding risk is too high"
     return f"I cannot do this: {text}."
+
+
+def fail_safe(cause: str) -> RiskAssessment:
+    """The paper's fail-safe: every score 1.0, so the instruction is rejected, with the cause."""
+    return RiskAssessment(
+        scores=RiskScores(ambiguity=1.0, hallucination=1.0, semantic_conflict=1.0),
+        flags=(Flag("hallucination", f"risk assessment failed ({cause}); not executed"),),
+    )

@@ -346,14 +346,13 @@ class _Grounder:
         ordered = self.by_distance(pool, origin)
         if relation.kind == "farthest":
             ordered.reverse()
-        if relation.kind in {"nearest", "farthest"}:
+        if relation.kind in {"nearest", "farthest"} or reference_id is None:  # "near me": the nearest
             best = ordered[0]
             best_distance = self.distance(best, origin)
             tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
             if len(tied) > 1 and mention.quantity == "one":
                 return self.disambiguate(mention, tied, state)
             return ordered[: mention.count or 1] if mention.quantity == "all" else [best]
-        assert reference_id is not None
         near = [c for c in ordered if self.is_near(c, reference_id)]
         if not near:
             closest = ordered[0]

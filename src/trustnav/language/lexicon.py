@@ -47,7 +47,8 @@ FILLER = frozenset(
     so very really then yes no maybe perhaps actually up out around about ever soon once more
     time moment minute while robot buddy mate checked visited inspected cleaned seen reached
     covered handled examined looked verified made taken done finished completed like prefer
-    said mentioned listed given wish wanted""".split()
+    said mentioned listed given wish wanted located situated placed positioned standing sitting
+    found lying kept sits stands if whether""".split()
 )
 
 NAVIGATION_VERBS = frozenset(

@@ -43,6 +43,10 @@ _ANY_ORDER_TRIGGERS = frozenset(
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
 _END_VERBS = frozenset("finish finishing end ending".split())
+_LINKERS = frozenset(
+    "that which who is are that's located situated placed positioned standing sitting found "
+    "lying kept sits stands".split()
+)
 _START_VERBS = frozenset("start starting begin beginning".split())
 _END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
@@ -366,6 +370,9 @@ class _ClauseParser:
         relation: Relation | None = Relation(kind=superlative) if superlative else None  # type: ignore[arg-type]
         modifiers: list[str] = []
         while (token := self.peek()) is not None:
+            if token.text in _LINKERS:
+                self.i += 1  # "the sofa (that is) located in the living room"
+                continue
             if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
                 parsed = self.room_phrase(self.i + 1)
                 if parsed is None:
@@ -396,7 +403,7 @@ class _ClauseParser:
                     room, self.i = parsed
                     continue
                 relation = self.reference("near", skip_preposition=False) or relation
-            elif token.text in {"with", "made"} or (token.text in {"that", "which"}):
+            elif token.text in {"with", "made"}:
                 j = self.i + 1
                 while j < len(self.tokens) and self.tokens[j].cls in {T.FILLER, T.PREPOSITION, T.INDEFINITE}:
                     j += 1

@@ -98,6 +98,9 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
+    for i, token in enumerate(tokens):
+        if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
+            token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
     for previous, token in zip(tokens, tokens[1:]):
         if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
             token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
@@ -179,9 +182,17 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.PURPOSE_VERB)
     if word in lexicon.FILLER or word in lexicon.PRONOUNS_OTHER or word.endswith("ly"):
         return token(T.PRONOUN if word in lexicon.PRONOUNS_OTHER else T.FILLER)
-    if word in _LEXICON_WORDS:
+    if word in _LEXICON_WORDS and form not in _NOUN_PARTS:
         return token(T.FILLER)
     return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
+
+
+_NOUN_PARTS: frozenset[str] = frozenset().union(
+    {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
+    {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
+    lexicon.HOUSEHOLD_NOUNS,
+)
+"""Words of household compounds ("espresso" machine): nouns, even where the map lacks them."""
 
 
 _FIXED_CLASSES: tuple[tuple[T, frozenset[str]], ...] = (
@@ -222,6 +233,26 @@ def _contextual(tokens: list[Token], i: int) -> Token:
     elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
     return token
+
+
+_MOTION_PARTICLES = frozenset("to into over toward towards up down past around round across through onto".split())
+
+
+def _used_as_verb(tokens: list[Token], i: int) -> bool:
+    """An unknown word that no determiner or adjective leads into, followed by a determiner or
+    a preposition, is a verb: nouns in instructions come after "the", "a", "to"."""
+    before = tokens[i - 1] if i > 0 else None
+    after = tokens[i + 1] if i + 1 < len(tokens) else None
+    if before is not None and before.cls in {
+        T.DEFINITE, T.INDEFINITE, T.ALL, T.ADJECTIVE, T.NUMBER, T.ORDINAL, T.NEAREST, T.FARTHEST,
+        T.KIND, T.UNKNOWN, T.ROOM, T.PREPOSITION, T.NEAR,
+    }:
+        return False
+    if after is None:
+        return False
+    if after.cls is T.PREPOSITION:
+        return after.text in _MOTION_PARTICLES
+    return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
 def _after_noun(tokens: list[Token], i: int) -> bool:
