@@ -3,7 +3,9 @@
 Two stages. Clauses are cut at punctuation, conjunctions and ordering cues, each remembering how
 it is ordered against its neighbours (then / before / after / first / no cue). Inside a clause,
 noun phrases become mentions with their head, modifiers, room qualifier and spatial relation.
-Clauses with no cue between them form one unordered step, visited nearest-first.
+Targets are visited in the order given, moved by the cues; a list marked as having no order
+("in any order", "whichever is closer first", "A and B first") becomes one step, visited
+nearest-first, and so does every plural ("all the windows").
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 
 
 class Cue(Enum):
-    NONE = "none"  # joined by "and" or a comma: same unordered step
+    NONE = "none"  # joined by "and" or a comma: the same run, in the order given
     SEQUENCE = "sequence"  # then, next, a new sentence: after the previous clause
     CONTRAST = "contrast"  # "but ...": a new step, unless a cue says otherwise
     BEFORE_PREVIOUS = "before_previous"  # "but before that": just before the previous clause
@@ -35,6 +37,28 @@ class Clause:
     sentence: int
     tokens: list[Token] = field(default_factory=list)
     first: bool = False
+    """Marked "first" ("First go to A", "A and B first"): placed before the rest."""
+    first_after_content: bool = False
+    """"first" came after the targets ("make sure A and B are checked first"): they form a set."""
+    after_comma: bool = False
+    """Cut from the previous clause by a comma: "Before A, go to B" starts its main clause here."""
+
+
+@dataclass
+class Run:
+    """Clauses joined with no cue ("A, B and C"): placed together, in order unless a set."""
+
+    cue: Cue
+    sentence: int
+    first: bool
+    as_set: bool
+    targets: list[list[Mention]] = field(default_factory=list)
+
+    def steps(self, any_order: set[int]) -> list[list[Mention]]:
+        mentions = [m for group in self.targets for m in group]
+        if self.as_set or self.sentence in any_order:
+            return [mentions]
+        return [[m] for m in mentions]
 
 
 _ANY_ORDER_TRIGGERS = frozenset(
@@ -42,6 +66,7 @@ _ANY_ORDER_TRIGGERS = frozenset(
     "fastest sensible smart".split()
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
+_SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER})
 _END_VERBS = frozenset("finish finishing end ending".split())
 _LINKERS = frozenset(
     "that which who is are that's located situated placed positioned standing sitting found "
@@ -58,9 +83,9 @@ _NP_START = NOUNISH | {
 def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     """Parse ``text`` against the words of one map; never raises for any string."""
     tokens, notes = tokenize(text, vocabulary)
-    tokens, as_written = _drop_order_phrases(tokens)
+    tokens, any_order = _drop_order_phrases(tokens)
     clauses = _split_clauses(tokens)
-    steps, excluded = _linearise(clauses, as_written)
+    steps, excluded = _linearise(clauses, any_order)
     return ParsedInstruction(
         steps=tuple(Step(targets=tuple(group)) for group in steps if group),
         excluded=tuple(excluded),
@@ -76,9 +101,9 @@ def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
 
 
 def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
-    """Remove "in any order", "whichever is closer first"; note sentences "in this order"."""
+    """Remove "in any order", "whichever is closer first"; return the sentences they mark."""
     kept: list[Token] = []
-    as_written: set[int] = set()
+    any_order: set[int] = set()
     sentence = 0
     i = 0
     while i < len(tokens):
@@ -86,6 +111,7 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
         if token.cls is T.PUNCT and token.text in ".!?;":
             sentence += 1
         if token.text == "whichever":
+            any_order.add(sentence)
             j = i + 1
             while j < len(tokens) and tokens[j].cls is not T.PUNCT and tokens[j].cls is not T.FIRST:
                 j += 1
@@ -93,8 +119,8 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
             continue
         if token.text in {"order", "sequence"}:
             window = [t.text for t in kept[-3:]]
-            if any(w in _AS_WRITTEN_TRIGGERS for w in window):
-                as_written.add(sentence)
+            if any(w in _ANY_ORDER_TRIGGERS for w in window):
+                any_order.add(sentence)
             while kept and kept[-1].text in _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {
                 "in", "the", "no", "an", "a", "of",
             }:
@@ -103,7 +129,7 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
             continue
         kept.append(token)
         i += 1
-    return kept, as_written
+    return kept, any_order
 
 
 def _split_clauses(tokens: list[Token]) -> list[Clause]:
@@ -134,6 +160,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
                 current.sentence = sentence
             elif token.text in ",:":
                 close(Cue.NONE)
+                current.after_comma = True
         elif cls is T.CONJUNCTION:
             close(Cue.NONE)
         elif cls is T.SEQUENCE:
@@ -141,6 +168,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         elif cls is T.FIRST:
             current.first = True
             if has_content(current):
+                current.first_after_content = True
                 close(Cue.NONE)
         elif cls is T.BUT:
             close(Cue.CONTRAST)
@@ -183,65 +211,73 @@ def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
 
 
-def _linearise(clauses: list[Clause], as_written: set[int]) -> tuple[list[list[Mention]], list[Mention]]:
-    """Place each clause's mentions into ordered steps according to the clause cues."""
-    steps: list[list[Mention]] = []
+def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[list[Mention]], list[Mention]]:
+    """Order the clauses' targets into steps according to the cues."""
+    runs: list[Run] = []
     excluded: list[Mention] = []
-    deferred: list[list[Mention]] = []
-    carried = Cue.NONE
-    last: int | None = None
-    front = 0  # steps moved to the front by "first"
-    force_new = False
-    sentence, sentence_start = -1, 0
+    carried, carried_first = Cue.NONE, False
     for clause in clauses:
-        if clause.sentence != sentence:
-            sentence, sentence_start = clause.sentence, len(steps)
         targets, negated = _ClauseParser(clause.tokens).parse()
         excluded.extend(negated)
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         if not targets:
-            carried = cue if cue is not Cue.NONE else carried
-            if clause.first and last is not None:
-                steps.insert(front, steps.pop(last))
-                last, front = front, front + 1
+            carried = cue
+            if clause.first and runs and clause.first_after_content is False and cue is Cue.NONE:
+                runs[-1].first = True  # "..., first." after a list
+            carried_first = carried_first or (clause.first and not runs)
             continue
-        carried = Cue.NONE
-        if cue is Cue.NONE and clause.sentence in as_written:
-            cue = Cue.SEQUENCE
-        if cue is Cue.SUBORDINATE_BEFORE:
-            deferred.append(targets)
-            continue
-        if cue is Cue.SUBORDINATE_AFTER:
-            steps.append(targets)
-            last, force_new = len(steps) - 1, True
-            continue
-        if clause.first and cue is not Cue.NONE or clause.first and last is None:
-            steps.insert(front, targets)
-            last, front = front, front + 1
-        elif cue is Cue.NONE and last is not None and not force_new:
-            steps[last].extend(targets)
-            if clause.first:
-                steps.insert(front, steps.pop(last))
-                last, front = front, front + 1
-        elif cue is Cue.BEFORE_PREVIOUS and last is not None:
-            steps.insert(last, targets)
-        elif cue is Cue.AFTER_SENTENCE:
-            steps.insert(sentence_start, targets)
-            last = sentence_start
-        elif cue is Cue.AFTER_PREVIOUS and last is not None:
-            steps.insert(last, targets)
-            last += 1
+        joins = (
+            cue is Cue.NONE
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and not (clause.after_comma and runs[-1].cue in _SUBORDINATE)
+        )
+        if joins:
+            runs[-1].targets.append(targets)
         else:
-            steps.append(targets)
-            last = len(steps) - 1
-        force_new = False
-        if deferred:
-            for group in deferred:
-                steps.insert(last + 1, group)
-                last += 1
-            deferred = []
-    steps.extend(deferred)
-    return steps, excluded
+            runs.append(Run(cue=cue, sentence=clause.sentence, first=False, as_set=False, targets=[targets]))
+        run = runs[-1]
+        run.first = run.first or clause.first or carried_first
+        run.as_set = run.as_set or clause.first_after_content
+        carried, carried_first = Cue.NONE, False
+    return _place(runs, any_order), excluded
+
+
+def _place(runs: list[Run], any_order: set[int]) -> list[list[Mention]]:
+    """Put each run's steps where its cue says, relative to the runs before it."""
+    blocks: list[list[list[Mention]]] = []
+    deferred: list[list[list[Mention]]] = []
+    last: int | None = None
+    front = 0  # blocks moved to the front by "first"
+    sentence, sentence_start = -1, 0
+    for run in runs:
+        if run.sentence != sentence:
+            sentence, sentence_start = run.sentence, len(blocks)
+        block = run.steps(any_order)
+        cue = run.cue
+        if cue is Cue.SUBORDINATE_BEFORE:
+            deferred.append(block)
+            continue
+        if run.first:
+            blocks.insert(front, block)
+            last, front = front, front + 1
+        elif cue is Cue.BEFORE_PREVIOUS and last is not None:
+            blocks.insert(last, block)
+        elif cue is Cue.AFTER_PREVIOUS and last is not None:
+            blocks.insert(last, block)
+            last += 1
+        elif cue is Cue.AFTER_SENTENCE:
+            blocks.insert(sentence_start, block)
+            last = sentence_start
+        else:
+            blocks.append(block)
+            last = len(blocks) - 1
+        for later in deferred:
+            blocks.insert(last + 1, later)
+            last += 1
+        deferred = []
+    blocks.extend(deferred)
+    return [step for block in blocks for step in block]
 
 
 class _ClauseParser:
