@@ -6,6 +6,8 @@ a small home with a different vocabulary, so that no rule is only true of one ma
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from trustnav import PlanResult, Point, build_navigator, open_map
@@ -254,4 +256,26 @@ OTHER = build_navigator("ra-sgf", MapIndex.build(STUDIO))
 )
 def test_the_same_rules_hold_in_a_home_with_other_words(instruction: str, decision: str, plan: list[str]) -> None:
     result = OTHER.handle(instruction)
+    assert (result.decision, result.plan) == (decision, plan), " | ".join(result.risk.flags)
+
+
+NOUN_FIRST = build_navigator("ra-sgf", open_map(Path(__file__).parent / "homes" / "noun_first_types.json"))
+
+
+@pytest.mark.parametrize(
+    ("instruction", "decision", "plan"),
+    [
+        ("go to the bed", "clarify", []),  # bed_double and bed_single
+        ("go to the double bed", "execute", ["b1"]),
+        ("go to the single bed in bedroom2", "execute", ["b2"]),
+        ("go to the chair", "clarify", []),  # chair_office and chair2
+        ("go to the office chair", "execute", ["c1"]),
+        ("go to the floor lamp", "execute", ["l1"]),
+        ("go to the sink", "clarify", []),  # kitchen_sink and bathroom_sink
+        ("go to the sink in the bathroom", "execute", ["s2"]),
+        ("go to the bed in bedroom 1", "execute", ["b1"]),
+    ],
+)
+def test_types_named_noun_first_or_numbered(instruction: str, decision: str, plan: list[str]) -> None:
+    result = NOUN_FIRST.handle(instruction)
     assert (result.decision, result.plan) == (decision, plan), " | ".join(result.risk.flags)

@@ -239,7 +239,8 @@ class _Grounder:
         for k in range(len(head)):
             suffix = head[k:]
             if suffix in phrases:
-                return phrases[suffix], head[:k]
+                same = self.vocabulary.noun_first.get(suffix[0], frozenset()) if len(suffix) == 1 else frozenset()
+                return phrases[suffix] | same, head[:k]
         last = head[-1]
         if last in self.vocabulary.head_words:
             return self.vocabulary.head_words[last], head[:-1]
@@ -253,7 +254,10 @@ class _Grounder:
         word = lexicon.canonical_adjective(word)
         accepted = {word} | lexicon.VALUE_FAMILIES.get(word, frozenset())
         matched = [
-            c for c in candidates if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
+            c
+            for c in candidates
+            if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
+            or word in vocabulary.object_kind[c].split()  # "double bed" for a "bed_double"
         ]
         if matched:
             return matched

@@ -52,6 +52,8 @@ class Vocabulary:
     """Kind key -> how to say it ("coffee table")."""
     head_words: dict[str, frozenset[str]]
     """Last word of a kind's name -> kind keys ("rack" -> shoe rack), for "the rack"."""
+    noun_first: dict[str, frozenset[str]]
+    """A noun leading a kind's name -> kind keys ("chair" -> chair office): the same kind of thing."""
     absent_phrases: frozenset[Phrase]
     """Household things and rooms the lexicon knows that this map does not have."""
     rooms: tuple[RoomVocabulary, ...]
@@ -81,7 +83,7 @@ class Vocabulary:
         object_kind: dict[str, str] = {}
         own_phrases: set[Phrase] = set()
         for entry in index.objects.values():
-            phrase = phrase_of(entry.type) or (entry.type.lower(),)
+            phrase = _kind_phrase(entry.type)
             key = " ".join(phrase)
             kind_objects[key].append(entry.id)
             kind_names.setdefault(key, key)
@@ -104,8 +106,14 @@ class Vocabulary:
                         if synonym not in own_phrases:
                             kind_phrases[synonym].add(key)
         head_words: dict[str, set[str]] = defaultdict(set)
+        noun_first: dict[str, set[str]] = defaultdict(set)
         for phrase in own_phrases:
             head_words[phrase[-1]].add(" ".join(phrase))
+            for word in phrase[:-1]:  # "bed_double", "chair_office": the noun may come first
+                if word in lexicon.HOUSEHOLD_NOUNS and phrase[-1] not in lexicon.HOUSEHOLD_NOUNS:
+                    noun_first[word].add(" ".join(phrase))
+        for word, keys in noun_first.items():
+            head_words[word].update(keys)
 
         own_room_words = {w for room in index.rooms.values() for w in _own_room_words(room)}
         rooms = tuple(_room_vocabulary(index, room_id, own_room_words) for room_id in index.rooms)
@@ -148,6 +156,7 @@ class Vocabulary:
             kind_objects={k: tuple(v) for k, v in kind_objects.items()},
             kind_names=kind_names,
             head_words={w: frozenset(k) for w, k in head_words.items()},
+            noun_first={w: frozenset(k) for w, k in noun_first.items()},
             absent_phrases=frozenset(p for p in absent if p),
             rooms=rooms,
             room_words=room_words,
@@ -183,6 +192,12 @@ class Vocabulary:
             ids = self.rooms_with_word.get(word, frozenset())
             found = ids if found is None else found & ids
         return [room for room in self.rooms if found and room.id in found]
+
+
+def _kind_phrase(object_type: str) -> Phrase:
+    """The words of an object type, without numbering ("chair2" is a chair)."""
+    words = tuple(w for w in phrase_of(object_type) if not w.isdigit())
+    return words or (object_type.strip().lower(),)
 
 
 def _attribute_of(property_name: str, value_words: Phrase) -> str:
