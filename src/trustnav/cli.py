@@ -65,14 +65,18 @@ def plan(
     planner: Annotated[str, typer.Option("--planner", help="Planner name (see `trustnav planners`).")] = "ra-sgf",
     config: ConfigOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
+    no_cache: Annotated[bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")] = False,
 ) -> None:
     """Decide whether to execute, clarify or reject an instruction, and plan it."""
     from trustnav.config import load_config
+    from trustnav.llm.cache import without_cache
     from trustnav.registry import build_navigator, check_planner_name
 
     try:
         check_planner_name(planner)
         settings = load_config(config)
+        if no_cache:
+            settings = without_cache(settings)
         index = open_index(map_path)
         origin = parse_start(start)
         navigator = build_navigator(planner, index, settings)
