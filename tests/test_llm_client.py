@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import asyncio
 import json
+import subprocess
+import sys
 import threading
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
@@ -18,7 +20,9 @@ from pydantic import BaseModel
 from pydantic_ai import RunContext, Tool
 from pydantic_ai.messages import ModelMessage, ModelResponse, TextPart, ToolCallPart
 from pydantic_ai.models.function import AgentInfo, FunctionModel
+from typer.testing import CliRunner
 
+from trustnav.cli import app
 from trustnav.config import LlmConfig
 from trustnav.errors import ConfigError
 from trustnav.llm.cache import ResponseCache
@@ -288,3 +292,38 @@ def test_json_object_mode_sends_the_schema_the_way_llama_cpp_reads_it(serve) -> 
     assert sent["response_format"] == {"type": "json_object", "schema": Answer.model_json_schema()}
     assert sent["max_tokens"] == 64
     assert "value" in json.dumps(sent["messages"])  # the schema is in the prompt as well
+
+
+def test_the_offline_plan_command_never_imports_an_llm_client() -> None:
+    code = (
+        "import sys\n"
+        "from typer.testing import CliRunner\n"
+        "from trustnav.cli import app\n"
+        "result = CliRunner().invoke(app, ['plan', '--json', 'Go to the sofa'])\n"
+        "assert result.exit_code == 0, result.output\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in {'pydantic_ai', 'openai'}))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
+
+
+ENV_KEYS = ("TRUSTNAV_LLM_MODEL", "TRUSTNAV_LLM_BASE_URL", "TRUSTNAV_LLM_API_KEY")
+
+
+def test_plan_no_cache_bypasses_the_response_cache(serve, tmp_path) -> None:
+    plan_json = json.dumps({"decision": "execute", "plan": ["sofa_lr_1"], "answer": "ok"})
+    server = serve([(200, completion(plan_json), 0)])
+    config = tmp_path / "trustnav.toml"
+    config.write_text(
+        f'[llm]\nmodel = "scripted"\nbase_url = "{server.base_url}"\n'
+        f'cache_dir = "{tmp_path / "cache"}"\n',
+        encoding="utf-8",
+    )
+    args = ["plan", "--json", "--planner", "sllmp", "--config", str(config), "Go to the sofa"]
+    runner = CliRunner()
+    for extra in ([], [], ["--no-cache"]):
+        result = runner.invoke(app, args + extra, env=dict.fromkeys(ENV_KEYS, ""))
+        assert result.exit_code == 0, result.output
+        assert json.loads(result.output)["plan"] == ["sofa_lr_1"]
+    assert len(server.requests) == 2  # the second run came from the cache

@@ -16,6 +16,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from trustnav.config import TrustnavConfig
+
 log = logging.getLogger(__name__)
 
 
@@ -62,3 +64,8 @@ class ResponseCache:
         except OSError as exc:
             # A cache that cannot be written costs money on the next run, never correctness.
             log.warning("could not write LLM cache entry %s: %s", path, exc)
+
+
+def without_cache(config: TrustnavConfig) -> TrustnavConfig:
+    """The same configuration with the response cache bypassed (the ``--no-cache`` option)."""
+    return config.model_copy(update={"llm": config.llm.model_copy(update={"use_cache": False})})
