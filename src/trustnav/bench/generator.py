@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from wordfreq import zipf_frequency
+
 from trustnav.bench import phrasing as say
 from trustnav.bench.dataset import CATEGORIES, EXPECTED_DECISION
 from trustnav.bench.homes import (
@@ -28,6 +30,7 @@ from trustnav.bench.homes import (
     DIMENSIONS,
     KINDS,
     NEVER_PRESENT,
+    ROOM_SYNONYMS,
     ROOMS,
     GeneratedHome,
     GeneratedObject,
@@ -40,10 +43,14 @@ from trustnav.jsonio import read_json
 
 MARGIN = 0.3
 """Metres by which the chosen object must beat the runner-up wherever distance decides."""
+NEAR_METRES = 2.5
+"""How far "next to" reaches in a sentence the generator writes."""
 PAPER_COMPOSITION = {"single_step": 34, "multi_step": 61, "ambiguous": 41, "hallucination": 40,
                      "semantic_conflict": 30}
 """The paper's Table 2: the category mix every generated home follows."""
 ATTEMPTS = 400
+REAL_WORD_ZIPF = 2.0
+"""A misspelling this frequent in English is a real word; the generator never uses it as a typo."""
 
 
 class Retry(Exception):
@@ -112,7 +119,10 @@ def _qualifiers(rooms: list[GeneratedRoom]) -> list[Qualifier]:
     found = []
     for room_type, group in by_type.items():
         word = say.room_word(room_type)
-        found.append(Qualifier(f"in the {word}", word, frozenset(r.id for r in group)))
+        modifier = say.room_modifier(room_type)
+        everything = frozenset(r.id for r in group)
+        found.append(Qualifier(f"in the {word}", modifier, everything))
+        found.append(Qualifier(f"inside the {word}", None, everything))
         if len(group) > 1:
             for room in group:
                 for name in say.numbered_room_phrases(room):
@@ -213,11 +223,17 @@ def unique_phrase(home: Home, avoid: set[str]) -> Phrase:
     for value in values:
         having = [o for o in objs if value in adjectives(o)]
         if len(having) == 1:
-            options.append((f"the {value} {noun}", having[0]))
+            options.append((_property_form(home, noun, value), having[0]))
     if not options:
         raise Retry
     text, obj = rng.choice(options)
     return Phrase(text, kind, "unique", (obj.id,), nouns=(noun,))
+
+
+def _property_form(home: Home, noun: str, value: str) -> str:
+    if home.rng.random() < 0.15:
+        return f"the {noun} that is {value}"
+    return f"the {value} {noun}"
 
 
 def _no_kind() -> str:
@@ -260,14 +276,25 @@ def indefinite_phrase(home: Home, avoid: set[str]) -> Phrase:
 
 
 def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
-    kind, objs, noun, _ = _several(home, avoid)
+    """ "the X closest to / next to the Y": the X nearest to the one Y.
+
+    "next to", "near" and "beside" are only said of an X within NEAR_METRES of the Y, as a
+    person would; "closest to" and "nearest to" at any distance.
+    """
+    rng = home.rng
+    kind = rng.choice([k for k in home.kinds(2) if k not in avoid] or [None]) or _no_kind()
+    candidates = tuple(o.id for o in home.by_kind[kind])
     anchor = unique_phrase(home, avoid | {kind})
-    if " in " in anchor.text:
+    if any(word in f" {anchor.text} " for word in (" in ", " inside ", " that ")):
         raise Retry  # "the X next to the Y in the kitchen": which one is in the kitchen?
-    relation = home.rng.choice(("closest to", "nearest to", "next to", "near", "beside"))
-    text = f"the {noun} {relation} {anchor.text}"
-    return Phrase(text, kind, "ref", tuple(o.id for o in objs), ref=anchor.candidates[0],
-                  nouns=(noun, *anchor.nouns))
+    anchor_at = home.position(anchor.candidates[0])
+    chosen = closest(home, candidates, anchor_at)
+    relations = ["closest to", "nearest to"]
+    if _distance(home.position(chosen), anchor_at) <= NEAR_METRES:
+        relations += ["next to", "near", "beside"]
+    noun = home.noun(kind)
+    text = f"the {noun} {rng.choice(relations)} {anchor.text}"
+    return Phrase(text, kind, "ref", candidates, ref=anchor.candidates[0], nouns=(noun, *anchor.nouns))
 
 
 def all_phrase(home: Home, avoid: set[str], maximum: int = 4) -> Phrase:
@@ -337,8 +364,10 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
                  f"the {absent} {rng.choice(home.qualifiers).phrase}", f"all the {say.plural(absent)}"]
         return Phrase(rng.choice(forms), absent, "absent", ()), absent
     present_rooms = {say.room_word(r.type) for r in home.home.rooms}
+    for group in ROOM_SYNONYMS:
+        if present_rooms & set(group):
+            present_rooms |= set(group)
     catalogue_rooms = [say.room_word(t) for t in ROOMS if say.room_word(t) not in present_rooms]
-    catalogue_rooms = [r for r in catalogue_rooms if r != "hallway"]
     room = rng.choice(sorted(set(ABSENT_ROOMS) | set(catalogue_rooms)))
     kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
     noun = home.noun(kind)
@@ -409,11 +438,11 @@ def single_sentence(home: Home, phrase: Phrase) -> tuple[str, bool]:
     clause = _clause(home, phrase)
     style = rng.random()
     if style < 0.15:
-        return f"can you {clause}", True
-    if style < 0.25:
-        return f"I need you to {clause}", False
-    if style < 0.32:
-        return f"I want you to {clause}", False
+        return f"{rng.choice(('can you', 'could you', 'would you'))} {clause}", True
+    if style < 0.3:
+        return f"{rng.choice(('I need you to', 'I want you to', 'I would like you to'))} {clause}", False
+    if style < 0.36:
+        return f"{clause}, please", False
     return rng.choice(say.POLITE) + clause, False
 
 
@@ -627,6 +656,8 @@ def _typo(home: Home, text: str, nouns: list[str]) -> str:
     vocabulary = _vocabulary(home)
     for word in words:
         wrong = say.typo(home.rng, word)
+        if zipf_frequency(wrong, "en") >= REAL_WORD_ZIPF:
+            continue  # "widow" for "window" is another word, not a typo
         if any(say.edit_distance(wrong, other) < 2 for other in vocabulary if other != word):
             continue
         pattern = re.compile(rf"\b{re.escape(word)}\b")

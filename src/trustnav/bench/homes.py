@@ -96,10 +96,16 @@ KINDS: dict[str, tuple[str, ...]] = {
 
 NEVER_PRESENT = (
     "aquarium", "fireplace", "treadmill", "telescope", "harp", "jukebox", "pool table",
-    "sauna", "hot tub", "server rack", "wine rack", "drum kit", "pinball machine",
+    "hot tub", "server rack", "wine rack", "drum kit", "pinball machine",
     "rocking horse", "grand piano", "chandelier", "dartboard", "hammock", "fish tank",
 )
 """Object kinds no generated home ever has (besides every kind a given home lacks)."""
+
+ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
+    ("office", "study"),
+    ("hallway", "corridor", "entrance hall"),
+)
+"""Room words a person uses for one another: none is "absent" while another is there."""
 
 ABSENT_ROOMS = ("attic", "basement", "gym", "library", "wine cellar", "sunroom", "pantry", "porch")
 """Room words no generated home ever has."""

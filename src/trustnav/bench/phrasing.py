@@ -14,11 +14,12 @@ ORDINALS = {1: "first", 2: "second", 3: "third", 4: "fourth"}
 _IRREGULAR = {"shelf": "shelves", "bookshelf": "bookshelves", "couch": "couches", "bench": "benches"}
 
 VERBS = ("go to", "navigate to", "head to", "move to", "drive to", "visit", "check", "inspect",
-         "proceed to", "approach", "take me to", "walk over to", "get to", "make your way to")
+         "proceed to", "approach", "take me to", "walk over to", "get to", "make your way to",
+         "stop by", "swing by", "go over to", "take a look at", "pay a visit to", "roll over to")
 GERUNDS = {"go to": "going to", "visit": "visiting", "check": "checking", "inspect": "inspecting",
            "head to": "heading to", "navigate to": "navigating to", "stop at": "stopping at"}
 PLURAL_VERBS = ("visit", "check", "inspect", "go to", "go round", "stop at")
-POLITE = ("", "", "", "please ", "robot, ")
+POLITE = ("", "", "", "", "please ", "robot, ", "hey robot, ", "okay, ")
 THEN = ("then", "next", "after that", "afterwards", "and then", "then")
 
 
@@ -54,6 +55,14 @@ def article(noun: str) -> str:
 
 def room_word(room_type: str) -> str:
     return room_type.lower()
+
+
+def room_modifier(room_type: str) -> str:
+    """The room as a noun modifier: "kitchen" sink, "living room" lamp, the "kids'" desk."""
+    word = room_word(room_type)
+    if word.endswith("s room"):  # "kids room" -> the kids' desk
+        return word.removesuffix(" room") + "'"
+    return word
 
 
 def numbered_room_phrases(room: GeneratedRoom) -> list[str]:

@@ -344,33 +344,52 @@ class _Grounder:
                 raise _Failure(Status.UNRESOLVED, f'"{mention.text}": "it" refers to nothing before it', 1.0)
             reference_id = state.previous
         elif relation.reference is not None:
+            if relation.kind == "near":
+                return self.near_any(mention, relation.reference, candidates, state)
             reference_id = self.reference(relation.reference, mention, state)
+        if relation.kind == "near" and reference_id is not None:
+            return self.near_one(mention, candidates, reference_id)
         origin = self.index.objects[reference_id].position if reference_id else state.position
-        pool = [c for c in candidates if c != reference_id] or candidates
-        ordered = self.by_distance(pool, origin)
+        ordered = self.by_distance([c for c in candidates if c != reference_id] or candidates, origin)
         if relation.kind == "farthest":
             ordered.reverse()
-        if relation.kind in {"nearest", "farthest"} or reference_id is None:  # "near me": the nearest
-            best = ordered[0]
-            best_distance = self.distance(best, origin)
-            tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
-            if len(tied) > 1 and mention.quantity == "one":
-                return self.disambiguate(mention, tied, state)
-            return ordered[: mention.count or 1] if mention.quantity == "all" else [best]
+        best_distance = self.distance(ordered[0], origin)
+        tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
+        if len(tied) > 1 and mention.quantity == "one":
+            return self.disambiguate(mention, tied, state)
+        return ordered[: mention.count or 1] if mention.quantity == "all" else ordered[:1]
+
+    def near_one(self, mention: Mention, candidates: list[str], reference_id: str) -> list[str]:
+        """Candidates next to one object: the nearest, if it is within reach and clearly nearest."""
+        origin = self.index.objects[reference_id].position
+        ordered = self.by_distance([c for c in candidates if c != reference_id] or candidates, origin)
         near = [c for c in ordered if self.is_near(c, reference_id)]
         if not near:
-            closest = ordered[0]
+            kind = self.vocabulary.kind_names[self.vocabulary.object_kind[ordered[0]]]
+            distance = self.distance(ordered[0], origin)
             raise _Failure(
-                Status.CONFLICT,
-                f'no {mention.text.split(" next")[0]} is near {reference_id} '
-                f"(closest: {closest}, {self.distance(closest, origin):.1f} m)",
-                0.9,
+                Status.CONFLICT, f"no {kind} is near {reference_id} (closest: {ordered[0]}, {distance:.1f} m)", 0.9
             )
-        if mention.quantity == "all" or len(near) == 1:
+        if mention.quantity == "all":
             return near
-        first, second = self.distance(near[0], origin), self.distance(near[1], origin)
-        if second > first * NEAR_CLEAR_RATIO + TIE_METRES:
-            return near[:1]
+        limit = self.distance(near[0], origin) * NEAR_CLEAR_RATIO + TIE_METRES
+        return [c for c in near if self.distance(c, origin) <= limit]  # one, or the close rivals
+
+    def near_any(self, mention: Mention, reference: Mention, candidates: list[str], state: _State) -> list[str]:
+        """"The desk near the window": next to the one window, or alone next to one of several."""
+        try:
+            references = self.candidates(reference, state, [])
+        except _Failure as failure:
+            raise _Failure(
+                failure.status, f'{failure.reason} (the reference of "{mention.text}")', failure.severity, failure.candidates
+            ) from None
+        if reference.quantity == "any" and len(references) > 1:
+            references = self.by_distance(references, state.position)[:1]
+        if len(references) == 1:
+            return self.near_one(mention, candidates, references[0])
+        near = [c for c in candidates if any(self.is_near(c, r) for r in references if r != c)]
+        if not near:
+            raise _Failure(Status.CONFLICT, f'nothing matching "{mention.text}" is near any of {len(references)} objects', 0.9)
         return near
 
     def reference(self, reference: Mention, mention: Mention, state: _State) -> str:

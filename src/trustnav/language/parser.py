@@ -405,9 +405,15 @@ class _ClauseParser:
     ) -> tuple[RoomRef | None, Relation | None, list[str]]:
         relation: Relation | None = Relation(kind=superlative) if superlative else None  # type: ignore[arg-type]
         modifiers: list[str] = []
+        after_linker = False
         while (token := self.peek()) is not None:
             if token.text in _LINKERS:
                 self.i += 1  # "the sofa (that is) located in the living room"
+                after_linker = True
+                continue
+            if token.cls is T.ADJECTIVE and after_linker:  # "the wardrobe that is white"
+                modifiers.append(token.word)
+                self.i += 1
                 continue
             if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
                 parsed = self.room_phrase(self.i + 1)
