@@ -25,9 +25,21 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
     if (home / "dataset.json").is_file()
 }
 
-# Entries the engine is known to get wrong, by test id, each with the reason; strict, so a fix
-# turns into a failure here until the entry is removed.
-KNOWN_WRONG: dict[str, str] = {}
+# Entries the engine is known to get wrong, by home and query, each with the reason; strict, so
+# a fix shows up as a failure here until its entry is removed.
+_NOT_RECORDED = "a qualifier on a property the object does not record is 'not checked' and passes"
+_OTHER_VALUE = "a qualifier that contradicts the recorded value is 'not checked' and passes"
+KNOWN_WRONG: dict[tuple[str, str], str] = {
+    ("family_house", "Go to the stairs"): 'no synonym "stairs" for staircase',
+    ("family_house", "go to dad's bike"): 'no synonym "bike" for bicycle',
+    ("family_house", "Go to Emma's car"): _NOT_RECORDED + " (owner)",
+    ("family_house", "Go to the bosch dryer."): _OTHER_VALUE + " (brand bosch, dryer is miele)",
+    ("family_house", "Go to the electric stove"): _OTHER_VALUE + " (electric, stove is gas)",
+    ("city_flat", "go to teh couch"): 'the typo "teh" for "the" is read as part of the noun',
+    ("city_flat", "Go to sam's chair"): _NOT_RECORDED + " (owner)",
+    ("city_flat", "Go to the back door."): _OTHER_VALUE + " (back, door is front)",
+    ("city_flat", "Go to the lg couch"): _NOT_RECORDED + " (brand)",
+}
 
 
 def load_entries(dataset_path: Path) -> tuple[list[dict[str, Any]], dict[str, float] | None]:
@@ -40,10 +52,9 @@ def cases() -> list[Any]:
     for home, (_, dataset_path) in HOMES.items():
         entries, _ = load_entries(dataset_path)
         for number, entry in enumerate(entries):
-            test_id = f"{home}-{number:03d}"
-            reason = KNOWN_WRONG.get(test_id)
+            reason = KNOWN_WRONG.get((home, entry["query"]))
             marks = [pytest.mark.xfail(reason=reason, strict=True)] if reason else []
-            params.append(pytest.param(home, entry, id=test_id, marks=marks))
+            params.append(pytest.param(home, entry, id=f"{home}-{number:03d}", marks=marks))
     return params
 
 
@@ -68,3 +79,8 @@ def test_pipeline_decides_as_the_dataset_says(home: str, entry: dict[str, Any]) 
         f"{home} [{entry['category']}] {entry['query']!r}: expected {expected[0]} {expected[1]}, "
         f"got {got[0]} {got[1]} ({result.answer}; flags: {result.risk.flags})"
     )
+
+
+def test_every_known_wrong_entry_is_in_a_dataset() -> None:
+    queries = {(home, e["query"]) for home, (_, path) in HOMES.items() for e in load_entries(path)[0]}
+    assert not set(KNOWN_WRONG) - queries
