@@ -276,10 +276,12 @@ class _Grounder:
                     for c in recorded[:4]
                 )
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is {word} ({values})", 0.95)
-            if attribute in lexicon.FACTUAL_ATTRIBUTES:
+            if attribute in lexicon.FACTUAL_ATTRIBUTES or word in vocabulary.value_objects:
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
             notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
             return [c for c in candidates if c not in recorded]
+        if word in vocabulary.value_objects:  # a value the map knows, but on none of these
+            raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
         if compound and word not in lexicon.OTHER_ADJECTIVES:
             similar = ", ".join(sorted({vocabulary.kind_names[vocabulary.object_kind[c]] for c in candidates}))
             raise _Failure(

@@ -119,6 +119,9 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("radiator", "heater"),
     ("air conditioner", "ac", "air conditioning", "aircon"),
     ("fan", "ceiling fan"),
+    ("staircase", "stairs", "stair", "stairway", "steps"),
+    ("bicycle", "bike", "cycle"),
+    ("television stand",),
 )
 
 ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
@@ -207,6 +210,11 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
     "shape": frozenset(
         "round square rectangular oval circular triangular curved straight".split()
     ),
+    "position": frozenset(
+        "front back rear left right main side upper lower top bottom middle central corner inner outer".split()
+    ),
+    "age": frozenset("old new modern vintage antique".split()),
+    "power": frozenset("electric gas induction manual battery solar".split()),
 }
 
 ADJECTIVE_CANONICAL = {
@@ -226,12 +234,20 @@ VALUE_FAMILIES = {
 """A material word also matches its kinds: a "wooden" table may be recorded as oak."""
 
 FACTUAL_ATTRIBUTES = frozenset({"color", "material", "shape", "size"})
-"""A colour, material, shape or size must be confirmed by the map: unrecorded is not a match."""
+"""A colour, material, shape or size must be confirmed by the map: unrecorded is not a match.
+Other attributes (position, age, power) only fail when the map records a different value."""
+
+COMMON_TYPOS = {
+    "teh": "the", "hte": "the", "th": "the", "tge": "the", "ot": "to", "tot": "to", "adn": "and",
+    "nad": "and", "thn": "then", "thne": "then", "tehn": "then", "frist": "first", "fisrt": "first",
+    "nexr": "next", "aftre": "after", "befor": "before", "plese": "please", "pls": "please",
+    "plz": "please", "goto": "go to", "closet's": "closet",
+}
+"""Misspelt function words: too short or too common for the typo fixer, which only knows map words."""
 
 OTHER_ADJECTIVES = frozenset(
-    """old new modern vintage antique broken open closed empty full clean dirty soft hard
-    electric smart digital portable folding front back main left right upper lower top bottom
-    corner middle central inner outer spare guest master kids kid children childrens baby
+    """broken open closed empty full clean dirty soft hard smart digital portable folding
+    spare guest master kids kid children childrens baby
     shared private extra favorite favourite usual same other different nice beautiful ugly
     comfortable cosy cozy fancy plain simple""".split()
 )

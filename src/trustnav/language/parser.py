@@ -40,8 +40,8 @@ class Clause:
     """Marked "first" ("First go to A", "A and B first"): placed before the rest."""
     first_after_content: bool = False
     """"first" came after the targets ("make sure A and B are checked first"): they form a set."""
-    after_comma: bool = False
-    """Cut from the previous clause by a comma: "Before A, go to B" starts its main clause here."""
+    opens_main: bool = False
+    """Cut by a comma or a verb: "Before A, go to B" / "Before A check B" starts the main clause."""
 
 
 @dataclass
@@ -160,7 +160,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
                 current.sentence = sentence
             elif token.text in ",:":
                 close(Cue.NONE)
-                current.after_comma = True
+                current.opens_main = True
         elif cls is T.CONJUNCTION:
             close(Cue.NONE)
         elif cls is T.SEQUENCE:
@@ -199,6 +199,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
             i += 1
         elif cls in {T.VERB, T.PURPOSE_VERB} and has_content(current) and not _after_to(current):
             close(Cue.NONE)
+            current.opens_main = True
             current.tokens.append(token)
         else:
             current.tokens.append(token)
@@ -230,7 +231,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[list[Me
             cue is Cue.NONE
             and runs
             and runs[-1].sentence == clause.sentence
-            and not (clause.after_comma and runs[-1].cue in _SUBORDINATE)
+            and not (clause.opens_main and runs[-1].cue in _SUBORDINATE)
         )
         if joins:
             runs[-1].targets.append(targets)
@@ -507,6 +508,8 @@ class _ClauseParser:
         while k < len(self.tokens):
             token = self.tokens[k]
             if token.cls is T.DEFINITE or token.text in {"same", "this", "that"}:
+                if words or number is not None:
+                    break  # "in bedroom 1 the dresser": the next phrase begins
                 if token.text in {"that", "same", "this"}:
                     anaphoric = True
             elif token.cls is T.ORDINAL:

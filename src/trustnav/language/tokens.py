@@ -84,7 +84,11 @@ _LEXICON_WORDS: frozenset[str] = frozenset().union(
 
 def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]:
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
-    words = split_words(normalize(text), vocabulary.object_ids)
+    words = [
+        fixed
+        for word in split_words(normalize(text), vocabulary.object_ids)
+        for fixed in lexicon.COMMON_TYPOS.get(word, word).split()
+    ]
     notes: list[str] = []
     canonical: list[str] = []
     for word in words:
