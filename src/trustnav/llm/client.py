@@ -13,6 +13,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import threading
+import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
@@ -93,6 +94,8 @@ class LlmClient:
         self._loop = asyncio.new_event_loop()
         self._semaphore: asyncio.Semaphore | None = None
         threading.Thread(target=self._loop.run_forever, name="trustnav-llm", daemon=True).start()
+        # The loop's thread holds no reference to the client: once the client is gone, so is it.
+        weakref.finalize(self, self._loop.call_soon_threadsafe, self._loop.stop)
 
     @classmethod
     def from_config(cls, settings: LlmConfig) -> LlmClient:
@@ -139,9 +142,6 @@ class LlmClient:
                 key, {"output": output.model_dump(mode="json"), "usage": usage.model_dump()}
             )
         return LlmReply(output, usage)
-
-    def close(self) -> None:
-        self._loop.call_soon_threadsafe(self._loop.stop)
 
     async def _run(
         self, task: LlmTask[OutputT], prompt: str, deps: Any
