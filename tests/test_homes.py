@@ -27,19 +27,7 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
 
 # Entries the engine is known to get wrong, by home and query, each with the reason; strict, so
 # a fix shows up as a failure here until its entry is removed.
-_NOT_RECORDED = "a qualifier on a property the object does not record is 'not checked' and passes"
-_OTHER_VALUE = "a qualifier that contradicts the recorded value is 'not checked' and passes"
-KNOWN_WRONG: dict[tuple[str, str], str] = {
-    ("family_house", "Go to the stairs"): 'no synonym "stairs" for staircase',
-    ("family_house", "go to dad's bike"): 'no synonym "bike" for bicycle',
-    ("family_house", "Go to Emma's car"): _NOT_RECORDED + " (owner)",
-    ("family_house", "Go to the bosch dryer."): _OTHER_VALUE + " (brand bosch, dryer is miele)",
-    ("family_house", "Go to the electric stove"): _OTHER_VALUE + " (electric, stove is gas)",
-    ("city_flat", "go to teh couch"): 'the typo "teh" for "the" is read as part of the noun',
-    ("city_flat", "Go to sam's chair"): _NOT_RECORDED + " (owner)",
-    ("city_flat", "Go to the back door."): _OTHER_VALUE + " (back, door is front)",
-    ("city_flat", "Go to the lg couch"): _NOT_RECORDED + " (brand)",
-}
+KNOWN_WRONG: dict[tuple[str, str], str] = {}
 
 
 def load_entries(dataset_path: Path) -> tuple[list[dict[str, Any]], dict[str, float] | None]:
