@@ -11,7 +11,7 @@ from typing import Any
 
 from trustnav.bench.dataset import load_dataset
 from trustnav.bench.generator import composition, read_suite_index, write_suite
-from trustnav.bench.homes import synonym_group
+from trustnav.bench.homes import ROOM_SYNONYMS, synonym_group
 from trustnav.map.index import MapIndex
 from trustnav.map.loader import load_map
 
@@ -132,7 +132,9 @@ def test_hallucinations_name_what_the_home_does_not_have(tmp_path_factory: Any) 
             absent = entry["absent"]
             assert absent.split(": ")[-1] in entry["query"].lower()
             if absent.startswith("room: "):
-                assert absent.removeprefix("room: ") not in rooms
+                room = absent.removeprefix("room: ")
+                assert room not in rooms
+                assert not any(room in group and rooms & set(group) for group in ROOM_SYNONYMS)
             else:
                 assert absent not in names_in(index) and absent not in rooms
 
