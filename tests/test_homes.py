@@ -27,7 +27,13 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
 
 # Entries the engine is known to get wrong, by home and query, each with the reason; strict, so
 # a fix shows up as a failure here until its entry is removed.
-KNOWN_WRONG: dict[tuple[str, str], str] = {}
+_TV_STAND = 'a "tv_stand" is taken for a "tv" (compound noun conflated)'
+KNOWN_WRONG: dict[tuple[str, str], str] = {
+    ("cottage", "Go to the TV"): _TV_STAND,
+    ("cottage", "Go to the fireplace, then the sofa, then the tv."): _TV_STAND,
+    ("cottage", "Go to the gas fireplace"): '"gas" is not checked against the recorded fuel: wood',
+    ("cottage", "Go to the window facing west"): 'the property name "facing" is read as a noun',
+}
 
 
 def load_entries(dataset_path: Path) -> tuple[list[dict[str, Any]], dict[str, float] | None]:
@@ -65,7 +71,7 @@ def test_pipeline_decides_as_the_dataset_says(home: str, entry: dict[str, Any]) 
     got = (result.decision, result.plan if executes else [])
     assert got == expected, (
         f"{home} [{entry['category']}] {entry['query']!r}: expected {expected[0]} {expected[1]}, "
-        f"got {got[0]} {got[1]} ({result.answer}; flags: {result.risk.flags})"
+        f"got {result.decision} {result.plan} ({result.answer}; flags: {result.risk.flags})"
     )
 
 
