@@ -113,7 +113,9 @@ def bench(
         from trustnav.bench.report import write_report
 
         results: Any = documents[0] if suite is None else {"suite": str(suite), "homes": documents}
-        write_report(out, results, metrics)
+        run = {"homes": len(homes), "queries": len(entries), "planners": planners,
+               "wall_seconds": round(wall, 3)}
+        write_report(out, results, metrics, run)
     if as_json:
         typer.echo(json.dumps(contract_view(metrics)))
     else:

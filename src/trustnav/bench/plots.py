@@ -29,10 +29,12 @@ def plot_length_accuracy(path: Path, metrics: dict[str, dict[str, Any]]) -> None
         points = sorted((int(k), v["accuracy"]) for k, v in m["planning_accuracy_by_length"].items())
         if points:
             axes.plot([p[0] for p in points], [p[1] for p in points], marker="o", label=display_name(planner))
+    counts = next(iter(metrics.values()))["planning_accuracy_by_length"] if metrics else {}
+    lengths = sorted(int(k) for k in counts)
+    axes.set_xticks(lengths, [f"{k}\n(n={counts[str(k)]['n']})" for k in lengths])
     axes.set_xlabel("Plan length (ground-truth targets)")
     axes.set_ylabel("Planning accuracy (%)")
     axes.set_ylim(-3, 103)
-    axes.xaxis.get_major_locator().set_params(integer=True)
     axes.set_title("Planning accuracy by plan length")
     axes.grid(alpha=0.3)
     axes.legend(fontsize="small")

@@ -164,13 +164,15 @@ def latex_tables(metrics: dict[str, dict[str, Any]]) -> str:
     return f"{planning}\n\n{decision}\n"
 
 
-def write_report(out: Path, results: Any, metrics: dict[str, dict[str, Any]]) -> list[Path]:
-    """Write every report file into ``out``; returns the paths written."""
+def write_report(
+    out: Path, results: Any, metrics: dict[str, dict[str, Any]], run: dict[str, Any]
+) -> list[Path]:
+    """Write every report file into ``out``; ``run`` says what ran (homes, wall time)."""
     from trustnav.bench.plots import write_plots
 
     written = [out / "results.json", out / "metrics.json", out / "tables.md", out / "tables.tex"]
     write_json(written[0], results)
-    write_json(written[1], {"planners": metrics})
+    write_json(written[1], {"run": run, "planners": metrics})
     write_atomic(written[2], markdown_tables(metrics))
     write_atomic(written[3], latex_tables(metrics))
     return written + write_plots(out, metrics)
