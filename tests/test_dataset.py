@@ -55,7 +55,9 @@ def load(map_path: Path, dataset_path: Path) -> tuple[MapIndex, dict[str, Any], 
     return index, data, point
 
 
-def nearest_first(groups: list[list[str]], start: Point, index: MapIndex) -> tuple[list[str], float]:
+def nearest_first(
+    groups: list[list[str]], start: Point, index: MapIndex
+) -> tuple[list[str], float]:
     """Groups in order, each visited greedily nearest-first; also the smallest winning margin."""
     here, plan, margin = start, [], float("inf")
     for group in groups:
@@ -114,7 +116,8 @@ def test_plans_exist_only_for_execute_and_name_map_objects(home) -> None:
             assert plan, f"{entry['query']!r}: an execute entry needs a plan"
         else:
             assert plan == [], f"{entry['query']!r}: only execute entries carry a plan"
-        unknown = [i for i in plan + sum(entry.get("groups", []), []) if i not in index.objects]
+        grouped = [i for group in entry.get("groups", []) for i in group]
+        unknown = [i for i in plan + grouped if i not in index.objects]
         assert not unknown, f"{entry['query']!r}: ids not in the map: {unknown}"
 
 
@@ -141,7 +144,9 @@ def test_multi_step_plans_are_the_nearest_first_order_of_their_groups(home) -> N
 
 def test_multi_step_lengths_are_spread() -> None:
     data = json.loads(bundled_dataset_path().read_text(encoding="utf-8"))
-    lengths = Counter(len(e["ground_truth"]) for e in data["dataset"] if e["category"] == "multi_step")
+    lengths = Counter(
+        len(e["ground_truth"]) for e in data["dataset"] if e["category"] == "multi_step"
+    )
     assert set(lengths) == {2, 3, 4, 5, 6}
     assert lengths[2] > lengths[4] > lengths[6] and lengths[3] > lengths[5]
 

@@ -76,5 +76,7 @@ def test_pipeline_decides_as_the_dataset_says(home: str, entry: dict[str, Any]) 
 
 
 def test_every_known_wrong_entry_is_in_a_dataset() -> None:
-    queries = {(home, e["query"]) for home, (_, path) in HOMES.items() for e in load_entries(path)[0]}
+    queries = {
+        (home, e["query"]) for home, (_, path) in HOMES.items() for e in load_entries(path)[0]
+    }
     assert not set(KNOWN_WRONG) - queries
