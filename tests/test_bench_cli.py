@@ -133,3 +133,13 @@ def test_generated_suite_runs_as_a_whole_and_writes_the_report(tmp_path: Path) -
     assert set(first["result"][0]["result"]) == {"decision", "plan", "answer", "risk"}
     assert "Table 3" in (out / "tables.md").read_text()
     assert "\\begin{tabular}" in (out / "tables.tex").read_text()
+
+
+def test_no_arguments_runs_every_offline_planner_on_the_bundled_benchmark() -> None:
+    from trustnav.registry import OFFLINE_PLANNERS
+
+    result = bench("--json")
+    assert result.exit_code == 0, result.output
+    planners = json.loads(result.stdout)["planners"]
+    assert list(planners) == list(OFFLINE_PLANNERS)
+    assert {m["n"] for m in planners.values()} == {206}
