@@ -5,7 +5,7 @@
     python benchmarks/load.py --url http://127.0.0.1:8000 --token-file token   # a running server
 
 The workload is the bundled TRUST-NAV dataset's instructions, sent round-robin by each client
-(execute, clarify and reject alike). Reports latency p50/p90/p99/max, throughput and errors
+(execute, clarify and reject alike), after one uncounted warm-up pass over all of them. Reports latency p50/p90/p99/max, throughput and errors
 (any status other than 200, or a transport failure). Client and server share this machine's
 cores, so the figures are a floor for a server with a machine to itself.
 """
@@ -45,42 +45,85 @@ def instructions() -> list[str]:
     return [entry["query"] for entry in data["dataset"]]
 
 
+class Connection:
+    """One keep-alive HTTP/1.1 connection, written by hand: a Python HTTP client library costs
+    more CPU per request than the server does, and would measure itself instead of the server."""
+
+    def __init__(self, host: str, port: int, token: str) -> None:
+        self.host, self.port = host, port
+        self.head = (
+            f"POST /v1/plan HTTP/1.1\r\nHost: {host}:{port}\r\nAuthorization: Bearer {token}\r\n"
+            "Content-Type: application/json\r\n"
+        ).encode()
+        self.streams: tuple[asyncio.StreamReader, asyncio.StreamWriter] | None = None
+
+    async def plan(self, body: bytes) -> tuple[int, bytes]:
+        if self.streams is None:
+            self.streams = await asyncio.open_connection(self.host, self.port)
+        reader, writer = self.streams
+        writer.write(self.head + b"Content-Length: %d\r\n\r\n" % len(body) + body)
+        await writer.drain()
+        status_line = await reader.readline()
+        if not status_line:
+            raise ConnectionError("server closed the connection")
+        length = 0
+        while (line := await reader.readline()) not in (b"\r\n", b""):
+            name, _, value = line.partition(b":")
+            if name.strip().lower() == b"content-length":
+                length = int(value)
+        return int(status_line.split()[1]), await reader.readexactly(length)
+
+    def close(self) -> None:
+        if self.streams is not None:
+            self.streams[1].close()
+            self.streams = None
+
+
 async def client_loop(
-    client: httpx.AsyncClient, queries: list[str], offset: int, budget: list[int],
+    connection: Connection, bodies: list[bytes], offset: int, budget: list[int],
     deadline: float, tally: Tally,
 ) -> None:
     i = offset
-    while budget[0] > 0 and time.monotonic() < deadline:
-        budget[0] -= 1
-        body = {"instruction": queries[i % len(queries)]}
-        i += 1
-        began = time.perf_counter()
-        try:
-            response = await client.post("/v1/plan", json=body)
-        except httpx.HTTPError as exc:
-            tally.errors[type(exc).__name__] += 1
-            continue
-        tally.latencies.append(time.perf_counter() - began)
-        if response.status_code == 200:
-            tally.decisions[response.json()["decision"]] += 1
-        else:
-            tally.errors[f"HTTP {response.status_code}"] += 1
+    try:
+        while budget[0] > 0 and time.monotonic() < deadline:
+            budget[0] -= 1
+            body = bodies[i % len(bodies)]
+            i += 1
+            began = time.perf_counter()
+            try:
+                status, payload = await connection.plan(body)
+            except (OSError, asyncio.IncompleteReadError, ValueError) as exc:
+                tally.errors[type(exc).__name__] += 1
+                connection.close()
+                continue
+            tally.latencies.append(time.perf_counter() - began)
+            if status == 200:
+                tally.decisions[json.loads(payload)["decision"]] += 1
+            else:
+                tally.errors[f"HTTP {status}"] += 1
+    finally:
+        connection.close()
 
 
 async def run_load(url: str, token: str, clients: int, requests: int, seconds: float) -> dict[str, object]:
-    queries = instructions()
+    bodies = [json.dumps({"instruction": q}).encode() for q in instructions()]
+    parts = urlsplit(url)
+    host, port = parts.hostname or "127.0.0.1", parts.port or 80
     tally = Tally()
+    warm = Connection(host, port, token)
+    for body in bodies:  # warm-up, not counted: first-use costs (typo lookup tables) are paid once
+        await warm.plan(body)
+    warm.close()
     budget = [requests]
-    limits = httpx.Limits(max_connections=clients, max_keepalive_connections=clients)
-    headers = {"Authorization": f"Bearer {token}"}
-    async with httpx.AsyncClient(base_url=url, headers=headers, limits=limits, timeout=30) as client:
-        await client.post("/v1/plan", json={"instruction": queries[0]})  # warm-up, not counted
-        began = time.perf_counter()
-        deadline = time.monotonic() + seconds
-        await asyncio.gather(
-            *(client_loop(client, queries, k * 7, budget, deadline, tally) for k in range(clients))
+    began = time.perf_counter()
+    deadline = time.monotonic() + seconds
+    await asyncio.gather(
+        *(
+            client_loop(Connection(host, port, token), bodies, k * 7, budget, deadline, tally)
+            for k in range(clients)
         )
-        elapsed = time.perf_counter() - began
+    )
+    elapsed = time.perf_counter() - began
     ms = sorted(1000 * s for s in tally.latencies)
     done = len(ms)
 
