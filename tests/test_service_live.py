@@ -52,12 +52,14 @@ def free_port() -> int:
 
 
 def start_server(tmp: Path, *extra: str) -> Server:
+    """``trustnav serve`` on a free loopback port, with the test token unless ``extra`` says."""
     token_file = tmp / "token"
     token_file.write_text(TOKEN, encoding="utf-8")
     port = free_port()
+    auth = list(extra) if "--insecure-local" in extra else ["--token-file", str(token_file), *extra]
     command = [
         sys.executable, "-c", "from trustnav.cli import app; app()", "serve",
-        "--port", str(port), "--token-file", str(token_file), "--log-level", "warning", *extra,
+        "--port", str(port), "--log-level", "warning", *auth,
     ]
     log = (tmp / "server.log").open("wb")
     process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
@@ -105,6 +107,20 @@ def test_live_api_needs_the_token(server: Server) -> None:
         assert refused.status_code == 401
     with server.client(token="x" * len(TOKEN)) as wrong:
         assert wrong.get("/v1/map").status_code == 401
+
+
+def test_insecure_local_serves_without_a_token_on_loopback(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv("TRUSTNAV_API_TOKEN", raising=False)
+    local = start_server(tmp_path, "--insecure-local")
+    try:
+        with local.client(token=None) as anonymous:
+            response = anonymous.post("/v1/plan", json={"instruction": "Go to the sofa"})
+            assert response.status_code == 200 and response.json()["decision"] == "execute"
+    finally:
+        local.process.terminate()
+        local.process.wait(timeout=10)
 
 
 def test_live_clarification_dialogue(server: Server, home: dict[str, Any]) -> None:
