@@ -29,7 +29,9 @@ SUITE = {"homes": 20, "per_home": 100, "seed": 0}
 
 def tables(homes: list, planners: list[str]) -> str:
     records = Runner(planners).run(homes)
-    entries = [e for document in results_document(homes, records, planners) for e in document["dataset"]]
+    entries = [
+        e for document in results_document(homes, records, planners) for e in document["dataset"]
+    ]
     return markdown_tables(compute_metrics(entries, planners))
 
 
@@ -44,22 +46,26 @@ def section() -> str:
         f"trustnav generate --homes {SUITE['homes']} --per-home {SUITE['per_home']} "
         f"--seed {SUITE['seed']} --out generated && trustnav bench --suite generated"
     )
-    return "\n".join([
-        START,
-        "Written by `python scripts/update_readme_results.py` from real runs of the offline planners.",
-        "",
-        "### Bundled smart home, TRUST-NAV (`trustnav bench`)",
-        "",
-        bundled,
-        "### Generated homes (`" + command + "`)",
-        "",
-        generated + END,
-    ])
+    return "\n".join(
+        [
+            START,
+            "Written by `python scripts/update_readme_results.py` from real runs of the offline planners.",
+            "",
+            "### Bundled smart home, TRUST-NAV (`trustnav bench`)",
+            "",
+            bundled,
+            "### Generated homes (`" + command + "`)",
+            "",
+            generated + END,
+        ]
+    )
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true", help="only report whether README.md is current")
+    parser.add_argument(
+        "--check", action="store_true", help="only report whether README.md is current"
+    )
     args = parser.parse_args()
     text = README.read_text(encoding="utf-8")
     if START not in text or END not in text:

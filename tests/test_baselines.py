@@ -14,38 +14,61 @@ from trustnav.map.loader import parse_map
 
 
 def obj(id_: str, type_: str, x: float, y: float, **props: str) -> dict:
-    return {"id": id_, "type": type_, "position": {"x": x, "y": y},
-            "properties": [{"name": k, "value": v} for k, v in props.items()]}
+    return {
+        "id": id_,
+        "type": type_,
+        "position": {"x": x, "y": y},
+        "properties": [{"name": k, "value": v} for k, v in props.items()],
+    }
 
 
-INDEX = MapIndex.build(parse_map({
-    "start": {"x": 0.0, "y": 0.0},
-    "rooms": [
-        {"id": "kitchen", "type": "Kitchen", "objects": ["chair_k", "table_k", "coffee_machine_k"]},
-        {"id": "lounge", "type": "Living Room", "objects": ["chair_l", "coffee_table_l", "sofa_l"]},
-    ],
-    "objects": [
-        obj("chair_k", "chair", 1.0, 0.0, color="red"),
-        obj("chair_l", "chair", 8.0, 0.0, color="blue"),
-        obj("table_k", "table", 2.0, 1.0),
-        obj("coffee_machine_k", "coffee_machine", 3.0, 0.0),
-        obj("coffee_table_l", "coffee_table", 7.0, 1.0),
-        obj("sofa_l", "sofa", 9.0, 1.0, color="grey"),
-    ],
-}))
+INDEX = MapIndex.build(
+    parse_map(
+        {
+            "start": {"x": 0.0, "y": 0.0},
+            "rooms": [
+                {
+                    "id": "kitchen",
+                    "type": "Kitchen",
+                    "objects": ["chair_k", "table_k", "coffee_machine_k"],
+                },
+                {
+                    "id": "lounge",
+                    "type": "Living Room",
+                    "objects": ["chair_l", "coffee_table_l", "sofa_l"],
+                },
+            ],
+            "objects": [
+                obj("chair_k", "chair", 1.0, 0.0, color="red"),
+                obj("chair_l", "chair", 8.0, 0.0, color="blue"),
+                obj("table_k", "table", 2.0, 1.0),
+                obj("coffee_machine_k", "coffee_machine", 3.0, 0.0),
+                obj("coffee_table_l", "coffee_table", 7.0, 1.0),
+                obj("sofa_l", "sofa", 9.0, 1.0, color="grey"),
+            ],
+        }
+    )
+)
 START = Point(0.0, 0.0)
 
 
 def test_token_normalisation_is_plain() -> None:
     assert tokens("The Coffee_Tables, CHAIRS!") == ["the", "coffee", "table", "chair"]
-    assert [singular(w) for w in ("boxes", "shelves", "lamps", "glass")] == ["box", "shelf", "lamp", "glass"]
+    assert [singular(w) for w in ("boxes", "shelves", "lamps", "glass")] == [
+        "box",
+        "shelf",
+        "lamp",
+        "glass",
+    ]
 
 
 def test_nsop_nearest_instance_of_the_longest_matching_type() -> None:
     nsop = build_nsop(INDEX)
     assert nsop.handle("Go to the chair", START).plan == ["chair_k"]
     assert nsop.handle("go to the coffee table", START).plan == ["coffee_table_l"]  # not "table"
-    assert nsop.handle("Visit the CHAIRS", Point(9.0, 0.0)).plan == ["chair_l"]  # nearest from start
+    assert nsop.handle("Visit the CHAIRS", Point(9.0, 0.0)).plan == [
+        "chair_l"
+    ]  # nearest from start
 
 
 def test_nsop_ignores_rooms_properties_and_sequencing() -> None:
@@ -64,13 +87,19 @@ def test_no_type_means_planning_fails_and_nothing_is_risk_assessed() -> None:
         ambiguous = planner.handle("Go to the chair", START)
         assert ambiguous.decision == "execute"  # it cannot detect ambiguity
         risk = ambiguous.risk
-        assert (risk.ambiguity, risk.hallucination, risk.semantic_conflict, risk.overall) == (0, 0, 0, 0)
+        assert (risk.ambiguity, risk.hallucination, risk.semantic_conflict, risk.overall) == (
+            0,
+            0,
+            0,
+            0,
+        )
         assert "no risk assessment" in risk.flags[0]
 
 
 def test_rbsgp_splits_on_cues_and_punctuation_only() -> None:
-    assert split_instruction("Go to the sofa, then the chair. Next the table after that the tv") == [
-        "Go to the sofa", "the chair", "the table", "that the tv"]
+    assert split_instruction(
+        "Go to the sofa, then the chair. Next the table after that the tv"
+    ) == ["Go to the sofa", "the chair", "the table", "that the tv"]
     assert split_instruction("go to the sofa and the chair") == ["go to the sofa and the chair"]
 
 
@@ -81,7 +110,9 @@ def test_rbsgp_property_selects_instance_else_nearest_from_current_position() ->
     assert rbsgp.handle("Go to the sofa, then the chair", START).plan == ["sofa_l", "chair_l"]
     # written order kept, even where "after" reverses it; a part without a type is skipped
     assert rbsgp.handle("After the coffee machine, go to the sofa", START).plan == [
-        "coffee_machine_k", "sofa_l"]
+        "coffee_machine_k",
+        "sofa_l",
+    ]
     assert rbsgp.handle("Go to the piano, then the table", START).plan == ["table_k"]
 
 

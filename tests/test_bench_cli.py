@@ -46,16 +46,33 @@ def map_path(tmp_path: Path) -> Path:
 
 
 def test_json_output_has_exactly_the_contract_keys(map_path: Path, tmp_path: Path) -> None:
-    data = write(tmp_path / "d.json", dataset(item("go to the sink", "single_step", "execute", ["sink_1"])))
-    result = bench("--map", str(map_path), "--dataset", str(data), "--planner", "nsop",
-                   "--planner", "rbsgp", "--json")
+    data = write(
+        tmp_path / "d.json", dataset(item("go to the sink", "single_step", "execute", ["sink_1"]))
+    )
+    result = bench(
+        "--map",
+        str(map_path),
+        "--dataset",
+        str(data),
+        "--planner",
+        "nsop",
+        "--planner",
+        "rbsgp",
+        "--json",
+    )
     assert result.exit_code == 0, result.output
     planners = json.loads(result.stdout)["planners"]
     assert list(planners) == ["nsop", "rbsgp"]
     for metrics in planners.values():
         assert set(metrics) == {"n", "decision_accuracy", "planning_accuracy", "ADR", "HRR", "SCR"}
-        assert set(metrics["decision_accuracy"]) == {"single_step", "multi_step", "ambiguous",
-                                                      "hallucination", "semantic_conflict", "overall"}
+        assert set(metrics["decision_accuracy"]) == {
+            "single_step",
+            "multi_step",
+            "ambiguous",
+            "hallucination",
+            "semantic_conflict",
+            "overall",
+        }
         assert metrics["n"] == 1 and metrics["planning_accuracy"]["single_step"] == 100.0
 
 
@@ -67,28 +84,51 @@ def test_json_output_has_exactly_the_contract_keys(map_path: Path, tmp_path: Pat
         ({"x": 10.0, "y": 0.0}, "0.5,0", "oven_a"),  # --start overrides the dataset's
     ],
 )
-def test_start_precedence(map_path: Path, tmp_path: Path, dataset_start: Any, cli_start: Any, expected: str) -> None:
-    data = write(tmp_path / "d.json", dataset(item("go to the oven", "single_step", "execute", [expected]),
-                                              start=dataset_start))
+def test_start_precedence(
+    map_path: Path, tmp_path: Path, dataset_start: Any, cli_start: Any, expected: str
+) -> None:
+    data = write(
+        tmp_path / "d.json",
+        dataset(item("go to the oven", "single_step", "execute", [expected]), start=dataset_start),
+    )
     args = ["--map", str(map_path), "--dataset", str(data), "--planner", "nsop", "--json"]
     result = bench(*args, *(["--start", cli_start] if cli_start else []))
     assert result.exit_code == 0, result.output
-    assert json.loads(result.stdout)["planners"]["nsop"]["planning_accuracy"]["single_step"] == 100.0
+    assert (
+        json.loads(result.stdout)["planners"]["nsop"]["planning_accuracy"]["single_step"] == 100.0
+    )
 
 
 BAD_DATASETS = {
     "not JSON": ('{"dataset": [', "not valid JSON"),
-    "unknown category": (dataset(item("go", "chitchat", "execute", ["sink_1"])), "unknown category 'chitchat'"),
-    "unknown decision": (dataset(item("go", "single_step", "maybe", ["sink_1"])), "unknown decision 'maybe'"),
-    "unknown id": (dataset(item("go", "single_step", "execute", ["piano_9"])), "'piano_9' is not in the map"),
-    "category and decision disagree": (dataset(item("go", "ambiguous", "execute", [])), "needs decision 'clarify'"),
-    "execute without a plan": (dataset(item("go", "single_step", "execute", [])), "non-empty ground_truth"),
+    "unknown category": (
+        dataset(item("go", "chitchat", "execute", ["sink_1"])),
+        "unknown category 'chitchat'",
+    ),
+    "unknown decision": (
+        dataset(item("go", "single_step", "maybe", ["sink_1"])),
+        "unknown decision 'maybe'",
+    ),
+    "unknown id": (
+        dataset(item("go", "single_step", "execute", ["piano_9"])),
+        "'piano_9' is not in the map",
+    ),
+    "category and decision disagree": (
+        dataset(item("go", "ambiguous", "execute", [])),
+        "needs decision 'clarify'",
+    ),
+    "execute without a plan": (
+        dataset(item("go", "single_step", "execute", [])),
+        "non-empty ground_truth",
+    ),
     "not a dataset": ({"queries": []}, "dataset: required field is missing"),
 }
 
 
 @pytest.mark.parametrize("case", sorted(BAD_DATASETS))
-def test_bad_dataset_is_one_line_naming_file_and_problem(map_path: Path, tmp_path: Path, case: str) -> None:
+def test_bad_dataset_is_one_line_naming_file_and_problem(
+    map_path: Path, tmp_path: Path, case: str
+) -> None:
     content, problem = BAD_DATASETS[case]
     data = write(tmp_path / "bad.json", content)
     result = bench("--map", str(map_path), "--dataset", str(data), "--planner", "nsop")
@@ -104,7 +144,10 @@ def test_bad_map_missing_file_and_unknown_planner_exit_2(map_path: Path, tmp_pat
     cases = [
         (["--map", str(bad_map), "--dataset", str(data)], str(bad_map)),
         (["--map", str(map_path), "--dataset", str(tmp_path / "absent.json")], "absent.json"),
-        (["--map", str(map_path), "--dataset", str(data), "--planner", "oracle"], "unknown planner"),
+        (
+            ["--map", str(map_path), "--dataset", str(data), "--planner", "oracle"],
+            "unknown planner",
+        ),
         (["--resume"], "--out"),
     ]
     for args, needle in cases:
@@ -115,15 +158,33 @@ def test_bad_map_missing_file_and_unknown_planner_exit_2(map_path: Path, tmp_pat
 
 def test_generated_suite_runs_as_a_whole_and_writes_the_report(tmp_path: Path) -> None:
     suite = tmp_path / "suite"
-    made = CliRunner().invoke(app, ["generate", "--homes", "2", "--per-home", "12", "--seed", "3",
-                                    "--out", str(suite)])
+    made = CliRunner().invoke(
+        app, ["generate", "--homes", "2", "--per-home", "12", "--seed", "3", "--out", str(suite)]
+    )
     assert made.exit_code == 0, made.output
     out = tmp_path / "report"
-    result = bench("--suite", str(suite), "--planner", "nsop", "--planner", "rbsgp", "--out", str(out), "--json")
+    result = bench(
+        "--suite",
+        str(suite),
+        "--planner",
+        "nsop",
+        "--planner",
+        "rbsgp",
+        "--out",
+        str(out),
+        "--json",
+    )
     assert result.exit_code == 0, result.output
     assert json.loads(result.stdout)["planners"]["rbsgp"]["n"] == 24
-    for name in ("results.json", "metrics.json", "tables.md", "tables.tex",
-                 "planning_accuracy_by_length.png", "single_vs_multi_step.png", "confusion_nsop.png"):
+    for name in (
+        "results.json",
+        "metrics.json",
+        "tables.md",
+        "tables.tex",
+        "planning_accuracy_by_length.png",
+        "single_vs_multi_step.png",
+        "confusion_nsop.png",
+    ):
         assert (out / name).stat().st_size > 0, name
     results = json.loads((out / "results.json").read_text())
     assert [h["home"] for h in results["homes"]] == ["home_000", "home_001"]

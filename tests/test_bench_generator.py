@@ -19,7 +19,9 @@ HOMES, PER_HOME = 6, 60
 
 
 def tree(root: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()
+    }
 
 
 @cache
@@ -45,8 +47,15 @@ def test_same_seed_same_bytes_other_seed_other_homes(tmp_path: Path) -> None:
     a, b, c = tree(tmp_path / "a"), tree(tmp_path / "b"), tree(tmp_path / "c")
     assert a == b
     assert set(a) == set(c) and a != c
-    assert sorted(a) == ["home_000/dataset.json", "home_000/map.json", "home_001/dataset.json",
-                         "home_001/map.json", "home_002/dataset.json", "home_002/map.json", "index.json"]
+    assert sorted(a) == [
+        "home_000/dataset.json",
+        "home_000/map.json",
+        "home_001/dataset.json",
+        "home_001/map.json",
+        "home_002/dataset.json",
+        "home_002/map.json",
+        "index.json",
+    ]
 
 
 def test_homes_vary(tmp_path_factory: Any) -> None:
@@ -60,8 +69,13 @@ def test_homes_vary(tmp_path_factory: Any) -> None:
 
 def test_category_mix_follows_the_paper_and_queries_are_distinct(tmp_path_factory: Any) -> None:
     assert sum(composition(PER_HOME).values()) == PER_HOME
-    assert composition(206) == {"single_step": 34, "multi_step": 61, "ambiguous": 41,
-                                "hallucination": 40, "semantic_conflict": 30}
+    assert composition(206) == {
+        "single_step": 34,
+        "multi_step": 61,
+        "ambiguous": 41,
+        "hallucination": 40,
+        "semantic_conflict": 30,
+    }
     for _, data in homes(tmp_path_factory):
         entries = data["dataset"]
         assert Counter(e["category"] for e in entries) == Counter(composition(PER_HOME))
@@ -78,15 +92,21 @@ def start_of(index: MapIndex, data: dict[str, Any]) -> tuple[float, float]:
 def greedy(index: MapIndex, ids: list[str], origin: tuple[float, float]) -> list[str]:
     remaining, order = list(ids), []
     while remaining:
-        chosen = min(remaining, key=lambda i: math.dist(origin, (index.objects[i].position.x,
-                                                                 index.objects[i].position.y)))
+        chosen = min(
+            remaining,
+            key=lambda i: math.dist(
+                origin, (index.objects[i].position.x, index.objects[i].position.y)
+            ),
+        )
         order.append(chosen)
         remaining.remove(chosen)
         origin = (index.objects[chosen].position.x, index.objects[chosen].position.y)
     return order
 
 
-def test_execute_entries_have_plans_of_the_right_length_in_nearest_first_order(tmp_path_factory: Any) -> None:
+def test_execute_entries_have_plans_of_the_right_length_in_nearest_first_order(
+    tmp_path_factory: Any,
+) -> None:
     checked_orders = 0
     for index, data in homes(tmp_path_factory):
         for entry in data["dataset"]:
@@ -139,7 +159,9 @@ def test_hallucinations_name_what_the_home_does_not_have(tmp_path_factory: Any) 
                 assert absent not in names_in(index) and absent not in rooms
 
 
-def test_conflicts_name_a_kind_that_exists_with_qualifiers_none_meets(tmp_path_factory: Any) -> None:
+def test_conflicts_name_a_kind_that_exists_with_qualifiers_none_meets(
+    tmp_path_factory: Any,
+) -> None:
     for index, data in homes(tmp_path_factory):
         for entry in data["dataset"]:
             if entry["category"] != "semantic_conflict":
@@ -149,6 +171,10 @@ def test_conflicts_name_a_kind_that_exists_with_qualifiers_none_meets(tmp_path_f
             assert instances
             rooms = set(conflict.get("rooms", index.rooms))
             value = conflict.get("value")
-            meeting = [o for o in instances if o.room_id in rooms
-                       and (value is None or value in {str(v) for _, v in o.properties})]
+            meeting = [
+                o
+                for o in instances
+                if o.room_id in rooms
+                and (value is None or value in {str(v) for _, v in o.properties})
+            ]
             assert meeting == [], entry["query"]

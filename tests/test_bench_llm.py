@@ -42,9 +42,21 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
         sock.bind(("127.0.0.1", 0))
         port = sock.getsockname()[1]
     process = subprocess.Popen(
-        [sys.executable, "-m", "llama_cpp.server", "--model", str(model), "--host", "127.0.0.1",
-         "--port", str(port), "--n_ctx", "8192"],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        [
+            sys.executable,
+            "-m",
+            "llama_cpp.server",
+            "--model",
+            str(model),
+            "--host",
+            "127.0.0.1",
+            "--port",
+            str(port),
+            "--n_ctx",
+            "8192",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
     )
     url = f"http://127.0.0.1:{port}/v1"
     try:
@@ -61,7 +73,9 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
         process.wait()
 
 
-def test_llm_planner_runs_queries_in_parallel_and_records_usage(server: str, tmp_path: Path) -> None:
+def test_llm_planner_runs_queries_in_parallel_and_records_usage(
+    server: str, tmp_path: Path
+) -> None:
     config = tmp_path / "llm.toml"
     config.write_text(
         f'[llm]\nmodel = "gemma-3-270m"\nbase_url = "{server}"\noutput_mode = "json_object"\n'
@@ -69,15 +83,50 @@ def test_llm_planner_runs_queries_in_parallel_and_records_usage(server: str, tmp
         "use_cache = false\n"
     )
     dataset = tmp_path / "d.json"
-    dataset.write_text(json.dumps({"dataset": [
-        {"query": "Go to the sofa", "category": "single_step", "decision": "execute",
-         "ground_truth": ["sofa_lr_1"]},
-        {"query": "Go to the piano", "category": "hallucination", "decision": "reject", "ground_truth": []},
-        {"query": "Go to the chair", "category": "ambiguous", "decision": "clarify", "ground_truth": []},
-    ]}))
+    dataset.write_text(
+        json.dumps(
+            {
+                "dataset": [
+                    {
+                        "query": "Go to the sofa",
+                        "category": "single_step",
+                        "decision": "execute",
+                        "ground_truth": ["sofa_lr_1"],
+                    },
+                    {
+                        "query": "Go to the piano",
+                        "category": "hallucination",
+                        "decision": "reject",
+                        "ground_truth": [],
+                    },
+                    {
+                        "query": "Go to the chair",
+                        "category": "ambiguous",
+                        "decision": "clarify",
+                        "ground_truth": [],
+                    },
+                ]
+            }
+        )
+    )
     out = tmp_path / "out"
-    result = CliRunner().invoke(app, ["bench", "--dataset", str(dataset), "--planner", "sllmp",
-                                      "--jobs", "3", "--config", str(config), "--out", str(out), "--json"])
+    result = CliRunner().invoke(
+        app,
+        [
+            "bench",
+            "--dataset",
+            str(dataset),
+            "--planner",
+            "sllmp",
+            "--jobs",
+            "3",
+            "--config",
+            str(config),
+            "--out",
+            str(out),
+            "--json",
+        ],
+    )
     assert result.exit_code == 0, result.output
     assert json.loads(result.stdout)["planners"]["sllmp"]["n"] == 3
     metrics = json.loads((out / "metrics.json").read_text())["planners"]["sllmp"]

@@ -35,7 +35,12 @@ ENTRIES = [
     entry("single_step", ["b"], ("p", "clarify", []), ("q", "reject", [])),
     # multi-step: right order, wrong order, right ids but decided reject (plan kept by mistake)
     entry("multi_step", ["a", "b"], ("p", "execute", ["a", "b"]), ("q", "execute", ["b", "a"])),
-    entry("multi_step", ["a", "b", "c"], ("p", "execute", ["a", "c", "b"]), ("q", "execute", ["a", "b", "c"])),
+    entry(
+        "multi_step",
+        ["a", "b", "c"],
+        ("p", "execute", ["a", "c", "b"]),
+        ("q", "execute", ["a", "b", "c"]),
+    ),
     entry("multi_step", ["a", "b"], ("p", "reject", ["a", "b"]), ("q", "error", [])),
     entry("ambiguous", [], ("p", "clarify", []), ("q", "execute", ["a"])),
     entry("ambiguous", [], ("p", "reject", []), ("q", "clarify", [])),

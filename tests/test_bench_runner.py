@@ -33,8 +33,12 @@ def home() -> Home:
     dataset = parse_dataset(
         {
             "dataset": [
-                {"query": f"go to the oven {i}", "category": "single_step", "decision": "execute",
-                 "ground_truth": ["oven_1"]}
+                {
+                    "query": f"go to the oven {i}",
+                    "category": "single_step",
+                    "decision": "execute",
+                    "ground_truth": ["oven_1"],
+                }
                 for i in range(QUERIES)
             ]
         },
@@ -65,8 +69,14 @@ class Fake:
 
 
 def runner_for(fake: Fake, out: Path, resume: bool = False, jobs: int = 1) -> Runner:
-    return Runner(["fake"], TrustnavConfig(), jobs=jobs, journal_dir=out, resume=resume,
-                  factory=lambda name, index, config: fake)
+    return Runner(
+        ["fake"],
+        TrustnavConfig(),
+        jobs=jobs,
+        journal_dir=out,
+        resume=resume,
+        factory=lambda name, index, config: fake,
+    )
 
 
 def journal_queries(out: Path) -> list[int]:

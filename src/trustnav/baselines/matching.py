@@ -83,7 +83,10 @@ def no_risk_report(planner: str) -> RiskReport:
 def executed(planner: str, plan: list[str], index: MapIndex) -> PlanResult:
     names = ", ".join(index.describe(i) for i in plan)
     return PlanResult(
-        decision="execute", plan=plan, answer=f"Navigating to {names}.", risk=no_risk_report(planner)
+        decision="execute",
+        plan=plan,
+        answer=f"Navigating to {names}.",
+        risk=no_risk_report(planner),
     )
 
 

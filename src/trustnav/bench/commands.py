@@ -9,14 +9,14 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
-from typing import Annotated, Any, NoReturn, Optional
+from typing import Annotated, Any, NoReturn
 
 import typer
 
 from trustnav.errors import TrustnavError
 
 PlannerOption = Annotated[
-    Optional[list[str]],
+    list[str] | None,
     typer.Option("--planner", help="Planner to run (repeatable; default: every offline planner)."),
 ]
 
@@ -50,21 +50,21 @@ def load_homes(
 
 def bench(
     map_path: Annotated[
-        Optional[Path], typer.Option("--map", help="Semantic map JSON (default: the bundled home).")
+        Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled home).")
     ] = None,
     dataset_path: Annotated[
-        Optional[Path], typer.Option("--dataset", help="TRUST-NAV dataset JSON (default: bundled).")
+        Path | None, typer.Option("--dataset", help="TRUST-NAV dataset JSON (default: bundled).")
     ] = None,
     suite: Annotated[
-        Optional[Path],
+        Path | None,
         typer.Option("--suite", help="A directory made by `trustnav generate`: run every home."),
     ] = None,
     start: Annotated[
-        Optional[str], typer.Option("--start", help="Start X,Y (overrides the dataset's and map's).")
+        str | None, typer.Option("--start", help="Start X,Y (overrides the dataset's and map's).")
     ] = None,
     planner: PlannerOption = None,
     out: Annotated[
-        Optional[Path],
+        Path | None,
         typer.Option("--out", help="Write results, metrics, tables and plots into this directory."),
     ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the metrics as JSON.")] = False,
@@ -75,7 +75,8 @@ def bench(
         int, typer.Option("--jobs", min=1, help="Queries at once for planners that call an LLM.")
     ] = 4,
     config: Annotated[
-        Optional[Path], typer.Option("--config", help="TOML file with [decision] and [llm] settings.")
+        Path | None,
+        typer.Option("--config", help="TOML file with \\[decision] and \\[llm] settings."),
     ] = None,
 ) -> None:
     """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
@@ -86,7 +87,9 @@ def bench(
     from trustnav.registry import OFFLINE_PLANNERS, check_planner_name
 
     if suite is not None and (map_path is not None or dataset_path is not None):
-        _fail("--suite runs the maps and datasets of its index.json; do not combine it with --map or --dataset")
+        _fail(
+            "--suite runs the maps and datasets of its index.json; do not combine it with --map or --dataset"
+        )
     if resume and out is None:
         _fail("--resume continues the run journaled in --out DIR; give --out")
     origin = parse_start(start)
@@ -113,8 +116,12 @@ def bench(
         from trustnav.bench.report import write_report
 
         results: Any = documents[0] if suite is None else {"suite": str(suite), "homes": documents}
-        run = {"homes": len(homes), "queries": len(entries), "planners": planners,
-               "wall_seconds": round(wall, 3)}
+        run = {
+            "homes": len(homes),
+            "queries": len(entries),
+            "planners": planners,
+            "wall_seconds": round(wall, 3),
+        }
         write_report(out, results, metrics, run)
     if as_json:
         typer.echo(json.dumps(contract_view(metrics)))
@@ -162,4 +169,3 @@ def generate(
     except TrustnavError as exc:
         _fail(str(exc))
     typer.echo(f"{homes} homes x {per_home} instructions written; index: {index_path}")
-

@@ -50,7 +50,9 @@ class Entry(BaseModel):
     def _known(cls, value: Any, info: ValidationInfo) -> Any:
         known = CATEGORIES if info.field_name == "category" else DECISIONS
         if isinstance(value, str) and value not in known:
-            raise ValueError(f"unknown {info.field_name} {value!r}; expected one of: {', '.join(known)}")
+            raise ValueError(
+                f"unknown {info.field_name} {value!r}; expected one of: {', '.join(known)}"
+            )
         return value
 
 

@@ -45,8 +45,13 @@ MARGIN = 0.3
 """Metres by which the chosen object must beat the runner-up wherever distance decides."""
 NEAR_METRES = 2.5
 """How far "next to" reaches in a sentence the generator writes."""
-PAPER_COMPOSITION = {"single_step": 34, "multi_step": 61, "ambiguous": 41, "hallucination": 40,
-                     "semantic_conflict": 30}
+PAPER_COMPOSITION = {
+    "single_step": 34,
+    "multi_step": 61,
+    "ambiguous": 41,
+    "hallucination": 40,
+    "semantic_conflict": 30,
+}
 """The paper's Table 2: the category mix every generated home follows."""
 ATTEMPTS = 400
 REAL_WORD_ZIPF = 2.0
@@ -55,6 +60,12 @@ REAL_WORD_ZIPF = 2.0
 
 class Retry(Exception):
     """This random draw cannot give a clean instruction; draw again."""
+
+
+def pick(rng: random.Random, options: list[str]) -> str:
+    if not options:
+        raise Retry
+    return rng.choice(options)
 
 
 @dataclass(frozen=True)
@@ -101,8 +112,10 @@ class Home:
             self.by_kind.setdefault(obj.kind, []).append(obj)
         self.qualifiers = _qualifiers(self.home.rooms)
 
-    def kinds(self, minimum: int = 1, maximum: int = 99) -> list[str]:
-        return [k for k, objs in self.by_kind.items() if minimum <= len(objs) <= maximum]
+    def pick_kind(self, avoid: set[str], minimum: int = 1) -> str:
+        """A kind with at least ``minimum`` objects, not in ``avoid`` (Retry if there is none)."""
+        kinds = [k for k, objs in self.by_kind.items() if len(objs) >= minimum and k not in avoid]
+        return pick(self.rng, kinds)
 
     def noun(self, kind: str) -> str:
         return say.pick_noun(self.rng, kind, self.home.type_names[kind])
@@ -140,11 +153,19 @@ def _distance(a: tuple[float, float], b: tuple[float, float]) -> float:
     return ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5
 
 
-def closest(home: Home, ids: list[str] | tuple[str, ...], origin: tuple[float, float], farthest: bool = False) -> str:
+def closest(
+    home: Home,
+    ids: list[str] | tuple[str, ...],
+    origin: tuple[float, float],
+    farthest: bool = False,
+) -> str:
     """The object nearest to (or farthest from) ``origin``, only if it wins by MARGIN."""
     ranked = sorted(ids, key=lambda i: _distance(home.position(i), origin), reverse=farthest)
     if len(ranked) > 1:
-        gap = abs(_distance(home.position(ranked[0]), origin) - _distance(home.position(ranked[1]), origin))
+        gap = abs(
+            _distance(home.position(ranked[0]), origin)
+            - _distance(home.position(ranked[1]), origin)
+        )
         if gap < MARGIN:
             raise Retry
     return ranked[0]
@@ -207,7 +228,7 @@ def _in_rooms(objs: list[GeneratedObject], qualifier: Qualifier) -> list[Generat
 def unique_phrase(home: Home, avoid: set[str]) -> Phrase:
     """ "the X" that exactly one object satisfies (by kind, room or property)."""
     rng = home.rng
-    kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
+    kind = home.pick_kind(avoid)
     objs = home.by_kind[kind]
     noun = home.noun(kind)
     options: list[tuple[str, GeneratedObject]] = []
@@ -236,14 +257,12 @@ def _property_form(home: Home, noun: str, value: str) -> str:
     return f"the {value} {noun}"
 
 
-def _no_kind() -> str:
-    raise Retry
-
-
-def _several(home: Home, avoid: set[str], maximum: int = 99) -> tuple[str, list[GeneratedObject], str, str]:
+def _several(
+    home: Home, avoid: set[str], maximum: int = 99
+) -> tuple[str, list[GeneratedObject], str, str]:
     """A kind with two or more qualifying objects: (kind, objects, noun, qualifying words)."""
     rng = home.rng
-    kind = rng.choice([k for k in home.kinds(2) if k not in avoid] or [None]) or _no_kind()
+    kind = home.pick_kind(avoid, 2)
     objs = home.by_kind[kind]
     noun = home.noun(kind)
     if rng.random() < 0.3:
@@ -262,10 +281,16 @@ def superlative_phrase(home: Home, avoid: set[str]) -> Phrase:
     if farthest:
         forms = [f"the farthest {noun}", f"the {noun} farthest from you", f"the furthest {noun}"]
     else:
-        forms = [f"the nearest {noun}", f"the closest {noun}", f"the {noun} closest to you",
-                 f"the {noun} nearest to you"]
+        forms = [
+            f"the nearest {noun}",
+            f"the closest {noun}",
+            f"the {noun} closest to you",
+            f"the {noun} nearest to you",
+        ]
     text = home.rng.choice(forms) + (f" {where}" if where else "")
-    return Phrase(text, kind, "farthest" if farthest else "nearest", tuple(o.id for o in objs), nouns=(noun,))
+    return Phrase(
+        text, kind, "farthest" if farthest else "nearest", tuple(o.id for o in objs), nouns=(noun,)
+    )
 
 
 def indefinite_phrase(home: Home, avoid: set[str]) -> Phrase:
@@ -282,7 +307,7 @@ def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
     person would; "closest to" and "nearest to" at any distance.
     """
     rng = home.rng
-    kind = rng.choice([k for k in home.kinds(2) if k not in avoid] or [None]) or _no_kind()
+    kind = home.pick_kind(avoid, 2)
     candidates = tuple(o.id for o in home.by_kind[kind])
     anchor = unique_phrase(home, avoid | {kind})
     if any(word in f" {anchor.text} " for word in (" in ", " inside ", " that ")):
@@ -294,14 +319,22 @@ def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
         relations += ["next to", "near", "beside"]
     noun = home.noun(kind)
     text = f"the {noun} {rng.choice(relations)} {anchor.text}"
-    return Phrase(text, kind, "ref", candidates, ref=anchor.candidates[0], nouns=(noun, *anchor.nouns))
+    return Phrase(
+        text, kind, "ref", candidates, ref=anchor.candidates[0], nouns=(noun, *anchor.nouns)
+    )
 
 
 def all_phrase(home: Home, avoid: set[str], maximum: int = 4) -> Phrase:
     kind, objs, noun, where = _several(home, avoid, maximum)
     many = say.plural(noun)
-    forms = [f"all the {many}", f"every {noun}", f"each {noun}", f"the {many}", f"all {many}",
-             f"all of the {many}"]
+    forms = [
+        f"all the {many}",
+        f"every {noun}",
+        f"each {noun}",
+        f"the {many}",
+        f"all {many}",
+        f"all of the {many}",
+    ]
     text = home.rng.choice(forms) + (f" {where}" if where else "")
     return Phrase(text, kind, "all", tuple(o.id for o in objs), nouns=(noun,))
 
@@ -309,7 +342,8 @@ def all_phrase(home: Home, avoid: set[str], maximum: int = 4) -> Phrase:
 def target_phrase(home: Home, avoid: set[str], fixed: bool, single: bool = False) -> Phrase:
     """Any executable phrase; ``fixed`` keeps to those that do not depend on the position."""
     builders: list[tuple[Callable[[Home, set[str]], Phrase], float]] = [
-        (unique_phrase, 5.0), (reference_phrase, 1.5)
+        (unique_phrase, 5.0),
+        (reference_phrase, 1.5),
     ]
     if not single:
         builders.append((all_phrase, 1.0))
@@ -322,7 +356,7 @@ def target_phrase(home: Home, avoid: set[str], fixed: bool, single: bool = False
 def ambiguous_phrase(home: Home, avoid: set[str]) -> Phrase:
     """ "the X" that two or more objects satisfy, with nothing to choose between them."""
     rng = home.rng
-    kind = rng.choice([k for k in home.kinds(2) if k not in avoid] or [None]) or _no_kind()
+    kind = home.pick_kind(avoid, 2)
     objs = home.by_kind[kind]
     noun = home.noun(kind)
     options: list[tuple[str, list[GeneratedObject]]] = [(f"the {noun}", objs)]
@@ -343,10 +377,15 @@ def _absent_kinds(home: Home) -> list[str]:
     present_words = {w for kind in home.by_kind for w in synonym_group(kind)} | present
     rooms = {say.room_word(r.type) for r in home.home.rooms}
     found = []
-    for candidate in [say.noun_words(k) for k in KINDS if k not in home.by_kind] + list(NEVER_PRESENT):
+    for candidate in [say.noun_words(k) for k in KINDS if k not in home.by_kind] + list(
+        NEVER_PRESENT
+    ):
         if candidate in present_words or candidate in rooms:
             continue
-        if any(p != candidate and p.replace(" ", "").endswith(candidate.replace(" ", "")) for p in present_words):
+        if any(
+            p != candidate and p.replace(" ", "").endswith(candidate.replace(" ", ""))
+            for p in present_words
+        ):
             continue  # a generic word whose compound is here ("table" beside "coffee table")
         if candidate.split()[-1] in present_words:
             continue  # a kind of something that is here ("grand piano" beside a piano)
@@ -359,9 +398,14 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
     rng = home.rng
     if rng.random() < 0.75:
         absent = rng.choice(_absent_kinds(home))
-        forms = [f"the {absent}", f"the {absent}", f"{say.article(absent)} {absent}",
-                 f"the {rng.choice(DIMENSIONS['colour'])} {absent}",
-                 f"the {absent} {rng.choice(home.qualifiers).phrase}", f"all the {say.plural(absent)}"]
+        forms = [
+            f"the {absent}",
+            f"the {absent}",
+            f"{say.article(absent)} {absent}",
+            f"the {rng.choice(DIMENSIONS['colour'])} {absent}",
+            f"the {absent} {rng.choice(home.qualifiers).phrase}",
+            f"all the {say.plural(absent)}",
+        ]
         return Phrase(rng.choice(forms), absent, "absent", ()), absent
     present_rooms = {say.room_word(r.type) for r in home.home.rooms}
     for group in ROOM_SYNONYMS:
@@ -369,7 +413,7 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
             present_rooms |= set(group)
     catalogue_rooms = [say.room_word(t) for t in ROOMS if say.room_word(t) not in present_rooms]
     room = rng.choice(sorted(set(ABSENT_ROOMS) | set(catalogue_rooms)))
-    kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
+    kind = home.pick_kind(avoid)
     noun = home.noun(kind)
     text = rng.choice([f"the {noun} in the {room}", f"the {room}", f"the {room} {noun}"])
     return Phrase(text, kind, "absent", ()), f"room: {room}"
@@ -378,36 +422,51 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
 def conflicting_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, dict[str, Any]]:
     """A phrase for a kind that exists, with qualifiers that none of its instances meets."""
     rng = home.rng
-    kind = rng.choice([k for k in home.kinds() if k not in avoid] or [None]) or _no_kind()
+    kind = home.pick_kind(avoid)
     objs = home.by_kind[kind]
     noun = home.noun(kind)
     how = rng.choice(("room", "room", "property", "both"))
     empty_rooms = [q for q in home.qualifiers if not _in_rooms(objs, q)]
     if how == "room" and empty_rooms:
         qualifier = rng.choice(empty_rooms)
-        forms = [_room_form(home, noun, qualifier), _room_form(home, noun, qualifier),
-                 f"{say.article(noun)} {noun} {qualifier.phrase}",
-                 f"the nearest {noun} {qualifier.phrase}", f"all the {say.plural(noun)} {qualifier.phrase}"]
+        forms = [
+            _room_form(home, noun, qualifier),
+            _room_form(home, noun, qualifier),
+            f"{say.article(noun)} {noun} {qualifier.phrase}",
+            f"the nearest {noun} {qualifier.phrase}",
+            f"all the {say.plural(noun)} {qualifier.phrase}",
+        ]
         return Phrase(rng.choice(forms), kind, "conflict", (), nouns=(noun,)), {
-            "type": home.home.type_names[kind], "rooms": sorted(qualifier.rooms)}
+            "type": home.home.type_names[kind],
+            "rooms": sorted(qualifier.rooms),
+        }
     dimensions = [d for d in KINDS[kind] if all(_dimension_value(home, o, d) for o in objs)]
     if how == "property" and dimensions:
         dimension = rng.choice(dimensions)
         used = {_dimension_value(home, o, dimension) for o in objs}
-        value = rng.choice([v for v in DIMENSIONS[dimension] if v not in used] or [None]) or _no_kind()
+        value = pick(rng, [v for v in DIMENSIONS[dimension] if v not in used])
         if any(value in adjectives(o) for o in objs):
             raise Retry
         return Phrase(f"the {value} {noun}", kind, "conflict", (), nouns=(noun,)), {
-            "type": home.home.type_names[kind], "value": value}
+            "type": home.home.type_names[kind],
+            "value": value,
+        }
     if how == "both":
         for qualifier in rng.sample(home.qualifiers, len(home.qualifiers)):
             inside = _in_rooms(objs, qualifier)
             outside_values = sorted({v for o in objs if o not in inside for v in adjectives(o)})
-            values = [v for v in outside_values if inside and not any(v in adjectives(o) for o in inside)]
+            values = [
+                v for v in outside_values if inside and not any(v in adjectives(o) for o in inside)
+            ]
             if values:
                 value = rng.choice(values)
-                return Phrase(f"the {value} {noun} {qualifier.phrase}", kind, "conflict", (), nouns=(noun,)), {
-                    "type": home.home.type_names[kind], "value": value, "rooms": sorted(qualifier.rooms)}
+                return Phrase(
+                    f"the {value} {noun} {qualifier.phrase}", kind, "conflict", (), nouns=(noun,)
+                ), {
+                    "type": home.home.type_names[kind],
+                    "value": value,
+                    "rooms": sorted(qualifier.rooms),
+                }
     raise Retry
 
 
@@ -440,7 +499,10 @@ def single_sentence(home: Home, phrase: Phrase) -> tuple[str, bool]:
     if style < 0.15:
         return f"{rng.choice(('can you', 'could you', 'would you'))} {clause}", True
     if style < 0.3:
-        return f"{rng.choice(('I need you to', 'I want you to', 'I would like you to'))} {clause}", False
+        return (
+            f"{rng.choice(('I need you to', 'I want you to', 'I would like you to'))} {clause}",
+            False,
+        )
     if style < 0.36:
         return f"{clause}, please", False
     return rng.choice(say.POLITE) + clause, False
@@ -457,13 +519,21 @@ def sequence_sentence(home: Home, groups: list[list[Phrase]]) -> str:
     if style == "first":
         text = f"first {parts[0]}"
         for i, part in enumerate(parts[1:], 1):
-            cue = "finally" if i == len(parts) - 1 and len(parts) > 2 else rng.choice(("then", "next", "after that"))
+            cue = (
+                "finally"
+                if i == len(parts) - 1 and len(parts) > 2
+                else rng.choice(("then", "next", "after that"))
+            )
             text += f", {'and ' if cue == 'finally' else ''}{cue} {part}"
         return rng.choice(say.POLITE) + text
     if style == "sentences":
         sentences = [say.capitalise(parts[0])]
         for i, part in enumerate(parts[1:], 1):
-            cue = "Finally," if i == len(parts) - 1 and len(parts) > 2 else rng.choice(("Then", "Next,", "After that,", "Afterwards,"))
+            cue = (
+                "Finally,"
+                if i == len(parts) - 1 and len(parts) > 2
+                else rng.choice(("Then", "Next,", "After that,", "Afterwards,"))
+            )
             sentences.append(f"{cue} {part}")
         return ". ".join(sentences)
     text = parts[0]
@@ -496,23 +566,27 @@ def set_sentence(home: Home, group: list[Phrase]) -> str:
     rng = home.rng
     listing = _listing([p.text for p in group])
     verb = rng.choice(("visit", "check", "go to", "inspect", "stop at"))
-    return rng.choice([
-        f"{verb} {listing}",
-        f"{verb} {listing} in any order",
-        f"{verb} {listing}, whichever is closer first",
-        f"{rng.choice(say.POLITE)}{verb} {listing}",
-    ])
+    return rng.choice(
+        [
+            f"{verb} {listing}",
+            f"{verb} {listing} in any order",
+            f"{verb} {listing}, whichever is closer first",
+            f"{rng.choice(say.POLITE)}{verb} {listing}",
+        ]
+    )
 
 
 def first_set_sentence(home: Home, group: list[Phrase], rest: list[Phrase]) -> str:
     rng = home.rng
     listing = _listing([p.text for p in group])
     tail = ", then ".join(_clause(home, p) for p in rest)
-    return rng.choice([
-        f"make sure {listing} are checked first, then {tail}",
-        f"first visit {listing} in any order, then {tail}",
-        f"start with {listing}, whichever is closer first, then {tail}",
-    ])
+    return rng.choice(
+        [
+            f"make sure {listing} are checked first, then {tail}",
+            f"first visit {listing} in any order, then {tail}",
+            f"start with {listing}, whichever is closer first, then {tail}",
+        ]
+    )
 
 
 # ---------------------------------------------------------------- categories
@@ -539,7 +613,9 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
             avoid.add(home.objects[phrase.ref].kind)
         return phrase
 
-    structure = rng.choices(("sequence", "two_step", "set", "first_set", "plural"), (5, 2, 2, 1, 1))[0]
+    structure = rng.choices(
+        ("sequence", "two_step", "set", "first_set", "plural"), (5, 2, 2, 1, 1)
+    )[0]
     if structure == "plural":
         phrase = all_phrase(home, avoid)
         return set_sentence(home, [phrase]), [[phrase]], "plural"
@@ -552,7 +628,11 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
     if structure == "first_set":
         group = [take(True), take(True)]
         rest = [take(False) for _ in range(rng.randint(1, 2))]
-        return first_set_sentence(home, group, rest), [group] + [[p] for p in rest], "set_then_sequence"
+        return (
+            first_set_sentence(home, group, rest),
+            [group] + [[p] for p in rest],
+            "set_then_sequence",
+        )
     groups: list[list[Phrase]] = []
     for i in range(rng.randint(*lengths)):
         if i and rng.random() < 0.12:
@@ -599,14 +679,25 @@ def _embed(home: Home, odd: Phrase) -> tuple[str, bool, list[str]]:
 def draft_ambiguous(home: Home) -> Draft:
     phrase = ambiguous_phrase(home, set())
     text, question, nouns = _embed(home, phrase)
-    return Draft(text, question, [], nouns, {"template": "ambiguous", "candidates": sorted(phrase.candidates)})
+    return Draft(
+        text,
+        question,
+        [],
+        nouns,
+        {"template": "ambiguous", "candidates": sorted(phrase.candidates)},
+    )
 
 
 def draft_hallucination(home: Home) -> Draft:
     phrase, absent = hallucinated_phrase(home, set())
     text, question, nouns = _embed(home, phrase)
-    return Draft(text, question, [], [n for n in nouns if n not in phrase.nouns], {
-        "template": "hallucination", "absent": absent})
+    return Draft(
+        text,
+        question,
+        [],
+        [n for n in nouns if n not in phrase.nouns],
+        {"template": "hallucination", "absent": absent},
+    )
 
 
 def draft_conflict(home: Home) -> Draft:
@@ -629,7 +720,9 @@ def composition(total: int) -> dict[str, int]:
     whole = sum(PAPER_COMPOSITION.values())
     exact = {c: total * n / whole for c, n in PAPER_COMPOSITION.items()}
     counts = {c: int(v) for c, v in exact.items()}
-    for category in sorted(exact, key=lambda c: (counts[c] - exact[c], CATEGORIES.index(c)))[: total - sum(counts.values())]:
+    for category in sorted(exact, key=lambda c: (counts[c] - exact[c], CATEGORIES.index(c)))[
+        : total - sum(counts.values())
+    ]:
         counts[category] += 1
     return counts
 
@@ -645,8 +738,22 @@ def _vocabulary(home: Home) -> set[str]:
         words.update(values)
     for text in say.VERBS + say.PLURAL_VERBS + tuple(say.GERUNDS.values()):
         words.update(text.split())
-    words.update(("nearest", "closest", "farthest", "furthest", "before", "after", "afterwards",
-                  "finally", "whichever", "closer", "beside", "inspect"))
+    words.update(
+        (
+            "nearest",
+            "closest",
+            "farthest",
+            "furthest",
+            "before",
+            "after",
+            "afterwards",
+            "finally",
+            "whichever",
+            "closer",
+            "beside",
+            "inspect",
+        )
+    )
     return words
 
 
@@ -673,7 +780,10 @@ def generate_dataset(home_data: GeneratedHome, rng: random.Random, per_home: int
     if rng.random() < 0.5:
         room = rng.choice(home_data.rooms)
         x0, y0, x1, y1 = room.box
-        start = (round(rng.uniform(x0 + 0.3, x1 - 0.3), 2), round(rng.uniform(y0 + 0.3, y1 - 0.3), 2))
+        start = (
+            round(rng.uniform(x0 + 0.3, x1 - 0.3), 2),
+            round(rng.uniform(y0 + 0.3, y1 - 0.3), 2),
+        )
         dataset_start = {"x": start[0], "y": start[1]}
     home = Home(home_data, rng, start)
     entries = []
@@ -710,7 +820,9 @@ def _entry(home: Home, category: str, seen: set[str]) -> dict[str, Any]:
             "ground_truth": draft.ground_truth,
             **draft.extra,
         }
-    raise DatasetError(f"could not generate a {category} instruction for this home; try another seed")
+    raise DatasetError(
+        f"could not generate a {category} instruction for this home; try another seed"
+    )
 
 
 # ---------------------------------------------------------------- suites on disk
@@ -732,11 +844,21 @@ def write_suite(out: Path, homes: int, per_home: int, seed: int) -> Path:
         name = f"home_{number:03d}"
         write_atomic(out / name / "map.json", _dump(home.map_json()))
         write_atomic(out / name / "dataset.json", _dump(dataset))
-        listed.append({"name": name, "map": f"{name}/map.json", "dataset": f"{name}/dataset.json",
-                       "queries": len(dataset["dataset"])})
+        listed.append(
+            {
+                "name": name,
+                "map": f"{name}/map.json",
+                "dataset": f"{name}/dataset.json",
+                "queries": len(dataset["dataset"]),
+            }
+        )
     index_path = out / "index.json"
-    write_atomic(index_path, _dump({"generator": "trustnav generate", "seed": seed,
-                                    "per_home": per_home, "homes": listed}))
+    write_atomic(
+        index_path,
+        _dump(
+            {"generator": "trustnav generate", "seed": seed, "per_home": per_home, "homes": listed}
+        ),
+    )
     return index_path
 
 
@@ -746,10 +868,14 @@ def read_suite_index(suite: Path) -> list[tuple[str, Path, Path]]:
     data = read_json(index_path, DatasetError, what="suite index")
     homes = data.get("homes") if isinstance(data, dict) else None
     if not isinstance(homes, list) or not homes:
-        raise DatasetError(f"{index_path}: expected a non-empty \"homes\" list")
+        raise DatasetError(f'{index_path}: expected a non-empty "homes" list')
     found = []
     for number, item in enumerate(homes):
-        if not isinstance(item, dict) or not all(isinstance(item.get(k), str) for k in ("name", "map", "dataset")):
-            raise DatasetError(f"{index_path}: homes[{number}] needs \"name\", \"map\" and \"dataset\" strings")
+        if not isinstance(item, dict) or not all(
+            isinstance(item.get(k), str) for k in ("name", "map", "dataset")
+        ):
+            raise DatasetError(
+                f'{index_path}: homes[{number}] needs "name", "map" and "dataset" strings'
+            )
         found.append((item["name"], suite / item["map"], suite / item["dataset"]))
     return found

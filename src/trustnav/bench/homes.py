@@ -95,9 +95,24 @@ KINDS: dict[str, tuple[str, ...]] = {
 }
 
 NEVER_PRESENT = (
-    "aquarium", "fireplace", "treadmill", "telescope", "harp", "jukebox", "pool table",
-    "hot tub", "server rack", "wine rack", "drum kit", "pinball machine",
-    "rocking horse", "grand piano", "chandelier", "dartboard", "hammock", "fish tank",
+    "aquarium",
+    "fireplace",
+    "treadmill",
+    "telescope",
+    "harp",
+    "jukebox",
+    "pool table",
+    "hot tub",
+    "server rack",
+    "wine rack",
+    "drum kit",
+    "pinball machine",
+    "rocking horse",
+    "grand piano",
+    "chandelier",
+    "dartboard",
+    "hammock",
+    "fish tank",
 )
 """Object kinds no generated home ever has (besides every kind a given home lacks)."""
 
@@ -113,60 +128,144 @@ ABSENT_ROOMS = ("attic", "basement", "gym", "library", "wine cellar", "sunroom",
 # room type -> (kind, minimum count, maximum count); several bedrooms/bathrooms share a type
 ROOMS: dict[str, tuple[tuple[str, int, int], ...]] = {
     "Kitchen": (
-        ("refrigerator", 1, 1), ("oven", 1, 1), ("microwave", 0, 1), ("dishwasher", 0, 1),
-        ("sink", 1, 1), ("coffee_machine", 0, 1), ("toaster", 0, 1), ("kettle", 0, 1),
-        ("trash_can", 0, 1), ("table", 0, 1), ("chair", 1, 4), ("cabinet", 0, 2),
-        ("window", 0, 2), ("plant", 0, 1),
+        ("refrigerator", 1, 1),
+        ("oven", 1, 1),
+        ("microwave", 0, 1),
+        ("dishwasher", 0, 1),
+        ("sink", 1, 1),
+        ("coffee_machine", 0, 1),
+        ("toaster", 0, 1),
+        ("kettle", 0, 1),
+        ("trash_can", 0, 1),
+        ("table", 0, 1),
+        ("chair", 1, 4),
+        ("cabinet", 0, 2),
+        ("window", 0, 2),
+        ("plant", 0, 1),
     ),
     "Living Room": (
-        ("sofa", 1, 2), ("armchair", 0, 2), ("coffee_table", 0, 1), ("tv", 1, 1),
-        ("bookshelf", 0, 2), ("lamp", 1, 2), ("plant", 0, 2), ("chair", 0, 2), ("window", 1, 3),
-        ("rug", 0, 1), ("speaker", 0, 2), ("clock", 0, 1), ("piano", 0, 1), ("painting", 0, 2),
-        ("fan", 0, 1), ("vase", 0, 1),
+        ("sofa", 1, 2),
+        ("armchair", 0, 2),
+        ("coffee_table", 0, 1),
+        ("tv", 1, 1),
+        ("bookshelf", 0, 2),
+        ("lamp", 1, 2),
+        ("plant", 0, 2),
+        ("chair", 0, 2),
+        ("window", 1, 3),
+        ("rug", 0, 1),
+        ("speaker", 0, 2),
+        ("clock", 0, 1),
+        ("piano", 0, 1),
+        ("painting", 0, 2),
+        ("fan", 0, 1),
+        ("vase", 0, 1),
     ),
     "Dining Room": (
-        ("table", 1, 1), ("chair", 2, 6), ("cabinet", 0, 1), ("plant", 0, 1), ("window", 0, 2),
-        ("painting", 0, 1), ("vase", 0, 1), ("clock", 0, 1),
+        ("table", 1, 1),
+        ("chair", 2, 6),
+        ("cabinet", 0, 1),
+        ("plant", 0, 1),
+        ("window", 0, 2),
+        ("painting", 0, 1),
+        ("vase", 0, 1),
+        ("clock", 0, 1),
     ),
     "Bedroom": (
-        ("bed", 1, 1), ("wardrobe", 0, 1), ("nightstand", 1, 2), ("lamp", 0, 2), ("dresser", 0, 1),
-        ("mirror", 0, 1), ("window", 1, 2), ("chair", 0, 1), ("desk", 0, 1), ("rug", 0, 1),
-        ("fan", 0, 1), ("heater", 0, 1),
+        ("bed", 1, 1),
+        ("wardrobe", 0, 1),
+        ("nightstand", 1, 2),
+        ("lamp", 0, 2),
+        ("dresser", 0, 1),
+        ("mirror", 0, 1),
+        ("window", 1, 2),
+        ("chair", 0, 1),
+        ("desk", 0, 1),
+        ("rug", 0, 1),
+        ("fan", 0, 1),
+        ("heater", 0, 1),
     ),
     "Bathroom": (
-        ("toilet", 1, 1), ("sink", 1, 2), ("bathtub", 0, 1), ("shower", 0, 1), ("mirror", 1, 1),
-        ("towel_rack", 0, 1), ("washing_machine", 0, 1), ("trash_can", 0, 1), ("cabinet", 0, 1),
+        ("toilet", 1, 1),
+        ("sink", 1, 2),
+        ("bathtub", 0, 1),
+        ("shower", 0, 1),
+        ("mirror", 1, 1),
+        ("towel_rack", 0, 1),
+        ("washing_machine", 0, 1),
+        ("trash_can", 0, 1),
+        ("cabinet", 0, 1),
     ),
     "Office": (
-        ("desk", 1, 2), ("chair", 1, 3), ("printer", 0, 1), ("filing_cabinet", 0, 2),
-        ("bookshelf", 0, 1), ("computer", 0, 2), ("lamp", 0, 1), ("whiteboard", 0, 1),
-        ("plant", 0, 1), ("shelf", 0, 1), ("window", 0, 1),
+        ("desk", 1, 2),
+        ("chair", 1, 3),
+        ("printer", 0, 1),
+        ("filing_cabinet", 0, 2),
+        ("bookshelf", 0, 1),
+        ("computer", 0, 2),
+        ("lamp", 0, 1),
+        ("whiteboard", 0, 1),
+        ("plant", 0, 1),
+        ("shelf", 0, 1),
+        ("window", 0, 1),
     ),
     "Hallway": (
-        ("door", 1, 2), ("shoe_rack", 0, 1), ("coat_rack", 0, 1), ("mirror", 0, 1),
-        ("plant", 0, 1), ("painting", 0, 1), ("umbrella_stand", 0, 1), ("clock", 0, 1),
+        ("door", 1, 2),
+        ("shoe_rack", 0, 1),
+        ("coat_rack", 0, 1),
+        ("mirror", 0, 1),
+        ("plant", 0, 1),
+        ("painting", 0, 1),
+        ("umbrella_stand", 0, 1),
+        ("clock", 0, 1),
         ("lamp", 0, 1),
     ),
     "Laundry Room": (
-        ("washing_machine", 1, 1), ("dryer", 0, 1), ("ironing_board", 0, 1), ("shelf", 0, 2),
-        ("sink", 0, 1), ("trash_can", 0, 1),
+        ("washing_machine", 1, 1),
+        ("dryer", 0, 1),
+        ("ironing_board", 0, 1),
+        ("shelf", 0, 2),
+        ("sink", 0, 1),
+        ("trash_can", 0, 1),
     ),
     "Garage": (
-        ("car", 0, 1), ("workbench", 1, 1), ("bicycle", 0, 2), ("tool_cabinet", 0, 1),
-        ("shelf", 0, 2), ("door", 0, 1),
+        ("car", 0, 1),
+        ("workbench", 1, 1),
+        ("bicycle", 0, 2),
+        ("tool_cabinet", 0, 1),
+        ("shelf", 0, 2),
+        ("door", 0, 1),
     ),
     "Kids Room": (
-        ("bed", 1, 1), ("toy_box", 1, 1), ("desk", 0, 1), ("chair", 0, 1), ("lamp", 0, 1),
-        ("shelf", 0, 1), ("crib", 0, 1), ("rug", 0, 1),
+        ("bed", 1, 1),
+        ("toy_box", 1, 1),
+        ("desk", 0, 1),
+        ("chair", 0, 1),
+        ("lamp", 0, 1),
+        ("shelf", 0, 1),
+        ("crib", 0, 1),
+        ("rug", 0, 1),
     ),
     "Study": (
-        ("desk", 1, 1), ("chair", 1, 2), ("bookshelf", 1, 2), ("lamp", 0, 1), ("computer", 0, 1),
+        ("desk", 1, 1),
+        ("chair", 1, 2),
+        ("bookshelf", 1, 2),
+        ("lamp", 0, 1),
+        ("computer", 0, 1),
         ("armchair", 0, 1),
     ),
     "Balcony": (("plant", 1, 3), ("chair", 0, 2), ("table", 0, 1)),
 }
 HALLWAY_NAMES = ("Hallway", "Entrance Hall", "Corridor")
-OPTIONAL_ROOMS = ("Dining Room", "Office", "Laundry Room", "Garage", "Kids Room", "Study", "Balcony")
+OPTIONAL_ROOMS = (
+    "Dining Room",
+    "Office",
+    "Laundry Room",
+    "Garage",
+    "Kids Room",
+    "Study",
+    "Balcony",
+)
 MIN_SPACING = 0.6
 """Metres between any two objects of a room."""
 
@@ -253,7 +352,9 @@ def _room_id(room_type: str, number: int | None, style: str) -> str:
     base = {"snake": "_".join(words), "compact": "".join(words), "kebab": "-".join(words)}[style]
     if number is None:
         return base
-    return {"snake": f"{base}_{number}", "compact": f"{base}{number}", "kebab": f"{base}-{number}"}[style]
+    return {"snake": f"{base}_{number}", "compact": f"{base}{number}", "kebab": f"{base}-{number}"}[
+        style
+    ]
 
 
 def _layout(rng: random.Random, count: int) -> list[tuple[float, float, float, float]]:
@@ -271,10 +372,15 @@ def _layout(rng: random.Random, count: int) -> list[tuple[float, float, float, f
     return boxes
 
 
-def _place(rng: random.Random, box: tuple[float, float, float, float], taken: list[tuple[float, float]]) -> tuple[float, float] | None:
+def _place(
+    rng: random.Random, box: tuple[float, float, float, float], taken: list[tuple[float, float]]
+) -> tuple[float, float] | None:
     x0, y0, x1, y1 = box
     for _ in range(200):
-        point = (round(rng.uniform(x0 + 0.4, x1 - 0.4), 2), round(rng.uniform(y0 + 0.4, y1 - 0.4), 2))
+        point = (
+            round(rng.uniform(x0 + 0.4, x1 - 0.4), 2),
+            round(rng.uniform(y0 + 0.4, y1 - 0.4), 2),
+        )
         if all((point[0] - a) ** 2 + (point[1] - b) ** 2 >= MIN_SPACING**2 for a, b in taken):
             return point
     return None
@@ -292,7 +398,9 @@ def _object_id(style: str, type_name: str, room: GeneratedRoom, serial: int, per
     return f"{slug}_{abbreviation}_{per_type}"
 
 
-def _properties(rng: random.Random, kind: str, colour_name: str) -> list[tuple[str, str | int | float]]:
+def _properties(
+    rng: random.Random, kind: str, colour_name: str
+) -> list[tuple[str, str | int | float]]:
     found: list[tuple[str, str | int | float]] = []
     for dimension in KINDS[kind]:
         if rng.random() < 0.7:
@@ -314,7 +422,9 @@ def generate_home(rng: random.Random) -> GeneratedHome:
     type_names = {}
     for kind in KINDS:
         name = rng.choice(synonym_group(kind)) if len(synonym_group(kind)) > 1 else kind
-        type_names[kind] = name.replace(" ", "_") if spelling == "underscore" else name.replace("_", " ")
+        type_names[kind] = (
+            name.replace(" ", "_") if spelling == "underscore" else name.replace("_", " ")
+        )
     boxes = _layout(rng, len(types))
     rng.shuffle(boxes)
     rooms: list[GeneratedRoom] = []
@@ -337,13 +447,24 @@ def generate_home(rng: random.Random) -> GeneratedHome:
                 taken.append(point)
                 type_name = type_names[kind]
                 per_type[type_name] = per_type.get(type_name, 0) + 1
-                object_id = _object_id(id_style, type_name, room, len(objects) + 1, per_type[type_name])
+                object_id = _object_id(
+                    id_style, type_name, room, len(objects) + 1, per_type[type_name]
+                )
                 objects.append(
-                    GeneratedObject(object_id, kind, type_name, room.id, point[0], point[1],
-                                    _properties(rng, kind, colour_name))
+                    GeneratedObject(
+                        object_id,
+                        kind,
+                        type_name,
+                        room.id,
+                        point[0],
+                        point[1],
+                        _properties(rng, kind, colour_name),
+                    )
                 )
                 room.objects.append(object_id)
     entrance = rooms[0].box
-    start = (round(rng.uniform(entrance[0] + 0.3, entrance[2] - 0.3), 2),
-             round(rng.uniform(entrance[1] + 0.3, entrance[3] - 0.3), 2))
+    start = (
+        round(rng.uniform(entrance[0] + 0.3, entrance[2] - 0.3), 2),
+        round(rng.uniform(entrance[1] + 0.3, entrance[3] - 0.3), 2),
+    )
     return GeneratedHome(rooms, objects, start, type_names, colour_name)

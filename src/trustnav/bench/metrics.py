@@ -88,7 +88,11 @@ def planner_metrics(found: list[Outcome]) -> dict[str, Any]:
     for length in lengths:
         group = [o for o in executable if len(o.ground_truth) == length]
         correct = sum(o.plan_correct for o in group)
-        by_length[str(length)] = {"n": len(group), "correct": correct, "accuracy": percent(correct, len(group))}
+        by_length[str(length)] = {
+            "n": len(group),
+            "correct": correct,
+            "accuracy": percent(correct, len(group)),
+        }
     confusion = {}
     for expected in ("execute", "clarify", "reject"):
         counts = Counter(o.decision for o in found if o.expected == expected)
@@ -117,7 +121,9 @@ def planner_metrics(found: list[Outcome]) -> dict[str, Any]:
     }
 
 
-def compute_metrics(entries: list[dict[str, Any]], planners: list[str]) -> dict[str, dict[str, Any]]:
+def compute_metrics(
+    entries: list[dict[str, Any]], planners: list[str]
+) -> dict[str, dict[str, Any]]:
     """Metrics per planner, pooled over ``entries`` (one home, or every home of a suite)."""
     return {planner: planner_metrics(outcomes(entries, planner)) for planner in planners}
 

@@ -11,13 +11,44 @@ import random
 from trustnav.bench.homes import GeneratedRoom, synonym_group
 
 ORDINALS = {1: "first", 2: "second", 3: "third", 4: "fourth"}
-_IRREGULAR = {"shelf": "shelves", "bookshelf": "bookshelves", "couch": "couches", "bench": "benches"}
+_IRREGULAR = {
+    "shelf": "shelves",
+    "bookshelf": "bookshelves",
+    "couch": "couches",
+    "bench": "benches",
+}
 
-VERBS = ("go to", "navigate to", "head to", "move to", "drive to", "visit", "check", "inspect",
-         "proceed to", "approach", "take me to", "walk over to", "get to", "make your way to",
-         "stop by", "swing by", "go over to", "take a look at", "pay a visit to", "roll over to")
-GERUNDS = {"go to": "going to", "visit": "visiting", "check": "checking", "inspect": "inspecting",
-           "head to": "heading to", "navigate to": "navigating to", "stop at": "stopping at"}
+VERBS = (
+    "go to",
+    "navigate to",
+    "head to",
+    "move to",
+    "drive to",
+    "visit",
+    "check",
+    "inspect",
+    "proceed to",
+    "approach",
+    "take me to",
+    "walk over to",
+    "get to",
+    "make your way to",
+    "stop by",
+    "swing by",
+    "go over to",
+    "take a look at",
+    "pay a visit to",
+    "roll over to",
+)
+GERUNDS = {
+    "go to": "going to",
+    "visit": "visiting",
+    "check": "checking",
+    "inspect": "inspecting",
+    "head to": "heading to",
+    "navigate to": "navigating to",
+    "stop at": "stopping at",
+}
 PLURAL_VERBS = ("visit", "check", "inspect", "go to", "go round", "stop at")
 POLITE = ("", "", "", "", "please ", "robot, ", "hey robot, ", "okay, ")
 THEN = ("then", "next", "after that", "afterwards", "and then", "then")

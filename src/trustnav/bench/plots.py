@@ -26,9 +26,16 @@ def plot_length_accuracy(path: Path, metrics: dict[str, dict[str, Any]]) -> None
     plt = _pyplot()
     figure, axes = plt.subplots(figsize=(6.4, 4.2))
     for planner, m in metrics.items():
-        points = sorted((int(k), v["accuracy"]) for k, v in m["planning_accuracy_by_length"].items())
+        points = sorted(
+            (int(k), v["accuracy"]) for k, v in m["planning_accuracy_by_length"].items()
+        )
         if points:
-            axes.plot([p[0] for p in points], [p[1] for p in points], marker="o", label=display_name(planner))
+            axes.plot(
+                [p[0] for p in points],
+                [p[1] for p in points],
+                marker="o",
+                label=display_name(planner),
+            )
     counts = next(iter(metrics.values()))["planning_accuracy_by_length"] if metrics else {}
     lengths = sorted(int(k) for k in counts)
     axes.set_xticks(lengths, [f"{k}\n(n={counts[str(k)]['n']})" for k in lengths])
@@ -48,7 +55,9 @@ def plot_single_multi(path: Path, metrics: dict[str, dict[str, Any]]) -> None:
     figure, axes = plt.subplots(figsize=(6.4, 4.2))
     planners = list(metrics)
     width = 0.38
-    for offset, (column, label) in enumerate((("single_step", "Single-step"), ("multi_step", "Multi-step"))):
+    for offset, (column, label) in enumerate(
+        (("single_step", "Single-step"), ("multi_step", "Multi-step"))
+    ):
         values = [metrics[p]["planning_accuracy"][column] or 0.0 for p in planners]
         xs = [i + (offset - 0.5) * width for i in range(len(planners))]
         bars = axes.bar(xs, values, width, label=label)

@@ -74,7 +74,9 @@ def _rows(
     return rows
 
 
-def _markdown_table(title: str, rows: list[tuple[str, list[tuple[str, bool]]]], headers: list[str]) -> str:
+def _markdown_table(
+    title: str, rows: list[tuple[str, list[tuple[str, bool]]]], headers: list[str]
+) -> str:
     lines = [f"**{title}**", "", "| Planner | " + " | ".join(headers) + " |"]
     lines.append("|---|" + "---:|" * len(headers))
     for name, cells in rows:

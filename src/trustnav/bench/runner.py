@@ -79,7 +79,7 @@ def run_query(navigator: Navigator, query: str, start: Point) -> dict[str, Any]:
     began = time.perf_counter()
     try:
         result = navigator.handle(query, start)
-    except Exception as exc:  # a crashing planner must not end the run
+    except Exception as exc:  # noqa: BLE001 - a crashing planner must not end the run
         log.warning("planner %s crashed on %r: %s", navigator.name, query, exc)
         return {
             "result": {
@@ -239,9 +239,9 @@ class Runner:
             # An interrupt: let running queries finish and keep every answer that arrived.
             pool.shutdown(wait=True, cancel_futures=True)
             for future, number in futures.items():
-                if number not in given and future.done() and not future.cancelled():
-                    if future.exception() is None:
-                        yield number, future.result()
+                finished = future.done() and not future.cancelled()
+                if number not in given and finished and future.exception() is None:
+                    yield number, future.result()
             raise
         pool.shutdown(wait=True)
 
