@@ -265,11 +265,23 @@ def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp
             assert drawn == pytest.approx(ambiguity, abs=0.01)
             page.screenshot(path=str(shots / "serve-clarify.png"), full_page=True)
             chosen = buttons.last.get_attribute("data-id")
+            other = buttons.first.get_attribute("data-id")
             buttons.last.click()
             page.wait_for_selector("#decision.execute")
             assert page.get_attribute("#route .stop", "data-id") == chosen
+
+            # Clicking the plan moves the robot; "the nearest chair" is then measured from there.
+            for chair in (other, chosen):
+                box = page.locator(f'#objects .object[data-id="{chair}"] circle').bounding_box()
+                assert box is not None
+                page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+                page.fill("#instruction", "Go to the nearest chair")
+                page.click("#send")
+                page.wait_for_selector("#decision.execute")
+                assert page.get_attribute("#route .stop", "data-id") == chair
+            page.screenshot(path=str(shots / "serve-moved-start.png"), full_page=True)
             assert errors == []
         finally:
             browser.close()
-    for name in ("serve-execute.png", "serve-clarify.png"):
+    for name in ("serve-execute.png", "serve-clarify.png", "serve-moved-start.png"):
         assert (shots / name).read_bytes().startswith(b"\x89PNG")

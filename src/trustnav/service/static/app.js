@@ -138,11 +138,11 @@ function drawMap() {
     const details = (o.properties || []).map((p) => `${p.name}: ${p.value}`).join(", ");
     svg("title", {}, group).textContent = details ? `${o.id} (${details})` : o.id;
   }
-  svg("g", { id: "route" }, floor);
   const [rx, ry] = state.toPixels(state.start.x, state.start.y);
   const robot = svg("g", { id: "robot" }, floor);
   svg("circle", { class: "robot", cx: rx, cy: ry, r: 9 }, robot);
   svg("text", { class: "robot-label", x: rx + 11, y: ry - 9 }, robot).textContent = "robot";
+  svg("g", { id: "route" }, floor); // last, so a stop is never hidden under the robot
   $("start-text").textContent = `Start: (${state.start.x.toFixed(2)}, ${state.start.y.toFixed(2)})`;
 }
 
