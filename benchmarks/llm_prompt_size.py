@@ -59,12 +59,13 @@ INSTRUCTIONS = (
     "Go to the piano",
     "Go to the refrigerator in the bedroom",
 )
-CLUTTER = (
-    "cup mug book magazine toy ball teddy_bear box basket pillow cushion blanket towel shoe "
-    "remote_control phone_charger candle vase picture_frame clock speaker keyboard mouse "
-    "backpack umbrella bottle jar bowl plate kettle toaster blender cutting_board laundry_basket "
-    "iron broom bucket fan heater"
-).split()
+_CLUTTER_WORDS = """
+cup mug book magazine toy ball teddy_bear box basket pillow cushion blanket towel shoe
+remote_control phone_charger candle vase picture_frame clock speaker keyboard mouse backpack
+umbrella bottle jar bowl plate kettle toaster blender cutting_board laundry_basket iron broom
+bucket fan heater
+"""
+CLUTTER = tuple(_CLUTTER_WORDS.split())
 COLORS = ("red", "blue", "green", "white", "black", "grey", "yellow", "brown", "pink")
 MATERIALS = ("plastic", "wood", "metal", "glass", "fabric", "ceramic", "paper")
 
@@ -147,7 +148,11 @@ class ScriptedModel:
         self.requests.append(self.count(request_text(messages, info)))
         prompt = str(messages[0].parts[-1].content)  # type: ignore[union-attr]
         instruction = next(
-            (line.split(": ", 1)[1] for line in prompt.splitlines() if line.startswith("Instruction")),
+            (
+                line.split(": ", 1)[1]
+                for line in prompt.splitlines()
+                if line.startswith("Instruction")
+            ),
             prompt,
         )
         assessment = self.assessor.assess(instruction, self.index.start or Point(0, 0))
@@ -168,10 +173,14 @@ class ScriptedModel:
             if calls:
                 return ModelResponse(parts=calls)
         decision, _ = decide(assessment.scores, TrustnavConfig().decision)
-        plan = list(assessment.grounding.plan) if assessment.grounding and decision == "execute" else []
+        plan = (
+            list(assessment.grounding.plan)
+            if assessment.grounding and decision == "execute"
+            else []
+        )
         return answer({"decision": decision, "plan": plan, "answer": "done"})
 
-    def tool_calls(self, step: int, assessment) -> list[ToolCallPart]:  # noqa: ANN001
+    def tool_calls(self, step: int, assessment) -> list[ToolCallPart]:
         mentions = assessment.grounding.parsed.mentions if assessment.grounding else ()
         kinds = [" ".join(m.head) for m in mentions if m.head]
         if step == 1:
@@ -246,7 +255,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[59, 250, 500, 1000, 2000])
     parser.add_argument("--planners", nargs="+", default=list(PLANNERS), choices=PLANNERS)
-    parser.add_argument("--base-url", help="a real OpenAI-compatible endpoint instead of the script")
+    parser.add_argument(
+        "--base-url", help="a real OpenAI-compatible endpoint instead of the script"
+    )
     parser.add_argument("--model", default="gemma-3-270m")
     parser.add_argument("--output-mode", default="native")
     measure(parser.parse_args())

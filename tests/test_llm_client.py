@@ -183,7 +183,7 @@ class ScriptedServer:
         server = self
 
         class Handler(BaseHTTPRequestHandler):
-            def do_POST(self) -> None:  # noqa: N802 - the http.server API
+            def do_POST(self) -> None:
                 length = int(self.headers.get("content-length", 0))
                 server.requests.append(json.loads(self.rfile.read(length)))
                 step = server.steps[min(len(server.requests), len(server.steps)) - 1]
@@ -305,7 +305,9 @@ def test_the_offline_plan_command_never_imports_an_llm_client() -> None:
         "assert result.exit_code == 0, result.output\n"
         "print(sorted(m for m in sys.modules if m.split('.')[0] in {'pydantic_ai', 'openai'}))\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "[]"
 
@@ -335,7 +337,7 @@ def test_a_dropped_client_stops_its_event_loop_thread() -> None:
     model, _ = replying('{"value": 7}')
     client = LlmClient(model, LlmConfig())
     client.run(TASK, "seven?")
-    loop = client._loop  # noqa: SLF001 - what is observed is the client's own loop
+    loop = client._loop
     assert loop.is_running()
     del client
     gc.collect()

@@ -18,6 +18,7 @@ from trustnav.llm.assembly import hybrid, ra_sgf_llm
 from trustnav.llm.client import LlmClient
 from trustnav.map.index import MapIndex
 from trustnav.map.model import SemanticMap
+from trustnav.pipeline import Pipeline
 from trustnav.registry import build_navigator
 
 START = Point(0.2, 4.0)
@@ -42,7 +43,7 @@ def broken(messages: list[ModelMessage], info: AgentInfo) -> ModelResponse:
     return ModelResponse(parts=[TextPart("no idea")])
 
 
-def hybrid_with(model: FunctionModel, index: MapIndex):  # noqa: ANN201 - a Pipeline
+def hybrid_with(model: FunctionModel, index: MapIndex) -> Pipeline:
     return hybrid(index, LlmClient(model, LlmConfig()), TrustnavConfig())
 
 

@@ -46,7 +46,9 @@ def _risk(flags: list[str], failed: bool) -> RiskReport:
 def verified_result(out: PlanOutput, index: MapIndex, usage: Usage) -> PlanResult:
     """The LLM's answer as a result, with an executed plan checked against the map."""
     if out.decision != "execute":
-        return PlanResult(decision=out.decision, answer=out.answer, risk=_risk([], False), usage=usage)
+        return PlanResult(
+            decision=out.decision, answer=out.answer, risk=_risk([], False), usage=usage
+        )
     problem = plan_problem(out.plan, index)
     if problem:
         return PlanResult(
@@ -56,7 +58,11 @@ def verified_result(out: PlanOutput, index: MapIndex, usage: Usage) -> PlanResul
             usage=usage,
         )
     return PlanResult(
-        decision="execute", plan=list(out.plan), answer=out.answer, risk=_risk([], False), usage=usage
+        decision="execute",
+        plan=list(out.plan),
+        answer=out.answer,
+        risk=_risk([], False),
+        usage=usage,
     )
 
 

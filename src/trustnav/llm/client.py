@@ -120,7 +120,9 @@ class LlmClient:
             timeout=settings.timeout_seconds,
             max_retries=settings.max_retries,
         )
-        model = OpenAIChatModel(settings.model, provider=OpenAIProvider(openai_client=openai_client))
+        model = OpenAIChatModel(
+            settings.model, provider=OpenAIProvider(openai_client=openai_client)
+        )
         cache = None
         if settings.use_cache:
             cache = ResponseCache(settings.cache_dir or default_cache_dir())
@@ -143,9 +145,7 @@ class LlmClient:
             )
         return LlmReply(output, usage)
 
-    async def _run(
-        self, task: LlmTask[OutputT], prompt: str, deps: Any
-    ) -> tuple[OutputT, Usage]:
+    async def _run(self, task: LlmTask[OutputT], prompt: str, deps: Any) -> tuple[OutputT, Usage]:
         if self._semaphore is None:
             self._semaphore = asyncio.Semaphore(self.settings.concurrency)
         run_usage = RunUsage()

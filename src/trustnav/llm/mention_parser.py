@@ -74,9 +74,7 @@ class HybridRiskAssessor:
             return None, "the LLM found no target in the instruction", reply.usage
         return reply.output, "", reply.usage
 
-    def assess(
-        self, instruction: str, start: Point, answers: Sequence[str] = ()
-    ) -> RiskAssessment:
+    def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment:
         if len(instruction) > MAX_INSTRUCTION_CHARS:
             return self.grounding.assess(instruction, start, answers)  # refused, at no cost
         parsed, problem, usage = self.parse(instruction)

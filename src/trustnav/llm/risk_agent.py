@@ -103,9 +103,7 @@ class LlmRiskAssessor:
             output_type=RiskOutput,
         )
 
-    def assess(
-        self, instruction: str, start: Point, answers: Sequence[str] = ()
-    ) -> RiskAssessment:
+    def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment:
         if len(instruction) > MAX_INSTRUCTION_CHARS:
             return too_long(instruction)
         try:
