@@ -270,6 +270,17 @@ def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp
             page.wait_for_selector("#decision.execute")
             assert page.get_attribute("#route .stop", "data-id") == chosen
 
+            page.click("#send")  # the same question again, answered in words this time
+            page.wait_for_selector("#decision.clarify")
+            office_chairs = [
+                o["id"] for o in home["objects"]
+                if o["type"] == "chair" and room_of(home, o["id"]) == "office"
+            ]
+            page.fill("#reply", "the one in the office")
+            page.press("#reply", "Enter")
+            page.wait_for_selector("#decision.execute")
+            assert [page.get_attribute("#route .stop", "data-id")] == office_chairs
+
             # Clicking the plan moves the robot; "the nearest chair" is then measured from there.
             for chair in (other, chosen):
                 box = page.locator(f'#objects .object[data-id="{chair}"] circle').bounding_box()
