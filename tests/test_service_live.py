@@ -10,6 +10,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -17,8 +18,10 @@ from typing import Any
 import httpx
 import pytest
 
-from trustnav.data import bundled_map_path
-from trustnav.errors import MapError
+from trustnav import open_map
+from trustnav.assembly import build_ra_sgf
+from trustnav.data import bundled_dataset_path, bundled_map_path
+from trustnav.errors import DatasetError, MapError
 from trustnav.jsonio import read_json
 
 TOKEN = "live-test-token-9f8e7d6c5b4a"
@@ -161,6 +164,22 @@ def test_live_reject_and_start(server: Server) -> None:
             "/v1/plan", json={"instruction": "Go to the nearest chair", "start": {"x": 12, "y": 10}}
         ).json()["plan"]
         assert origin_pick != far_pick
+
+
+def test_concurrent_requests_get_the_same_answers_as_one_at_a_time(server: Server) -> None:
+    """The pipeline is shared by the server's threads: under load every answer must still be
+    exactly what a lone in-process pipeline gives for that instruction."""
+    dataset = read_json(bundled_dataset_path(), DatasetError, what="dataset")
+    queries = [entry["query"] for entry in dataset["dataset"]]
+    alone = build_ra_sgf(open_map())
+    expected = {q: alone.handle(q).contract() for q in queries}
+    with server.client() as client, ThreadPoolExecutor(max_workers=16) as pool:
+        def ask(query: str) -> tuple[str, Any]:
+            return query, client.post("/v1/plan", json={"instruction": query}).json()
+
+        served = list(pool.map(ask, queries * 2))
+    mismatches = [q for q, body in served if {k: body[k] for k in expected[q]} != expected[q]]
+    assert mismatches == []
 
 
 def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> None:
