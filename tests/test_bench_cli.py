@@ -149,6 +149,7 @@ def test_bad_map_missing_file_and_unknown_planner_exit_2(map_path: Path, tmp_pat
             "unknown planner",
         ),
         (["--resume"], "--out"),
+        (["--map", str(map_path), "--dataset", str(data), "--out", str(map_path)], str(map_path)),
     ]
     for args, needle in cases:
         result = bench(*args)

@@ -104,6 +104,8 @@ def bench(
         records = _run_with_progress(runner, homes)
     except TrustnavError as exc:
         _fail(str(exc))
+    except OSError as exc:
+        _fail(f"{out}: cannot write the run's journal ({exc.strerror or exc})")
     except KeyboardInterrupt:
         if out is not None:
             typer.echo(f"interrupted; continue with --resume --out {out}", err=True)
@@ -122,7 +124,10 @@ def bench(
             "planners": planners,
             "wall_seconds": round(wall, 3),
         }
-        write_report(out, results, metrics, run)
+        try:
+            write_report(out, results, metrics, run)
+        except OSError as exc:
+            _fail(f"{out}: cannot write the report ({exc.strerror or exc})")
     if as_json:
         typer.echo(json.dumps(contract_view(metrics)))
     else:
