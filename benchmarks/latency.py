@@ -51,7 +51,13 @@ def synthetic_map(objects: int, seed: int = 0) -> dict:
     rooms = []
     for r in range(room_count):
         kind = ROOM_TYPES[r % len(ROOM_TYPES)]
-        rooms.append({"id": f"{kind.lower().replace(' ', '_')}_{r // len(ROOM_TYPES) + 1}", "type": kind, "objects": []})
+        rooms.append(
+            {
+                "id": f"{kind.lower().replace(' ', '_')}_{r // len(ROOM_TYPES) + 1}",
+                "type": kind,
+                "objects": [],
+            }
+        )
     side = max(10.0, (objects * 2.0) ** 0.5)
     items = []
     for i in range(objects):
@@ -59,15 +65,20 @@ def synthetic_map(objects: int, seed: int = 0) -> dict:
         kind = KINDS[rng.randrange(len(KINDS))]
         object_id = f"{kind}_{i}"
         room["objects"].append(object_id)
-        items.append({
-            "id": object_id,
-            "type": kind,
-            "position": {"x": round(rng.uniform(0, side), 2), "y": round(rng.uniform(0, side), 2)},
-            "properties": [
-                {"name": "color", "value": rng.choice(COLORS)},
-                {"name": "material", "value": rng.choice(MATERIALS)},
-            ],
-        })
+        items.append(
+            {
+                "id": object_id,
+                "type": kind,
+                "position": {
+                    "x": round(rng.uniform(0, side), 2),
+                    "y": round(rng.uniform(0, side), 2),
+                },
+                "properties": [
+                    {"name": "color", "value": rng.choice(COLORS)},
+                    {"name": "material", "value": rng.choice(MATERIALS)},
+                ],
+            }
+        )
     return {"start": {"x": 0.0, "y": 0.0}, "rooms": rooms, "objects": items}
 
 
@@ -84,7 +95,7 @@ def measure(path: Path, repeats: int) -> dict[str, float]:
             navigator.handle(instruction, Point(0.0, 0.0))
             timings.append(time.perf_counter() - t0)
     timings.sort()
-    p99 = timings[min(len(timings) - 1, int(round(0.99 * (len(timings) - 1))))]
+    p99 = timings[min(len(timings) - 1, round(0.99 * (len(timings) - 1)))]
     return {
         "objects": len(index.objects),
         "load_ms": load_seconds * 1000,
@@ -112,7 +123,9 @@ def main() -> None:
     print("| map | objects | load (ms) | median per instruction (ms) | p99 (ms) |")
     print("|---|---:|---:|---:|---:|")
     for row in rows:
-        print(f"| {row['map']} | {row['objects']:,} | {row['load_ms']:.1f} | {row['median_ms']:.2f} | {row['p99_ms']:.2f} |")
+        print(
+            f"| {row['map']} | {row['objects']:,} | {row['load_ms']:.1f} | {row['median_ms']:.2f} | {row['p99_ms']:.2f} |"
+        )
 
 
 if __name__ == "__main__":

@@ -37,10 +37,21 @@ def test_start_changes_what_is_nearest() -> None:
 
 def test_custom_map(tmp_path: Path) -> None:
     path = tmp_path / "flat.json"
-    path.write_text(json.dumps({
-        "rooms": [{"id": "den", "type": "Den", "objects": ["piano_1"]}],
-        "objects": [{"id": "piano_1", "type": "piano", "position": {"x": 1, "y": 1}, "properties": []}],
-    }))
+    path.write_text(
+        json.dumps(
+            {
+                "rooms": [{"id": "den", "type": "Den", "objects": ["piano_1"]}],
+                "objects": [
+                    {
+                        "id": "piano_1",
+                        "type": "piano",
+                        "position": {"x": 1, "y": 1},
+                        "properties": [],
+                    }
+                ],
+            }
+        )
+    )
     assert plan_json("--map", str(path), "go to the piano")["plan"] == ["piano_1"]
     assert plan_json("--map", str(path), "go to the sofa")["decision"] == "reject"
 
@@ -73,10 +84,15 @@ def test_bad_input_is_one_line_and_exit_2(args: list[str], expected: str) -> Non
 
 def test_an_invalid_map_file_is_one_line_and_exit_2(tmp_path: Path) -> None:
     path = tmp_path / "bad.json"
-    path.write_text('{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": "1", "y": 0}}]}')
+    path.write_text(
+        '{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": "1", "y": 0}}]}'
+    )
     result = runner.invoke(app, ["plan", "--map", str(path), "go to the t"])
     assert result.exit_code == 2
-    assert result.stderr.strip() == f"error: {path}: invalid map: objects[0].position.x: Input should be a valid number"
+    assert (
+        result.stderr.strip()
+        == f"error: {path}: invalid map: objects[0].position.x: Input should be a valid number"
+    )
 
 
 def test_map_show_summarises_the_home() -> None:
@@ -88,11 +104,25 @@ def test_map_show_summarises_the_home() -> None:
 
 def test_the_installed_console_script_runs_without_a_traceback(tmp_path: Path) -> None:
     script = Path(sys.executable).with_name("trustnav")
-    ok = subprocess.run([str(script), "plan", "--json", "Go to the piano"], capture_output=True, text=True, timeout=60)
+    ok = subprocess.run(
+        [str(script), "plan", "--json", "Go to the piano"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert ok.returncode == 0 and json.loads(ok.stdout)["decision"] == "reject"
     (tmp_path / "m.json").write_text("{oops")
-    bad = subprocess.run([str(script), "plan", "--map", str(tmp_path / "m.json"), "x"], capture_output=True, text=True, timeout=60)
-    assert bad.returncode == 2 and "Traceback" not in bad.stderr and "not valid JSON (line 1" in bad.stderr
+    bad = subprocess.run(
+        [str(script), "plan", "--map", str(tmp_path / "m.json"), "x"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert (
+        bad.returncode == 2
+        and "Traceback" not in bad.stderr
+        and "not valid JSON (line 1" in bad.stderr
+    )
 
 
 def test_plan_does_not_import_heavy_modules() -> None:
@@ -103,5 +133,7 @@ def test_plan_does_not_import_heavy_modules() -> None:
         "heavy = [m for m in ('matplotlib', 'pydantic_ai', 'openai', 'fastapi', 'uvicorn', 'httpx') if m in sys.modules]\n"
         "print(heavy)"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [sys.executable, "-c", code], check=False, capture_output=True, text=True, timeout=60
+    )
     assert out.stdout.strip() == "[]", out.stderr

@@ -37,7 +37,7 @@ def test_several_candidates_ask_and_name_them() -> None:
     assert result.decision == "clarify"
     assert result.risk.ambiguity > 0.4
     assert {c.id for c in result.candidates} == set(open_map().by_type["chair"])
-    assert "6 objects match \"the chair\"" in flags(result)
+    assert '6 objects match "the chair"' in flags(result)
     assert "chair_k_1 (Kitchen" in result.answer
 
 
@@ -152,7 +152,10 @@ def test_superlatives_are_measured_from_where_the_robot_is() -> None:
 def test_superlatives_with_a_reference_object() -> None:
     assert run("Go to the chair closest to the printer").plan == ["chair_of_1"]
     assert run("Go to the window closest to the bathtub").plan == ["window_bt_1"]
-    assert run("go to the sofa and then to the lamp closest to it").plan == ["sofa_lr_1", "lamp_lr_1"]
+    assert run("go to the sofa and then to the lamp closest to it").plan == [
+        "sofa_lr_1",
+        "lamp_lr_1",
+    ]
 
 
 def test_next_to_needs_a_clear_winner_nearby() -> None:
@@ -202,8 +205,14 @@ def test_answers_resolve_a_clarification() -> None:
     assert run("Go to the chair", answers=("chair_lr_2",)).plan == ["chair_lr_2"]
     assert run("Go to the chair", answers=("the one in the office",)).plan == ["chair_of_1"]
     narrowed = run("Go to the chair", answers=("the one in the kitchen",))
-    assert narrowed.decision == "clarify" and {c.id for c in narrowed.candidates} == {"chair_k_1", "chair_k_2"}
-    assert run("Go to the chair", answers=("the one in the kitchen", "the red one")).decision == "clarify"
+    assert narrowed.decision == "clarify" and {c.id for c in narrowed.candidates} == {
+        "chair_k_1",
+        "chair_k_2",
+    }
+    assert (
+        run("Go to the chair", answers=("the one in the kitchen", "the red one")).decision
+        == "clarify"
+    )
     assert run("Go to the chair", answers=("the red one",)).plan == ["chair_k_2"]
 
 
@@ -218,16 +227,32 @@ STUDIO = parse_map(
             {"id": "hall", "type": "Hallway", "objects": ["shoe_rack_1"]},
         ],
         "objects": [
-            {"id": "couch_1", "type": "Couch", "position": {"x": 2, "y": 2},
-             "properties": [{"name": "fabric", "value": "velvet"}, {"name": "colour", "value": "green"}]},
+            {
+                "id": "couch_1",
+                "type": "Couch",
+                "position": {"x": 2, "y": 2},
+                "properties": [
+                    {"name": "fabric", "value": "velvet"},
+                    {"name": "colour", "value": "green"},
+                ],
+            },
             {"id": "tv_1", "type": "Television", "position": {"x": 2, "y": 4}, "properties": []},
             {"id": "shelf_1", "type": "BookCase", "position": {"x": 3, "y": 1}, "properties": []},
             {"id": "closet_a", "type": "closet", "position": {"x": 6, "y": 1}, "properties": []},
             {"id": "closet_b", "type": "closet", "position": {"x": 9, "y": 1}, "properties": []},
-            {"id": "bed_a", "type": "bed", "position": {"x": 6, "y": 3},
-             "properties": [{"name": "owner", "value": "kids"}]},
+            {
+                "id": "bed_a",
+                "type": "bed",
+                "position": {"x": 6, "y": 3},
+                "properties": [{"name": "owner", "value": "kids"}],
+            },
             {"id": "bed_b", "type": "bed", "position": {"x": 9, "y": 3}, "properties": []},
-            {"id": "shoe_rack_1", "type": "shoe_rack", "position": {"x": 0.5, "y": 0.5}, "properties": []},
+            {
+                "id": "shoe_rack_1",
+                "type": "shoe_rack",
+                "position": {"x": 0.5, "y": 0.5},
+                "properties": [],
+            },
         ],
     }
 )
@@ -254,12 +279,16 @@ OTHER = build_navigator("ra-sgf", MapIndex.build(STUDIO))
         ("Visit the couch, then the bed in bedroom b", "execute", ["couch_1", "bed_b"]),
     ],
 )
-def test_the_same_rules_hold_in_a_home_with_other_words(instruction: str, decision: str, plan: list[str]) -> None:
+def test_the_same_rules_hold_in_a_home_with_other_words(
+    instruction: str, decision: str, plan: list[str]
+) -> None:
     result = OTHER.handle(instruction)
     assert (result.decision, result.plan) == (decision, plan), " | ".join(result.risk.flags)
 
 
-NOUN_FIRST = build_navigator("ra-sgf", open_map(Path(__file__).parent / "homes" / "noun_first_types.json"))
+NOUN_FIRST = build_navigator(
+    "ra-sgf", open_map(Path(__file__).parent / "homes" / "noun_first_types.json")
+)
 
 
 @pytest.mark.parametrize(
@@ -276,6 +305,8 @@ NOUN_FIRST = build_navigator("ra-sgf", open_map(Path(__file__).parent / "homes" 
         ("go to the bed in bedroom 1", "execute", ["b1"]),
     ],
 )
-def test_types_named_noun_first_or_numbered(instruction: str, decision: str, plan: list[str]) -> None:
+def test_types_named_noun_first_or_numbered(
+    instruction: str, decision: str, plan: list[str]
+) -> None:
     result = NOUN_FIRST.handle(instruction)
     assert (result.decision, result.plan) == (decision, plan), " | ".join(result.risk.flags)

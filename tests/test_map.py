@@ -23,11 +23,19 @@ SMALL = {
         {"id": "office", "type": "Office", "objects": ["chair_o_1"]},
     ],
     "objects": [
-        {"id": "sink_k_1", "type": "sink", "position": {"x": 8.4, "y": 6.2},
-         "properties": [{"name": "material", "value": "ceramic"}]},
+        {
+            "id": "sink_k_1",
+            "type": "sink",
+            "position": {"x": 8.4, "y": 6.2},
+            "properties": [{"name": "material", "value": "ceramic"}],
+        },
         {"id": "chair_k_1", "type": "chair", "position": {"x": 7, "y": 5}, "properties": []},
-        {"id": "chair_o_1", "type": "chair", "position": {"x": 1.0, "y": 1.0},
-         "properties": [{"name": "legs", "value": 4}]},
+        {
+            "id": "chair_o_1",
+            "type": "chair",
+            "position": {"x": 1.0, "y": 1.0},
+            "properties": [{"name": "legs", "value": 4}],
+        },
     ],
 }
 
@@ -70,13 +78,31 @@ def broken(change) -> dict:  # type: ignore[no-untyped-def]
         ("{not json", "not valid JSON (line 1"),
         ("[]", "invalid map"),
         (broken(lambda d: d.pop("objects")), "objects: required field is missing"),
-        (broken(lambda d: d["objects"].append(dict(d["objects"][0]))), "duplicate object id 'sink_k_1'"),
-        (broken(lambda d: d["rooms"][0]["objects"].append("ghost")), "room 'kitchen' lists unknown object 'ghost'"),
-        (broken(lambda d: d["rooms"][1]["objects"].append("sink_k_1")), "in two rooms, 'kitchen' and 'office'"),
+        (
+            broken(lambda d: d["objects"].append(dict(d["objects"][0]))),
+            "duplicate object id 'sink_k_1'",
+        ),
+        (
+            broken(lambda d: d["rooms"][0]["objects"].append("ghost")),
+            "room 'kitchen' lists unknown object 'ghost'",
+        ),
+        (
+            broken(lambda d: d["rooms"][1]["objects"].append("sink_k_1")),
+            "in two rooms, 'kitchen' and 'office'",
+        ),
         (broken(lambda d: d["objects"][0]["position"].update(x="8.4")), "objects[0].position.x"),
-        (broken(lambda d: d["objects"][0]["position"].pop("y")), "objects[0].position.y: required field is missing"),
-        ('{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": NaN, "y": 0}}]}', "NaN is not a valid JSON number"),
-        ('{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": 1e999, "y": 0}}]}', "objects[0].position.x: Input should be a finite number"),
+        (
+            broken(lambda d: d["objects"][0]["position"].pop("y")),
+            "objects[0].position.y: required field is missing",
+        ),
+        (
+            '{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": NaN, "y": 0}}]}',
+            "NaN is not a valid JSON number",
+        ),
+        (
+            '{"rooms": [], "objects": [{"id": "a", "type": "t", "position": {"x": 1e999, "y": 0}}]}',
+            "objects[0].position.x: Input should be a finite number",
+        ),
         (broken(lambda d: d["objects"][0].update(id="")), "objects[0].id"),
     ],
 )
@@ -122,7 +148,16 @@ def test_the_bundled_home_matches_the_papers_description() -> None:
     assert len(index.rooms) == 8
     names = sorted(r.name for r in index.rooms.values())
     assert names == sorted(
-        ["Bedroom 1", "Bedroom 2", "Living Room", "Kitchen", "Office", "Bathroom", "Entrance Hall", "Corridor"]
+        [
+            "Bedroom 1",
+            "Bedroom 2",
+            "Living Room",
+            "Kitchen",
+            "Office",
+            "Bathroom",
+            "Entrance Hall",
+            "Corridor",
+        ]
     )
     assert index.start is not None and (index.start.x, index.start.y) == (0.2, 4.0)
     for entry in index.objects.values():

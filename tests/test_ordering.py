@@ -16,7 +16,10 @@ HOME = build_navigator("ra-sgf", open_map())
         ("Go to the bathtub and the sofa", ["bathtub_bt_1", "sofa_lr_1"]),
         ("Go to the bathtub, the tv and the sofa", ["bathtub_bt_1", "tv_lr_1", "sofa_lr_1"]),
         ("Visit the sofa and then inspect the refrigerator.", ["sofa_lr_1", "refrigerator_k_1"]),
-        ("go to the printer. then the toilet. finally the sofa", ["printer_of_1", "toilet_bt_1", "sofa_lr_1"]),
+        (
+            "go to the printer. then the toilet. finally the sofa",
+            ["printer_of_1", "toilet_bt_1", "sofa_lr_1"],
+        ),
         ("Go to the oven next the tv", ["oven_k_1", "tv_lr_1"]),
         # moved by cues
         ("Go to the fridge, but first check the oven", ["oven_k_1", "refrigerator_k_1"]),
@@ -26,15 +29,36 @@ HOME = build_navigator("ra-sgf", open_map())
         ("After you check the sink in the bathroom, go to the sofa", ["sink_bt_1", "sofa_lr_1"]),
         ("Once you have seen the printer, go to the sofa", ["printer_of_1", "sofa_lr_1"]),
         ("Go to the toilet before the dresser", ["toilet_bt_1", "dresser_b1_1"]),
-        ("Visit the TV, then the fridge, but before that the sofa", ["tv_lr_1", "sofa_lr_1", "refrigerator_k_1"]),
-        ("Visit the microwave before the oven, but only after the trash can.", ["trash_can_k_1", "microwave_k_1", "oven_k_1"]),
-        ("Check the smoke detector, then the bathtub, and finish at the toilet", ["smoke_detector_co_1", "bathtub_bt_1", "toilet_bt_1"]),
+        (
+            "Visit the TV, then the fridge, but before that the sofa",
+            ["tv_lr_1", "sofa_lr_1", "refrigerator_k_1"],
+        ),
+        (
+            "Visit the microwave before the oven, but only after the trash can.",
+            ["trash_can_k_1", "microwave_k_1", "oven_k_1"],
+        ),
+        (
+            "Check the smoke detector, then the bathtub, and finish at the toilet",
+            ["smoke_detector_co_1", "bathtub_bt_1", "toilet_bt_1"],
+        ),
         ("Start with the printer, then go to the sofa", ["printer_of_1", "sofa_lr_1"]),
         # sets with no order: nearest-first from where the robot is
-        ("Go to the toilet, the bathtub and the washing machine in any order", ["bathtub_bt_1", "washing_machine_bt_1", "toilet_bt_1"]),
-        ("Visit the bathtub and the printer, whichever is closer first", ["printer_of_1", "bathtub_bt_1"]),
-        ("Make sure the bathtub and the printer are checked first, then go to the sofa", ["printer_of_1", "bathtub_bt_1", "sofa_lr_1"]),
-        ("Go to the sofa, but make sure the bathtub and the printer are checked first", ["printer_of_1", "bathtub_bt_1", "sofa_lr_1"]),
+        (
+            "Go to the toilet, the bathtub and the washing machine in any order",
+            ["bathtub_bt_1", "washing_machine_bt_1", "toilet_bt_1"],
+        ),
+        (
+            "Visit the bathtub and the printer, whichever is closer first",
+            ["printer_of_1", "bathtub_bt_1"],
+        ),
+        (
+            "Make sure the bathtub and the printer are checked first, then go to the sofa",
+            ["printer_of_1", "bathtub_bt_1", "sofa_lr_1"],
+        ),
+        (
+            "Go to the sofa, but make sure the bathtub and the printer are checked first",
+            ["printer_of_1", "bathtub_bt_1", "sofa_lr_1"],
+        ),
         ("Check all the windows in bedroom 2", ["window_b2_2", "window_b2_1"]),
         ("Visit the tv and the sofa in this order", ["tv_lr_1", "sofa_lr_1"]),
     ],

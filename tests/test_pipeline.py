@@ -76,7 +76,9 @@ def test_start_defaults_to_the_maps_start() -> None:
     seen: list[Point] = []
 
     class Spy(FixedAssessor):
-        def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment:
+        def assess(
+            self, instruction: str, start: Point, answers: Sequence[str] = ()
+        ) -> RiskAssessment:
             seen.append(start)
             return super().assess(instruction, start, answers)
 

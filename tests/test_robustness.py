@@ -43,6 +43,8 @@ def test_typing_style_does_not_change_the_outcome(variant: str) -> None:
         original = NAVIGATOR.handle(entry["query"], START)
         rewritten = NAVIGATOR.handle(rewrite(entry["query"]), START)
         if (rewritten.decision, rewritten.plan) != (original.decision, original.plan):
-            changed.append(f"{rewrite(entry['query'])!r}: {original.decision} {original.plan} -> "
-                           f"{rewritten.decision} {rewritten.plan}")
+            changed.append(
+                f"{rewrite(entry['query'])!r}: {original.decision} {original.plan} -> "
+                f"{rewritten.decision} {rewritten.plan}"
+            )
     assert not changed, "\n".join(changed)

@@ -1,11 +1,11 @@
 """trustnav: a risk-aware gate between a person's instruction and a home robot's navigation.
 
-    >>> import trustnav
-    >>> index = trustnav.open_map()                      # the bundled smart home
-    >>> gate = trustnav.build_navigator("ra-sgf", index)
-    >>> result = gate.handle("Go to the chair", trustnav.Point(0.2, 4.0))
-    >>> result.decision
-    'clarify'
+>>> import trustnav
+>>> index = trustnav.open_map()                      # the bundled smart home
+>>> gate = trustnav.build_navigator("ra-sgf", index)
+>>> result = gate.handle("Go to the chair", trustnav.Point(0.2, 4.0))
+>>> result.decision
+'clarify'
 """
 
 from __future__ import annotations

@@ -8,11 +8,15 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, NoReturn, Optional
+from typing import TYPE_CHECKING, Annotated, NoReturn
 
 import typer
 
 from trustnav.errors import TrustnavError
+
+if TYPE_CHECKING:
+    from trustnav.geometry import Point
+    from trustnav.map.index import MapIndex
 
 app = typer.Typer(
     help="Risk-aware semantic grounding for robot navigation: execute, clarify or reject.",
@@ -24,13 +28,13 @@ map_app = typer.Typer(help="Inspect semantic maps.", no_args_is_help=True)
 app.add_typer(map_app, name="map")
 
 MapOption = Annotated[
-    Optional[Path], typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
+    Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
 ]
 StartOption = Annotated[
-    Optional[str], typer.Option("--start", help="Robot start as X,Y in metres (overrides the map's).")
+    str | None, typer.Option("--start", help="Robot start as X,Y in metres (overrides the map's).")
 ]
 ConfigOption = Annotated[
-    Optional[Path], typer.Option("--config", help="TOML file with [decision] and [llm] settings.")
+    Path | None, typer.Option("--config", help="TOML file with [decision] and [llm] settings.")
 ]
 
 
@@ -40,7 +44,7 @@ def fail(message: str) -> NoReturn:
     raise typer.Exit(code=2)
 
 
-def parse_start(text: str | None) -> "Point | None":
+def parse_start(text: str | None) -> Point | None:
     from trustnav.geometry import Point
 
     if text is None:
@@ -51,7 +55,7 @@ def parse_start(text: str | None) -> "Point | None":
         fail(f"--start: {exc}")
 
 
-def open_index(path: Path | None) -> "MapIndex":
+def open_index(path: Path | None) -> MapIndex:
     from trustnav import open_map
 
     return open_map(path)
@@ -59,13 +63,19 @@ def open_index(path: Path | None) -> "MapIndex":
 
 @app.command()
 def plan(
-    instruction: Annotated[str, typer.Argument(help='What the robot should do, e.g. "Go to the sofa".')],
+    instruction: Annotated[
+        str, typer.Argument(help='What the robot should do, e.g. "Go to the sofa".')
+    ],
     map_path: MapOption = None,
     start: StartOption = None,
-    planner: Annotated[str, typer.Option("--planner", help="Planner name (see `trustnav planners`).")] = "ra-sgf",
+    planner: Annotated[
+        str, typer.Option("--planner", help="Planner name (see `trustnav planners`).")
+    ] = "ra-sgf",
     config: ConfigOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
-    no_cache: Annotated[bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")] = False,
+    no_cache: Annotated[
+        bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")
+    ] = False,
 ) -> None:
     """Decide whether to execute, clarify or reject an instruction, and plan it."""
     from trustnav.config import load_config
@@ -116,12 +126,12 @@ def main() -> None:  # pragma: no cover - the console script calls app directly
     app()
 
 
-from trustnav.service.commands import serve  # noqa: E402  (imports no web framework)
+from trustnav.service.commands import serve
 
 app.command()(serve)
 
 
-from trustnav.bench.commands import bench, generate  # noqa: E402
+from trustnav.bench.commands import bench, generate
 
 app.command()(bench)
 app.command()(generate)

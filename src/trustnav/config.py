@@ -95,7 +95,9 @@ def _environment_llm_settings(environ: dict[str, str]) -> dict[str, str]:
     return settings
 
 
-def load_config(path: str | Path | None = None, environ: dict[str, str] | None = None) -> TrustnavConfig:
+def load_config(
+    path: str | Path | None = None, environ: dict[str, str] | None = None
+) -> TrustnavConfig:
     """Defaults, then the TOML file (if given), then the TRUSTNAV_LLM_* environment variables."""
     data: dict[str, Any] = {}
     source = "configuration"

@@ -7,10 +7,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from trustnav.config import DecisionConfig
-from trustnav.decision import decide
+from trustnav.decision import RiskScores, decide
 from trustnav.geometry import ORIGIN, Point
 from trustnav.map.index import MapIndex
-from trustnav.decision import RiskScores
 from trustnav.planning.base import Planner, PlannerOutput
 from trustnav.planning.verify import plan_problem
 from trustnav.results import Candidate, PlanResult, RiskReport
@@ -36,7 +35,7 @@ class Pipeline:
         start = start or self.index.start or ORIGIN
         try:
             assessment = self.assessor.assess(instruction, start, answers)
-        except Exception as exc:  # noqa: BLE001 - a gate that fails must fail closed
+        except Exception as exc:
             log.exception("risk assessment failed for %r", instruction)
             assessment = fail_safe(f"{type(exc).__name__}: {exc}")
         decision, overall = decide(assessment.scores, self.decision)
@@ -62,12 +61,16 @@ class Pipeline:
             )
         try:
             output = self.planner.plan(instruction, start, assessment)
-        except Exception as exc:  # noqa: BLE001
+        except Exception as exc:
             log.exception("planning failed for %r", instruction)
-            output = PlannerOutput(decision="reject", plan=(), answer=f"I cannot plan this: {type(exc).__name__}.")
+            output = PlannerOutput(
+                decision="reject", plan=(), answer=f"I cannot plan this: {type(exc).__name__}."
+            )
         usage = usage + output.usage
         if output.decision != "execute":
-            return PlanResult(decision=output.decision, answer=output.answer, risk=risk, usage=usage)
+            return PlanResult(
+                decision=output.decision, answer=output.answer, risk=risk, usage=usage
+            )
         allowed = assessment.grounding.allowed_ids() if assessment.grounding else None
         problem = plan_problem(output.plan, self.index, allowed)
         if problem:

@@ -28,7 +28,9 @@ NEAR_CLEAR_RATIO = 1.3
 class _Failure(Exception):
     """A mention cannot be grounded; carries the finding."""
 
-    def __init__(self, status: Status, reason: str, severity: float, candidates: Sequence[str] = ()):
+    def __init__(
+        self, status: Status, reason: str, severity: float, candidates: Sequence[str] = ()
+    ):
         super().__init__(reason)
         self.status = status
         self.reason = reason
@@ -64,7 +66,11 @@ def ground(
         chosen: list[str] = []
         for mention in step.targets:
             seen += 1
-            if mention.names_room_only and seen < len(mentions) and not mentions[seen].names_room_only:
+            if (
+                mention.names_room_only
+                and seen < len(mentions)
+                and not mentions[seen].names_room_only
+            ):
                 hint = grounder.room_hint(mention)
                 if hint is not None:
                     state.room_hint = hint
@@ -95,13 +101,19 @@ class _Grounder:
         self.index = vocabulary.index
 
     # --- whole mentions ----------------------------------------------------------------
-    def resolve(self, mention: Mention, state: _State, excluded: frozenset[str]) -> MentionGrounding:
+    def resolve(
+        self, mention: Mention, state: _State, excluded: frozenset[str]
+    ) -> MentionGrounding:
         notes: list[str] = []
         try:
             candidates = self.candidates(mention, state, notes)
             candidates = [c for c in candidates if c not in excluded]
             if not candidates:
-                raise _Failure(Status.CONFLICT, f'nothing is left of "{mention.text}" after the exclusions', 0.9)
+                raise _Failure(
+                    Status.CONFLICT,
+                    f'nothing is left of "{mention.text}" after the exclusions',
+                    0.9,
+                )
             chosen = self.choose(mention, candidates, state, notes)
         except _Failure as failure:
             return MentionGrounding(
@@ -112,7 +124,9 @@ class _Grounder:
                 severity=failure.severity,
                 notes=tuple(notes),
             )
-        return MentionGrounding(mention=mention, status=Status.GROUNDED, chosen=tuple(chosen), notes=tuple(notes))
+        return MentionGrounding(
+            mention=mention, status=Status.GROUNDED, chosen=tuple(chosen), notes=tuple(notes)
+        )
 
     def excluded_ids(self, mentions: Sequence[Mention], state: _State) -> frozenset[str]:
         found: set[str] = set()
@@ -127,9 +141,15 @@ class _Grounder:
         """Objects that meet the mention's kind, room, properties and relation (not quantity)."""
         if mention.anaphoric:
             if state.previous is None:
-                raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not refer to anything before it', 1.0)
+                raise _Failure(
+                    Status.UNRESOLVED, f'"{mention.text}" does not refer to anything before it', 1.0
+                )
             return [state.previous]
-        object_id = self.vocabulary.object_id_by_lower("_".join(mention.head)) if len(mention.head) == 1 else None
+        object_id = (
+            self.vocabulary.object_id_by_lower("_".join(mention.head))
+            if len(mention.head) == 1
+            else None
+        )
         if object_id is not None:
             return [object_id]
         if mention.names_room_only:
@@ -147,7 +167,7 @@ class _Grounder:
         if not mention.head:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
         keys, prefix = self.kinds(mention.head)
-        kind_name = " ".join(mention.head[len(prefix):])
+        kind_name = " ".join(mention.head[len(prefix) :])
         candidates = [i for key in keys for i in self.vocabulary.kind_objects[key]]
         rooms = self.room_filter(mention, state)
         if rooms is not None:
@@ -156,7 +176,9 @@ class _Grounder:
                 if mention.room is None and state.room_hint is not None:
                     inside = candidates  # a room the robot was sent to is a hint, not a demand
                 else:
-                    raise _Failure(Status.CONFLICT, self.room_conflict(kind_name, candidates, rooms), 1.0)
+                    raise _Failure(
+                        Status.CONFLICT, self.room_conflict(kind_name, candidates, rooms), 1.0
+                    )
             candidates = inside
         for word in prefix:
             candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=True)
@@ -164,7 +186,9 @@ class _Grounder:
             candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=False)
         return candidates
 
-    def choose(self, mention: Mention, candidates: list[str], state: _State, notes: list[str]) -> list[str]:
+    def choose(
+        self, mention: Mention, candidates: list[str], state: _State, notes: list[str]
+    ) -> list[str]:
         """Apply the relation and the quantity: which of the candidates to visit."""
         relation = mention.relation
         if relation is not None:
@@ -196,7 +220,9 @@ class _Grounder:
             if len(narrowed) == 1:
                 return narrowed
             ordered = narrowed or ordered
-        listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if len(ordered) > 6 else "")
+        listing = ", ".join(self.label(i) for i in ordered[:6]) + (
+            ", ..." if len(ordered) > 6 else ""
+        )
         raise _Failure(
             Status.AMBIGUOUS,
             f'{len(ordered)} objects match "{mention.text}": {listing}',
@@ -239,7 +265,11 @@ class _Grounder:
         for k in range(len(head)):
             suffix = head[k:]
             if suffix in phrases:
-                same = self.vocabulary.noun_first.get(suffix[0], frozenset()) if len(suffix) == 1 else frozenset()
+                same = (
+                    self.vocabulary.noun_first.get(suffix[0], frozenset())
+                    if len(suffix) == 1
+                    else frozenset()
+                )
                 return phrases[suffix] | same, head[:k]
         last = head[-1]
         if last in self.vocabulary.head_words:
@@ -265,11 +295,15 @@ class _Grounder:
         if room_ids:
             inside = [c for c in candidates if self.index.objects[c].room_id in room_ids]
             if not inside:
-                raise _Failure(Status.CONFLICT, self.room_conflict(kind_name, candidates, room_ids), 1.0)
+                raise _Failure(
+                    Status.CONFLICT, self.room_conflict(kind_name, candidates, room_ids), 1.0
+                )
             return inside
         attribute = lexicon.adjective_class(word)
         if attribute is not None:
-            recorded = [c for c in candidates if attribute in vocabulary.object_value_words.get(c, {})]
+            recorded = [
+                c for c in candidates if attribute in vocabulary.object_value_words.get(c, {})
+            ]
             if recorded and len(recorded) == len(candidates):
                 values = "; ".join(
                     f"{c}: {', '.join(sorted(vocabulary.object_value_words[c][attribute]))}"
@@ -283,7 +317,9 @@ class _Grounder:
         if word in vocabulary.value_objects:  # a value the map knows, but on none of these
             raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
         if compound and word not in lexicon.OTHER_ADJECTIVES:
-            similar = ", ".join(sorted({vocabulary.kind_names[vocabulary.object_kind[c]] for c in candidates}))
+            similar = ", ".join(
+                sorted({vocabulary.kind_names[vocabulary.object_kind[c]] for c in candidates})
+            )
             raise _Failure(
                 Status.HALLUCINATION,
                 f'no "{word} {kind_name}" in this home (there is: {similar})',
@@ -310,7 +346,9 @@ class _Grounder:
     def rooms(self, ref: RoomRef, state: _State, mention: Mention) -> tuple[str, ...]:
         if ref.anaphoric:
             if state.previous is None:
-                raise _Failure(Status.UNRESOLVED, f'"{mention.text}": which room is "that room"?', 1.0)
+                raise _Failure(
+                    Status.UNRESOLVED, f'"{mention.text}": which room is "that room"?', 1.0
+                )
             room_id = self.index.objects[state.previous].room_id
             if room_id is None:
                 raise _Failure(Status.UNRESOLVED, f"{state.previous} is in no room", 1.0)
@@ -322,12 +360,22 @@ class _Grounder:
         if not matching:
             raise _Failure(Status.HALLUCINATION, f'no room "{spoken}" in this home', 0.9)
         if ref.number is not None:
-            numbered = [r for r in matching if r.number == ref.number or str(ref.number) in r.identifiers]
-            if not numbered and all(r.number is None for r in matching) and ref.number <= len(matching):
+            numbered = [
+                r for r in matching if r.number == ref.number or str(ref.number) in r.identifiers
+            ]
+            if (
+                not numbered
+                and all(r.number is None for r in matching)
+                and ref.number <= len(matching)
+            ):
                 numbered = [matching[ref.number - 1]]
             if not numbered:
                 names = ", ".join(self.index.rooms[r.id].name for r in matching)
-                raise _Failure(Status.HALLUCINATION, f"no {spoken} {ref.number} in this home (there is: {names})", 0.9)
+                raise _Failure(
+                    Status.HALLUCINATION,
+                    f"no {spoken} {ref.number} in this home (there is: {names})",
+                    0.9,
+                )
             matching = numbered
         return tuple(r.id for r in matching)
 
@@ -343,7 +391,9 @@ class _Grounder:
         reference_id: str | None = None
         if relation.reference_is_previous:
             if state.previous is None:
-                raise _Failure(Status.UNRESOLVED, f'"{mention.text}": "it" refers to nothing before it', 1.0)
+                raise _Failure(
+                    Status.UNRESOLVED, f'"{mention.text}": "it" refers to nothing before it', 1.0
+                )
             reference_id = state.previous
         elif relation.reference is not None:
             if relation.kind == "near":
@@ -352,7 +402,9 @@ class _Grounder:
         if relation.kind == "near" and reference_id is not None:
             return self.near_one(mention, candidates, reference_id)
         origin = self.index.objects[reference_id].position if reference_id else state.position
-        ordered = self.by_distance([c for c in candidates if c != reference_id] or candidates, origin)
+        ordered = self.by_distance(
+            [c for c in candidates if c != reference_id] or candidates, origin
+        )
         if relation.kind == "farthest":
             ordered.reverse()
         best_distance = self.distance(ordered[0], origin)
@@ -364,26 +416,35 @@ class _Grounder:
     def near_one(self, mention: Mention, candidates: list[str], reference_id: str) -> list[str]:
         """Candidates next to one object: the nearest, if it is within reach and clearly nearest."""
         origin = self.index.objects[reference_id].position
-        ordered = self.by_distance([c for c in candidates if c != reference_id] or candidates, origin)
+        ordered = self.by_distance(
+            [c for c in candidates if c != reference_id] or candidates, origin
+        )
         near = [c for c in ordered if self.is_near(c, reference_id)]
         if not near:
             kind = self.vocabulary.kind_names[self.vocabulary.object_kind[ordered[0]]]
             distance = self.distance(ordered[0], origin)
             raise _Failure(
-                Status.CONFLICT, f"no {kind} is near {reference_id} (closest: {ordered[0]}, {distance:.1f} m)", 0.9
+                Status.CONFLICT,
+                f"no {kind} is near {reference_id} (closest: {ordered[0]}, {distance:.1f} m)",
+                0.9,
             )
         if mention.quantity == "all":
             return near
         limit = self.distance(near[0], origin) * NEAR_CLEAR_RATIO + TIE_METRES
         return [c for c in near if self.distance(c, origin) <= limit]  # one, or the close rivals
 
-    def near_any(self, mention: Mention, reference: Mention, candidates: list[str], state: _State) -> list[str]:
-        """"The desk near the window": next to the one window, or alone next to one of several."""
+    def near_any(
+        self, mention: Mention, reference: Mention, candidates: list[str], state: _State
+    ) -> list[str]:
+        """ "The desk near the window": next to the one window, or alone next to one of several."""
         try:
             references = self.candidates(reference, state, [])
         except _Failure as failure:
             raise _Failure(
-                failure.status, f'{failure.reason} (the reference of "{mention.text}")', failure.severity, failure.candidates
+                failure.status,
+                f'{failure.reason} (the reference of "{mention.text}")',
+                failure.severity,
+                failure.candidates,
             ) from None
         if reference.quantity == "any" and len(references) > 1:
             references = self.by_distance(references, state.position)[:1]
@@ -391,7 +452,11 @@ class _Grounder:
             return self.near_one(mention, candidates, references[0])
         near = [c for c in candidates if any(self.is_near(c, r) for r in references if r != c)]
         if not near:
-            raise _Failure(Status.CONFLICT, f'nothing matching "{mention.text}" is near any of {len(references)} objects', 0.9)
+            raise _Failure(
+                Status.CONFLICT,
+                f'nothing matching "{mention.text}" is near any of {len(references)} objects',
+                0.9,
+            )
         return near
 
     def reference(self, reference: Mention, mention: Mention, state: _State) -> str:
@@ -400,7 +465,10 @@ class _Grounder:
             candidates = self.candidates(reference, state, [])
         except _Failure as failure:
             raise _Failure(
-                failure.status, f'{failure.reason} (the reference of "{mention.text}")', failure.severity, failure.candidates
+                failure.status,
+                f'{failure.reason} (the reference of "{mention.text}")',
+                failure.severity,
+                failure.candidates,
             ) from None
         if len(candidates) == 1:
             return candidates[0]
@@ -438,9 +506,9 @@ class _Grounder:
         return ordered
 
     def label(self, object_id: str) -> str:
-        entry = self.index.objects[object_id]
         values = self.vocabulary.object_value_words.get(object_id, {})
         details = [self.index.room_name_of(object_id)]
-        details.extend(sorted(w for key in ("color", "material", "size", "shape") for w in values.get(key, ())))
+        details.extend(
+            sorted(w for key in ("color", "material", "size", "shape") for w in values.get(key, ()))
+        )
         return f"{object_id} ({', '.join(details)})"
-

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from trustnav.language import lexicon
-from trustnav.language.text import singular, words_of_label
+from trustnav.language.text import words_of_label
 from trustnav.map.index import MapIndex, RoomEntry
 
 Phrase = tuple[str, ...]
@@ -145,9 +145,7 @@ class Vocabulary:
         absent.update(phrase_of(w) for w in lexicon.HOUSEHOLD_NOUNS)
         absent -= present
         known_words = (
-            {w for phrase in kind_phrases for w in phrase}
-            | set(room_words)
-            | set(value_objects)
+            {w for phrase in kind_phrases for w in phrase} | set(room_words) | set(value_objects)
         )
         lengths = [len(p) for p in present | absent] or [1]
         return cls(

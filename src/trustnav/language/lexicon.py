@@ -7,20 +7,39 @@ and the common household nouns that let the parser recognise a thing that is *ab
 
 from __future__ import annotations
 
-DETERMINERS_DEFINITE = frozenset(
-    "the this that these those my our your his her their its".split()
-)
+DETERMINERS_DEFINITE = frozenset("the this that these those my our your his her their its".split())
 DETERMINERS_INDEFINITE = frozenset("a an any some another".split())
 QUANTIFIERS_ALL = frozenset("all every each both".split())
 
 NUMBER_WORDS = {
-    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5,
-    "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
 }
 ORDINAL_WORDS = {
-    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
-    "sixth": 6, "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10,
-    "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6,
+    "first": 1,
+    "second": 2,
+    "third": 3,
+    "fourth": 4,
+    "fifth": 5,
+    "sixth": 6,
+    "seventh": 7,
+    "eighth": 8,
+    "ninth": 9,
+    "tenth": 10,
+    "1st": 1,
+    "2nd": 2,
+    "3rd": 3,
+    "4th": 4,
+    "5th": 5,
+    "6th": 6,
 }
 
 PREPOSITIONS = frozenset(
@@ -78,7 +97,9 @@ ANY_ORDER_WORDS = frozenset("order sequence".split())
 # --- spatial relations -------------------------------------------------------------------
 NEAREST_WORDS = frozenset("nearest closest".split())
 FARTHEST_WORDS = frozenset("farthest furthest".split())
-NEAR_WORDS = frozenset("near beside by next close adjacent alongside at behind under beneath on opposite".split())
+NEAR_WORDS = frozenset(
+    "near beside by next close adjacent alongside at behind under beneath on opposite".split()
+)
 
 # --- synonyms: the first phrase of each group is its canonical name ------------------------
 KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
@@ -91,8 +112,17 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("toilet", "wc", "loo", "lavatory", "water closet"),
     ("bathtub", "bath tub", "tub", "bath"),
     ("nightstand", "night stand", "bedside table", "night table", "bedside cabinet"),
-    ("trash can", "trash bin", "garbage can", "garbage bin", "rubbish bin", "waste bin",
-     "dustbin", "bin", "wastebasket"),
+    (
+        "trash can",
+        "trash bin",
+        "garbage can",
+        "garbage bin",
+        "rubbish bin",
+        "waste bin",
+        "dustbin",
+        "bin",
+        "wastebasket",
+    ),
     ("armchair", "arm chair"),
     ("microwave", "microwave oven"),
     ("washing machine", "washer", "laundry machine", "clothes washer"),
@@ -175,18 +205,72 @@ HOUSEHOLD_NOUNS = frozenset(
 """Household nouns: known words, so that a typo fixer never turns an absent thing into a present one."""
 
 KNOWN_COMPOUNDS: tuple[str, ...] = (
-    "fish tank", "hot tub", "swimming pool", "pool table", "server rack", "wine rack",
-    "wine cellar", "coffee table", "coffee machine", "dining table", "kitchen island",
-    "ironing board", "vacuum cleaner", "sewing machine", "punching bag", "yoga mat",
-    "smoke detector", "alarm clock", "grandfather clock", "rocking chair", "office chair",
-    "bunk bed", "sofa bed", "water heater", "washing machine", "fire extinguisher",
-    "fire alarm", "trash can", "shoe rack", "coat rack", "towel rack", "spice rack",
-    "bar stool", "high chair", "filing cabinet", "file cabinet", "medicine cabinet",
-    "gaming console", "game console", "ceiling fan", "floor lamp", "desk lamp", "reading lamp",
-    "bedside lamp", "wall clock", "dish rack", "laundry basket", "toy box", "litter box",
-    "dog bed", "cat tree", "bird cage", "bookshelf", "power outlet", "light switch",
-    "air purifier", "air conditioner", "tv stand", "side table", "end table", "console table",
-    "changing table", "picnic table", "study desk", "standing desk", "computer desk",
+    "fish tank",
+    "hot tub",
+    "swimming pool",
+    "pool table",
+    "server rack",
+    "wine rack",
+    "wine cellar",
+    "coffee table",
+    "coffee machine",
+    "dining table",
+    "kitchen island",
+    "ironing board",
+    "vacuum cleaner",
+    "sewing machine",
+    "punching bag",
+    "yoga mat",
+    "smoke detector",
+    "alarm clock",
+    "grandfather clock",
+    "rocking chair",
+    "office chair",
+    "bunk bed",
+    "sofa bed",
+    "water heater",
+    "washing machine",
+    "fire extinguisher",
+    "fire alarm",
+    "trash can",
+    "shoe rack",
+    "coat rack",
+    "towel rack",
+    "spice rack",
+    "bar stool",
+    "high chair",
+    "filing cabinet",
+    "file cabinet",
+    "medicine cabinet",
+    "gaming console",
+    "game console",
+    "ceiling fan",
+    "floor lamp",
+    "desk lamp",
+    "reading lamp",
+    "bedside lamp",
+    "wall clock",
+    "dish rack",
+    "laundry basket",
+    "toy box",
+    "litter box",
+    "dog bed",
+    "cat tree",
+    "bird cage",
+    "bookshelf",
+    "power outlet",
+    "light switch",
+    "air purifier",
+    "air conditioner",
+    "tv stand",
+    "side table",
+    "end table",
+    "console table",
+    "changing table",
+    "picnic table",
+    "study desk",
+    "standing desk",
+    "computer desk",
 )
 
 # --- adjectives, by the attribute they describe --------------------------------------------
@@ -207,9 +291,7 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
         """big large small little tiny huge giant tall short long wide narrow medium double
         single king queen twin mini compact massive enormous high low""".split()
     ),
-    "shape": frozenset(
-        "round square rectangular oval circular triangular curved straight".split()
-    ),
+    "shape": frozenset("round square rectangular oval circular triangular curved straight".split()),
     "position": frozenset(
         "front back rear left right main side upper lower top bottom middle central corner inner outer".split()
     ),
@@ -218,15 +300,31 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
 }
 
 ADJECTIVE_CANONICAL = {
-    "wooden": "wood", "metallic": "metal", "golden": "gold", "gray": "grey",
-    "big": "large", "huge": "large", "giant": "large", "massive": "large", "enormous": "large",
-    "little": "small", "tiny": "small", "mini": "small", "compact": "small",
-    "circular": "round", "aluminum": "aluminium", "colourful": "colorful", "stainless": "steel",
-    "timber": "wood", "metalic": "metal",
+    "wooden": "wood",
+    "metallic": "metal",
+    "golden": "gold",
+    "gray": "grey",
+    "big": "large",
+    "huge": "large",
+    "giant": "large",
+    "massive": "large",
+    "enormous": "large",
+    "little": "small",
+    "tiny": "small",
+    "mini": "small",
+    "compact": "small",
+    "circular": "round",
+    "aluminum": "aluminium",
+    "colourful": "colorful",
+    "stainless": "steel",
+    "timber": "wood",
+    "metalic": "metal",
 }
 
 VALUE_FAMILIES = {
-    "wood": frozenset("oak pine walnut birch teak mahogany beech cherry maple ash bamboo plywood".split()),
+    "wood": frozenset(
+        "oak pine walnut birch teak mahogany beech cherry maple ash bamboo plywood".split()
+    ),
     "metal": frozenset("steel iron aluminium chrome brass copper bronze tin zinc".split()),
     "stone": frozenset("marble granite slate".split()),
     "fabric": frozenset("cotton wool linen velvet suede".split()),
@@ -238,10 +336,27 @@ FACTUAL_ATTRIBUTES = frozenset({"color", "material", "shape", "size"})
 Other attributes (position, age, power) only fail when the map records a different value."""
 
 COMMON_TYPOS = {
-    "teh": "the", "hte": "the", "th": "the", "tge": "the", "ot": "to", "tot": "to", "adn": "and",
-    "nad": "and", "thn": "then", "thne": "then", "tehn": "then", "frist": "first", "fisrt": "first",
-    "nexr": "next", "aftre": "after", "befor": "before", "plese": "please", "pls": "please",
-    "plz": "please", "goto": "go to", "closet's": "closet",
+    "teh": "the",
+    "hte": "the",
+    "th": "the",
+    "tge": "the",
+    "ot": "to",
+    "tot": "to",
+    "adn": "and",
+    "nad": "and",
+    "thn": "then",
+    "thne": "then",
+    "tehn": "then",
+    "frist": "first",
+    "fisrt": "first",
+    "nexr": "next",
+    "aftre": "after",
+    "befor": "before",
+    "plese": "please",
+    "pls": "please",
+    "plz": "please",
+    "goto": "go to",
+    "closet's": "closet",
 }
 """Misspelt function words: too short or too common for the typo fixer, which only knows map words."""
 
@@ -267,6 +382,11 @@ def adjective_class(word: str) -> str | None:
 
 
 PROPERTY_NAME_CLASSES = {
-    "color": "color", "colour": "color", "material": "material", "fabric": "material",
-    "finish": "material", "size": "size", "shape": "shape",
+    "color": "color",
+    "colour": "color",
+    "material": "material",
+    "fabric": "material",
+    "finish": "material",
+    "size": "size",
+    "shape": "shape",
 }

@@ -24,7 +24,9 @@ class RoomRef(_Frozen):
 
     words: tuple[str, ...] = ()
     number: int | None = None
-    anaphoric: bool = Field(False, description='"that room", "the same room": the previous target\'s room')
+    anaphoric: bool = Field(
+        False, description='"that room", "the same room": the previous target\'s room'
+    )
 
 
 class Mention(_Frozen):
@@ -40,7 +42,8 @@ class Mention(_Frozen):
     room: RoomRef | None = None
     relation: Relation | None = None
     quantity: Quantity = Field(
-        "one", description='"one": the (must be unique); "any": a/any (nearest will do); "all": every/plural'
+        "one",
+        description='"one": the (must be unique); "any": a/any (nearest will do); "all": every/plural',
     )
     count: int | None = Field(None, description='"two chairs", "both sinks": how many are meant')
     anaphoric: bool = Field(False, description='"it", "there": the previous target again')
@@ -69,7 +72,9 @@ class Step(_Frozen):
 class ParsedInstruction(_Frozen):
     steps: tuple[Step, ...] = ()
     excluded: tuple[Mention, ...] = Field(default=(), description='"but not the chair"')
-    notes: tuple[str, ...] = Field(default=(), description="what the parser assumed, e.g. typo fixes")
+    notes: tuple[str, ...] = Field(
+        default=(), description="what the parser assumed, e.g. typo fixes"
+    )
 
     @property
     def mentions(self) -> tuple[Mention, ...]:

@@ -75,8 +75,16 @@ _LINKERS = frozenset(
 _START_VERBS = frozenset("start starting begin beginning".split())
 _END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
-    T.DEFINITE, T.INDEFINITE, T.ALL, T.NUMBER, T.ORDINAL, T.NEAREST, T.FARTHEST, T.ADJECTIVE,
-    T.ROOM, T.ROOM_GENERIC,
+    T.DEFINITE,
+    T.INDEFINITE,
+    T.ALL,
+    T.NUMBER,
+    T.ORDINAL,
+    T.NEAREST,
+    T.FARTHEST,
+    T.ADJECTIVE,
+    T.ROOM,
+    T.ROOM_GENERIC,
 }
 
 
@@ -122,7 +130,12 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
             if any(w in _ANY_ORDER_TRIGGERS for w in window):
                 any_order.add(sentence)
             while kept and kept[-1].text in _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {
-                "in", "the", "no", "an", "a", "of",
+                "in",
+                "the",
+                "no",
+                "an",
+                "a",
+                "of",
             }:
                 kept.pop()
             i += 1
@@ -212,7 +225,9 @@ def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
 
 
-def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[list[Mention]], list[Mention]]:
+def _linearise(
+    clauses: list[Clause], any_order: set[int]
+) -> tuple[list[list[Mention]], list[Mention]]:
     """Order the clauses' targets into steps according to the cues."""
     runs: list[Run] = []
     excluded: list[Mention] = []
@@ -236,7 +251,9 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[list[Me
         if joins:
             runs[-1].targets.append(targets)
         else:
-            runs.append(Run(cue=cue, sentence=clause.sentence, first=False, as_set=False, targets=[targets]))
+            runs.append(
+                Run(cue=cue, sentence=clause.sentence, first=False, as_set=False, targets=[targets])
+            )
         run = runs[-1]
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content
@@ -300,7 +317,11 @@ class _ClauseParser:
             if token.cls is T.NEGATION:
                 negated = True
                 self.i += 1
-            elif token.text == "to" and (nxt := self.peek(1)) is not None and nxt.cls is T.PURPOSE_VERB:
+            elif (
+                token.text == "to"
+                and (nxt := self.peek(1)) is not None
+                and nxt.cls is T.PURPOSE_VERB
+            ):
                 break  # "to watch TV": the rest of the clause is a purpose, not a target
             elif token.cls in _NP_START:
                 mention = self.noun_phrase()
@@ -432,7 +453,12 @@ class _ClauseParser:
                 self.i += 1
                 kind = "nearest" if token.cls is T.NEAREST else "farthest"
                 relation = self.reference(kind) or Relation(kind=kind)  # type: ignore[arg-type]
-            elif relation is not None and relation.reference is None and not relation.reference_is_previous and token.text in {"to", "from"}:
+            elif (
+                relation is not None
+                and relation.reference is None
+                and not relation.reference_is_previous
+                and token.text in {"to", "from"}
+            ):
                 found = self.reference(relation.kind)
                 if found is None:
                     break
@@ -448,7 +474,11 @@ class _ClauseParser:
                 relation = self.reference("near", skip_preposition=False) or relation
             elif token.text in {"with", "made"}:
                 j = self.i + 1
-                while j < len(self.tokens) and self.tokens[j].cls in {T.FILLER, T.PREPOSITION, T.INDEFINITE}:
+                while j < len(self.tokens) and self.tokens[j].cls in {
+                    T.FILLER,
+                    T.PREPOSITION,
+                    T.INDEFINITE,
+                }:
                     j += 1
                 words = []
                 while j < len(self.tokens) and self.tokens[j].cls is T.ADJECTIVE:
@@ -468,7 +498,11 @@ class _ClauseParser:
 
     def reference(self, kind: str, skip_preposition: bool = True) -> Relation | None:
         """The reference point after "closest to", "next to", "farthest from"."""
-        if skip_preposition and (token := self.peek()) is not None and token.text in {"to", "from", "of"}:
+        if (
+            skip_preposition
+            and (token := self.peek()) is not None
+            and token.text in {"to", "from", "of"}
+        ):
             self.i += 1
         token = self.peek()
         if token is None:
@@ -476,9 +510,20 @@ class _ClauseParser:
         if token.cls is T.ANAPHOR and token.text in {"it", "them"}:
             self.i += 1
             return Relation(kind=kind, reference_is_previous=True)  # type: ignore[arg-type]
-        if token.text in ROBOT_WORDS or token.text in {"my", "your"} and self._robot_position_follows():
+        if (
+            token.text in ROBOT_WORDS
+            or token.text in {"my", "your"}
+            and self._robot_position_follows()
+        ):
             self.i += 1
-            while (nxt := self.peek()) is not None and nxt.text in {"position", "location", "current", "robot", "are", "where"}:
+            while (nxt := self.peek()) is not None and nxt.text in {
+                "position",
+                "location",
+                "current",
+                "robot",
+                "are",
+                "where",
+            }:
                 self.i += 1
             return Relation(kind=kind)  # type: ignore[arg-type]
         if token.cls in _NP_START:
@@ -486,7 +531,11 @@ class _ClauseParser:
             mention = self.noun_phrase(with_relations=False)
             if mention is not None and mention.head:
                 room = self.peek()
-                if room is not None and room.cls is T.PREPOSITION and room.text in ROOM_PREPOSITIONS:
+                if (
+                    room is not None
+                    and room.cls is T.PREPOSITION
+                    and room.text in ROOM_PREPOSITIONS
+                ):
                     parsed = self.room_phrase(self.i + 1)
                     if parsed is not None:
                         mention = mention.model_copy(update={"room": parsed[0]})
@@ -512,9 +561,7 @@ class _ClauseParser:
                     break  # "in bedroom 1 the dresser": the next phrase begins
                 if token.text in {"that", "same", "this"}:
                     anaphoric = True
-            elif token.cls is T.ORDINAL:
-                number = token.number
-            elif token.cls is T.NUMBER and words:
+            elif token.cls is T.ORDINAL or token.cls is T.NUMBER and words:
                 number = token.number
             elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
                 words.append(token.word)

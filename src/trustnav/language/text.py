@@ -18,11 +18,29 @@ _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 
 _IRREGULAR_PLURALS = {
-    "shelves": "shelf", "knives": "knife", "children": "child", "people": "person",
-    "men": "man", "women": "woman", "feet": "foot", "mice": "mouse", "teeth": "tooth",
-    "leaves": "leaf", "halves": "half", "wives": "wife", "lives": "life", "loaves": "loaf",
-    "scarves": "scarf", "wolves": "wolf", "calves": "calf", "dice": "die", "geese": "goose",
-    "bookshelves": "bookshelf", "radii": "radius", "cacti": "cactus", "kids": "kid",
+    "shelves": "shelf",
+    "knives": "knife",
+    "children": "child",
+    "people": "person",
+    "men": "man",
+    "women": "woman",
+    "feet": "foot",
+    "mice": "mouse",
+    "teeth": "tooth",
+    "leaves": "leaf",
+    "halves": "half",
+    "wives": "wife",
+    "lives": "life",
+    "loaves": "loaf",
+    "scarves": "scarf",
+    "wolves": "wolf",
+    "calves": "calf",
+    "dice": "die",
+    "geese": "goose",
+    "bookshelves": "bookshelf",
+    "radii": "radius",
+    "cacti": "cactus",
+    "kids": "kid",
 }
 _UNCHANGED_S = frozenset(
     """glass grass class boss bus gas lens canvas atlas chaos series species news cactus
@@ -81,5 +99,7 @@ def singular(word: str) -> str:
 
 def words_of_label(label: str) -> tuple[str, ...]:
     """Words of a map label in any style: ``CoffeeTable``, ``coffee_table``, ``Bedroom 2``."""
-    spaced = re.sub(r"(?<=[a-z])(?=[A-Z])|(?<=[A-Za-z])(?=[0-9])|(?<=[0-9])(?=[A-Za-z])", " ", label)
+    spaced = re.sub(
+        r"(?<=[a-z])(?=[A-Z])|(?<=[A-Za-z])(?=[0-9])|(?<=[0-9])(?=[A-Za-z])", " ", label
+    )
     return tuple(singular(w) for w in split_words(normalize(spaced)) if w not in ".,;:!?()")

@@ -6,6 +6,7 @@ word in *this* home) and the lexicon (so that absent things, verbs and cues are 
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -66,19 +67,55 @@ class Token:
 
 
 _LEXICON_WORDS: frozenset[str] = frozenset().union(
-    lexicon.DETERMINERS_DEFINITE, lexicon.DETERMINERS_INDEFINITE, lexicon.QUANTIFIERS_ALL,
-    lexicon.NUMBER_WORDS, lexicon.ORDINAL_WORDS, lexicon.PREPOSITIONS, lexicon.CONJUNCTIONS,
-    lexicon.PRONOUNS_ANAPHORIC, lexicon.PRONOUNS_OTHER, lexicon.NEGATIONS, lexicon.FILLER,
-    lexicon.NAVIGATION_VERBS, lexicon.PURPOSE_VERBS, lexicon.SEQUENCE_CUES,
-    lexicon.SEQUENCE_ORDINAL_ADVERBS, lexicon.FIRST_CUES, lexicon.ANY_ORDER_WORDS,
-    lexicon.NEAREST_WORDS, lexicon.FARTHEST_WORDS, lexicon.NEAR_WORDS, lexicon.ROOM_NOUNS,
-    lexicon.ROOM_GENERIC, lexicon.HOUSEHOLD_NOUNS, lexicon.OTHER_ADJECTIVES,
-    *lexicon.ADJECTIVE_CLASSES.values(), lexicon.ADJECTIVE_CANONICAL,
+    lexicon.DETERMINERS_DEFINITE,
+    lexicon.DETERMINERS_INDEFINITE,
+    lexicon.QUANTIFIERS_ALL,
+    lexicon.NUMBER_WORDS,
+    lexicon.ORDINAL_WORDS,
+    lexicon.PREPOSITIONS,
+    lexicon.CONJUNCTIONS,
+    lexicon.PRONOUNS_ANAPHORIC,
+    lexicon.PRONOUNS_OTHER,
+    lexicon.NEGATIONS,
+    lexicon.FILLER,
+    lexicon.NAVIGATION_VERBS,
+    lexicon.PURPOSE_VERBS,
+    lexicon.SEQUENCE_CUES,
+    lexicon.SEQUENCE_ORDINAL_ADVERBS,
+    lexicon.FIRST_CUES,
+    lexicon.ANY_ORDER_WORDS,
+    lexicon.NEAREST_WORDS,
+    lexicon.FARTHEST_WORDS,
+    lexicon.NEAR_WORDS,
+    lexicon.ROOM_NOUNS,
+    lexicon.ROOM_GENERIC,
+    lexicon.HOUSEHOLD_NOUNS,
+    lexicon.OTHER_ADJECTIVES,
+    *lexicon.ADJECTIVE_CLASSES.values(),
+    lexicon.ADJECTIVE_CANONICAL,
     {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
     {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
     {w for g in lexicon.ROOM_SYNONYMS for p in g for w in p.split()},
-    {"but", "before", "after", "once", "order", "whichever", "followed", "sure", "start", "end",
-     "don't", "let's", "doesn't", "can't", "won't", "shouldn't", "please", "thing"},
+    {
+        "but",
+        "before",
+        "after",
+        "once",
+        "order",
+        "whichever",
+        "followed",
+        "sure",
+        "start",
+        "end",
+        "don't",
+        "let's",
+        "doesn't",
+        "can't",
+        "won't",
+        "shouldn't",
+        "please",
+        "thing",
+    },
 )
 
 
@@ -105,7 +142,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     for i, token in enumerate(tokens):
         if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
-    for previous, token in zip(tokens, tokens[1:]):
+    for previous, token in itertools.pairwise(tokens):
         if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
             token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
     return tokens, notes
@@ -230,16 +267,20 @@ def _contextual(tokens: list[Token], i: int) -> Token:
     elif word == "close" and token.cls is not T.NEAR:
         token.cls = T.VERB
     elif word in {"round", "around"} and before is not None and before.cls is T.VERB:
-        token.cls = T.PREPOSITION  # "go round the mirrors" 
+        token.cls = T.PREPOSITION  # "go round the mirrors"
     elif word in {"by", "at", "on"}:
         followed = before is not None and before.text == "followed"
-        token.cls = T.SEQUENCE if followed else (T.NEAR if _after_noun(tokens, i) else T.PREPOSITION)
+        token.cls = (
+            T.SEQUENCE if followed else (T.NEAR if _after_noun(tokens, i) else T.PREPOSITION)
+        )
     elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
     return token
 
 
-_MOTION_PARTICLES = frozenset("to into over toward towards up down past around round across through onto".split())
+_MOTION_PARTICLES = frozenset(
+    "to into over toward towards up down past around round across through onto".split()
+)
 
 
 def _used_as_verb(tokens: list[Token], i: int) -> bool:
@@ -248,8 +289,19 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     before = tokens[i - 1] if i > 0 else None
     after = tokens[i + 1] if i + 1 < len(tokens) else None
     if before is not None and before.cls in {
-        T.DEFINITE, T.INDEFINITE, T.ALL, T.ADJECTIVE, T.NUMBER, T.ORDINAL, T.NEAREST, T.FARTHEST,
-        T.KIND, T.UNKNOWN, T.ROOM, T.PREPOSITION, T.NEAR,
+        T.DEFINITE,
+        T.INDEFINITE,
+        T.ALL,
+        T.ADJECTIVE,
+        T.NUMBER,
+        T.ORDINAL,
+        T.NEAREST,
+        T.FARTHEST,
+        T.KIND,
+        T.UNKNOWN,
+        T.ROOM,
+        T.PREPOSITION,
+        T.NEAR,
     }:
         return False
     if after is None:

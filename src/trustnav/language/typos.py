@@ -35,7 +35,9 @@ def correct_typo(word: str, vocabulary_words: Iterable[str]) -> str | None:
     limit = max_edits(word)
     if not limit or not word.isalpha():
         return None
-    matches = process.extract(word, vocabulary_words, scorer=OSA.distance, score_cutoff=limit, limit=3)
+    matches = process.extract(
+        word, vocabulary_words, scorer=OSA.distance, score_cutoff=limit, limit=3
+    )
     if not matches:
         return None
     best_distance = matches[0][1]

@@ -7,10 +7,9 @@ a scan over all objects.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Mapping
 
 from trustnav.geometry import Point
 from trustnav.map.model import SemanticMap

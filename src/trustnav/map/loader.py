@@ -9,8 +9,8 @@ from typing import Any
 from pydantic import ValidationError
 
 from trustnav.errors import MapError
-from trustnav.map.model import SemanticMap
 from trustnav.jsonio import describe_validation_error, read_json
+from trustnav.map.model import SemanticMap
 
 
 def parse_map(data: Any, source: str = "map") -> SemanticMap:

@@ -22,7 +22,6 @@ from pydantic import (
 
 from trustnav.geometry import Point
 
-
 FiniteFloat = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 
 

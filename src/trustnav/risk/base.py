@@ -45,4 +45,6 @@ class RiskAssessor(Protocol):
     candidate id or free text such as "the one in the kitchen").
     """
 
-    def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment: ...
+    def assess(
+        self, instruction: str, start: Point, answers: Sequence[str] = ()
+    ) -> RiskAssessment: ...
