@@ -17,7 +17,7 @@ import json
 import random
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -87,11 +87,22 @@ class Phrase:
     candidates: tuple[str, ...]
     ref: str | None = None
     nouns: tuple[str, ...] = ()
+    restricted: bool = False
+    """Whether a room qualifier narrowed the candidates ("the nearest chair in the kitchen")."""
 
     @property
     def fixed(self) -> bool:
         """Whether what it denotes does not depend on where the robot is."""
         return self.mode in ("unique", "ref", "all")
+
+    @property
+    def ends_in_noun(self) -> bool:
+        """ "the red kitchen chair" does; "the chair in the kitchen", "the chair that is red" don't.
+
+        Only such a phrase can be a reference or the antecedent of "it" without a doubt about
+        what a trailing qualifier belongs to.
+        """
+        return bool(self.nouns) and self.text.endswith(self.nouns[0])
 
 
 @dataclass
@@ -289,7 +300,12 @@ def superlative_phrase(home: Home, avoid: set[str]) -> Phrase:
         ]
     text = home.rng.choice(forms) + (f" {where}" if where else "")
     return Phrase(
-        text, kind, "farthest" if farthest else "nearest", tuple(o.id for o in objs), nouns=(noun,)
+        text,
+        kind,
+        "farthest" if farthest else "nearest",
+        tuple(o.id for o in objs),
+        nouns=(noun,),
+        restricted=bool(where),
     )
 
 
@@ -297,7 +313,9 @@ def indefinite_phrase(home: Home, avoid: set[str]) -> Phrase:
     kind, objs, noun, where = _several(home, avoid)
     forms = [f"{say.article(noun)} {noun}", f"any {noun}", f"one of the {say.plural(noun)}"]
     text = home.rng.choice(forms) + (f" {where}" if where else "")
-    return Phrase(text, kind, "any", tuple(o.id for o in objs), nouns=(noun,))
+    return Phrase(
+        text, kind, "any", tuple(o.id for o in objs), nouns=(noun,), restricted=bool(where)
+    )
 
 
 def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
@@ -310,7 +328,7 @@ def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
     kind = home.pick_kind(avoid, 2)
     candidates = tuple(o.id for o in home.by_kind[kind])
     anchor = unique_phrase(home, avoid | {kind})
-    if any(word in f" {anchor.text} " for word in (" in ", " inside ", " that ")):
+    if not anchor.ends_in_noun:
         raise Retry  # "the X next to the Y in the kitchen": which one is in the kitchen?
     anchor_at = home.position(anchor.candidates[0])
     chosen = closest(home, candidates, anchor_at)
@@ -336,7 +354,9 @@ def all_phrase(home: Home, avoid: set[str], maximum: int = 4) -> Phrase:
         f"all of the {many}",
     ]
     text = home.rng.choice(forms) + (f" {where}" if where else "")
-    return Phrase(text, kind, "all", tuple(o.id for o in objs), nouns=(noun,))
+    return Phrase(
+        text, kind, "all", tuple(o.id for o in objs), nouns=(noun,), restricted=bool(where)
+    )
 
 
 def target_phrase(home: Home, avoid: set[str], fixed: bool, single: bool = False) -> Phrase:
@@ -369,7 +389,27 @@ def ambiguous_phrase(home: Home, avoid: set[str]) -> Phrase:
         if len(having) >= 2:
             options.append((f"the {value} {noun}", having))
     text, chosen = rng.choice(options)
+    if rng.random() < 0.2:
+        return ambiguous_reference(home, avoid | {kind}, noun, objs)
     return Phrase(text, kind, "ambiguous", tuple(o.id for o in chosen), nouns=(noun,))
+
+
+def ambiguous_reference(
+    home: Home, avoid: set[str], anchor_noun: str, anchors: list[GeneratedObject]
+) -> Phrase:
+    """ "the X closest to the Y" with several Ys, each nearest to a different X: which Y?"""
+    kind = home.pick_kind(avoid, 2)
+    targets = [o.id for o in home.by_kind[kind]]
+    nearest = {closest(home, targets, (a.x, a.y)) for a in anchors}
+    if len(nearest) < 2:
+        raise Retry  # every Y leads to the same X: nothing to ask
+    noun = home.noun(kind)
+    relation = home.rng.choice(("closest to", "nearest to"))
+    text = f"the {noun} {relation} the {anchor_noun}"
+    anchor_kind = anchors[0].kind
+    return Phrase(
+        text, anchor_kind, "ambiguous", tuple(a.id for a in anchors), nouns=(noun, anchor_noun)
+    )
 
 
 def _absent_kinds(home: Home) -> list[str]:
@@ -398,6 +438,7 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
     rng = home.rng
     if rng.random() < 0.75:
         absent = rng.choice(_absent_kinds(home))
+        single = pick(rng, [k for k, objs in home.by_kind.items() if len(objs) == 1])
         forms = [
             f"the {absent}",
             f"the {absent}",
@@ -405,6 +446,7 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
             f"the {rng.choice(DIMENSIONS['colour'])} {absent}",
             f"the {absent} {rng.choice(home.qualifiers).phrase}",
             f"all the {say.plural(absent)}",
+            f"the {absent} next to the {say.noun_words(home.home.type_names[single])}",
         ]
         return Phrase(rng.choice(forms), absent, "absent", ()), absent
     present_rooms = {say.room_word(r.type) for r in home.home.rooms}
@@ -637,8 +679,19 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
     for i in range(rng.randint(*lengths)):
         if i and rng.random() < 0.12:
             groups.append([take(True), take(True)])
-        else:
-            groups.append([take(False)])
+            continue
+        phrase = take(False)
+        previous = groups[-1][0] if i and len(groups[-1]) == 1 else None
+        follows_one = previous is not None and previous.mode in ("unique", "nearest", "any")
+        follows_one = follows_one and previous.ends_in_noun  # "it" must be that object
+        if (
+            follows_one
+            and phrase.mode == "nearest"
+            and not phrase.restricted
+            and rng.random() < 0.4
+        ):
+            phrase = replace(phrase, text=f"the {phrase.nouns[0]} closest to it")
+        groups.append([phrase])
     return sequence_sentence(home, groups), groups, "sequence"
 
 
