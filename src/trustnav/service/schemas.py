@@ -7,8 +7,9 @@ one is refused with a 422 that names the field, before any grounding work is don
 from __future__ import annotations
 
 import math
+from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints, field_validator
 
 from trustnav.geometry import Point
 
@@ -22,8 +23,8 @@ class StartPosition(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    x: float
-    y: float
+    x: float = Field(strict=True)  # a number, not true/false or a string
+    y: float = Field(strict=True)
 
     @field_validator("x", "y")
     @classmethod
@@ -51,7 +52,7 @@ class PlanRequest(BaseModel):
 
     instruction: str = Field(min_length=1, max_length=MAX_INSTRUCTION_CHARS)
     start: StartPosition | None = None
-    answers: list[str] = Field(
+    answers: list[Annotated[str, StringConstraints(min_length=1, max_length=MAX_ANSWER_CHARS)]] = Field(
         default_factory=list,
         max_length=MAX_ANSWERS,
         description="Replies to the clarification questions so far, oldest first: a candidate "
@@ -67,12 +68,9 @@ class PlanRequest(BaseModel):
 
     @field_validator("answers")
     @classmethod
-    def _short_answers(cls, values: list[str]) -> list[str]:
-        for value in values:
-            if not value.strip():
-                raise ValueError("an answer must not be blank")
-            if len(value) > MAX_ANSWER_CHARS:
-                raise ValueError(f"an answer must be at most {MAX_ANSWER_CHARS} characters")
+    def _no_blank_answers(cls, values: list[str]) -> list[str]:
+        if any(not value.strip() for value in values):
+            raise ValueError("an answer must not be blank")
         return values
 
 
