@@ -38,6 +38,16 @@ def display_name(planner: str) -> str:
     return DISPLAY_NAMES.get(planner, planner)
 
 
+def _paper_order(planner: str) -> int:
+    """The paper lists its baselines first and the proposed method last; others follow."""
+    order = list(DISPLAY_NAMES)
+    return order.index(planner) if planner in order else len(order)
+
+
+def latex_escape(text: str) -> str:
+    return "".join(f"\\{c}" if c in "&%$#_{}" else c for c in text)
+
+
 def write_atomic(path: Path, text: str) -> None:
     """Write via a temporary file and ``os.replace``: readers never see half a file."""
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -64,7 +74,7 @@ def _rows(
         values = [m[section][column] for m in metrics.values() if m[section][column] is not None]
         best[column] = max(values) if len(metrics) > 1 and values else None
     rows = []
-    for planner, m in metrics.items():
+    for planner, m in sorted(metrics.items(), key=lambda item: _paper_order(item[0])):
         cells = []
         for column in columns:
             value = m[section][column]
@@ -131,7 +141,7 @@ def _latex_table(
     body = []
     for name, cells in rows:
         shown = [rf"\textbf{{{text}}}" if bold else text for text, bold in cells]
-        body.append(" & ".join([name] + shown) + r" \\")
+        body.append(" & ".join([latex_escape(name)] + shown) + r" \\")
     return "\n".join(
         [
             r"\begin{table}[ht]",
