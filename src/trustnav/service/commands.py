@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import ipaddress
 import os
+from enum import Enum
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -18,6 +19,14 @@ if TYPE_CHECKING:
     from fastapi import FastAPI
 
     from trustnav.service.app import Gate
+
+
+class LogLevel(str, Enum):
+    critical = "critical"
+    error = "error"
+    warning = "warning"
+    info = "info"
+    debug = "debug"
 
 
 def is_loopback(host: str) -> bool:
@@ -57,7 +66,9 @@ def serve(
     config: Annotated[
         Path | None, typer.Option("--config", help="TOML file of decision and LLM settings.")
     ] = None,
-    log_level: Annotated[str, typer.Option("--log-level", help="uvicorn log level.")] = "info",
+    log_level: Annotated[
+        LogLevel, typer.Option("--log-level", case_sensitive=False, help="Server log level.")
+    ] = LogLevel.info,
 ) -> None:
     """Serve the gate over HTTP: POST /v1/plan, GET/PUT /v1/map, /healthz, /docs and a web page."""
     from trustnav.cli import fail
@@ -76,7 +87,7 @@ def serve(
         app,
         host=host,
         port=port,
-        log_level=log_level,
+        log_level=log_level.value,
         server_header=False,
         timeout_keep_alive=5,
         limit_concurrency=256,
