@@ -9,8 +9,8 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-from trustnav.bench.dataset import load_dataset
-from trustnav.bench.generator import composition, read_suite_index, write_suite
+from trustnav.bench.dataset import load_dataset, read_suite_index
+from trustnav.bench.generator import composition, write_suite
 from trustnav.bench.homes import ROOM_SYNONYMS, synonym_group
 from trustnav.map.index import MapIndex
 from trustnav.map.loader import load_map

@@ -9,11 +9,15 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
-from typing import Annotated, Any, NoReturn
+from typing import TYPE_CHECKING, Annotated, Any, NoReturn
 
 import typer
 
 from trustnav.errors import TrustnavError
+
+if TYPE_CHECKING:
+    from trustnav.bench.runner import Home
+    from trustnav.geometry import Point
 
 PlannerOption = Annotated[
     list[str] | None,
@@ -28,12 +32,11 @@ def _fail(message: str) -> NoReturn:
 
 
 def load_homes(
-    map_path: Path | None, dataset_path: Path | None, suite: Path | None, start: Any
-) -> list[Any]:
+    map_path: Path | None, dataset_path: Path | None, suite: Path | None, start: Point | None
+) -> list[Home]:
     """The homes to run: one map and dataset (bundled by default), or every home of a suite."""
     from trustnav import open_map
-    from trustnav.bench.dataset import load_dataset
-    from trustnav.bench.generator import read_suite_index
+    from trustnav.bench.dataset import load_dataset, read_suite_index
     from trustnav.bench.runner import Home
     from trustnav.data import bundled_dataset_path
 

@@ -39,7 +39,6 @@ from trustnav.bench.homes import (
     synonym_group,
 )
 from trustnav.errors import DatasetError
-from trustnav.jsonio import read_json
 
 MARGIN = 0.3
 """Metres by which the chosen object must beat the runner-up wherever distance decides."""
@@ -913,22 +912,3 @@ def write_suite(out: Path, homes: int, per_home: int, seed: int) -> Path:
         ),
     )
     return index_path
-
-
-def read_suite_index(suite: Path) -> list[tuple[str, Path, Path]]:
-    """(name, map path, dataset path) of every home listed in ``suite``/index.json."""
-    index_path = suite / "index.json"
-    data = read_json(index_path, DatasetError, what="suite index")
-    homes = data.get("homes") if isinstance(data, dict) else None
-    if not isinstance(homes, list) or not homes:
-        raise DatasetError(f'{index_path}: expected a non-empty "homes" list')
-    found = []
-    for number, item in enumerate(homes):
-        if not isinstance(item, dict) or not all(
-            isinstance(item.get(k), str) for k in ("name", "map", "dataset")
-        ):
-            raise DatasetError(
-                f'{index_path}: homes[{number}] needs "name", "map" and "dataset" strings'
-            )
-        found.append((item["name"], suite / item["map"], suite / item["dataset"]))
-    return found
