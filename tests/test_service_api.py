@@ -11,7 +11,9 @@ import threading
 from collections.abc import Iterator, Sequence
 from typing import Any
 
+import anyio
 import pytest
+from fastapi.responses import JSONResponse
 from fastapi.testclient import TestClient
 
 from trustnav.errors import TrustnavError
@@ -19,6 +21,7 @@ from trustnav.geometry import Point
 from trustnav.map import MapIndex, parse_map
 from trustnav.results import Candidate, PlanResult, RiskReport
 from trustnav.service.app import MapSlot, create_app
+from trustnav.service.middleware import BodyLimit
 from trustnav.service.schemas import MAX_INSTRUCTION_CHARS
 
 TOKEN = "test-token-0123456789abcdef"
@@ -330,3 +333,35 @@ def test_docs_are_served_offline_and_describe_the_bearer_scheme(client: TestClie
     assert spec["components"]["securitySchemes"]["HTTPBearer"]["scheme"] == "bearer"
     assert {"/v1/plan", "/v1/map", "/healthz"} <= spec["paths"].keys()
     assert set(spec["paths"]["/v1/map"]) == {"get", "put"}
+
+
+def test_a_body_that_trickles_in_too_slowly_gets_408() -> None:
+    """Checked at the ASGI level: the test client always sends a whole body at once."""
+    reached: list[bytes] = []
+
+    async def app(scope: Any, receive: Any, send: Any) -> None:
+        reached.append((await receive())["body"])
+        await JSONResponse({"ok": True})(scope, receive, send)
+
+    async def exchange(delays: list[float]) -> list[Any]:
+        pending = list(delays)
+
+        async def receive() -> dict[str, Any]:
+            await anyio.sleep(pending.pop(0))
+            return {"type": "http.request", "body": b"ab", "more_body": bool(pending)}
+
+        sent: list[Any] = []
+
+        async def send(message: Any) -> None:
+            sent.append(message)
+
+        scope = {"type": "http", "path": "/v1/plan", "headers": [], "method": "POST"}
+        await BodyLimit(app, lambda path: 100, read_timeout=0.2)(scope, receive, send)
+        return sent
+
+    slow = anyio.run(exchange, [0.0, 0.15, 0.15])
+    assert slow[0]["status"] == 408 and b"within 0.2 s" in slow[1]["body"]
+    assert reached == []
+    quick = anyio.run(exchange, [0.0, 0.01, 0.01])
+    assert quick[0]["status"] == 200
+    assert reached == [b"ababab"]

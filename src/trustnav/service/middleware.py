@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import anyio
 from starlette.datastructures import MutableHeaders
 from starlette.responses import JSONResponse
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
@@ -20,39 +21,49 @@ PAGE_POLICY = (
 
 
 class BodyLimit:
-    """Answers 413 when a request body is larger than ``limit_for(path)`` bytes.
+    """Answers 413 when a request body is larger than ``limit_for(path)`` bytes, and 408 when
+    it has not fully arrived within ``read_timeout`` seconds (a client trickling a body would
+    otherwise hold a connection for as long as it likes).
 
     A declared Content-Length is checked before anything is read; a chunked body is counted as
     it arrives. Accepted bodies are handed on unchanged.
     """
 
-    def __init__(self, app: ASGIApp, limit_for: Callable[[str], int]) -> None:
+    def __init__(
+        self, app: ASGIApp, limit_for: Callable[[str], int], read_timeout: float = 10.0
+    ) -> None:
         self.app = app
         self.limit_for = limit_for
+        self.read_timeout = read_timeout
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
         limit = self.limit_for(scope["path"])
+        too_large = f"request body too large: at most {limit} bytes here"
         declared = dict(scope["headers"]).get(b"content-length")
         if declared is not None and (not declared.isdigit() or int(declared) > limit):
-            await _too_large(limit)(scope, receive, send)
+            await _error(413, too_large)(scope, receive, send)
             return
         chunks: list[bytes] = []
         size = 0
-        while True:
-            message = await receive()
-            if message["type"] == "http.disconnect":
-                return
-            chunk = message.get("body", b"")
-            size += len(chunk)
-            if size > limit:
-                await _too_large(limit)(scope, receive, send)
-                return
-            chunks.append(chunk)
-            if not message.get("more_body", False):
-                break
+        complete = False
+        with anyio.move_on_after(self.read_timeout):
+            while size <= limit and not complete:
+                message = await receive()
+                if message["type"] == "http.disconnect":
+                    return
+                chunks.append(message.get("body", b""))
+                size += len(chunks[-1])
+                complete = not message.get("more_body", False)
+        if size > limit:
+            await _error(413, too_large)(scope, receive, send)
+            return
+        if not complete:
+            late = f"request body not received within {self.read_timeout:g} s"
+            await _error(408, late)(scope, receive, send)
+            return
         replayed = False
 
         async def replay() -> Message:
@@ -65,10 +76,8 @@ class BodyLimit:
         await self.app(scope, replay, send)
 
 
-def _too_large(limit: int) -> JSONResponse:
-    return JSONResponse(
-        {"detail": f"request body too large: at most {limit} bytes here"}, status_code=413
-    )
+def _error(status: int, detail: str) -> JSONResponse:
+    return JSONResponse({"detail": detail}, status_code=status)
 
 
 class SecurityHeaders:
