@@ -23,6 +23,11 @@ def max_edits(word: str) -> int:
     return 1 if len(word) < 8 else 2
 
 
+def preload() -> None:
+    """Load the word frequencies now (about 0.3 s) rather than on the first typo: for servers."""
+    is_common_english_word("preload")
+
+
 @lru_cache(maxsize=4096)
 def is_common_english_word(word: str) -> bool:
     from wordfreq import zipf_frequency  # loaded only when a typo candidate appears

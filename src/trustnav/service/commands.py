@@ -98,9 +98,11 @@ def build_app(map_path: Path | None, config_path: Path | None, token: str | None
     """The app over the given (or bundled) map with the RA-SGF pipeline."""
     from trustnav.config import load_config
     from trustnav.data import bundled_map_path
+    from trustnav.language.typos import preload
     from trustnav.map import MapIndex, load_map
     from trustnav.service.app import create_app
 
+    preload()  # so that the first request with a typo is not the slow one
     settings = load_config(config_path)
     semantic_map = load_map(map_path or bundled_map_path())
 
