@@ -117,7 +117,7 @@ def test_execute_entries_have_plans_of_the_right_length_in_nearest_first_order(
                 assert 2 <= len(plan) <= 6 and len(set(plan)) == len(plan)
             else:
                 assert plan == []
-            if entry.get("template") in ("plural", "unordered_set"):  # no cue: nearest-first
+            if entry.get("template") in ("plural", "unordered_set", "list"):  # nearest-first
                 assert plan == greedy(index, plan, start_of(index, data)), entry["query"]
                 checked_orders += 1
             if entry.get("template") == "plural":

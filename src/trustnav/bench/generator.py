@@ -44,6 +44,8 @@ MARGIN = 0.3
 """Metres by which the chosen object must beat the runner-up wherever distance decides."""
 NEAR_METRES = 2.5
 """How far "next to" reaches in a sentence the generator writes."""
+NEAR_CLEARLY = 1.5
+""""Next to the Y" is only said when every other X is this many times farther from the Y."""
 PAPER_COMPOSITION = {
     "single_step": 34,
     "multi_step": 61,
@@ -320,8 +322,9 @@ def indefinite_phrase(home: Home, avoid: set[str]) -> Phrase:
 def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
     """ "the X closest to / next to the Y": the X nearest to the one Y.
 
-    "next to", "near" and "beside" are only said of an X within NEAR_METRES of the Y, as a
-    person would; "closest to" and "nearest to" at any distance.
+    "next to", "near" and "beside" are vague, so they are only said of an X within NEAR_METRES
+    of the Y that no other X rivals (NEAR_CLEARLY), as a person would; "closest to" and
+    "nearest to" at any distance.
     """
     rng = home.rng
     kind = home.pick_kind(avoid, 2)
@@ -331,8 +334,10 @@ def reference_phrase(home: Home, avoid: set[str]) -> Phrase:
         raise Retry  # "the X next to the Y in the kitchen": which one is in the kitchen?
     anchor_at = home.position(anchor.candidates[0])
     chosen = closest(home, candidates, anchor_at)
+    near = _distance(home.position(chosen), anchor_at)
+    rival = min(_distance(home.position(i), anchor_at) for i in candidates if i != chosen)
     relations = ["closest to", "nearest to"]
-    if _distance(home.position(chosen), anchor_at) <= NEAR_METRES:
+    if near <= NEAR_METRES and rival >= NEAR_CLEARLY * near:
         relations += ["next to", "near", "beside"]
     noun = home.noun(kind)
     text = f"the {noun} {rng.choice(relations)} {anchor.text}"
@@ -549,12 +554,16 @@ def single_sentence(home: Home, phrase: Phrase) -> tuple[str, bool]:
     return rng.choice(say.POLITE) + clause, False
 
 
-def sequence_sentence(home: Home, groups: list[list[Phrase]]) -> str:
-    """Ordered groups joined by explicit cues; a group of several phrases is an unordered set."""
+def sequence_sentence(
+    home: Home, groups: list[list[Phrase]], unordered: frozenset[int] = frozenset()
+) -> str:
+    """Ordered groups joined by explicit cues; groups numbered in ``unordered`` say "in any order"."""
     rng = home.rng
     parts = []
-    for group in groups:
+    for number, group in enumerate(groups):
         text = _listing([p.text for p in group])
+        if number in unordered:
+            text += " in any order"
         parts.append(f"{_verb(home, group[0])} {text}" if rng.random() < 0.7 or not parts else text)
     style = rng.choice(("then", "first", "sentences", "then"))
     if style == "first":
@@ -603,18 +612,34 @@ def two_step_sentence(home: Home, first: Phrase, second: Phrase) -> str:
     return rng.choice(forms)
 
 
-def set_sentence(home: Home, group: list[Phrase]) -> str:
+def set_sentence(home: Home, group: list[Phrase], marked: bool) -> str:
+    """A list of targets; ``marked`` says that it has no order ("in any order")."""
     rng = home.rng
     listing = _listing([p.text for p in group])
     verb = rng.choice(("visit", "check", "go to", "inspect", "stop at"))
-    return rng.choice(
-        [
-            f"{verb} {listing}",
-            f"{verb} {listing} in any order",
-            f"{verb} {listing}, whichever is closer first",
-            f"{rng.choice(say.POLITE)}{verb} {listing}",
-        ]
-    )
+    if marked:
+        return rng.choice(
+            [f"{verb} {listing} in any order", f"{verb} {listing}, whichever is closer first"]
+        )
+    return f"{rng.choice(say.POLITE)}{verb} {listing}"
+
+
+def as_visited(home: Home, before: list[list[Phrase]], group: list[Phrase]) -> list[Phrase]:
+    """The single-target phrases of a bare list ("A, B and C") in the order they are visited.
+
+    Written so, a bare list means the same plan whether a reader takes it in the order named
+    or as an unordered set visited nearest-first: the ground truth does not hang on that choice.
+    """
+    done = len(resolve(home, before))
+    visits = resolve(home, before + [group])[done:]
+    return sorted(group, key=lambda p: visits.index(_single_target(home, p)))
+
+
+def _single_target(home: Home, phrase: Phrase) -> str:
+    if phrase.mode == "ref":
+        assert phrase.ref is not None
+        return closest(home, phrase.candidates, home.position(phrase.ref))
+    return phrase.candidates[0]
 
 
 def first_set_sentence(home: Home, group: list[Phrase], rest: list[Phrase]) -> str:
@@ -647,8 +672,8 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
     rng = home.rng
     avoid: set[str] = set()
 
-    def take(fixed: bool) -> Phrase:
-        phrase = target_phrase(home, avoid, fixed)
+    def take(fixed: bool, single: bool = False) -> Phrase:
+        phrase = target_phrase(home, avoid, fixed, single)
         avoid.add(phrase.kind)
         if phrase.ref:
             avoid.add(home.objects[phrase.ref].kind)
@@ -659,13 +684,16 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
     )[0]
     if structure == "plural":
         phrase = all_phrase(home, avoid)
-        return set_sentence(home, [phrase]), [[phrase]], "plural"
+        return set_sentence(home, [phrase], rng.random() < 0.3), [[phrase]], "plural"
     if structure == "two_step":
         first, second = take(False), take(False)
         return two_step_sentence(home, first, second), [[first], [second]], "before_after"
     if structure == "set":
-        group = [take(True) for _ in range(rng.randint(2, 3))]
-        return set_sentence(home, group), [group], "unordered_set"
+        if rng.random() < 0.5:
+            group = [take(True) for _ in range(rng.randint(2, 3))]
+            return set_sentence(home, group, marked=True), [group], "unordered_set"
+        group = as_visited(home, [], [take(True, single=True) for _ in range(rng.randint(2, 3))])
+        return set_sentence(home, group, marked=False), [group], "list"
     if structure == "first_set":
         group = [take(True), take(True)]
         rest = [take(False) for _ in range(rng.randint(1, 2))]
@@ -675,9 +703,14 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
             "set_then_sequence",
         )
     groups: list[list[Phrase]] = []
+    unordered: set[int] = set()
     for i in range(rng.randint(*lengths)):
         if i and rng.random() < 0.12:
-            groups.append([take(True), take(True)])
+            if rng.random() < 0.5:
+                unordered.add(i)
+                groups.append([take(True), take(True)])
+            else:
+                groups.append(as_visited(home, groups, [take(True, True), take(True, True)]))
             continue
         phrase = take(False)
         previous = groups[-1][0] if i and len(groups[-1]) == 1 else None
@@ -691,7 +724,7 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
         ):
             phrase = replace(phrase, text=f"the {phrase.nouns[0]} closest to it")
         groups.append([phrase])
-    return sequence_sentence(home, groups), groups, "sequence"
+    return sequence_sentence(home, groups, frozenset(unordered)), groups, "sequence"
 
 
 def draft_single(home: Home) -> Draft:
