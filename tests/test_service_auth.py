@@ -79,3 +79,19 @@ def test_serve_refuses_bad_setups_with_one_line_and_exit_2(
     assert result.exit_code == 2
     lines = result.output.strip().splitlines()
     assert len(lines) == 1 and message in lines[0]
+
+
+def test_a_port_in_use_is_one_line_and_exit_2() -> None:
+    import socket
+
+    from typer.testing import CliRunner
+
+    from trustnav.cli import app
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        result = CliRunner().invoke(app, ["serve", "--insecure-local", "--port", str(port)])
+    assert result.exit_code == 2
+    assert result.stderr.strip() == f"error: cannot listen on 127.0.0.1:{port} (Address already in use)"

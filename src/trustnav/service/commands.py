@@ -49,6 +49,23 @@ def check_exposure(host: str, token: str | None, insecure_local: bool) -> None:
         raise ConfigError(f"--insecure-local serves on loopback only, not on --host {host}")
 
 
+def check_port_free(host: str, port: int) -> None:
+    """Fail with one line (exit 2) before loading anything if the address cannot be bound."""
+    import socket
+
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
+    except socket.gaierror as exc:
+        raise ConfigError(f"--host {host}: cannot resolve ({exc.strerror})") from None
+    family, kind, proto, _, address = infos[0]
+    with socket.socket(family, kind, proto) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            probe.bind(address)
+        except OSError as exc:
+            raise ConfigError(f"cannot listen on {host}:{port} ({exc.strerror})") from None
+
+
 def serve(
     map_path: Annotated[
         Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
@@ -78,6 +95,7 @@ def serve(
 
         token = load_token(token_file, os.environ)
         check_exposure(host, token, insecure_local)
+        check_port_free(host, port)
         app = build_app(map_path, config, token)
     except TrustnavError as exc:
         fail(str(exc))
