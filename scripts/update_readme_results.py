@@ -50,6 +50,9 @@ def section() -> str:
         [
             START,
             "Written by `python scripts/update_readme_results.py` from real runs of the offline planners.",
+            "`trustnav bench --out DIR` also writes results.json (every answer), metrics.json (plus",
+            "accuracy by plan length, confusion matrices, LLM usage), these tables in Markdown and",
+            "LaTeX, and PNG plots; an interrupted run continues with `--resume --out DIR`.",
             "",
             "### Bundled smart home, TRUST-NAV (`trustnav bench`)",
             "",
