@@ -257,6 +257,8 @@ def unique_phrase(home: Home, avoid: set[str]) -> Phrase:
         having = [o for o in objs if value in adjectives(o)]
         if len(having) == 1:
             options.append((_property_form(home, noun, value), having[0]))
+    for obj in objs:
+        options.extend((alias, obj) for alias in obj.aliases)
     if not options:
         raise Retry
     text, obj = rng.choice(options)
@@ -361,6 +363,18 @@ def all_phrase(home: Home, avoid: set[str], maximum: int = 4) -> Phrase:
     return Phrase(
         text, kind, "all", tuple(o.id for o in objs), nouns=(noun,), restricted=bool(where)
     )
+
+
+def that_room_phrase(home: Home, avoid: set[str], previous: Phrase) -> Phrase:
+    """ "the X in that room": the one X in the room of the object just visited."""
+    room = home.objects[previous.candidates[0]].room
+    here = [o for o in home.home.objects if o.room == room and o.kind not in avoid]
+    kinds = sorted({o.kind for o in here if sum(p.kind == o.kind for p in here) == 1})
+    kind = pick(home.rng, [k for k in kinds if k != previous.kind])
+    avoid.add(kind)
+    noun = home.noun(kind)
+    target = next(o for o in here if o.kind == kind)
+    return Phrase(f"the {noun} in that room", kind, "unique", (target.id,), nouns=(noun,))
 
 
 def target_phrase(home: Home, avoid: set[str], fixed: bool, single: bool = False) -> Phrase:
@@ -712,8 +726,11 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
             else:
                 groups.append(as_visited(home, groups, [take(True, True), take(True, True)]))
             continue
-        phrase = take(False)
         previous = groups[-1][0] if i and len(groups[-1]) == 1 else None
+        if previous is not None and previous.mode == "unique" and rng.random() < 0.15:
+            groups.append([that_room_phrase(home, avoid, previous)])
+            continue
+        phrase = take(False)
         follows_one = previous is not None and previous.mode in ("unique", "nearest", "any")
         follows_one = follows_one and previous.ends_in_noun  # "it" must be that object
         if (

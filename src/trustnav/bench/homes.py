@@ -291,6 +291,8 @@ class GeneratedObject:
     x: float
     y: float
     properties: list[tuple[str, str | int | float]]
+    aliases: list[str] = field(default_factory=list)
+    """Names a household gives one object ("grandma's armchair"): the map's aliases."""
 
 
 @dataclass
@@ -321,6 +323,7 @@ class GeneratedHome:
                     "type": obj.type,
                     "position": {"x": obj.x, "y": obj.y},
                     "properties": [{"name": n, "value": v} for n, v in obj.properties],
+                    **({"aliases": obj.aliases} if obj.aliases else {}),
                 }
                 for obj in self.objects
             ],
@@ -413,6 +416,18 @@ def _properties(
     return found
 
 
+OWNERS = ("grandma", "grandpa", "mum", "dad", "anna", "tom", "lea", "sam")
+OWNED_KINDS = ("chair", "armchair", "desk", "bed", "lamp", "bicycle", "sofa")
+
+
+def _name_some(rng: random.Random, objects: list[GeneratedObject]) -> None:
+    """Give up to two objects an owner's name, as households do ("dad's desk")."""
+    owned = [o for o in objects if o.kind in OWNED_KINDS]
+    owners = rng.sample(OWNERS, len(OWNERS))
+    for obj in rng.sample(owned, min(len(owned), rng.randint(0, 2))):
+        obj.aliases.append(f"{owners.pop()}'s {obj.type.replace('_', ' ')}")
+
+
 def generate_home(rng: random.Random) -> GeneratedHome:
     types = _room_types(rng)
     room_style = rng.choice(("snake", "compact", "kebab"))
@@ -462,6 +477,7 @@ def generate_home(rng: random.Random) -> GeneratedHome:
                     )
                 )
                 room.objects.append(object_id)
+    _name_some(rng, objects)
     entrance = rooms[0].box
     start = (
         round(rng.uniform(entrance[0] + 0.3, entrance[2] - 0.3), 2),
