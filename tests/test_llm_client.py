@@ -7,12 +7,10 @@ chat-completions API, through the real OpenAI client the product uses.
 from __future__ import annotations
 
 import asyncio
-import gc
 import json
 import subprocess
 import sys
 import threading
-import time
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -331,17 +329,3 @@ def test_plan_no_cache_bypasses_the_response_cache(serve, tmp_path) -> None:
         assert result.exit_code == 0, result.output
         assert json.loads(result.output)["plan"] == ["sofa_lr_1"]
     assert len(server.requests) == 2  # the second run came from the cache
-
-
-def test_a_dropped_client_stops_its_event_loop_thread() -> None:
-    model, _ = replying('{"value": 7}')
-    client = LlmClient(model, LlmConfig())
-    client.run(TASK, "seven?")
-    loop = client._loop
-    assert loop.is_running()
-    del client
-    gc.collect()
-    deadline = time.monotonic() + 5
-    while loop.is_running() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert not loop.is_running()

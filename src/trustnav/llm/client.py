@@ -5,7 +5,7 @@ runs it on one prompt and returns the validated output with the calls and tokens
 raises :class:`LlmError` naming the cause. Retries with backoff on 429 and 5xx and the per-request
 timeout are the OpenAI SDK's own (honouring Retry-After); tool steps, output tokens and parallel
 requests are bounded here. Callers may come from several threads (a benchmark run): all runs go
-through one event loop owned by the client, at most ``concurrency`` at a time.
+through one background event loop, at most ``concurrency`` at a time per client.
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ from __future__ import annotations
 import asyncio
 import logging
 import threading
-import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
@@ -62,6 +61,24 @@ class LlmReply(Generic[OutputT]):
     usage: Usage
 
 
+_loop: asyncio.AbstractEventLoop | None = None
+_loop_lock = threading.Lock()
+
+
+def _event_loop() -> asyncio.AbstractEventLoop:
+    """The one event loop, on its own daemon thread, that runs every client's requests.
+
+    Shared by the process rather than owned by a client, so that HTTP connections are never left
+    behind on a stopped loop when a client (say, of a replaced map) is dropped.
+    """
+    global _loop
+    with _loop_lock:
+        if _loop is None:
+            _loop = asyncio.new_event_loop()
+            threading.Thread(target=_loop.run_forever, name="trustnav-llm", daemon=True).start()
+        return _loop
+
+
 def _usage_of(run_usage: RunUsage) -> Usage:
     return Usage(
         calls=run_usage.requests,
@@ -91,11 +108,7 @@ class LlmClient:
         self.endpoint = endpoint
         self._agents: dict[int, tuple[LlmTask[Any], Agent[Any, Any]]] = {}
         self._agents_lock = threading.Lock()
-        self._loop = asyncio.new_event_loop()
         self._semaphore: asyncio.Semaphore | None = None
-        threading.Thread(target=self._loop.run_forever, name="trustnav-llm", daemon=True).start()
-        # The loop's thread holds no reference to the client: once the client is gone, so is it.
-        weakref.finalize(self, self._loop.call_soon_threadsafe, self._loop.stop)
 
     @classmethod
     def from_config(cls, settings: LlmConfig) -> LlmClient:
@@ -136,7 +149,7 @@ class LlmClient:
         cached = self._cached(task, key)
         if cached is not None:
             return cached
-        future = asyncio.run_coroutine_threadsafe(self._run(task, prompt, deps), self._loop)
+        future = asyncio.run_coroutine_threadsafe(self._run(task, prompt, deps), _event_loop())
         output, usage = future.result()
         log.debug("%s: %d calls, %d input tokens", task.name, usage.calls, usage.input_tokens)
         if self.cache is not None:
