@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import subprocess
+import sys
 from collections import Counter
 from functools import cache
 from pathlib import Path
@@ -56,6 +59,17 @@ def test_same_seed_same_bytes_other_seed_other_homes(tmp_path: Path) -> None:
         "home_002/map.json",
         "index.json",
     ]
+
+
+def test_same_bytes_across_processes_whatever_the_hash_seed(tmp_path: Path) -> None:
+    """Set iteration order changes with PYTHONHASHSEED; the files must not."""
+    for name, hash_seed in (("a", "1"), ("b", "2")):
+        subprocess.run(
+            [sys.executable, "-m", "trustnav", "generate", "--homes", "2", "--per-home", "20",
+             "--seed", "4", "--out", str(tmp_path / name)],
+            check=True, capture_output=True, env={**os.environ, "PYTHONHASHSEED": hash_seed},
+        )  # fmt: skip
+    assert tree(tmp_path / "a") == tree(tmp_path / "b")
 
 
 def test_homes_vary(tmp_path_factory: Any) -> None:
