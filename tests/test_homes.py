@@ -27,13 +27,7 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
 
 # Entries the engine is known to get wrong, by home and query, each with the reason; strict, so
 # a fix shows up as a failure here until its entry is removed.
-_TV_STAND = 'a "tv_stand" is taken for a "tv" (compound noun conflated)'
-KNOWN_WRONG: dict[tuple[str, str], str] = {
-    ("cottage", "Go to the TV"): _TV_STAND,
-    ("cottage", "Go to the fireplace, then the sofa, then the tv."): _TV_STAND,
-    ("cottage", "Go to the gas fireplace"): '"gas" is not checked against the recorded fuel: wood',
-    ("cottage", "Go to the window facing west"): 'the property name "facing" is read as a noun',
-}
+KNOWN_WRONG: dict[tuple[str, str], str] = {}
 
 
 def load_entries(dataset_path: Path) -> tuple[list[dict[str, Any]], dict[str, float] | None]:

@@ -168,7 +168,9 @@ class _Grounder:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
         keys, prefix = self.kinds(mention.head)
         kind_name = " ".join(mention.head[len(prefix) :])
-        candidates = [i for key in keys for i in self.vocabulary.kind_objects[key]]
+        candidates = list(
+            dict.fromkeys(i for key in sorted(keys) for i in self.vocabulary.kind_objects[key])
+        )
         rooms = self.room_filter(mention, state)
         if rooms is not None:
             inside = [c for c in candidates if self.index.objects[c].room_id in rooms]
@@ -264,7 +266,7 @@ class _Grounder:
         phrases = self.vocabulary.kind_phrases
         for k in range(len(head)):
             suffix = head[k:]
-            if suffix in phrases:
+            if suffix in phrases:  # the map's own name for a kind wins over compounds of it
                 same = (
                     self.vocabulary.noun_first.get(suffix[0], frozenset())
                     if len(suffix) == 1
@@ -314,7 +316,7 @@ class _Grounder:
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
             notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
             return [c for c in candidates if c not in recorded]
-        if word in vocabulary.value_objects:  # a value the map knows, but on none of these
+        if word in vocabulary.value_objects or word.isdigit():  # a known value, or a measure
             raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
         if compound and word not in lexicon.OTHER_ADJECTIVES:
             similar = ", ".join(

@@ -58,6 +58,8 @@ class Vocabulary:
     """Household things and rooms the lexicon knows that this map does not have."""
     rooms: tuple[RoomVocabulary, ...]
     room_words: frozenset[str]
+    room_phrases: frozenset[Phrase]
+    """Multi-word room names ("half bath", "living room"): read as one room, before any kind."""
     room_identifiers: frozenset[str]
     """Single letters that tell rooms apart ("Bedroom B")."""
     value_objects: dict[str, frozenset[str]]
@@ -101,7 +103,7 @@ class Vocabulary:
         for key in list(kind_objects):
             phrase = tuple(key.split())
             for group in synonym_groups:
-                if phrase in group:
+                if phrase in group:  # a synonym names a kind unless the map has that kind itself
                     for synonym in group:
                         if synonym not in own_phrases:
                             kind_phrases[synonym].add(key)
@@ -110,7 +112,7 @@ class Vocabulary:
         for phrase in own_phrases:
             head_words[phrase[-1]].add(" ".join(phrase))
             for word in phrase[:-1]:  # "bed_double", "chair_office": the noun may come first
-                if word in lexicon.HOUSEHOLD_NOUNS and phrase[-1] not in lexicon.HOUSEHOLD_NOUNS:
+                if word in lexicon.HOUSEHOLD_NOUNS and lexicon.is_postmodifier(phrase[-1]):
                     noun_first[word].add(" ".join(phrase))
         for word, keys in noun_first.items():
             head_words[word].update(keys)
@@ -147,7 +149,13 @@ class Vocabulary:
         known_words = (
             {w for phrase in kind_phrases for w in phrase} | set(room_words) | set(value_objects)
         )
-        lengths = [len(p) for p in present | absent] or [1]
+        room_phrases = frozenset(
+            phrase
+            for room in index.rooms.values()
+            for label in (room.id, room.type, room.name)
+            if len(phrase := tuple(w for w in phrase_of(label) if w.isalpha() and len(w) > 1)) > 1
+        )
+        lengths = [len(p) for p in present | absent | room_phrases] or [1]
         return cls(
             index=index,
             kind_phrases={p: frozenset(k) for p, k in kind_phrases.items()},
@@ -158,6 +166,7 @@ class Vocabulary:
             absent_phrases=frozenset(p for p in absent if p),
             rooms=rooms,
             room_words=room_words,
+            room_phrases=room_phrases,
             room_identifiers=frozenset(w for r in rooms for w in r.identifiers if w.isalpha()),
             value_objects={w: frozenset(v) for w, v in value_objects.items()},
             value_phrases={p: frozenset(v) for p, v in value_phrases.items()},

@@ -42,6 +42,13 @@ ORDINAL_WORDS = {
     "6th": 6,
 }
 
+UNITS = frozenset(
+    """inch inches cm centimeter centimeters centimetre centimetres mm meter meters metre metres
+    ft foot feet seat seats seater seaters kg kilo kilos kilogram kilograms liter liters litre
+    litres watt watts burner burners drawer drawers door doors person people shelf shelves""".split()
+)
+"""Units after a number ("42 inch TV", "3-seater sofa"): the number is a property value."""
+
 PREPOSITIONS = frozenset(
     "to in into inside within at on of from by near beside behind under over above below "
     "toward towards for with without across through around past via onto upon against "
@@ -67,7 +74,8 @@ FILLER = frozenset(
     time moment minute while robot buddy mate checked visited inspected cleaned seen reached
     covered handled examined looked verified made taken done finished completed like prefer
     said mentioned listed given wish wanted located situated placed positioned standing sitting
-    found lying kept sits stands if whether""".split()
+    found lying kept sits stands if whether facing overlooking pointing mind favor favour chance possible able help assist
+    asap today tonight""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -389,4 +397,25 @@ PROPERTY_NAME_CLASSES = {
     "finish": "material",
     "size": "size",
     "shape": "shape",
+    "fuel": "power",
+    "power": "power",
+    "energy": "power",
+    "position": "position",
+    "location": "position",
+    "side": "position",
+    "placement": "position",
+    "age": "age",
 }
+
+
+POSITIONAL_NOUNS = frozenset("floor wall ceiling desk table bedside reading dining corner".split())
+
+
+def is_postmodifier(word: str) -> bool:
+    """Words that qualify a noun placed before them in a type name: "bed_double", "lamp_floor"."""
+    return (
+        adjective_class(word) is not None
+        or word in OTHER_ADJECTIVES
+        or word in ROOM_NOUNS
+        or word in POSITIONAL_NOUNS
+    )

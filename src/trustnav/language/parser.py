@@ -70,7 +70,7 @@ _SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER})
 _END_VERBS = frozenset("finish finishing end ending".split())
 _LINKERS = frozenset(
     "that which who is are that's located situated placed positioned standing sitting found "
-    "lying kept sits stands".split()
+    "lying kept sits stands facing overlooking pointing".split()
 )
 _START_VERBS = frozenset("start starting begin beginning".split())
 _END_LINKS = frozenset("at with by up in".split())
@@ -392,6 +392,8 @@ class _ClauseParser:
                 head = [token.text]
                 self.i += 1
                 break
+            elif cls is T.UNIT:
+                pass
             elif cls is T.PRONOUN and token.text in {"one", "ones"}:
                 plural = token.text == "ones"
             else:

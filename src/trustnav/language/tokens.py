@@ -46,6 +46,7 @@ class T(Enum):
     AFTER = "after"
     ONCE = "once"
     BUT = "but"
+    UNIT = "unit"  # "inch" in "42 inch TV"
     FILLER = "filler"
     UNKNOWN = "unknown"
 
@@ -139,6 +140,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
+    for number, unit in itertools.pairwise(tokens):
+        if number.cls is T.NUMBER and unit.text in lexicon.UNITS and unit is not tokens[-1]:
+            number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
+            unit.cls = T.UNIT
     for i, token in enumerate(tokens):
         if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
@@ -167,6 +172,13 @@ def _group_phrases(
     while i < len(words):
         for n in range(min(longest, len(words) - i), 1, -1):
             phrase = tuple(lexicon.canonical_adjective(w) for w in canonical[i : i + n])
+            if tuple(canonical[i : i + n]) in vocabulary.room_phrases:  # "the half bath"
+                tokens.extend(
+                    Token(text=w, word=c, cls=T.ROOM)
+                    for w, c in zip(words[i : i + n], canonical[i : i + n], strict=True)
+                )
+                i += n
+                break
             if phrase in vocabulary.kind_phrases or phrase in vocabulary.absent_phrases:
                 tokens.append(
                     Token(
