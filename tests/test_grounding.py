@@ -67,6 +67,11 @@ def test_a_property_that_contradicts_the_map_is_a_conflict() -> None:
     assert "sofa_lr_1: grey" in flags(result)
 
 
+def test_an_absent_thing_placed_in_a_room_is_never_dropped() -> None:
+    result = run("Go to the sauna in the kitchen, then the sofa")
+    assert result.decision == "reject" and 'no "sauna"' in result.answer
+
+
 def test_one_failing_step_decides_for_the_whole_instruction() -> None:
     assert run("Go to the sofa and then the piano").decision == "reject"
     assert run("Go to the sofa and then the chair").decision == "clarify"
@@ -111,6 +116,24 @@ def test_room_and_property_qualifiers_pick_one(instruction: str, plan: list[str]
 def test_synonyms_case_and_typos(instruction: str, plan: list[str]) -> None:
     result = run(instruction)
     assert (result.decision, result.plan) == ("execute", plan), flags(result)
+
+
+def test_a_typo_between_two_map_words_prefers_the_maps_own_name() -> None:
+    # "cabint" is one edit from "cabinet" and from "cabin" (the lexicon's "shower cabin", a
+    # synonym of the shower): the map's own word wins.
+    home = MapIndex.build(
+        parse_map(
+            {
+                "rooms": [],
+                "objects": [
+                    {"id": "cab", "type": "cabinet", "position": {"x": 1, "y": 1}},
+                    {"id": "sh", "type": "shower", "position": {"x": 3, "y": 1}},
+                ],
+            }
+        )
+    )
+    result = build_navigator("ra-sgf", home).handle("go to the cabint", Point(0, 0))
+    assert result.plan == ["cab"]
 
 
 def test_a_typo_fix_is_flagged() -> None:

@@ -34,7 +34,7 @@ StartOption = Annotated[
     str | None, typer.Option("--start", help="Robot start as X,Y in metres (overrides the map's).")
 ]
 ConfigOption = Annotated[
-    Path | None, typer.Option("--config", help="TOML file with [decision] and [llm] settings.")
+    Path | None, typer.Option("--config", help="TOML file with \\[decision] and \\[llm] settings.")
 ]
 
 

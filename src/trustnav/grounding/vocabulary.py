@@ -74,6 +74,8 @@ class Vocabulary:
     rooms_with_word: dict[str, frozenset[str]]
     """A room word or identifier -> ids of the rooms it can name."""
     known_words: frozenset[str]
+    own_words: frozenset[str]
+    """The words of the map's own type names, room names and values (no synonyms)."""
     """Every word of the map's vocabulary: the targets a typo may be corrected to."""
     max_phrase_length: int
 
@@ -176,6 +178,11 @@ class Vocabulary:
             id_of_lower={i.lower(): i for i in index.objects},
             rooms_with_word=_rooms_by_word(rooms),
             known_words=frozenset(w for w in known_words if w.isalpha() and len(w) > 2),
+            own_words=frozenset(
+                {w for phrase in own_phrases for w in phrase}
+                | {w for room in index.rooms.values() for w in _own_room_words(room)}
+                | set(value_objects)
+            ),
             max_phrase_length=max(lengths),
         )
 

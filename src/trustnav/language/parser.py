@@ -407,8 +407,12 @@ class _ClauseParser:
             return None
         relation: Relation | None = None
         if with_relations:
+            named = room
             room, relation, extra = self.post_modifiers(room, superlative)
             modifiers.extend(extra)
+            if not head and named is not None and room is not named:
+                # "the sauna in the kitchen": a room word used for a thing inside a room
+                head = [w for w in named.words if w not in lexicon.ROOM_GENERIC]
         elif superlative:
             relation = Relation(kind=superlative)  # type: ignore[arg-type]
         if plural and quantity == "one":

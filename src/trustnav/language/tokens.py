@@ -132,7 +132,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     for word in words:
         form = singular(word)
         if _is_unknown(word, form, vocabulary):
-            fixed = correct_typo(form, vocabulary.known_words)
+            fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
             if fixed:
                 notes.append(f'read "{word}" as "{fixed}"')
                 form = fixed

@@ -7,7 +7,7 @@ word (wordfreq), and lies within a small edit distance of exactly one map word. 
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Collection, Iterable
 from functools import lru_cache
 
 from rapidfuzz import process
@@ -35,19 +35,27 @@ def is_common_english_word(word: str) -> bool:
     return zipf_frequency(word, "en") >= COMMON_WORD_ZIPF
 
 
-def correct_typo(word: str, vocabulary_words: Iterable[str]) -> str | None:
-    """The one map word ``word`` is a typo of, or None."""
+def correct_typo(
+    word: str, vocabulary_words: Iterable[str], preferred: Collection[str] = ()
+) -> str | None:
+    """The one map word ``word`` is a typo of, or None.
+
+    A tie between map words is broken in favour of ``preferred`` words (the map's own names,
+    not synonyms the lexicon adds), and otherwise left uncorrected.
+    """
     limit = max_edits(word)
     if not limit or not word.isalpha():
         return None
     matches = process.extract(
-        word, vocabulary_words, scorer=OSA.distance, score_cutoff=limit, limit=3
+        word, vocabulary_words, scorer=OSA.distance, score_cutoff=limit, limit=5
     )
     if not matches:
         return None
     best_distance = matches[0][1]
-    best = [m[0] for m in matches if m[1] == best_distance]
-    if len(set(best)) != 1 or best[0] == word:
+    best = sorted({m[0] for m in matches if m[1] == best_distance})
+    if len(best) > 1:
+        best = [w for w in best if w in preferred]
+    if len(best) != 1 or best[0] == word:
         return None
     if is_common_english_word(word):
         return None
