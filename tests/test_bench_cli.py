@@ -205,3 +205,21 @@ def test_no_arguments_runs_every_offline_planner_on_the_bundled_benchmark() -> N
     planners = json.loads(result.stdout)["planners"]
     assert list(planners) == list(OFFLINE_PLANNERS)
     assert {m["n"] for m in planners.values()} == {206}
+
+
+def test_category_and_decision_spellings_are_forgiven(tmp_path: Path) -> None:
+    from trustnav.bench.dataset import parse_dataset
+
+    data = {
+        "dataset": [
+            {"query": "a", "category": "Single-Step", "decision": "Execute", "ground_truth": ["x"]},
+            {"query": "b", "category": "semantic conflict", "decision": "REJECT"},
+            {"query": "c", "category": "multi", "decision": "execute", "ground_truth": ["x", "y"]},
+        ]
+    }
+    entries = parse_dataset(data, "d.json").dataset
+    assert [(e.category, e.decision) for e in entries] == [
+        ("single_step", "execute"),
+        ("semantic_conflict", "reject"),
+        ("multi_step", "execute"),
+    ]

@@ -35,6 +35,17 @@ EXPECTED_DECISION: dict[str, Decision] = {
 }
 
 
+_CATEGORY_SPELLINGS = {
+    "single": "single_step",
+    "singlestep": "single_step",
+    "multi": "multi_step",
+    "multistep": "multi_step",
+    "ambiguity": "ambiguous",
+    "conflict": "semantic_conflict",
+    "hallucinated": "hallucination",
+}
+
+
 class Entry(BaseModel):
     """One instruction with its expected decision and ground-truth plan (extra keys are kept)."""
 
@@ -49,6 +60,9 @@ class Entry(BaseModel):
     @classmethod
     def _known(cls, value: Any, info: ValidationInfo) -> Any:
         known = CATEGORIES if info.field_name == "category" else DECISIONS
+        if isinstance(value, str):  # "Single-Step", "semantic conflict", "Execute" are the same
+            spelled = "_".join(value.strip().lower().replace("-", " ").split())
+            value = _CATEGORY_SPELLINGS.get(spelled, spelled)
         if isinstance(value, str) and value not in known:
             raise ValueError(
                 f"unknown {info.field_name} {value!r}; expected one of: {', '.join(known)}"
