@@ -64,7 +64,6 @@ class Vocabulary:
     """Single letters that tell rooms apart ("Bedroom B")."""
     value_objects: dict[str, frozenset[str]]
     """A property value word -> objects having it."""
-    value_phrases: dict[Phrase, frozenset[str]]
     object_kind: dict[str, str]
     object_value_words: dict[str, dict[str, frozenset[str]]]
     """Object id -> attribute class (color, material, ... or the property name) -> value words."""
@@ -124,7 +123,6 @@ class Vocabulary:
         room_words = frozenset(w for room in rooms for w in room.words)
 
         value_objects: dict[str, set[str]] = defaultdict(set)
-        value_phrases: dict[Phrase, set[str]] = defaultdict(set)
         object_value_words: dict[str, dict[str, frozenset[str]]] = {}
         for entry in index.objects.values():
             by_class: dict[str, set[str]] = defaultdict(set)
@@ -134,7 +132,6 @@ class Vocabulary:
                 words = phrase_of(str(value))
                 if not words:
                     continue
-                value_phrases[words].add(entry.id)
                 attribute = _attribute_of(name, words)
                 for word in words:
                     value_objects[word].add(entry.id)
@@ -171,7 +168,6 @@ class Vocabulary:
             room_phrases=room_phrases,
             room_identifiers=frozenset(w for r in rooms for w in r.identifiers if w.isalpha()),
             value_objects={w: frozenset(v) for w, v in value_objects.items()},
-            value_phrases={p: frozenset(v) for p, v in value_phrases.items()},
             object_kind=object_kind,
             object_value_words=object_value_words,
             object_ids=frozenset(i.lower() for i in index.objects),

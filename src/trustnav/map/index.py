@@ -112,5 +112,3 @@ class MapIndex:
             details.append(entry.property_text())
         return f"{object_id} ({'; '.join(details)})"
 
-    def positions(self, object_ids: Iterable[str]) -> list[Point]:
-        return [self.objects[i].position for i in object_ids]
