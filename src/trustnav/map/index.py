@@ -7,7 +7,7 @@ a scan over all objects.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
@@ -111,4 +111,3 @@ class MapIndex:
         if entry.properties:
             details.append(entry.property_text())
         return f"{object_id} ({'; '.join(details)})"
-
