@@ -345,6 +345,7 @@ class _ClauseParser:
         superlative: str | None = None
         head: list[str] = []
         plural = False
+        pronoun = False
         while (token := self.peek()) is not None:
             cls = token.cls
             if cls is T.DEFINITE:
@@ -365,7 +366,9 @@ class _ClauseParser:
                     room_number = token.number
                 elif nxt is not None and nxt.cls in NOUNISH | {T.ADJECTIVE, T.ROOM}:
                     count = token.number
-                elif token.text != "one":  # "the one in the kitchen": a pronoun
+                elif token.text == "one":  # "the one in the kitchen": a pronoun
+                    pronoun = True
+                else:
                     break
             elif cls is T.ORDINAL:
                 ordinal = token.number
@@ -396,12 +399,15 @@ class _ClauseParser:
                 pass
             elif cls is T.PRONOUN and token.text in {"one", "ones"}:
                 plural = token.text == "ones"
+                pronoun = True
             else:
                 break
             self.i += 1
         if self.i == start:
             self.i += 1
             return None
+        if not head and not room_words and modifiers and not pronoun:
+            head = [modifiers.pop()]  # "the second floor": the last word is used as a noun
         room = _room_ref(room_words, room_number if room_number is not None else ordinal)
         if ordinal is not None and not room_words and not head:
             return None

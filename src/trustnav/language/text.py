@@ -47,7 +47,8 @@ _UNCHANGED_S = frozenset(
     radius status bonus campus virus iris tennis chassis its this his hers yes plus always
     towards afterwards backwards upwards downwards forwards sometimes perhaps whereas
     besides across thus us is was has does goes analysis basis axis ethernet mattress
-    dress cross moss press chess compass""".split()
+    dress cross moss press chess compass christmas upstairs downstairs outdoors indoors
+    overseas perhaps lens gas""".split()
 )
 
 
