@@ -223,6 +223,31 @@ def test_nothing_to_go_to_asks() -> None:
         assert result.risk.ambiguity == 1.0
 
 
+def test_a_or_b_asks_unless_either_will_do() -> None:
+    asked = run("Go to the sofa or the armchair")
+    assert asked.decision == "clarify"
+    assert {c.id for c in asked.candidates} == {"sofa_lr_1", "armchair_lr_1"}
+    assert run("go to either the sofa or the armchair").plan == ["armchair_lr_1"]  # the nearer
+    assert run("Go to the piano or the sofa").decision == "clarify"  # only one is here: ask
+    assert run("Go to the piano or the guitar").decision == "reject"
+    assert run("Go to the sofa or the armchair", answers=("the sofa",)).plan == ["sofa_lr_1"]
+
+
+def test_the_room_with_an_object() -> None:
+    assert run("Go to the lamp in the room with the printer").plan == ["lamp_of_1"]
+    assert run("Go to the window in the room where the bathtub is").plan == ["window_bt_1"]
+    assert run("Go to the chair in the room with the piano").decision == "reject"
+
+
+def test_a_property_value_can_name_an_object() -> None:
+    assert run("Go to the fern").plan == ["plant_co_1"]  # plant_co_1 is recorded as kind: fern
+
+
+def test_a_room_the_next_target_is_not_in_is_not_silently_dropped() -> None:
+    result = run("Go to the kitchen, then the sofa")
+    assert result.decision == "clarify" and "names a room (Kitchen)" in result.answer
+
+
 # --- clarification answers -----------------------------------------------------------
 def test_answers_resolve_a_clarification() -> None:
     assert run("Go to the chair", answers=("chair_lr_2",)).plan == ["chair_lr_2"]

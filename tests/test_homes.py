@@ -27,9 +27,7 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
 
 # Entries the engine is known to get wrong, by home and query, each with the reason; strict, so
 # a fix shows up as a failure here until its entry is removed.
-KNOWN_WRONG: dict[tuple[str, str], str] = {
-    ("loft", "Go to the bed in the WC."): 'the room "WC" is read as a second target (toilet)',
-}
+KNOWN_WRONG: dict[tuple[str, str], str] = {}
 
 
 def load_entries(dataset_path: Path) -> tuple[list[dict[str, Any]], dict[str, float] | None]:

@@ -61,6 +61,11 @@ HOME = build_navigator("ra-sgf", open_map())
         ),
         ("Check all the windows in bedroom 2", ["window_b2_2", "window_b2_1"]),
         ("Visit the tv and the sofa in this order", ["tv_lr_1", "sofa_lr_1"]),
+        ("Go to the bathtub last, first the sofa", ["sofa_lr_1", "bathtub_bt_1"]),
+        (
+            "go to the bathtub last and the tv first then the sofa",
+            ["tv_lr_1", "sofa_lr_1", "bathtub_bt_1"],
+        ),
     ],
 )
 def test_plan_order(instruction: str, plan: list[str]) -> None:

@@ -15,7 +15,7 @@ from trustnav.geometry import Point
 from trustnav.grounding.model import GroundedInstruction, MentionGrounding, Status
 from trustnav.grounding.vocabulary import Phrase, Vocabulary, phrase_of
 from trustnav.language import lexicon
-from trustnav.language.model import Mention, ParsedInstruction, RoomRef
+from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step
 
 TIE_METRES = 0.01
 """Two candidates closer than this to the reference distance are a tie: ask, don't guess."""
@@ -43,6 +43,7 @@ class _State:
     position: Point
     previous: str | None = None
     room_hint: tuple[str, ...] | None = None
+    hint_ignored: bool = False
     answers: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
@@ -61,26 +62,33 @@ def ground(
     plan: list[str] = []
     mentions = [m for step in parsed.steps for m in step.targets]
     seen = 0
+    room_sent_to: Mention | None = None  # "go to the kitchen and check the sink"
     for step in parsed.steps:
         step_start = state.position
         chosen: list[str] = []
-        for mention in step.targets:
-            seen += 1
-            if (
-                mention.names_room_only
-                and seen < len(mentions)
-                and not mentions[seen].names_room_only
-            ):
-                hint = grounder.room_hint(mention)
-                if hint is not None:
-                    state.room_hint = hint
-                    continue
-            state.position = step_start
-            result = grounder.resolve(mention, state, excluded)
+        if step.choice is not None:
+            seen += len(step.targets)
+            results = [grounder.resolve_choice(step, state, excluded)]
+        else:
+            results = []
+            for mention in step.targets:
+                seen += 1
+                followed = seen < len(mentions) and not mentions[seen].names_room_only
+                if mention.names_room_only and followed:
+                    hint = grounder.room_hint(mention)
+                    if hint is not None:
+                        state.room_hint, room_sent_to = hint, mention
+                        continue
+                state.position = step_start
+                results.append(grounder.resolve(mention, state, excluded))
+                if room_sent_to is not None and state.hint_ignored:
+                    # the next target is not in that room: the room stands as a target itself
+                    results.append(grounder.resolve(room_sent_to, state, excluded))
+                state.room_hint, state.hint_ignored, room_sent_to = None, False, None
+        for result in results:
             groundings.append(result)
-            state.room_hint = None
+            chosen.extend(i for i in result.chosen if i not in chosen)
             if result.chosen:
-                chosen.extend(i for i in result.chosen if i not in chosen)
                 state.previous = result.chosen[-1]
         ordered = grounder.nearest_first(chosen, step_start)
         if plan and ordered and plan[-1] == ordered[0]:
@@ -128,6 +136,50 @@ class _Grounder:
             mention=mention, status=Status.GROUNDED, chosen=tuple(chosen), notes=tuple(notes)
         )
 
+    def resolve_choice(
+        self, step: Step, state: _State, excluded: frozenset[str]
+    ) -> MentionGrounding:
+        """ "A or B": one of the alternatives. "Either" lets the robot take the nearest;
+        otherwise, or if only some of them are here, the person is asked."""
+        start = state.position
+        results = []
+        for mention in step.targets:
+            state.position = start
+            results.append(self.resolve(mention, state, excluded))
+        state.position = start
+        text = " or ".join(m.text for m in step.targets)
+        choice = Mention(text=text, head=("choice",))
+        found = [r for r in results if r.status is Status.GROUNDED]
+        if not found:
+            worst = max(results, key=lambda r: (r.status is not Status.AMBIGUOUS, r.severity))
+            return MentionGrounding(
+                mention=choice,
+                status=worst.status,
+                candidates=worst.candidates,
+                reason=f'"{text}": ' + "; ".join(r.reason for r in results),
+                severity=worst.severity,
+            )
+        options = self.by_distance(list(dict.fromkeys(r.chosen[0] for r in found)), start)
+        if state.answers and len(options) > 1:
+            options = self.apply_answer(state.answers.pop(0), options, state) or options
+        if (
+            len(options) == 1
+            and len(found) == len(results)
+            or step.choice == "any"
+            and len(found) == len(results)
+        ):
+            return MentionGrounding(mention=choice, status=Status.GROUNDED, chosen=(options[0],))
+        missing = [r.reason for r in results if r.status is not Status.GROUNDED]
+        listing = ", ".join(self.label(i) for i in options)
+        reason = f'"{text}": which one? {listing}' + (f" ({'; '.join(missing)})" if missing else "")
+        return MentionGrounding(
+            mention=choice,
+            status=Status.AMBIGUOUS,
+            candidates=tuple(options),
+            reason=reason,
+            severity=max(0.5, 1.0 - 1.0 / max(len(options), 2)),
+        )
+
     def excluded_ids(self, mentions: Sequence[Mention], state: _State) -> frozenset[str]:
         found: set[str] = set()
         for mention in mentions:
@@ -166,17 +218,23 @@ class _Grounder:
             )
         if not mention.head:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
-        keys, prefix = self.kinds(mention.head)
+        try:
+            keys, prefix = self.kinds(mention.head)
+            candidates = list(
+                dict.fromkeys(i for key in sorted(keys) for i in self.vocabulary.kind_objects[key])
+            )
+        except _Failure:
+            candidates, prefix = self.objects_called(mention.head), ()
+            if not candidates:
+                raise
         kind_name = " ".join(mention.head[len(prefix) :])
-        candidates = list(
-            dict.fromkeys(i for key in sorted(keys) for i in self.vocabulary.kind_objects[key])
-        )
         rooms = self.room_filter(mention, state)
         if rooms is not None:
             inside = [c for c in candidates if self.index.objects[c].room_id in rooms]
             if not inside:
                 if mention.room is None and state.room_hint is not None:
                     inside = candidates  # a room the robot was sent to is a hint, not a demand
+                    state.hint_ignored = True
                 else:
                     raise _Failure(
                         Status.CONFLICT, self.room_conflict(kind_name, candidates, rooms), 1.0
@@ -244,6 +302,9 @@ class _Grounder:
             return candidates
         narrowed = candidates
         try:
+            if fragment.head:  # "the sofa" among a sofa and an armchair
+                keys = self.kinds(fragment.head)[0]
+                narrowed = [c for c in narrowed if self.vocabulary.object_kind[c] in keys] or narrowed
             if fragment.room is not None:
                 rooms = set(self.rooms(fragment.room, state, fragment))
                 narrowed = [c for c in narrowed if self.index.objects[c].room_id in rooms]
@@ -277,6 +338,16 @@ class _Grounder:
         if last in self.vocabulary.head_words:
             return self.vocabulary.head_words[last], head[:-1]
         raise _Failure(Status.HALLUCINATION, f'no "{" ".join(head)}" in this home', 1.0)
+
+    def objects_called(self, head: Phrase) -> list[str]:
+        """Objects a property value names: "the fern" for a plant recorded as kind: fern."""
+        found: frozenset[str] | None = None
+        for word in head:
+            having = self.vocabulary.value_objects.get(
+                lexicon.canonical_adjective(word), frozenset()
+            )
+            found = having if found is None else found & having
+        return sorted(found or ())
 
     def apply_modifier(
         self, word: str, candidates: list[str], kind_name: str, notes: list[str], compound: bool
@@ -346,6 +417,12 @@ class _Grounder:
             return None
 
     def rooms(self, ref: RoomRef, state: _State, mention: Mention) -> tuple[str, ...]:
+        if ref.containing is not None:  # "the room with the printer"
+            inside = self.candidates(ref.containing, state, [])
+            rooms = tuple(dict.fromkeys(r for i in inside if (r := self.index.objects[i].room_id)))
+            if not rooms:
+                raise _Failure(Status.UNRESOLVED, f'"{ref.containing.text}" is in no room', 1.0)
+            return rooms
         if ref.anaphoric:
             if state.previous is None:
                 raise _Failure(

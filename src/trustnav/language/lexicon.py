@@ -63,7 +63,7 @@ PRONOUNS_OTHER = frozenset(
 )
 ROBOT_WORDS = frozenset("me you robot yourself here".split())
 
-NEGATIONS = frozenset("not never except excluding avoid skip dont don't nor but".split()) - {"but"}
+NEGATIONS = frozenset("not never except excluding avoid skip dont don't nor instead".split())
 
 FILLER = frozenset(
     """please kindly could can would will shall should may might must need want like let lets
@@ -158,13 +158,17 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("air conditioner", "ac", "air conditioning", "aircon"),
     ("fan", "ceiling fan"),
     ("staircase", "stairs", "stair", "stairway", "steps"),
+    ("oven", "cooker"),
+    ("crib", "cot"),
+    ("laundry basket", "hamper", "clothes hamper"),
     ("bicycle", "bike", "cycle"),
     ("television stand",),
 )
 
 ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("living room", "lounge", "sitting room", "family room", "livingroom"),
-    ("bathroom", "restroom", "washroom"),
+    ("bathroom", "restroom", "washroom", "ensuite", "en suite"),
+    ("master bedroom", "main bedroom", "primary bedroom"),
     ("bedroom", "sleeping room"),
     ("office", "study", "workroom"),
     ("corridor", "hallway", "passage", "passageway", "hall"),

@@ -12,6 +12,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 Quantity = Literal["one", "any", "all"]
+Choice = Literal["ask", "any"]
 RelationKind = Literal["nearest", "farthest", "near"]
 
 
@@ -26,6 +27,9 @@ class RoomRef(_Frozen):
     number: int | None = None
     anaphoric: bool = Field(
         False, description='"that room", "the same room": the previous target\'s room'
+    )
+    containing: Mention | None = Field(
+        None, description='"the room with the printer": the room of that object'
     )
 
 
@@ -67,6 +71,9 @@ class Step(_Frozen):
     """Targets with no order among them: they are visited nearest-first."""
 
     targets: tuple[Mention, ...]
+    choice: Choice | None = Field(
+        None, description='"A or B": visit one of the targets ("ask" which, or "any": the nearest)'
+    )
 
 
 class ParsedInstruction(_Frozen):
@@ -82,3 +89,4 @@ class ParsedInstruction(_Frozen):
 
 
 Mention.model_rebuild()
+RoomRef.model_rebuild()

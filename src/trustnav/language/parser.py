@@ -16,7 +16,15 @@ from enum import Enum
 from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language import lexicon
 from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
-from trustnav.language.model import Mention, ParsedInstruction, Quantity, Relation, RoomRef, Step
+from trustnav.language.model import (
+    Choice,
+    Mention,
+    ParsedInstruction,
+    Quantity,
+    Relation,
+    RoomRef,
+    Step,
+)
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 
 
@@ -29,6 +37,7 @@ class Cue(Enum):
     SUBORDINATE_BEFORE = "subordinate_before"  # "Before Y, X": Y goes after X
     SUBORDINATE_AFTER = "subordinate_after"  # "After Y, X" / "Once Y, X": Y, then X
     AFTER_SENTENCE = "after_sentence"  # "X, but only after Y": Y before the whole sentence
+    ALTERNATIVE = "alternative"  # "A or B": one of them
 
 
 @dataclass
@@ -40,6 +49,10 @@ class Clause:
     """Marked "first" ("First go to A", "A and B first"): placed before the rest."""
     first_after_content: bool = False
     """"first" came after the targets ("make sure A and B are checked first"): they form a set."""
+    last: bool = False
+    """Marked "last" ("go to the bathtub last"): placed after everything else."""
+    either: bool = False
+    """Said "either": any one of the alternatives will do."""
     opens_main: bool = False
     """Cut by a comma or a verb: "Before A, go to B" / "Before A check B" starts the main clause."""
 
@@ -53,12 +66,17 @@ class Run:
     first: bool
     as_set: bool
     targets: list[list[Mention]] = field(default_factory=list)
+    last: bool = False
+    either: bool = False
+    choice: Choice | None = None
 
-    def steps(self, any_order: set[int]) -> list[list[Mention]]:
-        mentions = [m for group in self.targets for m in group]
+    def steps(self, any_order: set[int]) -> list[Step]:
+        mentions = tuple(m for group in self.targets for m in group)
+        if self.choice is not None:
+            return [Step(targets=mentions, choice=self.choice)]
         if self.as_set or self.sentence in any_order:
-            return [mentions]
-        return [[m] for m in mentions]
+            return [Step(targets=mentions)]
+        return [Step(targets=(m,)) for m in mentions]
 
 
 _ANY_ORDER_TRIGGERS = frozenset(
@@ -73,6 +91,7 @@ _LINKERS = frozenset(
     "lying kept sits stands facing overlooking pointing".split()
 )
 _START_VERBS = frozenset("start starting begin beginning".split())
+_CONTAINING = frozenset("with containing where that which".split())
 _END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
     T.DEFINITE,
@@ -95,7 +114,7 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     clauses = _split_clauses(tokens)
     steps, excluded = _linearise(clauses, any_order)
     return ParsedInstruction(
-        steps=tuple(Step(targets=tuple(group)) for group in steps if group),
+        steps=tuple(step for step in steps if step.targets),
         excluded=tuple(excluded),
         notes=tuple(notes),
     )
@@ -175,7 +194,13 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
                 close(Cue.NONE)
                 current.opens_main = True
         elif cls is T.CONJUNCTION:
-            close(Cue.NONE)
+            close(Cue.ALTERNATIVE if token.text == "or" else Cue.NONE)
+        elif token.text == "either":
+            current.either = True
+        elif token.text == "last" and (
+            following is None or following.cls in {T.PUNCT, T.CONJUNCTION, T.BUT}
+        ):
+            current.last = True  # "go to the bathtub last"
         elif cls is T.SEQUENCE:
             close(Cue.SEQUENCE)
         elif cls is T.FIRST:
@@ -225,9 +250,7 @@ def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
 
 
-def _linearise(
-    clauses: list[Clause], any_order: set[int]
-) -> tuple[list[list[Mention]], list[Mention]]:
+def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], list[Mention]]:
     """Order the clauses' targets into steps according to the cues."""
     runs: list[Run] = []
     excluded: list[Mention] = []
@@ -242,11 +265,16 @@ def _linearise(
                 runs[-1].first = True  # "..., first." after a list
             carried_first = carried_first or (clause.first and not runs)
             continue
+        if cue is Cue.ALTERNATIVE and runs:  # "A or B": one choice among them
+            runs[-1].choice = "any" if clause.either or runs[-1].either else "ask"
+            cue = Cue.NONE
         joins = (
             cue is Cue.NONE
             and runs
             and runs[-1].sentence == clause.sentence
             and not (clause.opens_main and runs[-1].cue in _SUBORDINATE)
+            and not (runs[-1].last or clause.last)
+            and (clause.first == runs[-1].first or clause.first_after_content)
         )
         if joins:
             runs[-1].targets.append(targets)
@@ -255,16 +283,19 @@ def _linearise(
                 Run(cue=cue, sentence=clause.sentence, first=False, as_set=False, targets=[targets])
             )
         run = runs[-1]
+        run.last = run.last or clause.last
+        run.either = run.either or clause.either
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content
         carried, carried_first = Cue.NONE, False
     return _place(runs, any_order), excluded
 
 
-def _place(runs: list[Run], any_order: set[int]) -> list[list[Mention]]:
+def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
     """Put each run's steps where its cue says, relative to the runs before it."""
-    blocks: list[list[list[Mention]]] = []
-    deferred: list[list[list[Mention]]] = []
+    blocks: list[list[Step]] = []
+    deferred: list[list[Step]] = []
+    final: list[list[Step]] = []  # "last": after everything else
     last: int | None = None
     front = 0  # blocks moved to the front by "first"
     sentence, sentence_start = -1, 0
@@ -273,6 +304,9 @@ def _place(runs: list[Run], any_order: set[int]) -> list[list[Mention]]:
             sentence, sentence_start = run.sentence, len(blocks)
         block = run.steps(any_order)
         cue = run.cue
+        if run.last:
+            final.append(block)
+            continue
         if cue is Cue.SUBORDINATE_BEFORE:
             deferred.append(block)
             continue
@@ -295,6 +329,7 @@ def _place(runs: list[Run], any_order: set[int]) -> list[list[Mention]]:
             last += 1
         deferred = []
     blocks.extend(deferred)
+    blocks.extend(final)
     return [step for block in blocks for step in block]
 
 
@@ -589,7 +624,33 @@ class _ClauseParser:
             return None  # "in the kitchen sink": a kind follows, this is not a room phrase
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
+        if (
+            all(w in lexicon.ROOM_GENERIC for w in words)
+            and nxt is not None
+            and nxt.text in _CONTAINING
+        ):
+            found = self.containing_object(k + 1)
+            if found is not None:
+                return RoomRef(words=tuple(words), containing=found[0]), found[1]
         return RoomRef(words=tuple(words), number=number), k
+
+    def containing_object(self, j: int) -> tuple[Mention, int] | None:
+        """The object of "the room with the printer" / "the room where the bed is"."""
+        saved = self.i
+        self.i = j
+        while (token := self.peek()) is not None and token.text in {
+            "has",
+            "have",
+            "contains",
+            "is",
+            "are",
+        }:
+            self.i += 1
+        mention = self.noun_phrase(with_relations=False)
+        while (token := self.peek()) is not None and token.text in {"is", "are", "stands"}:
+            self.i += 1
+        end, self.i = self.i, saved
+        return (mention, end) if mention is not None and mention.head else None
 
 
 def _room_ref(words: list[str], number: int | None) -> RoomRef | None:

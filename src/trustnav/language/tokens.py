@@ -147,6 +147,13 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     for i, token in enumerate(tokens):
         if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
+    for i, token in enumerate(tokens):
+        if (
+            token.cls is T.KIND
+            and token.word in vocabulary.room_words
+            and _after_room_preposition(tokens, i)
+        ):
+            token.cls = T.ROOM  # "the bed in the WC": after "in", a room's own name is the room
     for previous, token in itertools.pairwise(tokens):
         if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
             token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
@@ -321,6 +328,13 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     if after.cls is T.PREPOSITION:
         return after.text in _MOTION_PARTICLES
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
+
+
+def _after_room_preposition(tokens: list[Token], i: int) -> bool:
+    j = i - 1
+    while j >= 0 and tokens[j].cls is T.DEFINITE:
+        j -= 1
+    return j >= 0 and tokens[j].text in lexicon.ROOM_PREPOSITIONS
 
 
 def _after_noun(tokens: list[Token], i: int) -> bool:
