@@ -83,8 +83,12 @@ def test_accuracy_by_plan_length_and_usage() -> None:
         "2": {"n": 2, "correct": 0, "accuracy": 0.0},
         "3": {"n": 1, "correct": 1, "accuracy": 100.0},
     }
-    assert q["usage"]["total"] == {"calls": 20, "input_tokens": 1000, "output_tokens": 100}
-    assert q["usage"]["mean"] == {"calls": 2.0, "input_tokens": 100.0, "output_tokens": 10.0}
+    assert q["usage"]["total"] == {
+        "calls": 20, "input_tokens": 1000, "output_tokens": 100, "cached_calls": 0
+    }
+    assert q["usage"]["mean"] == {
+        "calls": 2.0, "input_tokens": 100.0, "output_tokens": 10.0, "cached_calls": 0.0
+    }
 
 
 def test_empty_category_is_none_and_contract_view_has_exactly_the_cli_keys() -> None:

@@ -81,6 +81,9 @@ def bench(
         Path | None,
         typer.Option("--config", help="TOML file with \\[decision] and \\[llm] settings."),
     ] = None,
+    no_cache: Annotated[
+        bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")
+    ] = False,
 ) -> None:
     """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
     from trustnav.bench.metrics import compute_metrics, contract_view
@@ -102,6 +105,10 @@ def bench(
         for name in planners:
             check_planner_name(name)
         settings = load_config(config)
+        if no_cache:
+            from trustnav.llm.cache import without_cache
+
+            settings = without_cache(settings)
         homes = load_homes(map_path, dataset_path, suite, origin)
         runner = Runner(planners, settings, jobs=jobs, journal_dir=out, resume=resume)
         records = _run_with_progress(runner, homes)

@@ -19,7 +19,7 @@ from trustnav.bench.dataset import CATEGORIES, EXPECTED_DECISION
 EXECUTABLE = ("single_step", "multi_step")
 PREDICTED = ("execute", "clarify", "reject", "error")
 """Decisions a result can carry; "error" is a crashed planner, always wrong."""
-USAGE_KEYS = ("calls", "input_tokens", "output_tokens")
+USAGE_KEYS = ("calls", "input_tokens", "output_tokens", "cached_calls")
 
 
 def percent(correct: int, total: int) -> float | None:

@@ -88,7 +88,7 @@ def run_query(navigator: Navigator, query: str, start: Point) -> dict[str, Any]:
                 "answer": f"planner crashed: {type(exc).__name__}: {exc}",
                 "risk": None,
             },
-            "usage": {"calls": 0, "input_tokens": 0, "output_tokens": 0},
+            "usage": {"calls": 0, "input_tokens": 0, "output_tokens": 0, "cached_calls": 0},
             "seconds": round(time.perf_counter() - began, 6),
             "error": f"{type(exc).__name__}: {exc}",
         }
@@ -99,6 +99,7 @@ def run_query(navigator: Navigator, query: str, start: Point) -> dict[str, Any]:
             "calls": usage.calls,
             "input_tokens": usage.input_tokens,
             "output_tokens": usage.output_tokens,
+            "cached_calls": usage.cached_calls,
         },
         "seconds": round(time.perf_counter() - began, 6),
     }
