@@ -60,7 +60,8 @@ class Pipeline:
                 decision="reject", answer=rejection_message(assessment), risk=risk, usage=usage
             )
         try:
-            output = self.planner.plan(instruction, start, assessment)
+            told = f"{instruction} (asked to clarify, the person answered: {'; '.join(answers)})"
+            output = self.planner.plan(told if answers else instruction, start, assessment)
         except Exception as exc:
             log.exception("planning failed for %r", instruction)
             output = PlannerOutput(
