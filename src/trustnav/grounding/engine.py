@@ -8,6 +8,7 @@ nothing is, becomes a :class:`MentionGrounding`. Steps are grounded in visiting 
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -22,6 +23,8 @@ TIE_METRES = 0.01
 NEAR_METRES = 3.0
 """"Next to X" / "near X": within 3 m of X (room scale); farther is not near."""
 NEAR_CLEAR_RATIO = 1.3
+OFFERED = 10
+"""A clarification lists at most this many candidates, the nearest first."""
 """For "next to X" the nearest candidate must be clearly nearer than the second one."""
 
 
@@ -218,28 +221,34 @@ class _Grounder:
             )
         if not mention.head:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
+        keys: frozenset[str] = frozenset()
         try:
             keys, prefix = self.kinds(mention.head)
-            candidates = list(
-                dict.fromkeys(i for key in sorted(keys) for i in self.vocabulary.kind_objects[key])
-            )
         except _Failure:
-            candidates, prefix = self.objects_called(mention.head), ()
-            if not candidates:
+            named, prefix = self.objects_called(mention.head), ()
+            if not named:
                 raise
         kind_name = " ".join(mention.head[len(prefix) :])
+
+        def all_of_kind() -> list[str]:
+            if not keys:
+                return named
+            objects = self.vocabulary.kind_objects
+            return list(dict.fromkeys(i for key in sorted(keys) for i in objects[key]))
+
         rooms = self.room_filter(mention, state)
-        if rooms is not None:
-            inside = [c for c in candidates if self.index.objects[c].room_id in rooms]
-            if not inside:
+        if rooms is None:
+            candidates = all_of_kind()
+        else:
+            candidates = self.in_rooms(keys, rooms) if keys else self.in_rooms_of(named, rooms)
+            if not candidates:
                 if mention.room is None and state.room_hint is not None:
-                    inside = candidates  # a room the robot was sent to is a hint, not a demand
+                    candidates = all_of_kind()  # a room the robot was sent to is a hint only
                     state.hint_ignored = True
                 else:
                     raise _Failure(
-                        Status.CONFLICT, self.room_conflict(kind_name, candidates, rooms), 1.0
+                        Status.CONFLICT, self.room_conflict(kind_name, all_of_kind(), rooms), 1.0
                     )
-            candidates = inside
         for word in prefix:
             candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=True)
         for word in mention.modifiers:
@@ -266,27 +275,52 @@ class _Grounder:
         if len(candidates) == 1:
             return candidates
         if mention.quantity == "any":
-            nearest = self.by_distance(candidates, state.position)[0]
+            nearest = min(candidates, key=lambda i: (self.distance(i, state.position), i))
             notes.append(f'"{mention.text}": chose the nearest, {nearest}')
             return [nearest]
         return self.disambiguate(mention, candidates, state)
 
+    def in_rooms(self, keys: frozenset[str], rooms: set[str]) -> list[str]:
+        """Objects of the kinds ``keys`` inside ``rooms``, walking whichever is smaller."""
+        vocabulary, by_room = self.vocabulary, self.index.by_room
+        if sum(len(by_room.get(r, ())) for r in rooms) < sum(
+            len(vocabulary.kind_objects[k]) for k in keys
+        ):
+            members = [vocabulary.kind_members[k] for k in sorted(keys)]
+            return [
+                i for r in sorted(rooms) for i in by_room.get(r, ()) if any(i in m for m in members)
+            ]
+        objects = vocabulary.kind_objects
+        found = dict.fromkeys(i for k in sorted(keys) for i in objects[k])
+        return [i for i in found if self.index.objects[i].room_id in rooms]
+
+    def in_rooms_of(self, candidates: list[str], rooms: set[str]) -> list[str]:
+        return [c for c in candidates if self.index.objects[c].room_id in rooms]
+
     def disambiguate(self, mention: Mention, candidates: list[str], state: _State) -> list[str]:
-        """Use the person's answer to a clarification, if there is one left; else it is ambiguous."""
-        ordered = self.by_distance(candidates, state.position)
+        """Use the person's answer to a clarification, if there is one left; else it is ambiguous.
+
+        Without an answer only the nearest few are ordered: they are all a person is offered.
+        """
+        if state.answers:
+            ordered = self.by_distance(candidates, state.position)
+        else:
+            ordered = heapq.nsmallest(
+                OFFERED, candidates, key=lambda i: (self.distance(i, state.position), i)
+            )
+        count = len(candidates)
         if state.answers:
             answer = state.answers.pop(0)
             narrowed = self.apply_answer(answer, ordered, state)
             if len(narrowed) == 1:
                 return narrowed
             ordered = narrowed or ordered
-        listing = ", ".join(self.label(i) for i in ordered[:6]) + (
-            ", ..." if len(ordered) > 6 else ""
-        )
+            count = len(ordered)
+        listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if count > 6 else "")
         raise _Failure(
             Status.AMBIGUOUS,
-            f'{len(ordered)} objects match "{mention.text}": {listing}',
-            1.0 - 1.0 / len(ordered),
+            f'{count} objects match "{mention.text}": {listing}',
+            1.0 - 1.0 / count,
             ordered,
         )
 
@@ -304,7 +338,9 @@ class _Grounder:
         try:
             if fragment.head:  # "the sofa" among a sofa and an armchair
                 keys = self.kinds(fragment.head)[0]
-                narrowed = [c for c in narrowed if self.vocabulary.object_kind[c] in keys] or narrowed
+                narrowed = [
+                    c for c in narrowed if self.vocabulary.object_kind[c] in keys
+                ] or narrowed
             if fragment.room is not None:
                 rooms = set(self.rooms(fragment.room, state, fragment))
                 narrowed = [c for c in narrowed if self.index.objects[c].room_id in rooms]
@@ -459,9 +495,15 @@ class _Grounder:
         return tuple(r.id for r in matching)
 
     def room_conflict(self, kind_name: str, candidates: list[str], rooms: set[str]) -> str:
-        where = sorted({self.index.room_name_of(c) for c in candidates})
-        wanted = ", ".join(sorted(self.index.rooms[r].name for r in rooms))
-        return f'"{kind_name}" exists, but in {", ".join(where)}, not in {wanted}'
+        where: set[str] = set()
+        for object_id in candidates:  # name a few rooms, not all of a huge map
+            where.add(self.index.room_name_of(object_id))
+            if len(where) > 5:
+                break
+        listed = ", ".join(sorted(where)[:5]) + (", ..." if len(where) > 5 else "")
+        wanted = sorted(self.index.rooms[r].name for r in rooms)
+        asked = ", ".join(wanted[:5]) + (", ..." if len(wanted) > 5 else "")
+        return f'"{kind_name}" exists, but in {listed}, not in {asked}'
 
     # --- space -------------------------------------------------------------------------
     def apply_relation(self, mention: Mention, candidates: list[str], state: _State) -> list[str]:

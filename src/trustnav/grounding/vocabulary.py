@@ -48,6 +48,8 @@ class Vocabulary:
     """A phrase (own name, synonym or alias) -> the kind keys it names."""
     kind_objects: dict[str, tuple[str, ...]]
     """Kind key -> object ids of that kind."""
+    kind_members: dict[str, frozenset[str]]
+    """Kind key -> the same ids as a set, for membership tests."""
     kind_names: dict[str, str]
     """Kind key -> how to say it ("coffee table")."""
     head_words: dict[str, frozenset[str]]
@@ -71,6 +73,8 @@ class Vocabulary:
     """Lower-case object ids, so that an instruction may name an object directly."""
     id_of_lower: dict[str, str]
     rooms_with_word: dict[str, frozenset[str]]
+    room_by_id: dict[str, RoomVocabulary]
+    room_order: dict[str, int]
     """A room word or identifier -> ids of the rooms it can name."""
     known_words: frozenset[str]
     own_words: frozenset[str]
@@ -159,6 +163,7 @@ class Vocabulary:
             index=index,
             kind_phrases={p: frozenset(k) for p, k in kind_phrases.items()},
             kind_objects={k: tuple(v) for k, v in kind_objects.items()},
+            kind_members={k: frozenset(v) for k, v in kind_objects.items()},
             kind_names=kind_names,
             head_words={w: frozenset(k) for w, k in head_words.items()},
             noun_first={w: frozenset(k) for w, k in noun_first.items()},
@@ -173,6 +178,8 @@ class Vocabulary:
             object_ids=frozenset(i.lower() for i in index.objects),
             id_of_lower={i.lower(): i for i in index.objects},
             rooms_with_word=_rooms_by_word(rooms),
+            room_by_id={room.id: room for room in rooms},
+            room_order={room.id: n for n, room in enumerate(rooms)},
             known_words=frozenset(w for w in known_words if w.isalpha() and len(w) > 2),
             own_words=frozenset(
                 {w for phrase in own_phrases for w in phrase}
@@ -201,7 +208,9 @@ class Vocabulary:
         for word in words:
             ids = self.rooms_with_word.get(word, frozenset())
             found = ids if found is None else found & ids
-        return [room for room in self.rooms if found and room.id in found]
+        if not found:
+            return []
+        return sorted((self.room_by_id[i] for i in found), key=lambda r: self.room_order[r.id])
 
 
 def _kind_phrase(object_type: str) -> Phrase:
