@@ -274,7 +274,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
             and runs[-1].sentence == clause.sentence
             and not (clause.opens_main and runs[-1].cue in _SUBORDINATE)
             and not (runs[-1].last or clause.last)
-            and (clause.first == runs[-1].first or clause.first_after_content)
+            and not (clause.first and not clause.first_after_content and not runs[-1].first)
         )
         if joins:
             runs[-1].targets.append(targets)
