@@ -558,15 +558,7 @@ class _Grounder:
         self, mention: Mention, reference: Mention, candidates: list[str], state: _State
     ) -> list[str]:
         """ "The desk near the window": next to the one window, or alone next to one of several."""
-        try:
-            references = self.candidates(reference, state, [])
-        except _Failure as failure:
-            raise _Failure(
-                failure.status,
-                f'{failure.reason} (the reference of "{mention.text}")',
-                failure.severity,
-                failure.candidates,
-            ) from None
+        references = self.reference_candidates(reference, mention, state)
         if reference.quantity == "any" and len(references) > 1:
             references = self.by_distance(references, state.position)[:1]
         if len(references) == 1:
@@ -580,10 +572,11 @@ class _Grounder:
             )
         return near
 
-    def reference(self, reference: Mention, mention: Mention, state: _State) -> str:
-        """The one object a relation is measured from; its failure is the mention's failure."""
+    def reference_candidates(
+        self, reference: Mention, mention: Mention, state: _State
+    ) -> list[str]:
         try:
-            candidates = self.candidates(reference, state, [])
+            return self.candidates(reference, state, [])
         except _Failure as failure:
             raise _Failure(
                 failure.status,
@@ -591,6 +584,10 @@ class _Grounder:
                 failure.severity,
                 failure.candidates,
             ) from None
+
+    def reference(self, reference: Mention, mention: Mention, state: _State) -> str:
+        """The one object a relation is measured from; its failure is the mention's failure."""
+        candidates = self.reference_candidates(reference, mention, state)
         if len(candidates) == 1:
             return candidates[0]
         if reference.quantity == "any":
