@@ -358,3 +358,28 @@ def test_types_named_noun_first_or_numbered(
 ) -> None:
     result = NOUN_FIRST.handle(instruction)
     assert (result.decision, result.plan) == (decision, plan), " | ".join(result.risk.flags)
+
+
+@pytest.mark.parametrize(
+    ("instruction", "plan"),
+    [
+        ("Go to the sofa, no sorry, the armchair", ["armchair_lr_1"]),
+        (
+            "Go to the printer and then to the bathtub, no wait, to the toilet",
+            ["printer_of_1", "toilet_bt_1"],
+        ),
+        ("erm, go to the fridge please dear", ["refrigerator_k_1"]),
+        ("Go to the oven, then come back to the sofa", ["oven_k_1", "sofa_lr_1"]),
+        ("Go to the second closest chair", ["chair_lr_1"]),
+        ("Go to the bed, the one in bedroom 2", ["bed_b2_1"]),
+        ("Go to the sink in the kitchen, then the one in the bathroom", ["sink_k_1", "sink_bt_1"]),
+        ("Go to the fridge or the oven, either is fine", ["oven_k_1"]),
+        ("Visit every mirror in the house", ["mirror_eh_1", "mirror_bt_1"]),
+        ("Go to the biggest mirror", ["mirror_eh_1"]),
+        ("go to the toy box", ["toy_box_b2_1"]),
+        ("go to the toybox", ["toy_box_b2_1"]),
+    ],
+)
+def test_the_way_people_actually_talk(instruction: str, plan: list[str]) -> None:
+    result = run(instruction)
+    assert (result.decision, result.plan) == ("execute", plan), flags(result)

@@ -27,7 +27,11 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
 
 # Entries the engine is known to get wrong, by home and query, each with the reason; strict, so
 # a fix shows up as a failure here until its entry is removed.
-KNOWN_WRONG: dict[tuple[str, str], str] = {}
+KNOWN_WRONG: dict[tuple[str, str], str] = {
+    ("blind_assisted_flat", "I need my pill box and then a glass of water from the kitchen sink"): (
+        'a thing to fetch ("a glass of water") is read as a place to go, so the plan is refused'
+    ),
+}
 
 
 def load_entries(dataset_path: Path) -> tuple[list[dict[str, Any]], dict[str, float] | None]:

@@ -361,6 +361,9 @@ class _Grounder:
         """
         head = tuple(lexicon.canonical_adjective(w) for w in head)
         phrases = self.vocabulary.kind_phrases
+        joined = ("".join(head),)
+        if len(head) > 1 and head not in phrases and joined in phrases:  # "bird cage", "birdcage"
+            return phrases[joined], ()
         for k in range(len(head)):
             suffix = head[k:]
             if suffix in phrases:  # the map's own name for a kind wins over compounds of it
@@ -376,12 +379,16 @@ class _Grounder:
         raise _Failure(Status.HALLUCINATION, f'no "{" ".join(head)}" in this home', 1.0)
 
     def objects_called(self, head: Phrase) -> list[str]:
-        """Objects a property value names: "the fern" for a plant recorded as kind: fern."""
+        """Objects a property value names: "the fern" for a plant recorded as kind: fern.
+
+        Colours, materials, sizes and shapes never name an object ("a glass" is not glass).
+        """
         found: frozenset[str] | None = None
         for word in head:
-            having = self.vocabulary.value_objects.get(
-                lexicon.canonical_adjective(word), frozenset()
-            )
+            word = lexicon.canonical_adjective(word)
+            if lexicon.adjective_class(word) in lexicon.FACTUAL_ATTRIBUTES:
+                return []
+            having = self.vocabulary.value_objects.get(word, frozenset())
             found = having if found is None else found & having
         return sorted(found or ())
 
@@ -400,7 +407,7 @@ class _Grounder:
         ]
         if matched:
             return matched
-        room_ids = {r.id for r in vocabulary.rooms_named({word})}
+        room_ids = {r.id for r in vocabulary.rooms_named({word})} if word.isalpha() else set()
         if room_ids:
             inside = [c for c in candidates if self.index.objects[c].room_id in room_ids]
             if not inside:
@@ -478,12 +485,9 @@ class _Grounder:
             numbered = [
                 r for r in matching if r.number == ref.number or str(ref.number) in r.identifiers
             ]
-            if (
-                not numbered
-                and all(r.number is None for r in matching)
-                and ref.number <= len(matching)
-            ):
-                numbered = [matching[ref.number - 1]]
+            counts_own_kind = any(r.number == 1 for r in matching)  # bedroom_1, bedroom_2 ...
+            if not numbered and not counts_own_kind and ref.number <= len(matching):
+                numbered = [matching[ref.number - 1]]  # "the second bedroom" of room_3, room_4
             if not numbered:
                 names = ", ".join(self.index.rooms[r.id].name for r in matching)
                 raise _Failure(
@@ -528,6 +532,12 @@ class _Grounder:
         )
         if relation.kind == "farthest":
             ordered.reverse()
+        if relation.rank > 1:  # "the second closest chair"
+            if relation.rank > len(ordered):
+                raise _Failure(
+                    Status.CONFLICT, f'"{mention.text}": there are only {len(ordered)}', 0.9
+                )
+            ordered = ordered[relation.rank - 1 :]
         best_distance = self.distance(ordered[0], origin)
         tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
         if len(tied) > 1 and mention.quantity == "one":

@@ -112,6 +112,9 @@ class Vocabulary:
                     for synonym in group:
                         if synonym not in own_phrases:
                             kind_phrases[synonym].add(key)
+        for phrase in list(own_phrases):
+            if len(phrase) > 1 and ("".join(phrase),) not in kind_phrases:  # "birdcage", bird_cage
+                kind_phrases[("".join(phrase),)].add(" ".join(phrase))
         head_words: dict[str, set[str]] = defaultdict(set)
         noun_first: dict[str, set[str]] = defaultdict(set)
         for phrase in own_phrases:

@@ -75,7 +75,9 @@ FILLER = frozenset(
     covered handled examined looked verified made taken done finished completed like prefer
     said mentioned listed given wish wanted located situated placed positioned standing sitting
     found lying kept sits stands if whether facing overlooking pointing mind favor favour chance possible able help assist
-    asap today tonight""".split()
+    asap today tonight house home apartment flat building everywhere anywhere fine good great
+    alright dear darling honey love sweetie sweetheart cheers pal erm um umm uh uhm hmm hm ah oh
+    er eh well think guess believe suppose reckon probably possibly""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -312,6 +314,15 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
 }
 
 ADJECTIVE_CANONICAL = {
+    "biggest": "large",
+    "largest": "large",
+    "bigger": "large",
+    "larger": "large",
+    "smallest": "small",
+    "smaller": "small",
+    "tiniest": "small",
+    "tallest": "tall",
+    "shortest": "short",
     "wooden": "wood",
     "metallic": "metal",
     "golden": "gold",

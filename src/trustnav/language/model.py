@@ -51,6 +51,10 @@ class Mention(_Frozen):
     )
     count: int | None = Field(None, description='"two chairs", "both sinks": how many are meant')
     anaphoric: bool = Field(False, description='"it", "there": the previous target again')
+    refines: bool = Field(
+        False,
+        description='"the one in bedroom 2": more about the previous target, or another of its kind',
+    )
 
     @property
     def names_room_only(self) -> bool:
@@ -65,6 +69,7 @@ class Relation(_Frozen):
         None, description="the reference object; None means the robot's current position"
     )
     reference_is_previous: bool = Field(False, description='"closest to it": the previous target')
+    rank: int = Field(1, ge=1, description='"the second closest chair": 2')
 
 
 class Step(_Frozen):

@@ -53,6 +53,8 @@ class Clause:
     """Marked "last" ("go to the bathtub last"): placed after everything else."""
     either: bool = False
     """Said "either": any one of the alternatives will do."""
+    correction: bool = False
+    """Opened with "no", "sorry", "I mean": its targets replace the target just named."""
     opens_main: bool = False
     """Cut by a comma or a verb: "Before A, go to B" / "Before A check B" starts the main clause."""
 
@@ -92,6 +94,7 @@ _LINKERS = frozenset(
 )
 _START_VERBS = frozenset("start starting begin beginning".split())
 _CONTAINING = frozenset("with containing where that which".split())
+_CORRECTIONS = frozenset("no sorry wait oops rather mean correction scratch".split())
 _END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
     T.DEFINITE,
@@ -185,6 +188,11 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         token = tokens[i]
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         cls = token.cls
+        if token.text in _CORRECTIONS and not has_content(current) and (clauses or current.tokens):
+            if not (token.text == "no" and following is not None and following.cls is T.ADJECTIVE):
+                current.correction = True  # "the chair, no sorry, the recliner"
+                i += 1
+                continue
         if cls is T.PUNCT:
             if token.text in ".!?;":
                 sentence += 1
@@ -254,12 +262,15 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
     """Order the clauses' targets into steps according to the cues."""
     runs: list[Run] = []
     excluded: list[Mention] = []
-    carried, carried_first = Cue.NONE, False
+    carried, carried_first, correcting = Cue.NONE, False, False
     for clause in clauses:
         targets, negated = _ClauseParser(clause.tokens).parse()
         excluded.extend(negated)
         cue = clause.cue if clause.cue is not Cue.NONE else carried
+        correcting = correcting or clause.correction
         if not targets:
+            if clause.either and runs and runs[-1].choice is not None:
+                runs[-1].choice = "any"  # "the fridge or the oven, either is fine"
             carried = cue
             if clause.first and runs and clause.first_after_content is False and cue is Cue.NONE:
                 runs[-1].first = True  # "..., first." after a list
@@ -268,6 +279,22 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
         if cue is Cue.ALTERNATIVE and runs:  # "A or B": one choice among them
             runs[-1].choice = "any" if clause.either or runs[-1].either else "ask"
             cue = Cue.NONE
+        if targets[0].refines and runs and runs[-1].targets:
+            previous = runs[-1].targets[-1][-1]
+            if cue is Cue.NONE and clause.opens_main and len(targets) == 1:
+                runs[-1].targets[-1][-1] = _refine(previous, targets[0])
+                continue  # "the bed, the one in bedroom 2": says more about the bed
+            targets = [_another(previous, targets[0])] + targets[
+                1:
+            ]  # "then the one in the sunroom"
+        if correcting and runs and runs[-1].targets:
+            runs[-1].targets[-1].pop()  # "the hospital bed, no wait, Mary's chair"
+            if not runs[-1].targets[-1]:
+                runs[-1].targets.pop()
+            runs[-1].targets.append(targets)
+            correcting, carried = False, Cue.NONE
+            continue
+        correcting = False
         joins = (
             cue is Cue.NONE
             and runs
@@ -378,16 +405,20 @@ class _ClauseParser:
         room_number: int | None = None
         ordinal: int | None = None
         superlative: str | None = None
+        rank = 1
         head: list[str] = []
         plural = False
         pronoun = False
+        determined = False
         while (token := self.peek()) is not None:
             cls = token.cls
             if cls is T.DEFINITE:
                 if head or room_words:
                     break
+                determined = True
             elif cls is T.INDEFINITE:
                 quantity = "any"
+                determined = True
             elif cls is T.ALL:
                 quantity = "all"
                 if token.text == "both":
@@ -411,6 +442,7 @@ class _ClauseParser:
                 if head:
                     break
                 superlative = "nearest" if cls is T.NEAREST else "farthest"
+                rank, ordinal = ordinal or 1, None  # "the second closest chair"
             elif cls is T.ADJECTIVE:
                 if head:
                     break
@@ -441,7 +473,7 @@ class _ClauseParser:
         if self.i == start:
             self.i += 1
             return None
-        if not head and not room_words and modifiers and not pronoun:
+        if not head and not room_words and modifiers and determined and not pronoun:
             head = [modifiers.pop()]  # "the second floor": the last word is used as a noun
         room = _room_ref(room_words, room_number if room_number is not None else ordinal)
         if ordinal is not None and not room_words and not head:
@@ -456,10 +488,13 @@ class _ClauseParser:
                 head = [w for w in named.words if w not in lexicon.ROOM_GENERIC]
         elif superlative:
             relation = Relation(kind=superlative)  # type: ignore[arg-type]
+        if relation is not None and rank > 1 and relation.kind != "near":
+            relation = relation.model_copy(update={"rank": rank})
         if plural and quantity == "one":
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
         return Mention(
+            refines=pronoun and not head,
             text=text,
             head=tuple(head),
             modifiers=tuple(modifiers),
@@ -651,6 +686,31 @@ class _ClauseParser:
             self.i += 1
         end, self.i = self.i, saved
         return (mention, end) if mention is not None and mention.head else None
+
+
+def _another(mention: Mention, detail: Mention) -> Mention:
+    """ "Then the one in the sunroom": another object of the kind just named."""
+    return mention.model_copy(
+        update={
+            "text": detail.text,
+            "room": detail.room,
+            "relation": detail.relation,
+            "modifiers": detail.modifiers,
+            "quantity": "one",
+            "count": None,
+        }
+    )
+
+
+def _refine(mention: Mention, detail: Mention) -> Mention:
+    """Add the qualifiers of "the one in bedroom 2" to the mention it follows."""
+    return mention.model_copy(
+        update={
+            "room": detail.room or mention.room,
+            "relation": detail.relation or mention.relation,
+            "modifiers": mention.modifiers + detail.modifiers,
+        }
+    )
 
 
 def _room_ref(words: list[str], number: int | None) -> RoomRef | None:

@@ -41,6 +41,9 @@ _IRREGULAR_PLURALS = {
     "radii": "radius",
     "cacti": "cactus",
     "kids": "kid",
+    "tvs": "tv",
+    "pcs": "pc",
+    "wcs": "wc",
 }
 _UNCHANGED_S = frozenset(
     """glass grass class boss bus gas lens canvas atlas chaos series species news cactus

@@ -6,6 +6,7 @@ a scan over all objects.
 
 from __future__ import annotations
 
+import re
 from collections import defaultdict
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -37,11 +38,16 @@ class RoomEntry:
 
 
 def room_display_name(room_id: str, room_type: str, type_is_shared: bool) -> str:
-    """A readable room name: the type, or the id made readable when several rooms share a type."""
+    """A readable room name: the type; where several rooms share it, the id made readable
+    ("bedroom_2" -> "Bedroom 2"), or the type with the id when the id does not say it."""
     if not type_is_shared:
         return room_type
-    words = room_id.replace("_", " ").replace("-", " ").split()
-    return " ".join(w.capitalize() if not w.isdigit() else w for w in words) or room_type
+    words = re.findall(r"[A-Za-z]+|[0-9]+", room_id)
+    readable = " ".join(w.capitalize() if not w.isdigit() else w for w in words) or room_type
+    type_words = {w.lower() for w in room_type.replace("_", " ").split()}
+    if type_words & {w.lower() for w in words}:
+        return readable
+    return f"{room_type} ({room_id})"
 
 
 @dataclass(frozen=True)
