@@ -188,11 +188,10 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         token = tokens[i]
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         cls = token.cls
-        if token.text in _CORRECTIONS and not has_content(current) and (clauses or current.tokens):
-            if not (token.text == "no" and following is not None and following.cls is T.ADJECTIVE):
-                current.correction = True  # "the chair, no sorry, the recliner"
-                i += 1
-                continue
+        if _corrects(token, following) and not has_content(current) and (clauses or current.tokens):
+            current.correction = True  # "the chair, no sorry, the recliner"
+            i += 1
+            continue
         if cls is T.PUNCT:
             if token.text in ".!?;":
                 sentence += 1
@@ -252,6 +251,13 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         i += 1
     close(Cue.NONE)
     return clauses
+
+
+def _corrects(token: Token, following: Token | None) -> bool:
+    """ "no", "sorry", "I mean": the person takes back the target just named ("no red chair" aside)."""
+    if token.text not in _CORRECTIONS:
+        return False
+    return not (token.text == "no" and following is not None and following.cls is T.ADJECTIVE)
 
 
 def _after_to(clause: Clause) -> bool:
