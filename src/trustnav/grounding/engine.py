@@ -13,7 +13,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from trustnav.geometry import Point
-from trustnav.grounding.model import GroundedInstruction, MentionGrounding, Status
+from trustnav.grounding.model import (
+    GroundedInstruction,
+    MentionGrounding,
+    Status,
+    unchecked_note,
+)
 from trustnav.grounding.vocabulary import Phrase, Vocabulary, phrase_of
 from trustnav.language import lexicon
 from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step
@@ -428,7 +433,7 @@ class _Grounder:
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is {word} ({values})", 0.95)
             if attribute in lexicon.FACTUAL_ATTRIBUTES or word in vocabulary.value_objects:
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
-            notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
+            notes.append(unchecked_note(word, kind_name))
             return [c for c in candidates if c not in recorded]
         if word in vocabulary.value_objects or word.isdigit():  # a known value, or a measure
             raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
@@ -441,7 +446,7 @@ class _Grounder:
                 f'no "{word} {kind_name}" in this home (there is: {similar})',
                 0.9,
             )
-        notes.append(f'"{word}" is not recorded for {kind_name}; not checked')
+        notes.append(unchecked_note(word, kind_name))
         return candidates
 
     # --- rooms -------------------------------------------------------------------------

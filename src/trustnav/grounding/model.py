@@ -7,6 +7,13 @@ from enum import Enum
 
 from trustnav.language.model import Mention, ParsedInstruction
 
+UNCHECKED = "not checked"
+"""Ends a note about a modifier the map does not record: the risk scorer counts these."""
+
+
+def unchecked_note(word: str, kind_name: str) -> str:
+    return f'"{word}" is not recorded for {kind_name}; {UNCHECKED}'
+
 
 class Status(Enum):
     GROUNDED = "grounded"  # the mention names exactly the objects chosen

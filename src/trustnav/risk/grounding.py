@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from trustnav.decision import RiskScores
 from trustnav.geometry import Point
 from trustnav.grounding.engine import ground
-from trustnav.grounding.model import GroundedInstruction, Status
+from trustnav.grounding.model import UNCHECKED, GroundedInstruction, Status
 from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.parser import parse_instruction
@@ -60,7 +60,7 @@ def score(grounding: GroundedInstruction) -> RiskAssessment:
             flags.append(Flag(dimension, finding.reason))
         for note in finding.notes:
             flags.append(Flag("note", note))
-            if "not checked" in note:
+            if note.endswith(UNCHECKED):
                 worst["semantic_conflict"] = max(worst["semantic_conflict"], ASSUMPTION_RISK)
     typo_fixes = [n for n in grounding.notes if n.startswith("read ")]
     flags.extend(Flag("note", n) for n in grounding.notes)
