@@ -145,6 +145,11 @@ def test_typo_tolerance_never_turns_an_absent_thing_into_a_present_one(thing: st
     assert run(f"Go to the {thing}").decision == "reject"
 
 
+def test_a_known_compound_is_its_own_kind() -> None:
+    assert 'no "high chair"' in run("Go to the high chair").answer  # not "a tall chair"
+    assert run("Go to the bedside lamp").plan == ["lamp_b1_1"]  # the lamp recorded as bedside
+
+
 def test_compound_nouns_are_not_conflated() -> None:
     assert run("go to the coffee machine").plan == ["coffee_machine_k_1"]
     assert run("go to the coffee table").plan == ["coffee_table_lr_1"]
@@ -378,6 +383,11 @@ def test_types_named_noun_first_or_numbered(
         ("Go to the biggest mirror", ["mirror_eh_1"]),
         ("go to the toy box", ["toy_box_b2_1"]),
         ("go to the toybox", ["toy_box_b2_1"]),
+        ("go to the sofa no the armchair then the tv", ["armchair_lr_1", "tv_lr_1"]),
+        ("go to the red chair no the white one", ["chair_k_1"]),
+        ("go to the tv with 55 inch screen", ["tv_lr_1"]),
+        ("go to the 55 inch tv", ["tv_lr_1"]),
+        ("go to 2 places the oven and the sofa", ["oven_k_1", "sofa_lr_1"]),
     ],
 )
 def test_the_way_people_actually_talk(instruction: str, plan: list[str]) -> None:

@@ -62,6 +62,20 @@ HOME = build_navigator("ra-sgf", open_map())
         ("Check all the windows in bedroom 2", ["window_b2_2", "window_b2_1"]),
         ("Visit the tv and the sofa in this order", ["tv_lr_1", "sofa_lr_1"]),
         ("Go to the bathtub last, first the sofa", ["sofa_lr_1", "bathtub_bt_1"]),
+        # a target named again is an anchor, not a second visit
+        (
+            "Visit the printer, the tv and the bathtub, but the printer last",
+            ["tv_lr_1", "bathtub_bt_1", "printer_of_1"],
+        ),
+        (
+            "Before the bathtub, go to the toilet, and after the bathtub go to the washing machine",
+            ["toilet_bt_1", "bathtub_bt_1", "washing_machine_bt_1"],
+        ),
+        ("Go to the oven, and after the oven the sofa", ["oven_k_1", "sofa_lr_1"]),
+        (
+            "go to the fridge last then the sofa then the bathtub",
+            ["sofa_lr_1", "bathtub_bt_1", "refrigerator_k_1"],
+        ),
         (
             "go to the bathtub last and the tv first then the sofa",
             ["tv_lr_1", "sofa_lr_1", "bathtub_bt_1"],

@@ -254,8 +254,11 @@ class _Grounder:
                     raise _Failure(
                         Status.CONFLICT, self.room_conflict(kind_name, all_of_kind(), rooms), 1.0
                     )
+        known = tuple(mention.head) in self.vocabulary.absent_phrases
         for word in prefix:
-            candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=True)
+            candidates = self.apply_modifier(
+                word, candidates, kind_name, notes, compound=True, known_compound=known
+            )
         for word in mention.modifiers:
             candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=False)
         return candidates
@@ -398,17 +401,24 @@ class _Grounder:
         return sorted(found or ())
 
     def apply_modifier(
-        self, word: str, candidates: list[str], kind_name: str, notes: list[str], compound: bool
+        self,
+        word: str,
+        candidates: list[str],
+        kind_name: str,
+        notes: list[str],
+        compound: bool,
+        known_compound: bool = False,
     ) -> list[str]:
         """Keep the candidates a modifier word fits: a property value, a room, or else fail."""
         vocabulary = self.vocabulary
         word = lexicon.canonical_adjective(word)
         accepted = {word} | lexicon.VALUE_FAMILIES.get(word, frozenset())
+        named_as = {word} | lexicon.synonym_words(word)  # "television stand" for a "tv_stand"
         matched = [
             c
             for c in candidates
             if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
-            or word in vocabulary.object_kind[c].split()  # "double bed" for a "bed_double"
+            or named_as & set(vocabulary.object_kind[c].split())  # "double bed" for "bed_double"
         ]
         if matched:
             return matched
@@ -421,6 +431,8 @@ class _Grounder:
                 )
             return inside
         attribute = lexicon.adjective_class(word)
+        if compound and known_compound:  # "high chair" is a kind of its own, not a tall chair
+            raise _Failure(Status.HALLUCINATION, f'no "{word} {kind_name}" in this home', 1.0)
         if attribute is not None:
             recorded = [
                 c for c in candidates if attribute in vocabulary.object_value_words.get(c, {})

@@ -67,6 +67,8 @@ class Vocabulary:
     value_objects: dict[str, frozenset[str]]
     """A property value word -> objects having it."""
     object_kind: dict[str, str]
+    property_words: frozenset[str]
+    """Words of property names ("capacity", "screen inches"): they say which value follows."""
     object_value_words: dict[str, dict[str, frozenset[str]]]
     """Object id -> attribute class (color, material, ... or the property name) -> value words."""
     object_ids: frozenset[str]
@@ -178,6 +180,13 @@ class Vocabulary:
             value_objects={w: frozenset(v) for w, v in value_objects.items()},
             object_kind=object_kind,
             object_value_words=object_value_words,
+            property_words=frozenset(
+                w
+                for entry in index.objects.values()
+                for name, _ in entry.properties
+                for w in phrase_of(name)
+                if w.isalpha() and (w,) not in kind_phrases and w not in room_words
+            ),
             object_ids=frozenset(i.lower() for i in index.objects),
             id_of_lower={i.lower(): i for i in index.objects},
             rooms_with_word=_rooms_by_word(rooms),

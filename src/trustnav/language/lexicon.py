@@ -77,7 +77,8 @@ FILLER = frozenset(
     found lying kept sits stands if whether facing overlooking pointing mind favor favour chance possible able help assist
     asap today tonight house home apartment flat building everywhere anywhere fine good great
     alright dear darling honey love sweetie sweetheart cheers pal erm um umm uh uhm hmm hm ah oh
-    er eh well think guess believe suppose reckon probably possibly""".split()
+    er eh well think guess believe suppose reckon probably possibly place places spot spots
+    location locations following""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -434,3 +435,13 @@ def is_postmodifier(word: str) -> bool:
         or word in ROOM_NOUNS
         or word in POSITIONAL_NOUNS
     )
+
+
+def synonym_words(word: str) -> frozenset[str]:
+    """One-word synonyms of ``word`` ("television" -> "tv", "telly")."""
+    found: set[str] = set()
+    for group in KIND_SYNONYMS:
+        single = {p for p in group if " " not in p}
+        if word in single:
+            found |= single
+    return frozenset(found - {word})

@@ -10,7 +10,7 @@ nearest-first, and so does every plural ("all the windows").
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import Enum
 
 from trustnav.grounding.vocabulary import Vocabulary
@@ -74,8 +74,9 @@ class Run:
 
     def steps(self, any_order: set[int]) -> list[Step]:
         mentions = tuple(m for group in self.targets for m in group)
-        if self.choice is not None:
-            return [Step(targets=mentions, choice=self.choice)]
+        if self.choice is not None:  # "the sofa or the armchair, whichever is closer"
+            choice = "any" if self.sentence in any_order else self.choice
+            return [Step(targets=mentions, choice=choice)]
         if self.as_set or self.sentence in any_order:
             return [Step(targets=mentions)]
         return [Step(targets=(m,)) for m in mentions]
@@ -86,7 +87,7 @@ _ANY_ORDER_TRIGGERS = frozenset(
     "fastest sensible smart".split()
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
-_SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER})
+_SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
 _END_VERBS = frozenset("finish finishing end ending".split())
 _LINKERS = frozenset(
     "that which who is are that's located situated placed positioned standing sitting found "
@@ -188,7 +189,9 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         token = tokens[i]
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         cls = token.cls
-        if _corrects(token, following) and not has_content(current) and (clauses or current.tokens):
+        if _corrects(token, following) and (clauses or current.tokens):
+            if has_content(current):
+                close(Cue.NONE)  # "the chair no the sofa": no comma needed
             current.correction = True  # "the chair, no sorry, the recliner"
             i += 1
             continue
@@ -205,7 +208,9 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         elif token.text == "either":
             current.either = True
         elif token.text == "last" and (
-            following is None or following.cls in {T.PUNCT, T.CONJUNCTION, T.BUT}
+            following is None
+            or following.cls
+            in {T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER}
         ):
             current.last = True  # "go to the bathtub last"
         elif cls is T.SEQUENCE:
@@ -293,6 +298,20 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
             targets = [_another(previous, targets[0])] + targets[
                 1:
             ]  # "then the one in the sunroom"
+        named = {_identity(m) for run in runs for group in run.targets for m in group}
+        if cue in _ANCHOR_CUES and len(targets) > 1 and _identity(targets[0]) in named:
+            # "and after the dryer the shelf": the dryer is the anchor, the shelf the new visit
+            runs.append(
+                Run(
+                    cue=cue,
+                    sentence=clause.sentence,
+                    first=False,
+                    as_set=False,
+                    targets=[targets[:1]],
+                )
+            )
+            targets, cue = targets[1:], Cue.NONE
+            clause = replace(clause, opens_main=True)
         if correcting and runs and runs[-1].targets:
             runs[-1].targets[-1].pop()  # "the hospital bed, no wait, Mary's chair"
             if not runs[-1].targets[-1]:
@@ -325,25 +344,60 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
 
 
 def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
-    """Put each run's steps where its cue says, relative to the runs before it."""
+    """Put each run's steps where its cue says, relative to the runs before it.
+
+    A run that only names a target already placed is an anchor, not a new visit: "after the
+    bathtub, the towel rack" puts the towel rack right after the bathtub; "the fridge last"
+    moves the fridge to the end.
+    """
     blocks: list[list[Step]] = []
     deferred: list[list[Step]] = []
     final: list[list[Step]] = []  # "last": after everything else
     last: int | None = None
     front = 0  # blocks moved to the front by "first"
     sentence, sentence_start = -1, 0
+    anchor_after: int | None = None
+    anchor_before: int | None = None
     for run in runs:
         if run.sentence != sentence:
             sentence, sentence_start = run.sentence, len(blocks)
         block = run.steps(any_order)
         cue = run.cue
+        anchor = _anchor(block, blocks + final)
+        if anchor is not None and (run.last or cue in _ANCHOR_CUES):
+            if anchor < len(blocks) and len(blocks[anchor]) > 1:  # free the named step
+                pieces = [[step] for step in blocks[anchor]]
+                blocks[anchor : anchor + 1] = pieces
+                last = None if last is None else last + (len(pieces) - 1 if last > anchor else 0)
+                anchor = _anchor(block, blocks)
+            if anchor >= len(blocks):  # named last already
+                continue
+            if run.last:
+                final.append(blocks.pop(anchor))
+                last = None if not blocks else min(last or 0, len(blocks) - 1)
+            elif cue is Cue.AFTER_PREVIOUS and last is not None and last != anchor:
+                moved = blocks.pop(last)
+                anchor = anchor - 1 if last < anchor else anchor
+                blocks.insert(anchor + 1, moved)
+                last = anchor + 1
+            elif cue is Cue.SUBORDINATE_BEFORE:
+                anchor_before = anchor
+            else:
+                anchor_after = anchor
+            continue
         if run.last:
             final.append(block)
             continue
         if cue is Cue.SUBORDINATE_BEFORE:
             deferred.append(block)
             continue
-        if run.first:
+        if anchor_after is not None:
+            blocks.insert(anchor_after + 1, block)
+            last = anchor_after + 1
+        elif anchor_before is not None:
+            blocks.insert(anchor_before, block)
+            last = anchor_before
+        elif run.first:
             blocks.insert(front, block)
             last, front = front, front + 1
         elif cue is Cue.BEFORE_PREVIOUS and last is not None:
@@ -357,6 +411,7 @@ def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
         else:
             blocks.append(block)
             last = len(blocks) - 1
+        anchor_after = anchor_before = None
         for later in deferred:
             blocks.insert(last + 1, later)
             last += 1
@@ -364,6 +419,27 @@ def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
     blocks.extend(deferred)
     blocks.extend(final)
     return [step for block in blocks for step in block]
+
+
+_ANCHOR_CUES = frozenset(
+    {Cue.SUBORDINATE_AFTER, Cue.SUBORDINATE_BEFORE, Cue.AFTER_SENTENCE, Cue.AFTER_PREVIOUS}
+)
+
+
+def _anchor(block: list[Step], blocks: list[list[Step]]) -> int | None:
+    """The index of the placed block that ``block`` (one plain mention) names again, if any."""
+    mentions = [m for step in block for m in step.targets]
+    if len(mentions) != 1 or mentions[0].quantity != "one" or mentions[0].relation is not None:
+        return None
+    key = _identity(mentions[0])
+    for index, placed in enumerate(blocks):
+        if any(_identity(m) == key for step in placed for m in step.targets):
+            return index
+    return None
+
+
+def _identity(mention: Mention) -> tuple[object, ...]:
+    return (mention.head, tuple(sorted(mention.modifiers)), mention.room, mention.anaphoric)
 
 
 class _ClauseParser:
@@ -469,7 +545,8 @@ class _ClauseParser:
                 self.i += 1
                 break
             elif cls is T.UNIT:
-                pass
+                if head:
+                    break  # a unit comes before its noun: "the 42 inch TV"
             elif cls is T.PRONOUN and token.text in {"one", "ones"}:
                 plural = token.text == "ones"
                 pronoun = True
@@ -562,15 +639,17 @@ class _ClauseParser:
                 relation = self.reference("near", skip_preposition=False) or relation
             elif token.text in {"with", "made"}:
                 j = self.i + 1
-                while j < len(self.tokens) and self.tokens[j].cls in {
-                    T.FILLER,
-                    T.PREPOSITION,
-                    T.INDEFINITE,
-                }:
+                skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
+                while j < len(self.tokens) and self.tokens[j].cls in skip:
                     j += 1
-                words = []
-                while j < len(self.tokens) and self.tokens[j].cls is T.ADJECTIVE:
-                    words.append(self.tokens[j].word)
+                words = []  # "with capacity 8", "with 4 seats", "made of oak"
+                while j < len(self.tokens) and self.tokens[j].cls in {
+                    T.ADJECTIVE,
+                    T.NUMBER,
+                    T.UNIT,
+                }:
+                    if self.tokens[j].cls is not T.UNIT:
+                        words.append(self.tokens[j].word)
                     j += 1
                 if not words:
                     break
@@ -726,4 +805,5 @@ def _room_ref(words: list[str], number: int | None) -> RoomRef | None:
 
 
 def _is_target(mention: Mention) -> bool:
-    return bool(mention.head) or mention.room is not None or mention.anaphoric
+    described = mention.refines and bool(mention.modifiers or mention.relation)  # "the white one"
+    return bool(mention.head) or mention.room is not None or mention.anaphoric or described

@@ -143,9 +143,13 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
     for number, unit in itertools.pairwise(tokens):
-        if number.cls is T.NUMBER and unit.text in lexicon.UNITS and unit is not tokens[-1]:
+        is_unit = unit.cls is T.UNIT or unit.text in lexicon.UNITS
+        if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
             number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
             unit.cls = T.UNIT
+    for shade, colour in itertools.pairwise(tokens):
+        if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
+            shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
     for i, token in enumerate(tokens):
         if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
@@ -230,6 +234,8 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.ROOM)
     if adjective in vocabulary.value_objects:
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
+    if form in vocabulary.property_words or form in {"size", "sized"}:
+        return token(T.UNIT)  # "capacity" in "the table with capacity 8", "king-size"
     if lexicon.adjective_class(adjective) or adjective in lexicon.OTHER_ADJECTIVES:
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
     if form in lexicon.ROOM_NOUNS:
@@ -299,6 +305,7 @@ def _contextual(tokens: list[Token], i: int) -> Token:
     return token
 
 
+_SHADES = frozenset("light dark pale bright deep".split())
 _MOTION_PARTICLES = frozenset(
     "to into over toward towards up down past around round across through onto".split()
 )

@@ -68,7 +68,8 @@ def check_port_free(host: str, port: int) -> None:
 
 def serve(
     map_path: Annotated[
-        Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
+        Path | None,
+        typer.Option("--map", help="Semantic map JSON (default: the bundled smart home)."),
     ] = None,
     host: Annotated[str, typer.Option("--host", help="Address to listen on.")] = "127.0.0.1",
     port: Annotated[int, typer.Option("--port", min=1, max=65535, help="TCP port.")] = 8000,

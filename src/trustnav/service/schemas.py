@@ -52,11 +52,13 @@ class PlanRequest(BaseModel):
 
     instruction: str = Field(min_length=1, max_length=MAX_INSTRUCTION_CHARS)
     start: StartPosition | None = None
-    answers: list[Annotated[str, StringConstraints(min_length=1, max_length=MAX_ANSWER_CHARS)]] = Field(
-        default_factory=list,
-        max_length=MAX_ANSWERS,
-        description="Replies to the clarification questions so far, oldest first: a candidate "
-        'id from the previous answer, or free text such as "the one in the kitchen".',
+    answers: list[Annotated[str, StringConstraints(min_length=1, max_length=MAX_ANSWER_CHARS)]] = (
+        Field(
+            default_factory=list,
+            max_length=MAX_ANSWERS,
+            description="Replies to the clarification questions so far, oldest first: a candidate "
+            'id from the previous answer, or free text such as "the one in the kitchen".',
+        )
     )
 
     @field_validator("instruction")
