@@ -62,6 +62,12 @@ HOME = build_navigator("ra-sgf", open_map())
         ("Check all the windows in bedroom 2", ["window_b2_2", "window_b2_1"]),
         ("Visit the tv and the sofa in this order", ["tv_lr_1", "sofa_lr_1"]),
         ("Go to the bathtub last, first the sofa", ["sofa_lr_1", "bathtub_bt_1"]),
+        # operator shorthand
+        ("sofa -> fridge -> bed in bedroom 2", ["sofa_lr_1", "refrigerator_k_1", "bed_b2_1"]),
+        ("sofa > tv > toilet", ["sofa_lr_1", "tv_lr_1", "toilet_bt_1"]),
+        ("1. sofa 2. fridge 3. toilet", ["sofa_lr_1", "refrigerator_k_1", "toilet_bt_1"]),
+        ("sofa_lr_1 then fridge", ["sofa_lr_1", "refrigerator_k_1"]),
+        ("bed (bedroom 2)", ["bed_b2_1"]),
         # a target named again is an anchor, not a second visit
         (
             "Visit the printer, the tv and the bathtub, but the printer last",

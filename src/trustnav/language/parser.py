@@ -25,6 +25,7 @@ from trustnav.language.model import (
     RoomRef,
     Step,
 )
+from trustnav.language.text import ARROWS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 
 
@@ -203,6 +204,8 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
             elif token.text in ",:":
                 close(Cue.NONE)
                 current.opens_main = True
+            elif token.text in ARROWS:
+                close(Cue.SEQUENCE)
         elif cls is T.CONJUNCTION:
             close(Cue.ALTERNATIVE if token.text == "or" else Cue.NONE)
         elif token.text == "either":
@@ -614,6 +617,10 @@ class _ClauseParser:
             elif token.cls is T.ANAPHOR and token.text == "there":
                 room = RoomRef(anaphoric=True)
                 self.i += 1
+            elif token.cls is T.ROOM and room is None and (parsed := self.room_phrase(self.i)):
+                if parsed[1] < len(self.tokens):
+                    break  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
+                room, self.i = parsed
             elif token.cls in {T.NEAREST, T.FARTHEST}:
                 self.i += 1
                 kind = "nearest" if token.cls is T.NEAREST else "farthest"

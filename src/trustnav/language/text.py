@@ -13,7 +13,9 @@ MAX_INSTRUCTION_CHARS = 2000
 """Longer input is refused rather than parsed: no real instruction is longer, and cutting it
 could drop the very step that makes it unsafe."""
 
-_TOKEN = re.compile(r"[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
+_TOKEN = re.compile(r"->|=>|\u2192|>|[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
+ARROWS = frozenset({"->", "=>", "\u2192", ">"})
+"""Operators type "sofa -> fridge": an arrow orders what it joins."""
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 
@@ -67,7 +69,7 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
     """Words and punctuation of normalised text; map object ids (lower case) stay whole."""
     words: list[str] = []
     for raw in _TOKEN.findall(text):
-        if raw in object_ids or raw in ".,;:!?()":
+        if raw in object_ids or raw in ".,;:!?()" or raw in ARROWS:
             words.append(raw)
             continue
         if raw.endswith("'s"):

@@ -12,7 +12,7 @@ from enum import Enum
 
 from trustnav.grounding.vocabulary import Phrase, Vocabulary
 from trustnav.language import lexicon
-from trustnav.language.text import normalize, singular, split_words
+from trustnav.language.text import ARROWS, normalize, singular, split_words
 from trustnav.language.typos import correct_typo
 
 
@@ -214,7 +214,7 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
     def token(cls: T, **extra: object) -> Token:
         return Token(text=word, word=form, cls=cls, **extra)  # type: ignore[arg-type]
 
-    if word in ".,;:!?()":
+    if word in ".,;:!?()" or word in ARROWS:
         return token(T.PUNCT)
     if word in vocabulary.object_ids:
         return token(T.OBJECT_ID)
