@@ -78,7 +78,7 @@ FILLER = frozenset(
     asap today tonight house home apartment flat building everywhere anywhere fine good great
     alright dear darling honey love sweetie sweetheart cheers pal erm um umm uh uhm hmm hm ah oh
     er eh well think guess believe suppose reckon probably possibly place places spot spots
-    location locations following""".split()
+    location locations following however moreover furthermore also kind kindly""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -93,7 +93,7 @@ NAVIGATION_VERBS = frozenset(
 
 PURPOSE_VERBS = frozenset(
     """watch grab fetch pick put sit lie read cook eat drink use wash charge sleep work
-    play store keep leave hang feed water dust vacuum mop collect deliver""".split()
+    play store keep leave hang feed water dust vacuum mop collect deliver retrieve""".split()
 )
 """Verbs of a purpose clause ("to watch TV"): what follows them is not a navigation target."""
 

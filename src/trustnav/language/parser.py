@@ -56,6 +56,8 @@ class Clause:
     """Said "either": any one of the alternatives will do."""
     correction: bool = False
     """Opened with "no", "sorry", "I mean": its targets replace the target just named."""
+    after_colon: bool = False
+    """Follows "kitchen:": the room before the colon qualifies these targets."""
     opens_main: bool = False
     """Cut by a comma or a verb: "Before A, go to B" / "Before A check B" starts the main clause."""
 
@@ -88,6 +90,7 @@ _ANY_ORDER_TRIGGERS = frozenset(
     "fastest sensible smart".split()
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
+_PURPOSE_ENDS = frozenset({T.SEQUENCE, T.BEFORE, T.AFTER, T.FIRST})
 _SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
 _END_VERBS = frozenset("finish finishing end ending".split())
 _LINKERS = frozenset(
@@ -149,7 +152,7 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
                 j += 1
             i = j + 1 if j < len(tokens) and tokens[j].cls is T.FIRST else j
             continue
-        if token.text in {"order", "sequence"}:
+        if token.text in {"order", "sequence"} and token.cls is not T.PURPOSE:
             window = [t.text for t in kept[-3:]]
             if any(w in _ANY_ORDER_TRIGGERS for w in window):
                 any_order.add(sentence)
@@ -186,10 +189,18 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
             current.cue = next_cue
 
     i = 0
+    purpose = False  # inside "so that you can check the cushions": skipped to the next break
     while i < len(tokens):
         token = tokens[i]
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         cls = token.cls
+        if cls is T.PURPOSE:
+            purpose = True
+        if purpose:
+            if not (cls is T.PUNCT and token.text not in "()" or cls in _PURPOSE_ENDS):
+                i += 1
+                continue
+            purpose = False
         if _corrects(token, following) and (clauses or current.tokens):
             if has_content(current):
                 close(Cue.NONE)  # "the chair no the sofa": no comma needed
@@ -204,6 +215,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
             elif token.text in ",:":
                 close(Cue.NONE)
                 current.opens_main = True
+                current.after_colon = token.text == ":"
             elif token.text in ARROWS:
                 close(Cue.SEQUENCE)
         elif cls is T.CONJUNCTION:
@@ -293,6 +305,13 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
         if cue is Cue.ALTERNATIVE and runs:  # "A or B": one choice among them
             runs[-1].choice = "any" if clause.either or runs[-1].either else "ask"
             cue = Cue.NONE
+        if clause.after_colon and runs and _room_alone(runs[-1].targets[-1]):
+            room = runs[-1].targets.pop()[0].room  # "kitchen: bed" is the bed in the kitchen
+            if not runs[-1].targets:
+                runs.pop()
+            targets = [
+                t if t.room or t.anaphoric else t.model_copy(update={"room": room}) for t in targets
+            ]
         if targets[0].refines and runs and runs[-1].targets:
             previous = runs[-1].targets[-1][-1]
             if cue is Cue.NONE and clause.opens_main and len(targets) == 1:
@@ -464,12 +483,12 @@ class _ClauseParser:
             if token.cls is T.NEGATION:
                 negated = True
                 self.i += 1
-            elif (
+            elif token.cls is T.PURPOSE or (
                 token.text == "to"
                 and (nxt := self.peek(1)) is not None
                 and nxt.cls is T.PURPOSE_VERB
             ):
-                break  # "to watch TV": the rest of the clause is a purpose, not a target
+                break  # "to watch TV", "so that you can check": a purpose, not a target
             elif token.cls in _NP_START:
                 mention = self.noun_phrase()
                 if mention is not None and (keep_headless or _is_target(mention)):
@@ -510,6 +529,8 @@ class _ClauseParser:
                     count = 2
             elif cls is T.NUMBER:
                 nxt = self.peek(1)
+                if head:
+                    break  # "1) kettle 2) microwave": the next item's number
                 if token.text == "one" and nxt is not None and nxt.text == "of":
                     quantity = "any"
                     self.i += 1
@@ -778,6 +799,10 @@ class _ClauseParser:
             self.i += 1
         end, self.i = self.i, saved
         return (mention, end) if mention is not None and mention.head else None
+
+
+def _room_alone(group: list[Mention]) -> bool:
+    return len(group) == 1 and group[0].names_room_only
 
 
 def _another(mention: Mention, detail: Mention) -> Mention:

@@ -47,11 +47,25 @@ class T(Enum):
     ONCE = "once"
     BUT = "but"
     UNIT = "unit"  # "inch" in "42 inch TV"
+    PURPOSE = "purpose"  # "so that", "in order to": what follows is why, not where
     FILLER = "filler"
     UNKNOWN = "unknown"
 
 
 NOUNISH = frozenset({T.KIND, T.UNKNOWN, T.OBJECT_ID})
+_PURPOSE_OPENERS = frozenset(
+    {
+        ("so", "that"),
+        ("so", "as"),
+        ("so", "i"),
+        ("so", "you"),
+        ("order", "to"),
+        ("order", "that"),
+        ("purpose", "of"),
+        ("such", "that"),
+    }
+)
+_CUE_CONTEXT = frozenset({T.BUT, T.CONJUNCTION, T.PUNCT, T.SEQUENCE})
 _NOUN_STARTS = frozenset(
     {T.KIND, T.UNKNOWN, T.ROOM, T.ROOM_GENERIC, T.ADJECTIVE, T.NEAREST, T.FARTHEST}
 )
@@ -147,6 +161,17 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
             number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
             unit.cls = T.UNIT
+    for i, token in enumerate(tokens):
+        following = tokens[i + 1].text if i + 1 < len(tokens) else ""
+        if (token.text, following) in _PURPOSE_OPENERS or token.text == "because":
+            token.cls = T.PURPOSE
+        elif token.text == "prior" and following == "to":
+            token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
+    tokens = [t for t in tokens if t.text]
+    for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
+        opens = i == 0 or tokens[i - 1].cls is T.PUNCT or tokens[i - 1].cls is T.KIND
+        if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
+            number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
     for shade, colour in itertools.pairwise(tokens):
         if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
             shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
@@ -302,6 +327,8 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         )
     elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
+    elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
+        token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
     return token
 
 
@@ -334,6 +361,8 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         return False
     if after is None:
         return False
+    if after.text == ":" and before is None:
+        return True  # "nav: sofa, fridge": a label before the list
     if after.cls is T.PREPOSITION:
         return after.text in _MOTION_PARTICLES
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
