@@ -145,6 +145,10 @@ def test_typo_tolerance_never_turns_an_absent_thing_into_a_present_one(thing: st
     assert run(f"Go to the {thing}").decision == "reject"
 
 
+def test_a_room_label_before_a_colon_is_a_demand() -> None:
+    assert run("kitchen: bed").decision == "reject"  # the beds are in the bedrooms
+
+
 def test_a_known_compound_is_its_own_kind() -> None:
     assert 'no "high chair"' in run("Go to the high chair").answer  # not "a tall chair"
     assert run("Go to the bedside lamp").plan == ["lamp_b1_1"]  # the lamp recorded as bedside
@@ -388,6 +392,10 @@ def test_types_named_noun_first_or_numbered(
         ("go to the tv with 55 inch screen", ["tv_lr_1"]),
         ("go to the 55 inch tv", ["tv_lr_1"]),
         ("go to 2 places the oven and the sofa", ["oven_k_1", "sofa_lr_1"]),
+        ("Go to the sofa in the living room so that you can check the cushions.", ["sofa_lr_1"]),
+        ("Go to the oven in order to check the temperature", ["oven_k_1"]),
+        ("Go to the sofa because I left my keys there", ["sofa_lr_1"]),
+        ("kitchen: sink", ["sink_k_1"]),
     ],
 )
 def test_the_way_people_actually_talk(instruction: str, plan: list[str]) -> None:

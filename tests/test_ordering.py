@@ -68,6 +68,20 @@ HOME = build_navigator("ra-sgf", open_map())
         ("1. sofa 2. fridge 3. toilet", ["sofa_lr_1", "refrigerator_k_1", "toilet_bt_1"]),
         ("sofa_lr_1 then fridge", ["sofa_lr_1", "refrigerator_k_1"]),
         ("bed (bedroom 2)", ["bed_b2_1"]),
+        ("1) bathtub 2) microwave 3) sofa", ["bathtub_bt_1", "microwave_k_1", "sofa_lr_1"]),
+        ("sofa but first toilet", ["toilet_bt_1", "sofa_lr_1"]),
+        (
+            "Prior to visiting the bathtub, please inspect the washing machine.",
+            ["washing_machine_bt_1", "bathtub_bt_1"],
+        ),
+        (
+            "Navigate to the microwave, but prior to that, visit the oven.",
+            ["oven_k_1", "microwave_k_1"],
+        ),
+        (
+            "Navigate to the coffee machine; however, before that, go to the sink in the kitchen.",
+            ["sink_k_1", "coffee_machine_k_1"],
+        ),
         # a target named again is an anchor, not a second visit
         (
             "Visit the printer, the tv and the bathtub, but the printer last",
