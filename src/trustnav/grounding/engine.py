@@ -241,24 +241,31 @@ class _Grounder:
             objects = self.vocabulary.kind_objects
             return list(dict.fromkeys(i for key in sorted(keys) for i in objects[key]))
 
+        known = tuple(mention.head) in self.vocabulary.absent_phrases
+        of_kind: list[str] | None = None
+        if prefix:  # what kind of thing first ("shoe cabinet"), then where it is
+            of_kind = all_of_kind()
+            for word in prefix:
+                of_kind = self.apply_modifier(
+                    word, of_kind, kind_name, notes, compound=True, known_compound=known
+                )
         rooms = self.room_filter(mention, state)
         if rooms is None:
-            candidates = all_of_kind()
+            candidates = of_kind if of_kind is not None else all_of_kind()
         else:
-            candidates = self.in_rooms(keys, rooms) if keys else self.in_rooms_of(named, rooms)
+            if of_kind is not None:
+                candidates = self.in_rooms_of(of_kind, rooms)
+            else:
+                candidates = self.in_rooms(keys, rooms) if keys else self.in_rooms_of(named, rooms)
             if not candidates:
+                everywhere = of_kind if of_kind is not None else all_of_kind()
                 if mention.room is None and state.room_hint is not None:
-                    candidates = all_of_kind()  # a room the robot was sent to is a hint only
+                    candidates = everywhere  # a room the robot was sent to is a hint only
                     state.hint_ignored = True
                 else:
                     raise _Failure(
-                        Status.CONFLICT, self.room_conflict(kind_name, all_of_kind(), rooms), 1.0
+                        Status.CONFLICT, self.room_conflict(kind_name, everywhere, rooms), 1.0
                     )
-        known = tuple(mention.head) in self.vocabulary.absent_phrases
-        for word in prefix:
-            candidates = self.apply_modifier(
-                word, candidates, kind_name, notes, compound=True, known_compound=known
-            )
         for word in mention.modifiers:
             candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=False)
         return candidates
