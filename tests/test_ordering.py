@@ -71,6 +71,13 @@ HOME = build_navigator("ra-sgf", open_map())
         ("1) bathtub 2) microwave 3) sofa", ["bathtub_bt_1", "microwave_k_1", "sofa_lr_1"]),
         ("sofa but first toilet", ["toilet_bt_1", "sofa_lr_1"]),
         (
+            "Go to the printer. But before that, check the bathtub.",
+            ["bathtub_bt_1", "printer_of_1"],
+        ),
+        ("Go to the dresser. But first, the oven.", ["oven_k_1", "dresser_b1_1"]),
+        ("go to the sofa; before that the bathtub", ["bathtub_bt_1", "sofa_lr_1"]),
+        ("Check the printer. Before doing that, check the sofa.", ["sofa_lr_1", "printer_of_1"]),
+        (
             "Prior to visiting the bathtub, please inspect the washing machine.",
             ["washing_machine_bt_1", "bathtub_bt_1"],
         ),

@@ -266,8 +266,13 @@ class _Grounder:
                     raise _Failure(
                         Status.CONFLICT, self.room_conflict(kind_name, everywhere, rooms), 1.0
                     )
+        where = kind_name
+        if rooms is not None and mention.room is not None:  # "no lamp in Living Room is green"
+            where = (
+                f"{kind_name} in {', '.join(sorted(self.index.rooms[r].name for r in rooms)[:3])}"
+            )
         for word in mention.modifiers:
-            candidates = self.apply_modifier(word, candidates, kind_name, notes, compound=False)
+            candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
         return candidates
 
     def choose(

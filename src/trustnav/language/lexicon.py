@@ -300,7 +300,7 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
         """wood wooden oak pine walnut birch teak mahogany bamboo metal metallic steel stainless
         iron aluminium aluminum chrome brass plastic glass ceramic porcelain leather fabric
         velvet cotton wool linen marble stone granite concrete wicker rattan mesh rubber
-        cardboard paper vinyl suede""".split()
+        cardboard paper vinyl suede brick tile tiled clay terracotta cast""".split()
     ),
     "size": frozenset(
         """big large small little tiny huge giant tall short long wide narrow medium double

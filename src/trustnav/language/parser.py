@@ -90,6 +90,7 @@ _ANY_ORDER_TRIGGERS = frozenset(
     "fastest sensible smart".split()
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
+_NAMING = frozenset({T.KIND, T.UNKNOWN, T.ADJECTIVE, T.ROOM, T.ROOM_GENERIC, T.OBJECT_ID})
 _PURPOSE_ENDS = frozenset({T.SEQUENCE, T.BEFORE, T.AFTER, T.FIRST})
 _SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
 _END_VERBS = frozenset("finish finishing end ending".split())
@@ -185,8 +186,10 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         if current.tokens or current.first:
             clauses.append(current)
             current = Clause(next_cue, sentence)
-        elif next_cue is not Cue.NONE and current.cue in {Cue.NONE, Cue.CONTRAST}:
-            current.cue = next_cue
+        elif next_cue is not Cue.NONE and (
+            current.cue in {Cue.NONE, Cue.CONTRAST} or current.cue is Cue.SEQUENCE
+        ):
+            current.cue = next_cue  # ". But before that, ...": the specific cue wins
 
     i = 0
     purpose = False  # inside "so that you can check the cushions": skipped to the next break
@@ -238,8 +241,19 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         elif cls is T.BUT:
             close(Cue.CONTRAST)
         elif cls is T.BEFORE:
-            if following is not None and following.text in {"that", "this", "then", "it"}:
-                i += 1
+            j = i + 1  # "before that", "before doing that", "before you do that"
+            while j < len(tokens) and tokens[j].cls in {T.FILLER, T.VERB, T.PRONOUN}:
+                j += 1
+            if (
+                j < len(tokens)
+                and tokens[j].text in {"that", "this", "then", "it", "so"}
+                and (
+                    j + 1 == len(tokens)
+                    or tokens[j + 1].cls not in _NAMING  # "go to X before that chair" names a chair
+                    or not has_content(current)  # "..., but before that coffee table"
+                )
+            ):
+                i = j
                 close(Cue.BEFORE_PREVIOUS)
             elif has_content(current):
                 close(Cue.SEQUENCE)
@@ -298,9 +312,10 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
             if clause.either and runs and runs[-1].choice is not None:
                 runs[-1].choice = "any"  # "the fridge or the oven, either is fine"
             carried = cue
-            if clause.first and runs and clause.first_after_content is False and cue is Cue.NONE:
-                runs[-1].first = True  # "..., first." after a list
-            carried_first = carried_first or (clause.first and not runs)
+            if clause.first and runs and cue is Cue.NONE and not clause.opens_main:
+                runs[-1].first = True  # "visit A and B first."
+            elif clause.first:
+                carried_first = True  # "But first, the ironing board"
             continue
         if cue is Cue.ALTERNATIVE and runs:  # "A or B": one choice among them
             runs[-1].choice = "any" if clause.either or runs[-1].either else "ask"
