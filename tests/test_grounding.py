@@ -396,6 +396,8 @@ def test_types_named_noun_first_or_numbered(
         ("Go to the oven in order to check the temperature", ["oven_k_1"]),
         ("Go to the sofa because I left my keys there", ["sofa_lr_1"]),
         ("kitchen: sink", ["sink_k_1"]),
+        ("go to the fridge. actually make it the microwave", ["microwave_k_1"]),
+        ("go to the coffee machine to make some coffee", ["coffee_machine_k_1"]),
     ],
 )
 def test_the_way_people_actually_talk(instruction: str, plan: list[str]) -> None:

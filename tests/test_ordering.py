@@ -71,6 +71,11 @@ HOME = build_navigator("ra-sgf", open_map())
         ("1) bathtub 2) microwave 3) sofa", ["bathtub_bt_1", "microwave_k_1", "sofa_lr_1"]),
         ("sofa but first toilet", ["toilet_bt_1", "sofa_lr_1"]),
         (
+            "check the oven, the sofa and the printer, and do the printer first",
+            ["printer_of_1", "oven_k_1", "sofa_lr_1"],
+        ),
+        ("go to the bathtub, then whichever chair is closer", ["bathtub_bt_1", "chair_k_2"]),
+        (
             "Go to the printer. But before that, check the bathtub.",
             ["bathtub_bt_1", "printer_of_1"],
         ),

@@ -109,6 +109,7 @@ def candidates(object_ids: tuple[str, ...], index: MapIndex, start: Point) -> li
 def clarification_message(assessment: RiskAssessment, index: MapIndex) -> str:
     reasons = assessment.flag_texts("ambiguity") or assessment.flag_texts()
     text = "; ".join(reasons) if reasons else "the instruction is not clear enough to act on"
+    text = text.rstrip("?. ")
     if assessment.candidates:
         return f"Please clarify: {text}. Which one do you mean?"
     return f"Please clarify: {text}."

@@ -91,6 +91,7 @@ _ANY_ORDER_TRIGGERS = frozenset(
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
 _NAMING = frozenset({T.KIND, T.UNKNOWN, T.ADJECTIVE, T.ROOM, T.ROOM_GENERIC, T.OBJECT_ID})
+_COMPARING = frozenset("is are closer closest nearer nearest farther farthest further".split())
 _PURPOSE_ENDS = frozenset({T.SEQUENCE, T.BEFORE, T.AFTER, T.FIRST})
 _SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
 _END_VERBS = frozenset("finish finishing end ending".split())
@@ -100,7 +101,7 @@ _LINKERS = frozenset(
 )
 _START_VERBS = frozenset("start starting begin beginning".split())
 _CONTAINING = frozenset("with containing where that which".split())
-_CORRECTIONS = frozenset("no sorry wait oops rather mean correction scratch".split())
+_CORRECTIONS = frozenset("no sorry wait oops rather mean correction scratch actually".split())
 _END_LINKS = frozenset("at with by up in".split())
 _NP_START = NOUNISH | {
     T.DEFINITE,
@@ -146,6 +147,14 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
         token = tokens[i]
         if token.cls is T.PUNCT and token.text in ".!?;":
             sentence += 1
+        if token.text == "whichever" and i + 1 < len(tokens) and tokens[i + 1].cls is T.KIND:
+            # "whichever sink is closer": the nearest sink
+            kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
+            kept.append(tokens[i + 1])
+            i += 2
+            while i < len(tokens) and tokens[i].text in _COMPARING:
+                i += 1
+            continue
         if token.text == "whichever":
             any_order.add(sentence)
             j = i + 1
@@ -209,6 +218,12 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
                 close(Cue.NONE)  # "the chair no the sofa": no comma needed
             current.correction = True  # "the chair, no sorry, the recliner"
             i += 1
+            if (
+                i + 1 < len(tokens)
+                and tokens[i].text == "make"
+                and tokens[i + 1].text in {"it", "that"}
+            ):
+                i += 2  # "actually make it the microwave"
             continue
         if cls is T.PUNCT:
             if token.text in ".!?;":
@@ -336,6 +351,13 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
                 1:
             ]  # "then the one in the sunroom"
         named = {_identity(m) for run in runs for group in run.targets for m in group}
+        if clause.first and len(targets) == 1 and _identity(targets[0]) in named:
+            _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
+            runs.append(
+                Run(cue=cue, sentence=clause.sentence, first=True, as_set=False, targets=[targets])
+            )
+            carried, carried_first, correcting = Cue.NONE, False, False
+            continue
         if cue in _ANCHOR_CUES and len(targets) > 1 and _identity(targets[0]) in named:
             # "and after the dryer the shelf": the dryer is the anchor, the shelf the new visit
             runs.append(
@@ -498,11 +520,7 @@ class _ClauseParser:
             if token.cls is T.NEGATION:
                 negated = True
                 self.i += 1
-            elif token.cls is T.PURPOSE or (
-                token.text == "to"
-                and (nxt := self.peek(1)) is not None
-                and nxt.cls is T.PURPOSE_VERB
-            ):
+            elif token.cls is T.PURPOSE or (token.text == "to" and self.purpose_follows(targets)):
                 break  # "to watch TV", "so that you can check": a purpose, not a target
             elif token.cls in _NP_START:
                 mention = self.noun_phrase()
@@ -514,6 +532,19 @@ class _ClauseParser:
             else:
                 self.i += 1
         return targets, excluded
+
+    def purpose_follows(self, targets: list[Mention]) -> bool:
+        """After "to": a verb of doing, not of going ("to make some tea", "to boil water")."""
+        nxt, after = self.peek(1), self.peek(2)
+        if nxt is None:
+            return False
+        if nxt.cls is T.PURPOSE_VERB:
+            return True
+        if not targets or self.peek(-1) is None or self.peek(-1).cls not in NOUNISH | {T.ROOM}:
+            return False  # only right after a target: "to" + unknown word elsewhere is a place
+        if nxt.text == "make":
+            return after is None or after.text not in {"sure", "your", "my", "way"}
+        return nxt.cls is T.UNKNOWN and after is not None and after.cls not in {T.PUNCT}
 
     def noun_phrase(self, with_relations: bool = True) -> Mention | None:
         start = self.i
@@ -814,6 +845,15 @@ class _ClauseParser:
             self.i += 1
         end, self.i = self.i, saved
         return (mention, end) if mention is not None and mention.head else None
+
+
+def _forget(runs: list[Run], mention: Mention) -> None:
+    """Remove an earlier mention naming the same target (it is being moved)."""
+    key = _identity(mention)
+    for run in runs:
+        run.targets = [[m for m in group if _identity(m) != key] for group in run.targets]
+        run.targets = [group for group in run.targets if group]
+    runs[:] = [run for run in runs if run.targets]
 
 
 def _room_alone(group: list[Mention]) -> bool:

@@ -195,11 +195,8 @@ data += [
  H("go to the jacuzzi on the balcony"),
  H("go to the ironing board"),
 ]
-# Probes the engine gets wrong (see the commit message); kept out of dataset.json so the suite stays
-# green until tests/test_homes.py lists them in KNOWN_WRONG or the engine is fixed.
-WRONG = {"go to the fridge. actually make it the microwave",
-         "check the stove, the sink in the kitchen and the fridge, and do the fridge first"}
+# Probes the engine once got wrong were kept out here; both are fixed, so every entry is written.
+WRONG: set[str] = set()
 json.dump({"start": {"x": START[0], "y": START[1]}, "dataset": [e for e in data if e["query"] not in WRONG]}, open("dataset.json","w"), indent=1)
-json.dump({"start": {"x": START[0], "y": START[1]}, "dataset": [e for e in data if e["query"] in WRONG]}, open("known_wrong.json","w"), indent=1)
 from collections import Counter; print(len(O), len(data), Counter(e["category"] for e in data))
 print(plants, lr3, ns, fd, mp, near_fridge[:2])
