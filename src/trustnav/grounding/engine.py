@@ -226,45 +226,42 @@ class _Grounder:
             )
         if not mention.head:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
-        keys: frozenset[str] = frozenset()
+        listed: list[str] | None = None  # candidates already narrowed to a list
         try:
             keys, prefix = self.kinds(mention.head)
         except _Failure:
-            named, prefix = self.objects_called(mention.head), ()
-            if not named:
+            listed, keys, prefix = self.objects_called(mention.head), frozenset(), ()
+            if not listed:
                 raise
         kind_name = " ".join(mention.head[len(prefix) :])
 
-        def all_of_kind() -> list[str]:
-            if not keys:
-                return named
+        def everywhere() -> list[str]:
+            if listed is not None:
+                return listed
             objects = self.vocabulary.kind_objects
             return list(dict.fromkeys(i for key in sorted(keys) for i in objects[key]))
 
-        known = tuple(mention.head) in self.vocabulary.absent_phrases
-        of_kind: list[str] | None = None
         if prefix:  # what kind of thing first ("shoe cabinet"), then where it is
-            of_kind = all_of_kind()
+            known = tuple(mention.head) in self.vocabulary.absent_phrases
+            listed = everywhere()
             for word in prefix:
-                of_kind = self.apply_modifier(
-                    word, of_kind, kind_name, notes, compound=True, known_compound=known
+                listed = self.apply_modifier(
+                    word, listed, kind_name, notes, compound=True, known_compound=known
                 )
         rooms = self.room_filter(mention, state)
         if rooms is None:
-            candidates = of_kind if of_kind is not None else all_of_kind()
+            candidates = everywhere()
         else:
-            if of_kind is not None:
-                candidates = self.in_rooms_of(of_kind, rooms)
-            else:
-                candidates = self.in_rooms(keys, rooms) if keys else self.in_rooms_of(named, rooms)
+            candidates = (
+                self.in_rooms(keys, rooms) if listed is None else self.in_rooms_of(listed, rooms)
+            )
             if not candidates:
-                everywhere = of_kind if of_kind is not None else all_of_kind()
                 if mention.room is None and state.room_hint is not None:
-                    candidates = everywhere  # a room the robot was sent to is a hint only
+                    candidates = everywhere()  # a room the robot was sent to is a hint only
                     state.hint_ignored = True
                 else:
                     raise _Failure(
-                        Status.CONFLICT, self.room_conflict(kind_name, everywhere, rooms), 1.0
+                        Status.CONFLICT, self.room_conflict(kind_name, everywhere(), rooms), 1.0
                     )
         where = kind_name
         if rooms is not None and mention.room is not None:  # "no lamp in Living Room is green"
@@ -324,18 +321,16 @@ class _Grounder:
         """
         if state.answers:
             ordered = self.by_distance(candidates, state.position)
-        else:
-            ordered = heapq.nsmallest(
-                OFFERED, candidates, key=lambda i: (self.distance(i, state.position), i)
-            )
-        count = len(candidates)
-        if state.answers:
-            answer = state.answers.pop(0)
-            narrowed = self.apply_answer(answer, ordered, state)
+            narrowed = self.apply_answer(state.answers.pop(0), ordered, state)
             if len(narrowed) == 1:
                 return narrowed
             ordered = narrowed or ordered
             count = len(ordered)
+        else:
+            ordered = heapq.nsmallest(
+                OFFERED, candidates, key=lambda i: (self.distance(i, state.position), i)
+            )
+            count = len(candidates)
         listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if count > 6 else "")
         raise _Failure(
             Status.AMBIGUOUS,
