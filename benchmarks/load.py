@@ -30,7 +30,7 @@ from urllib.parse import urlsplit
 import httpx
 
 from trustnav.data import bundled_dataset_path
-from trustnav.service.commands import is_loopback
+from trustnav.service.startup import is_loopback
 
 
 @dataclass

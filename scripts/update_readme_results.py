@@ -15,11 +15,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-from trustnav.bench.commands import load_homes
 from trustnav.bench.generator import write_suite
 from trustnav.bench.metrics import compute_metrics
 from trustnav.bench.report import markdown_tables
-from trustnav.bench.runner import Runner, results_document
+from trustnav.bench.runner import Runner, load_homes, results_document
 from trustnav.registry import OFFLINE_PLANNERS
 
 README = Path(__file__).resolve().parent.parent / "README.md"

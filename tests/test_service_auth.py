@@ -10,7 +10,7 @@ from typer.testing import CliRunner
 from trustnav.cli import app
 from trustnav.errors import ConfigError
 from trustnav.service.auth import TOKEN_ENV, load_token
-from trustnav.service.commands import check_exposure, is_loopback
+from trustnav.service.startup import check_exposure, is_loopback
 
 GOOD = "s3cret-token-abcdefghij"
 

@@ -18,8 +18,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
-from trustnav.bench.dataset import Dataset
+from trustnav.bench.dataset import Dataset, load_dataset, read_suite_index
 from trustnav.config import TrustnavConfig
+from trustnav.data import bundled_dataset_path
 from trustnav.errors import DatasetError
 from trustnav.geometry import ORIGIN, Point
 from trustnav.map.index import MapIndex
@@ -274,3 +275,20 @@ def results_document(
             {"home": home.name, "start": {"x": home.start.x, "y": home.start.y}, "dataset": entries}
         )
     return documents
+
+
+def load_homes(
+    map_path: Path | None, dataset_path: Path | None, suite: Path | None, start: Point | None
+) -> list[Home]:
+    """The homes to run: one map and dataset (bundled by default), or every home of a suite."""
+    from trustnav import open_map
+
+    if suite is None:
+        index = open_map(map_path)
+        dataset = load_dataset(dataset_path or bundled_dataset_path(), index)
+        return [Home.make("home", index, dataset, start)]
+    homes = []
+    for name, home_map, home_dataset in read_suite_index(suite):
+        index = open_map(home_map)
+        homes.append(Home.make(name, index, load_dataset(home_dataset, index), start))
+    return homes

@@ -1,64 +1,23 @@
-"""The ``trustnav`` command line (the contract is in the project's DESIGN brief).
-
-Every user error ends in one line on stderr and exit code 2; heavy modules (plotting, LLM
-clients, the web server) are imported inside the commands that need them.
-"""
+"""``trustnav plan``, ``trustnav planners`` and ``trustnav map show``."""
 
 from __future__ import annotations
 
 import json
-from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, NoReturn
+from typing import Annotated
 
 import typer
 
-from trustnav.errors import TrustnavError
-
-if TYPE_CHECKING:
-    from trustnav.geometry import Point
-    from trustnav.map.index import MapIndex
-
-app = typer.Typer(
-    help="Risk-aware semantic grounding for robot navigation: execute, clarify or reject.",
-    no_args_is_help=True,
-    add_completion=False,
-    pretty_exceptions_enable=False,
+from trustnav.cli.common import (
+    ConfigOption,
+    MapOption,
+    StartOption,
+    app,
+    fail,
+    map_app,
+    open_index,
+    parse_start,
 )
-map_app = typer.Typer(help="Inspect semantic maps.", no_args_is_help=True)
-app.add_typer(map_app, name="map")
-
-MapOption = Annotated[
-    Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
-]
-StartOption = Annotated[
-    str | None, typer.Option("--start", help="Robot start as X,Y in metres (overrides the map's).")
-]
-ConfigOption = Annotated[
-    Path | None, typer.Option("--config", help="TOML file with \\[decision] and \\[llm] settings.")
-]
-
-
-def fail(message: str) -> NoReturn:
-    """Print one line on stderr and exit 2: the CLI's answer to every bad input."""
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(code=2)
-
-
-def parse_start(text: str | None) -> Point | None:
-    from trustnav.geometry import Point
-
-    if text is None:
-        return None
-    try:
-        return Point.parse(text)
-    except ValueError as exc:
-        fail(f"--start: {exc}")
-
-
-def open_index(path: Path | None) -> MapIndex:
-    from trustnav import open_map
-
-    return open_map(path)
+from trustnav.errors import TrustnavError
 
 
 @app.command()
@@ -120,18 +79,3 @@ def map_show(map_path: MapOption = None) -> None:
     from trustnav.render import print_map
 
     print_map(index)
-
-
-def main() -> None:  # pragma: no cover - the console script calls app directly
-    app()
-
-
-from trustnav.service.commands import serve
-
-app.command()(serve)
-
-
-from trustnav.bench.commands import bench, generate
-
-app.command()(bench)
-app.command()(generate)

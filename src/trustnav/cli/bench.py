@@ -1,4 +1,4 @@
-"""The ``trustnav bench`` and ``trustnav generate`` commands (registered in trustnav.cli).
+"""The ``trustnav bench`` and ``trustnav generate`` commands.
 
 Heavy work (plotting) is imported only when a report is written; every user error is one line
 on stderr and exit 2, as for every other command.
@@ -9,15 +9,12 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any, NoReturn
+from typing import Annotated, Any
 
 import typer
 
+from trustnav.cli.common import app, fail
 from trustnav.errors import TrustnavError
-
-if TYPE_CHECKING:
-    from trustnav.bench.runner import Home
-    from trustnav.geometry import Point
 
 PlannerOption = Annotated[
     list[str] | None,
@@ -25,32 +22,7 @@ PlannerOption = Annotated[
 ]
 
 
-def _fail(message: str) -> NoReturn:
-    from trustnav.cli import fail
-
-    fail(message)
-
-
-def load_homes(
-    map_path: Path | None, dataset_path: Path | None, suite: Path | None, start: Point | None
-) -> list[Home]:
-    """The homes to run: one map and dataset (bundled by default), or every home of a suite."""
-    from trustnav import open_map
-    from trustnav.bench.dataset import load_dataset, read_suite_index
-    from trustnav.bench.runner import Home
-    from trustnav.data import bundled_dataset_path
-
-    if suite is None:
-        index = open_map(map_path)
-        dataset = load_dataset(dataset_path or bundled_dataset_path(), index)
-        return [Home.make("home", index, dataset, start)]
-    homes = []
-    for name, home_map, home_dataset in read_suite_index(suite):
-        index = open_map(home_map)
-        homes.append(Home.make(name, index, load_dataset(home_dataset, index), start))
-    return homes
-
-
+@app.command()
 def bench(
     map_path: Annotated[
         Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled home).")
@@ -87,17 +59,17 @@ def bench(
 ) -> None:
     """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
     from trustnav.bench.metrics import compute_metrics, contract_view
-    from trustnav.bench.runner import Runner, results_document
+    from trustnav.bench.runner import Runner, load_homes, results_document
     from trustnav.cli import parse_start
     from trustnav.config import load_config
     from trustnav.registry import OFFLINE_PLANNERS, check_planner_name
 
     if suite is not None and (map_path is not None or dataset_path is not None):
-        _fail(
+        fail(
             "--suite runs the maps and datasets of its index.json; do not combine it with --map or --dataset"
         )
     if resume and out is None:
-        _fail("--resume continues the run journaled in --out DIR; give --out")
+        fail("--resume continues the run journaled in --out DIR; give --out")
     origin = parse_start(start)
     planners = list(dict.fromkeys(planner or OFFLINE_PLANNERS))
     began = time.perf_counter()
@@ -113,9 +85,9 @@ def bench(
         runner = Runner(planners, settings, jobs=jobs, journal_dir=out, resume=resume)
         records = _run_with_progress(runner, homes)
     except TrustnavError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     except OSError as exc:
-        _fail(f"{out}: cannot write the run's journal ({exc.strerror or exc})")
+        fail(f"{out}: cannot write the run's journal ({exc.strerror or exc})")
     except KeyboardInterrupt:
         if out is not None:
             typer.echo(f"interrupted; continue with --resume --out {out}", err=True)
@@ -137,7 +109,7 @@ def bench(
         try:
             write_report(out, results, metrics, run)
         except OSError as exc:
-            _fail(f"{out}: cannot write the report ({exc.strerror or exc})")
+            fail(f"{out}: cannot write the report ({exc.strerror or exc})")
     if as_json:
         typer.echo(json.dumps(contract_view(metrics)))
     else:
@@ -166,6 +138,7 @@ def _run_with_progress(runner: Any, homes: list[Any]) -> Any:
         return runner.run(homes, progress=lambda n: progress.advance(task, n))
 
 
+@app.command()
 def generate(
     homes: Annotated[int, typer.Option("--homes", min=1, help="Number of homes.")] = 20,
     per_home: Annotated[
@@ -180,7 +153,7 @@ def generate(
     try:
         index_path = write_suite(out, homes=homes, per_home=per_home, seed=seed)
     except OSError as exc:
-        _fail(f"{out}: cannot write the generated benchmark ({exc.strerror or exc})")
+        fail(f"{out}: cannot write the generated benchmark ({exc.strerror or exc})")
     except TrustnavError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     typer.echo(f"{homes} homes x {per_home} instructions written; index: {index_path}")

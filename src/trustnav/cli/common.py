@@ -1,0 +1,60 @@
+"""What every ``trustnav`` command shares: the app, the common options and the one-line failure.
+
+Every user error ends in one line on stderr and exit code 2; heavy modules (plotting, LLM
+clients, the web server) are imported inside the commands that need them.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, NoReturn
+
+import typer
+
+if TYPE_CHECKING:
+    from trustnav.geometry import Point
+    from trustnav.map.index import MapIndex
+
+app = typer.Typer(
+    help="Risk-aware semantic grounding for robot navigation: execute, clarify or reject.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+map_app = typer.Typer(help="Inspect semantic maps.", no_args_is_help=True)
+app.add_typer(map_app, name="map")
+
+MapOption = Annotated[
+    Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
+]
+StartOption = Annotated[
+    str | None, typer.Option("--start", help="Robot start as X,Y in metres (overrides the map's).")
+]
+ConfigOption = Annotated[
+    Path | None, typer.Option("--config", help="TOML file with \\[decision] and \\[llm] settings.")
+]
+
+
+def fail(message: str) -> NoReturn:
+    """Print one line on stderr and exit 2: the CLI's answer to every bad input."""
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code=2)
+
+
+def parse_start(text: str | None) -> Point | None:
+    from trustnav.geometry import Point
+
+    if text is None:
+        return None
+    try:
+        return Point.parse(text)
+    except ValueError as exc:
+        fail(f"--start: {exc}")
+
+
+def open_index(path: Path | None) -> MapIndex:
+    from trustnav import open_map
+
+    return open_map(path)
+
+
