@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from trustnav.config import TrustnavConfig
-from trustnav.grounding.vocabulary import Vocabulary
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.map.index import MapIndex
 from trustnav.pipeline import Pipeline
 from trustnav.planning.grounded import GroundedPlanner

@@ -19,9 +19,10 @@ from trustnav.grounding.model import (
     Status,
     unchecked_note,
 )
-from trustnav.grounding.vocabulary import Phrase, Vocabulary, phrase_of
 from trustnav.language import lexicon
 from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step
+from trustnav.language.vocabulary import Phrase, Vocabulary, phrase_of
+from trustnav.map.route import nearest_first
 
 TIE_METRES = 0.01
 """Two candidates closer than this to the reference distance are a tie: ask, don't guess."""
@@ -98,7 +99,7 @@ def ground(
             chosen.extend(i for i in result.chosen if i not in chosen)
             if result.chosen:
                 state.previous = result.chosen[-1]
-        ordered = grounder.nearest_first(chosen, step_start)
+        ordered = nearest_first(vocabulary.index, chosen, step_start)
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]
         plan.extend(ordered)
@@ -644,18 +645,6 @@ class _Grounder:
 
     def by_distance(self, object_ids: Sequence[str], origin: Point) -> list[str]:
         return sorted(object_ids, key=lambda i: (self.distance(i, origin), i))
-
-    def nearest_first(self, object_ids: Sequence[str], origin: Point) -> list[str]:
-        """The paper's greedy order: repeatedly the nearest unvisited target."""
-        remaining = list(dict.fromkeys(object_ids))
-        ordered: list[str] = []
-        position = origin
-        while remaining:
-            nearest = min(remaining, key=lambda i: (self.distance(i, position), i))
-            ordered.append(nearest)
-            remaining.remove(nearest)
-            position = self.index.objects[nearest].position
-        return ordered
 
     def label(self, object_id: str) -> str:
         values = self.vocabulary.object_value_words.get(object_id, {})

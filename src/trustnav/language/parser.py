@@ -13,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from enum import Enum
 
-from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language import lexicon
 from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
 from trustnav.language.model import (
@@ -27,6 +26,7 @@ from trustnav.language.model import (
 )
 from trustnav.language.text import ARROWS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
+from trustnav.language.vocabulary import Vocabulary
 
 
 class Cue(Enum):

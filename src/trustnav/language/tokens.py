@@ -10,10 +10,10 @@ import itertools
 from dataclasses import dataclass, field
 from enum import Enum
 
-from trustnav.grounding.vocabulary import Phrase, Vocabulary
 from trustnav.language import lexicon
 from trustnav.language.text import ARROWS, normalize, singular, split_words
 from trustnav.language.typos import correct_typo
+from trustnav.language.vocabulary import Phrase, Vocabulary
 
 
 class T(Enum):

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from trustnav.config import TrustnavConfig
-from trustnav.grounding.vocabulary import Vocabulary
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.client import LlmClient
 from trustnav.llm.mention_parser import HybridRiskAssessor
 from trustnav.llm.planner_agent import LlmToolsPlanner

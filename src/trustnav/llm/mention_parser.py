@@ -13,9 +13,9 @@ import logging
 from collections.abc import Sequence
 
 from trustnav.geometry import Point
-from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.text import MAX_INSTRUCTION_CHARS
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.client import LlmClient, LlmError, LlmTask
 from trustnav.llm.summary import vocabulary_summary
 from trustnav.results import Usage

@@ -15,10 +15,10 @@ from trustnav.decision import RiskScores
 from trustnav.geometry import Point
 from trustnav.grounding.engine import ground
 from trustnav.grounding.model import UNCHECKED, GroundedInstruction, Status
-from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.parser import parse_instruction
 from trustnav.language.text import MAX_INSTRUCTION_CHARS
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.risk.base import Flag, FlagKind, RiskAssessment
 
 ASSUMPTION_RISK = 0.1
