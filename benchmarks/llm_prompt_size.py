@@ -40,7 +40,7 @@ from pydantic_ai.models.function import AgentInfo, FunctionModel
 from trustnav import Point, open_map
 from trustnav.config import LlmConfig, TrustnavConfig
 from trustnav.decision import decide
-from trustnav.grounding.vocabulary import Vocabulary
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.assembly import hybrid, ra_sgf_llm
 from trustnav.llm.baselines import SllmpNavigator, TaLlmpaNavigator
 from trustnav.llm.client import LlmClient

@@ -772,10 +772,22 @@ def _embed(home: Home, odd: Phrase) -> tuple[str, bool, list[str]]:
         other = unique_phrase(home, avoid)
         avoid.add(other.kind)
         others.append(other)
+    if odd.mode == "ambiguous" and _context_decides(home, odd, others):
+        raise Retry
     groups = [[p] for p in others]
     groups.insert(rng.randrange(len(groups) + 1), [odd])
     nouns = [n for g in groups for p in g for n in p.nouns]
     return sequence_sentence(home, groups), False, nouns
+
+
+def _context_decides(home: Home, odd: Phrase, others: list[Phrase]) -> bool:
+    """Whether a neighbour's room holds exactly one of the ambiguous phrase's candidates: the
+    gate then takes that one (a room implied by a neighbouring target), so it is not ambiguous."""
+    for other in others:
+        room = home.objects[other.candidates[0]].room
+        if sum(1 for c in odd.candidates if home.objects[c].room == room) == 1:
+            return True
+    return False
 
 
 def draft_ambiguous(home: Home) -> Draft:

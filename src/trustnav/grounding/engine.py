@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from trustnav.geometry import Point
+from trustnav.grounding.context import Context, Scope
 from trustnav.grounding.model import (
     GroundedInstruction,
     MentionGrounding,
@@ -47,91 +48,267 @@ class _Failure(Exception):
         self.candidates = tuple(candidates)
 
 
-@dataclass
-class _State:
-    position: Point
-    previous: str | None = None
-    room_hint: tuple[str, ...] | None = None
-    hint_ignored: bool = False
-    answers: list[str] = field(default_factory=list)
-    notes: list[str] = field(default_factory=list)
-
-
 def ground(
     parsed: ParsedInstruction,
     vocabulary: Vocabulary,
     start: Point,
     answers: Sequence[str] = (),
 ) -> GroundedInstruction:
-    """Ground every target of ``parsed`` from ``start``; ``answers`` resolve ambiguities in turn."""
+    """Ground every target of ``parsed`` from ``start``; ``answers`` resolve ambiguities in turn.
+
+    Steps are grounded in visiting order, with a :class:`Context` carried from one mention to
+    the next: the robot's position, the last target, the room the routine is in.
+    """
+    if parsed.cancelled:
+        return _cancelled(parsed)
     grounder = _Grounder(vocabulary)
-    state = _State(position=start, answers=list(answers))
-    excluded = grounder.excluded_ids(parsed.excluded, state)
+    context = Context(position=start, answers=list(answers))
+    grounder.set_exclusions(parsed, context)
     groundings: list[MentionGrounding] = []
     plan: list[str] = []
     mentions = [m for step in parsed.steps for m in step.targets]
     seen = 0
     room_sent_to: Mention | None = None  # "go to the kitchen and check the sink"
     for step in parsed.steps:
-        step_start = state.position
+        step_start = context.position
         chosen: list[str] = []
         if step.choice is not None:
             seen += len(step.targets)
-            results = [grounder.resolve_choice(step, state, excluded)]
+            context.upcoming = tuple(mentions[seen:])
+            results = [grounder.resolve_choice(step, context)]
         else:
             results = []
             for mention in step.targets:
                 seen += 1
+                context.upcoming = tuple(mentions[seen:])
                 followed = seen < len(mentions) and not mentions[seen].names_room_only
                 if mention.names_room_only and followed:
-                    hint = grounder.room_hint(mention)
-                    if hint is not None:
-                        state.room_hint, room_sent_to = hint, mention
+                    rooms = grounder.room_hint(mention)
+                    if rooms is not None:
+                        context.scope, room_sent_to = Scope(rooms, named=True, routine=True), mention
                         continue
-                state.position = step_start
-                results.append(grounder.resolve(mention, state, excluded))
-                if room_sent_to is not None and state.hint_ignored:
+                context.position = step_start
+                result = grounder.resolve(mention, context)
+                results.append(result)
+                if room_sent_to is not None and not _inside(result, context.scope, vocabulary):
                     # the next target is not in that room: the room stands as a target itself
-                    results.append(grounder.resolve(room_sent_to, state, excluded))
-                state.room_hint, state.hint_ignored, room_sent_to = None, False, None
+                    results.append(grounder.resolve(room_sent_to, context))
+                room_sent_to = None
+                grounder.move_scope(mention, result, context)
         for result in results:
             groundings.append(result)
             chosen.extend(i for i in result.chosen if i not in chosen)
             if result.chosen:
-                state.previous = result.chosen[-1]
+                context.previous = result.chosen[-1]
         ordered = nearest_first(vocabulary.index, chosen, step_start)
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]
         plan.extend(ordered)
-        state.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
+        context.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
+    notes = tuple(parsed.notes) + tuple(context.notes) + grounder.route_notes(plan)
     return GroundedInstruction(
-        parsed=parsed,
-        groundings=tuple(groundings),
-        plan=tuple(plan),
-        notes=tuple(parsed.notes) + tuple(state.notes),
+        parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
     )
+
+
+def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:
+    said = next((n.split('"')[1] for n in parsed.notes if "cancels" in n), "cancel")
+    finding = MentionGrounding(
+        mention=Mention(text=said),
+        status=Status.CANCELLED,
+        reason=f'the instruction was cancelled ("{said}"); nothing will be done',
+        severity=1.0,
+    )
+    return GroundedInstruction(parsed=parsed, groundings=(finding,), plan=(), notes=parsed.notes)
+
+
+def _first(favoured: list[str], candidates: list[str]) -> list[str]:
+    return list(dict.fromkeys(favoured + candidates))
+
+
+def _check_values(mention: Mention) -> None:
+    """Two values that cannot describe one object ("the red blue chair") contradict."""
+    words = [lexicon.canonical_adjective(w) for w in mention.modifiers]
+    for group in lexicon.EXCLUSIVE_VALUES:
+        clash = sorted({w for w in words if w in group})
+        if len(clash) > 1:
+            raise _Failure(
+                Status.CONFLICT,
+                f'"{mention.text}": {" and ".join(clash)} cannot both describe one object',
+                1.0,
+            )
+
+
+def _inside(result: MentionGrounding, scope: Scope | None, vocabulary: Vocabulary) -> bool:
+    if scope is None or not result.chosen:
+        return True
+    return all(vocabulary.index.objects[i].room_id in scope.rooms for i in result.chosen)
 
 
 class _Grounder:
     def __init__(self, vocabulary: Vocabulary) -> None:
         self.vocabulary = vocabulary
         self.index = vocabulary.index
+        self.excluded: frozenset[str] = frozenset()
+        """Objects the person ruled out ("but not the chair")."""
+        self.avoided_rooms: dict[str, str] = {}
+        """Rooms to keep clear of -> how the person said it ("avoid the garage")."""
+        self.avoided_ids: dict[str, str] = {}
+
+    # --- context -------------------------------------------------------------------------
+    def in_context(
+        self, mention: Mention, candidates: list[str], context: Context, notes: list[str]
+    ) -> list[str]:
+        """Narrow several candidates by the routine's room, or the next target's room.
+
+        Only a mention with no room, relation or quantity of its own is narrowed, and only to
+        exactly one candidate; otherwise the candidates the context favours come first.
+        """
+        if mention.room is not None or mention.relation is not None or mention.anaphoric:
+            return candidates
+        if mention.quantity == "any" or not candidates:
+            return candidates
+        scope = context.scope
+        if len(candidates) == 1:  # the plain kind elsewhere, or the routine room's sub-kind?
+            outside = scope is not None and scope.named and (
+                self.index.objects[candidates[0]].room_id not in scope.rooms
+            )
+            scoped = self.sub_kinds_in(mention, scope.rooms) if scope and outside else []
+            return _first(scoped, candidates) if scoped and mention.quantity == "one" else candidates
+        if mention.quantity == "all":  # "In the den, check all the lamps"
+            if scope is not None and scope.routine:
+                inside = self.in_rooms_of(candidates, set(scope.rooms))
+                return inside or candidates
+            return candidates
+        others = [c for c in candidates if c != context.previous]  # "the sink, then the sink"
+        before = self.in_rooms_of(others, set(scope.rooms)) if scope else []
+        before = before or (self.sub_kinds_in(mention, scope.rooms) if scope else [])
+        if scope is not None and scope.named and before:
+            return self.favour(mention, candidates, before, "the room named before", notes)
+        after_rooms = self.next_rooms(context)
+        after = self.in_rooms_of(others, set(after_rooms)) if after_rooms else []
+        after = after or (self.sub_kinds_in(mention, after_rooms) if after_rooms else [])
+        if len(before) == 1 and len(after) == 1 and before != after:
+            return _first(before + after, candidates)  # the neighbours disagree: ask
+        if before:
+            return self.favour(mention, candidates, before, "the room of the previous target", notes)
+        if after:
+            return self.favour(mention, candidates, after, "the room of the next target", notes)
+        return candidates
+
+    def favour(
+        self, mention: Mention, candidates: list[str], chosen: list[str], why: str, notes: list[str]
+    ) -> list[str]:
+        if len(chosen) == 1:
+            notes.append(
+                f'"{mention.text}": {chosen[0]}, the one in {self.index.room_name_of(chosen[0])} '
+                f"({why})"
+            )
+            return chosen
+        return _first(chosen, candidates)
+
+    def sub_kinds_in(self, mention: Mention, rooms: tuple[str, ...]) -> list[str]:
+        """The room's objects of the kinds the head names ("lamp": its floor lamp)."""
+        if not mention.head or mention.modifiers:
+            return []
+        try:
+            keys, prefix = self.kinds(mention.head)
+        except _Failure:
+            return []
+        if prefix:
+            return []
+        return self.in_rooms(self.sub_kinds(mention.head, keys), set(rooms))
+
+    def next_rooms(self, context: Context) -> tuple[str, ...]:
+        """The room of the next target that names one or is grounded to one object."""
+        if not context.looks_ahead:
+            return ()
+        for upcoming in context.upcoming:
+            if upcoming.anaphoric or upcoming.refines:
+                return ()
+            if upcoming.room is not None:
+                return self.room_hint(upcoming) or ()
+            trial = self.resolve(upcoming, context.trial())
+            if trial.status is Status.GROUNDED and len(trial.chosen) == 1:
+                room = self.index.objects[trial.chosen[0]].room_id
+                return (room,) if room else ()
+            if trial.status is not Status.AMBIGUOUS:
+                return ()
+        return ()
+
+    def move_scope(self, mention: Mention, result: MentionGrounding, context: Context) -> None:
+        """A named room becomes the scope; a target outside the scope moves it to its room."""
+        if result.status is not Status.GROUNDED or not result.chosen:
+            return
+        rooms = tuple(
+            dict.fromkeys(r for i in result.chosen if (r := self.index.objects[i].room_id))
+        )
+        if not rooms:
+            return
+        if mention.room is not None and not mention.room.anaphoric:
+            context.scope = Scope(rooms, named=True)
+        elif context.scope is None or not set(rooms) <= set(context.scope.rooms):
+            if len(rooms) == 1:
+                context.scope = Scope(rooms, named=False)
+
+    # --- what the person ruled out -----------------------------------------------------
+    def set_exclusions(self, parsed: ParsedInstruction, context: Context) -> None:
+        self.excluded = self.excluded_ids(parsed.excluded, context)
+        for mention in parsed.avoided:
+            if mention.names_room_only:
+                rooms = self.room_hint(mention) or ()
+                self.avoided_rooms.update((r, mention.text) for r in rooms)
+                continue
+            try:
+                found = self.candidates(mention, context, [])
+            except _Failure:
+                continue
+            self.avoided_ids.update((i, mention.text) for i in found)
+
+    def keep_clear(self, mention: Mention, candidates: list[str]) -> list[str]:
+        """Candidates outside what the person said to avoid; a conflict if none is left."""
+        if not self.avoided_rooms and not self.avoided_ids:
+            return candidates
+        kept = [
+            c
+            for c in candidates
+            if c not in self.avoided_ids and self.index.objects[c].room_id not in self.avoided_rooms
+        ]
+        if kept:
+            return kept
+        said = {self.avoided_ids.get(c) or self.avoided_rooms.get(self.index.objects[c].room_id)
+                for c in candidates}
+        where = ", ".join(sorted({self.index.room_name_of(c) for c in candidates}))
+        raise _Failure(
+            Status.CONFLICT,
+            f'"{mention.text}" is in {where}, which you asked to avoid '
+            f"({', '.join(sorted(w for w in said if w))})",
+            1.0,
+        )
+
+    def route_notes(self, plan: list[str]) -> tuple[str, ...]:
+        """Avoidance is honoured for targets; the route between them is the robot's to plan."""
+        if not plan or not (self.avoided_rooms or self.avoided_ids):
+            return ()
+        said = ", ".join(sorted(set(self.avoided_rooms.values()) | set(self.avoided_ids.values())))
+        return (f'the route is not checked against "avoid {said}": no target is there, '
+                "but the navigation stack must keep the path clear of it",)
 
     # --- whole mentions ----------------------------------------------------------------
-    def resolve(
-        self, mention: Mention, state: _State, excluded: frozenset[str]
-    ) -> MentionGrounding:
+    def resolve(self, mention: Mention, context: Context) -> MentionGrounding:
         notes: list[str] = []
         try:
-            candidates = self.candidates(mention, state, notes)
-            candidates = [c for c in candidates if c not in excluded]
+            candidates = self.candidates(mention, context, notes)
+            candidates = [c for c in candidates if c not in self.excluded]
             if not candidates:
                 raise _Failure(
                     Status.CONFLICT,
                     f'nothing is left of "{mention.text}" after the exclusions',
                     0.9,
                 )
-            chosen = self.choose(mention, candidates, state, notes)
+            candidates = self.keep_clear(mention, candidates)
+            candidates = self.in_context(mention, candidates, context, notes)
+            chosen = self.choose(mention, candidates, context, notes)
         except _Failure as failure:
             return MentionGrounding(
                 mention=mention,
@@ -145,17 +322,15 @@ class _Grounder:
             mention=mention, status=Status.GROUNDED, chosen=tuple(chosen), notes=tuple(notes)
         )
 
-    def resolve_choice(
-        self, step: Step, state: _State, excluded: frozenset[str]
-    ) -> MentionGrounding:
+    def resolve_choice(self, step: Step, context: Context) -> MentionGrounding:
         """ "A or B": one of the alternatives. "Either" lets the robot take the nearest;
         otherwise, or if only some of them are here, the person is asked."""
-        start = state.position
+        start = context.position
         results = []
         for mention in step.targets:
-            state.position = start
-            results.append(self.resolve(mention, state, excluded))
-        state.position = start
+            context.position = start
+            results.append(self.resolve(mention, context))
+        context.position = start
         text = " or ".join(m.text for m in step.targets)
         choice = Mention(text=text, head=("choice",))
         found = [r for r in results if r.status is Status.GROUNDED]
@@ -169,8 +344,8 @@ class _Grounder:
                 severity=worst.severity,
             )
         options = self.by_distance(list(dict.fromkeys(r.chosen[0] for r in found)), start)
-        if state.answers and len(options) > 1:
-            options = self.apply_answer(state.answers.pop(0), options, state) or options
+        if context.answers and len(options) > 1:
+            options = self.apply_answer(context.answers.pop(0), options, context) or options
         if (
             len(options) == 1
             and len(found) == len(results)
@@ -189,23 +364,23 @@ class _Grounder:
             severity=max(0.5, 1.0 - 1.0 / max(len(options), 2)),
         )
 
-    def excluded_ids(self, mentions: Sequence[Mention], state: _State) -> frozenset[str]:
+    def excluded_ids(self, mentions: Sequence[Mention], context: Context) -> frozenset[str]:
         found: set[str] = set()
         for mention in mentions:
             try:
-                found.update(self.candidates(mention, state, []))
+                found.update(self.candidates(mention, context, []))
             except _Failure:
                 continue
         return frozenset(found)
 
-    def candidates(self, mention: Mention, state: _State, notes: list[str]) -> list[str]:
+    def candidates(self, mention: Mention, context: Context, notes: list[str]) -> list[str]:
         """Objects that meet the mention's kind, room, properties and relation (not quantity)."""
         if mention.anaphoric:
-            if state.previous is None:
+            if context.previous is None:
                 raise _Failure(
                     Status.UNRESOLVED, f'"{mention.text}" does not refer to anything before it', 1.0
                 )
-            return [state.previous]
+            return [context.previous]
         object_id = (
             self.vocabulary.object_id_by_lower("_".join(mention.head))
             if len(mention.head) == 1
@@ -214,7 +389,7 @@ class _Grounder:
         if object_id is not None:
             return [object_id]
         if mention.names_room_only:
-            rooms = self.rooms(mention.room, state, mention)  # type: ignore[arg-type]
+            rooms = self.rooms(mention.room, context, mention)  # type: ignore[arg-type]
             inside = [i for r in rooms for i in self.index.rooms[r].object_ids]
             names = ", ".join(self.index.rooms[r].name for r in rooms)
             if len(inside) == 1:
@@ -223,10 +398,38 @@ class _Grounder:
                 Status.UNRESOLVED,
                 f'"{mention.text}" names a room ({names}), not an object: which object there?',
                 1.0,
-                self.by_distance(inside, state.position),
+                self.by_distance(inside, context.position),
             )
         if not mention.head:
             raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
+        if self.is_building_part(mention.head):
+            raise _Failure(
+                Status.UNRESOLVED,
+                f'"{mention.text}" is part of the building, not an object on the map: '
+                "which object there?",
+                1.0,
+            )
+        _check_values(mention)
+        try:
+            return self.candidates_of_kind(mention, context, notes, sub_kinds=False)
+        except _Failure as failure:
+            placed = mention.room is not None or bool(mention.not_rooms)
+            if failure.status is not Status.CONFLICT or not placed or mention.modifiers:
+                raise
+            try:  # "the lamp in the den" is the den's floor lamp if nothing of the plain kind fits
+                found = self.candidates_of_kind(mention, context, notes, sub_kinds=True)
+            except _Failure:
+                raise failure from None
+            if not found:
+                raise
+            kinds = sorted({self.kind_name(c) for c in found})
+            notes.append(f'"{mention.text}": read as {" or ".join(kinds)}')
+            return found
+
+    def candidates_of_kind(
+        self, mention: Mention, context: Context, notes: list[str], sub_kinds: bool
+    ) -> list[str]:
+        """Candidates of the mention's own kind, or (``sub_kinds``) of the kinds it is the head of."""
         listed: list[str] | None = None  # candidates already narrowed to a list
         try:
             keys, prefix = self.kinds(mention.head)
@@ -234,6 +437,10 @@ class _Grounder:
             listed, keys, prefix = self.objects_called(mention.head), frozenset(), ()
             if not listed:
                 raise
+        if sub_kinds:
+            keys = self.sub_kinds(mention.head, keys) if not prefix else frozenset()
+            if not keys:
+                return []
         kind_name = " ".join(mention.head[len(prefix) :])
 
         def everywhere() -> list[str]:
@@ -249,7 +456,7 @@ class _Grounder:
                 listed = self.apply_modifier(
                     word, listed, kind_name, notes, compound=True, known_compound=known
                 )
-        rooms = self.room_filter(mention, state)
+        rooms = self.room_filter(mention, context)
         if rooms is None:
             candidates = everywhere()
         else:
@@ -257,13 +464,16 @@ class _Grounder:
                 self.in_rooms(keys, rooms) if listed is None else self.in_rooms_of(listed, rooms)
             )
             if not candidates:
-                if mention.room is None and state.room_hint is not None:
-                    candidates = everywhere()  # a room the robot was sent to is a hint only
-                    state.hint_ignored = True
-                else:
-                    raise _Failure(
-                        Status.CONFLICT, self.room_conflict(kind_name, everywhere(), rooms), 1.0
-                    )
+                raise _Failure(
+                    Status.CONFLICT, self.room_conflict(kind_name, everywhere(), rooms), 1.0
+                )
+        for ref in mention.not_rooms:  # "the armchair that is not in the den"
+            unwanted = set(self.rooms(ref, context, mention))
+            candidates = [c for c in candidates if self.index.objects[c].room_id not in unwanted]
+            if not candidates:
+                raise _Failure(
+                    Status.CONFLICT, f'every {kind_name} is in {" ".join(ref.words)}', 0.9
+                )
         where = kind_name
         if rooms is not None and mention.room is not None:  # "no lamp in Living Room is green"
             where = (
@@ -271,15 +481,42 @@ class _Grounder:
             )
         for word in mention.modifiers:
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
+        for word in mention.not_modifiers:  # "the lamp that is not white"
+            having = set(self.apply_modifier(word, candidates, where, [], compound=False))
+            if having != set(candidates):
+                candidates = [c for c in candidates if c not in having]
         return candidates
 
+    def sub_kinds(self, head: Phrase, keys: frozenset[str]) -> frozenset[str]:
+        """Kinds that ``head`` is the general word of ("floor lamp" for "lamp"), but ``keys``."""
+        found = {
+            key
+            for key in self.vocabulary.head_words.get(head[-1], frozenset())
+            if tuple(key.split())[-len(head) :] == tuple(head)
+            and key.split()[0] not in lexicon.NOT_SUB_KIND_MODIFIERS  # a dog bed is no bed
+        }
+        if len(head) == 1:
+            found.update(
+                key
+                for sub, general in lexicon.SUB_KINDS.items()
+                if general == head[0]
+                for key in self.vocabulary.kind_phrases.get((sub,), frozenset())
+            )
+        return frozenset(found - keys)
+
+    def is_building_part(self, head: Phrase) -> bool:
+        return head[-1] in lexicon.BUILDING_PARTS and tuple(head) not in self.vocabulary.kind_phrases
+
+    def kind_name(self, object_id: str) -> str:
+        return self.vocabulary.kind_names[self.vocabulary.object_kind[object_id]]
+
     def choose(
-        self, mention: Mention, candidates: list[str], state: _State, notes: list[str]
+        self, mention: Mention, candidates: list[str], context: Context, notes: list[str]
     ) -> list[str]:
         """Apply the relation and the quantity: which of the candidates to visit."""
         relation = mention.relation
         if relation is not None:
-            candidates = self.apply_relation(mention, candidates, state)
+            candidates = self.apply_relation(mention, candidates, context)
         if mention.quantity == "all":
             if mention.count is not None and mention.count != len(candidates):
                 if mention.count > len(candidates):
@@ -288,15 +525,15 @@ class _Grounder:
                         f'"{mention.text}" asks for {mention.count}, but only {len(candidates)} match',
                         0.9,
                     )
-                return self.disambiguate(mention, candidates, state)
+                return self.disambiguate(mention, candidates, context)
             return candidates
         if len(candidates) == 1:
             return candidates
         if mention.quantity == "any":
-            nearest = min(candidates, key=lambda i: (self.distance(i, state.position), i))
+            nearest = min(candidates, key=lambda i: (self.distance(i, context.position), i))
             notes.append(f'"{mention.text}": chose the nearest, {nearest}')
             return [nearest]
-        return self.disambiguate(mention, candidates, state)
+        return self.disambiguate(mention, candidates, context)
 
     def in_rooms(self, keys: frozenset[str], rooms: set[str]) -> list[str]:
         """Objects of the kinds ``keys`` inside ``rooms``, walking whichever is smaller."""
@@ -315,21 +552,21 @@ class _Grounder:
     def in_rooms_of(self, candidates: list[str], rooms: set[str]) -> list[str]:
         return [c for c in candidates if self.index.objects[c].room_id in rooms]
 
-    def disambiguate(self, mention: Mention, candidates: list[str], state: _State) -> list[str]:
+    def disambiguate(self, mention: Mention, candidates: list[str], context: Context) -> list[str]:
         """Use the person's answer to a clarification, if there is one left; else it is ambiguous.
 
         Without an answer only the nearest few are ordered: they are all a person is offered.
         """
-        if state.answers:
-            ordered = self.by_distance(candidates, state.position)
-            narrowed = self.apply_answer(state.answers.pop(0), ordered, state)
+        if context.answers:
+            ordered = self.by_distance(candidates, context.position)
+            narrowed = self.apply_answer(context.answers.pop(0), ordered, context)
             if len(narrowed) == 1:
                 return narrowed
             ordered = narrowed or ordered
             count = len(ordered)
         else:
             ordered = heapq.nsmallest(
-                OFFERED, candidates, key=lambda i: (self.distance(i, state.position), i)
+                OFFERED, candidates, key=lambda i: (self.distance(i, context.position), i)
             )
             count = len(candidates)
         listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if count > 6 else "")
@@ -340,7 +577,7 @@ class _Grounder:
             ordered,
         )
 
-    def apply_answer(self, answer: str, candidates: list[str], state: _State) -> list[str]:
+    def apply_answer(self, answer: str, candidates: list[str], context: Context) -> list[str]:
         from trustnav.language.parser import parse_fragment
 
         lowered = answer.strip().lower()
@@ -358,12 +595,12 @@ class _Grounder:
                     c for c in narrowed if self.vocabulary.object_kind[c] in keys
                 ] or narrowed
             if fragment.room is not None:
-                rooms = set(self.rooms(fragment.room, state, fragment))
+                rooms = set(self.rooms(fragment.room, context, fragment))
                 narrowed = [c for c in narrowed if self.index.objects[c].room_id in rooms]
             for word in fragment.modifiers + tuple(fragment.head[:-1]):
                 narrowed = self.apply_modifier(word, narrowed, "it", [], compound=False)
             if fragment.relation is not None and narrowed:
-                narrowed = self.apply_relation(fragment, narrowed, state)
+                narrowed = self.apply_relation(fragment, narrowed, context)
         except _Failure:
             return []
         return narrowed
@@ -470,35 +707,46 @@ class _Grounder:
         return candidates
 
     # --- rooms -------------------------------------------------------------------------
-    def room_filter(self, mention: Mention, state: _State) -> set[str] | None:
-        if mention.room is not None:
-            return set(self.rooms(mention.room, state, mention))
-        if state.room_hint is not None:
-            return set(state.room_hint)
-        return None
+    def room_filter(self, mention: Mention, context: Context) -> set[str] | None:
+        """The rooms a mention names; two that share no room are a contradiction."""
+        if mention.room is None:
+            return None
+        rooms = set(self.rooms(mention.room, context, mention))
+        for other in mention.other_rooms:  # "the garage freezer in the kitchen"
+            also = set(self.rooms(other, context, mention))
+            if not rooms & also:
+                names = " and ".join(
+                    ", ".join(sorted(self.index.rooms[r].name for r in group))
+                    for group in (rooms, also)
+                )
+                raise _Failure(
+                    Status.CONFLICT, f'"{mention.text}" names two different rooms: {names}', 1.0
+                )
+            rooms &= also
+        return rooms
 
     def room_hint(self, mention: Mention) -> tuple[str, ...] | None:
         """The rooms of "go to the kitchen and check the sink", if they exist."""
         try:
-            return self.rooms(mention.room, _State(position=Point(0, 0)), mention)  # type: ignore[arg-type]
+            return self.rooms(mention.room, Context(position=Point(0, 0)), mention)  # type: ignore[arg-type]
         except _Failure:
             return None
 
-    def rooms(self, ref: RoomRef, state: _State, mention: Mention) -> tuple[str, ...]:
+    def rooms(self, ref: RoomRef, context: Context, mention: Mention) -> tuple[str, ...]:
         if ref.containing is not None:  # "the room with the printer"
-            inside = self.candidates(ref.containing, state, [])
+            inside = self.candidates(ref.containing, context, [])
             rooms = tuple(dict.fromkeys(r for i in inside if (r := self.index.objects[i].room_id)))
             if not rooms:
                 raise _Failure(Status.UNRESOLVED, f'"{ref.containing.text}" is in no room', 1.0)
             return rooms
         if ref.anaphoric:
-            if state.previous is None:
+            if context.previous is None:
                 raise _Failure(
                     Status.UNRESOLVED, f'"{mention.text}": which room is "that room"?', 1.0
                 )
-            room_id = self.index.objects[state.previous].room_id
+            room_id = self.index.objects[context.previous].room_id
             if room_id is None:
-                raise _Failure(Status.UNRESOLVED, f"{state.previous} is in no room", 1.0)
+                raise _Failure(Status.UNRESOLVED, f"{context.previous} is in no room", 1.0)
             return (room_id,)
         words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC) or ref.words
         wanted = set(phrase_of(" ".join(words))) or set(words)
@@ -535,23 +783,23 @@ class _Grounder:
         return f'"{kind_name}" exists, but in {listed}, not in {asked}'
 
     # --- space -------------------------------------------------------------------------
-    def apply_relation(self, mention: Mention, candidates: list[str], state: _State) -> list[str]:
+    def apply_relation(self, mention: Mention, candidates: list[str], context: Context) -> list[str]:
         relation = mention.relation
         assert relation is not None
         reference_id: str | None = None
         if relation.reference_is_previous:
-            if state.previous is None:
+            if context.previous is None:
                 raise _Failure(
                     Status.UNRESOLVED, f'"{mention.text}": "it" refers to nothing before it', 1.0
                 )
-            reference_id = state.previous
+            reference_id = context.previous
         elif relation.reference is not None:
             if relation.kind == "near":
-                return self.near_any(mention, relation.reference, candidates, state)
-            reference_id = self.reference(relation.reference, mention, state)
+                return self.near_any(mention, relation.reference, candidates, context)
+            reference_id = self.reference(relation.reference, mention, context)
         if relation.kind == "near" and reference_id is not None:
             return self.near_one(mention, candidates, reference_id)
-        origin = self.index.objects[reference_id].position if reference_id else state.position
+        origin = self.index.objects[reference_id].position if reference_id else context.position
         ordered = self.by_distance(
             [c for c in candidates if c != reference_id] or candidates, origin
         )
@@ -566,7 +814,7 @@ class _Grounder:
         best_distance = self.distance(ordered[0], origin)
         tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
         if len(tied) > 1 and mention.quantity == "one":
-            return self.disambiguate(mention, tied, state)
+            return self.disambiguate(mention, tied, context)
         return ordered[: mention.count or 1] if mention.quantity == "all" else ordered[:1]
 
     def near_one(self, mention: Mention, candidates: list[str], reference_id: str) -> list[str]:
@@ -590,12 +838,12 @@ class _Grounder:
         return [c for c in near if self.distance(c, origin) <= limit]  # one, or the close rivals
 
     def near_any(
-        self, mention: Mention, reference: Mention, candidates: list[str], state: _State
+        self, mention: Mention, reference: Mention, candidates: list[str], context: Context
     ) -> list[str]:
         """ "The desk near the window": next to the one window, or alone next to one of several."""
-        references = self.reference_candidates(reference, mention, state)
+        references = self.reference_candidates(reference, mention, context)
         if reference.quantity == "any" and len(references) > 1:
-            references = self.by_distance(references, state.position)[:1]
+            references = self.by_distance(references, context.position)[:1]
         if len(references) == 1:
             return self.near_one(mention, candidates, references[0])
         near = [c for c in candidates if any(self.is_near(c, r) for r in references if r != c)]
@@ -608,10 +856,10 @@ class _Grounder:
         return near
 
     def reference_candidates(
-        self, reference: Mention, mention: Mention, state: _State
+        self, reference: Mention, mention: Mention, context: Context
     ) -> list[str]:
         try:
-            return self.candidates(reference, state, [])
+            return self.candidates(reference, context, [])
         except _Failure as failure:
             raise _Failure(
                 failure.status,
@@ -620,14 +868,14 @@ class _Grounder:
                 failure.candidates,
             ) from None
 
-    def reference(self, reference: Mention, mention: Mention, state: _State) -> str:
+    def reference(self, reference: Mention, mention: Mention, context: Context) -> str:
         """The one object a relation is measured from; its failure is the mention's failure."""
-        candidates = self.reference_candidates(reference, mention, state)
+        candidates = self.reference_candidates(reference, mention, context)
         if len(candidates) == 1:
             return candidates[0]
         if reference.quantity == "any":
-            return self.by_distance(candidates, state.position)[0]
-        ordered = self.by_distance(candidates, state.position)
+            return self.by_distance(candidates, context.position)[0]
+        ordered = self.by_distance(candidates, context.position)
         listing = ", ".join(self.label(i) for i in ordered[:6])
         raise _Failure(
             Status.AMBIGUOUS,

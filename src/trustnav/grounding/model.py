@@ -21,6 +21,7 @@ class Status(Enum):
     UNRESOLVED = "unresolved"  # "it" with nothing before it, a room-only target
     HALLUCINATION = "hallucination"  # no such thing (or room) in this home
     CONFLICT = "conflict"  # such things exist, but none meets the qualifiers
+    CANCELLED = "cancelled"  # the person took the request back ("never mind")
 
 
 @dataclass(frozen=True)

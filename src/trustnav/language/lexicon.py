@@ -63,7 +63,7 @@ PRONOUNS_OTHER = frozenset(
 )
 ROBOT_WORDS = frozenset("me you robot yourself here".split())
 
-NEGATIONS = frozenset("not never except excluding avoid skip dont don't nor instead".split())
+NEGATIONS = frozenset("not never except excluding dont don't nor instead".split())
 
 FILLER = frozenset(
     """please kindly could can would will shall should may might must need want like let lets
@@ -445,3 +445,131 @@ def synonym_words(word: str) -> frozenset[str]:
         if word in single:
             found |= single
     return frozenset(found - {word})
+
+
+# --- what a person takes back, only says, or wants kept clear ------------------------------
+CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
+    ("never", "mind"),
+    ("nevermind",),
+    ("cancel",),
+    ("forget",),
+    ("scratch", "that"),
+    ("scratch", "this"),
+    ("disregard", "that"),
+    ("ignore", "that"),
+    ("abort",),
+    ("belay", "that"),
+    ("don't", "bother"),
+)
+"""Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
+
+CANCEL_TAKES_OBJECT = frozenset({("never", "mind"), ("nevermind",), ("cancel",), ("forget",)})
+"""Of those, the ones that may name what they take back: "never mind the sofa" skips the sofa."""
+
+CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
+    ("stop",),
+    ("actually", "don't"),
+    ("or", "not"),
+    ("don't",),
+    ("do", "not"),
+    ("no", "don't"),
+)
+"""Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
+
+SKIP_WORDS = frozenset("skip omit".split())
+"""\"skip the X\": X is dropped from the targets, the rest is done."""
+
+AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
+    ("avoid",),
+    ("avoiding",),
+    ("without", "going", "through"),
+    ("without", "going", "into"),
+    ("without", "going", "in"),
+    ("without", "passing", "through"),
+    ("without", "entering"),
+    ("without", "crossing"),
+    ("stay", "out", "of"),
+    ("keep", "out", "of"),
+    ("stay", "away", "from"),
+    ("keep", "away", "from"),
+    ("steer", "clear", "of"),
+    ("don't", "go", "through"),
+    ("don't", "go", "into"),
+    ("don't", "go", "in"),
+    ("don't", "enter"),
+    ("not", "through"),
+    ("bypass",),
+)
+"""Phrases after which a room (or object) is to be kept clear of, not visited."""
+
+STATEMENT_SUBJECTS = frozenset("i we it he she they".split())
+HEDGES = frozenset("guess think suppose mean reckon believe".split())
+""""and then I guess the sofa": a hedge before a target, not a statement, unless a verb of
+being follows ("I think the kettle is in the kitchen")."""
+COPULAS = frozenset("is are was were".split())
+STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"), ("i", "know"))
+"""Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
+"""A clause opened by one of these is about the speaker or the world, unless it asks for something."""
+
+REQUEST_MARKERS = frozenset(
+    "you your yourself robot please need needs want wants like let lets should must gotta".split()
+)
+"""Words that make a first-person clause a request ("I need you to check the printer")."""
+
+VERB_NOUNS = frozenset(
+    """stand light iron file press plant step park dress water store shower fan dock sink table
+    mop vacuum dust brush hoover sit rest wait""".split()
+)
+"""English verbs that are also names of things: at the head of a clause, before a preposition,
+a determiner or a particle, they are the verb ("stand next to the dresser", "light up the hall")."""
+
+BUILDING_PARTS = frozenset("wall walls floor ceiling corner middle centre center".split())
+"""Parts of every building that maps do not list: never a hallucination, they cannot narrow."""
+
+EXCLUSIVE_VALUES: tuple[frozenset[str], ...] = (
+    frozenset(
+        "red blue green yellow white black grey brown orange purple pink beige silver gold".split()
+    ),
+    frozenset({"large", "small"}),
+    frozenset({"tall", "short"}),
+    frozenset({"long", "short"}),
+    frozenset({"wide", "narrow"}),
+    frozenset({"high", "low"}),
+    frozenset({"round", "square", "rectangular", "oval", "triangular"}),
+    frozenset({"old", "new"}),
+    frozenset({"single", "double"}),
+)
+"""Values that cannot describe one object together: "the red blue chair" is a contradiction."""
+
+HOMOPHONES = {
+    "flour": "floor",
+    "sync": "sink",
+    "dinning": "dining",
+    "for": "four",
+    "too": "two",
+    "to": "two",
+    "won": "one",
+    "ate": "eight",
+    "bred": "bed",
+    "sweet": "suite",
+    "hole": "hall",
+    "haul": "hall",
+    "draw": "drawer",
+}
+"""Words a speech recogniser confuses: read as the right-hand word only where the map has it
+and not the left-hand one (numbers only right after a room word: "bedroom for")."""
+
+NOT_SUB_KIND_MODIFIERS = frozenset("dog cat pet bird puppy kitten doll hamster rabbit".split())
+"""A "dog bed" is a bed for a dog: compounds led by these words are not sub-kinds of their head."""
+
+SUB_KINDS = {
+    "armchair": "chair",
+    "recliner": "chair",
+    "highchair": "chair",
+    "bookshelf": "shelf",
+    "bookcase": "shelf",
+    "nightstand": "table",
+    "loveseat": "sofa",
+}
+"""One-word kinds that are a kind of another ("an armchair is a chair"); compounds such as
+"floor lamp" need no row, their last word says it."""

@@ -44,6 +44,13 @@ class Mention(_Frozen):
         default=(), description='property words such as colour, material, size: ("red", "wooden")'
     )
     room: RoomRef | None = None
+    other_rooms: tuple[RoomRef, ...] = Field(
+        default=(), description='more room qualifiers: "the garage freezer in the kitchen"'
+    )
+    not_rooms: tuple[RoomRef, ...] = Field(
+        default=(), description='"the armchair that is not in the den"'
+    )
+    not_modifiers: tuple[str, ...] = Field(default=(), description='"the lamp that is not white"')
     relation: Relation | None = None
     quantity: Quantity = Field(
         "one",
@@ -84,6 +91,12 @@ class Step(_Frozen):
 class ParsedInstruction(_Frozen):
     steps: tuple[Step, ...] = ()
     excluded: tuple[Mention, ...] = Field(default=(), description='"but not the chair"')
+    avoided: tuple[Mention, ...] = Field(
+        default=(), description='"avoid the garage", "without going through the kitchen"'
+    )
+    cancelled: bool = Field(
+        False, description='"..., never mind": everything asked was taken back'
+    )
     notes: tuple[str, ...] = Field(
         default=(), description="what the parser assumed, e.g. typo fixes"
     )

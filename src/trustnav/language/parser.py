@@ -14,6 +14,7 @@ from dataclasses import dataclass, field, replace
 from enum import Enum
 
 from trustnav.language import lexicon
+from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
 from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
 from trustnav.language.model import (
     Choice,
@@ -85,6 +86,76 @@ class Run:
         return [Step(targets=(m,)) for m in mentions]
 
 
+@dataclass
+class ClauseReading:
+    """The mentions of one clause, by what the person wants done with them."""
+
+    targets: list[Mention] = field(default_factory=list)
+    excluded: list[Mention] = field(default_factory=list)
+    """ "but not the chair", "except the red one": they narrow other targets."""
+    skipped: list[Mention] = field(default_factory=list)
+    """ "skip the dryer": that target is dropped."""
+    avoided: list[Mention] = field(default_factory=list)
+    """ "avoid the garage": not to be entered."""
+
+
+@dataclass
+class Linearised:
+    steps: list[Step] = field(default_factory=list)
+    excluded: list[Mention] = field(default_factory=list)
+    skipped: list[Mention] = field(default_factory=list)
+    avoided: list[Mention] = field(default_factory=list)
+
+
+@dataclass
+class _After:
+    """Qualifiers after a noun."""
+
+    rooms: list[RoomRef] = field(default_factory=list)
+    relation: Relation | None = None
+    modifiers: list[str] = field(default_factory=list)
+    not_rooms: list[RoomRef] = field(default_factory=list)
+    not_modifiers: list[str] = field(default_factory=list)
+
+
+_SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
+
+
+def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> None:
+    """ "the plants, except the one in the hall": a qualifier the previous target must not have."""
+    for negated in list(reading.excluded):
+        if not negated.refines or negated.head or not (negated.room or negated.modifiers):
+            continue
+        if reading.targets:
+            group, index = reading.targets, len(reading.targets) - 1
+        elif runs and runs[-1].targets:
+            group, index = runs[-1].targets[-1], len(runs[-1].targets[-1]) - 1
+        else:
+            continue
+        target = group[index]
+        group[index] = target.model_copy(
+            update={
+                "not_rooms": target.not_rooms + ((negated.room,) if negated.room else ()),
+                "not_modifiers": target.not_modifiers + negated.modifiers,
+            }
+        )
+        reading.excluded.remove(negated)
+        read.excluded.remove(negated)
+
+
+def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
+    """Drop the targets a person said to skip ("the oven, the sink... skip the oven")."""
+    keys = {_identity(m) for m in skipped}
+    return [
+        step.model_copy(update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)})
+        for step in steps
+    ]
+
+
+def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
+    return any(_identity(m) == _identity(mention) for step in steps for m in step.targets)
+
+
 _ANY_ORDER_TRIGGERS = frozenset(
     "any whatever whichever particular best efficient optimal convenient shortest quickest "
     "fastest sensible smart".split()
@@ -120,12 +191,19 @@ _NP_START = NOUNISH | {
 def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     """Parse ``text`` against the words of one map; never raises for any string."""
     tokens, notes = tokenize(text, vocabulary)
-    tokens, any_order = _drop_order_phrases(tokens)
+    discourse = read_discourse(tokens)
+    notes.extend(discourse.notes)
+    if discourse.cancelled:
+        return ParsedInstruction(cancelled=True, notes=tuple(notes))
+    tokens, any_order = _drop_order_phrases(discourse.tokens)
     clauses = _split_clauses(tokens)
-    steps, excluded = _linearise(clauses, any_order)
+    read = _linearise(clauses, any_order)
+    steps = _without_skipped(read.steps, read.skipped)
     return ParsedInstruction(
         steps=tuple(step for step in steps if step.targets),
-        excluded=tuple(excluded),
+        excluded=tuple(read.excluded)
+        + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
+        avoided=tuple(read.avoided),
         notes=tuple(notes),
     )
 
@@ -133,7 +211,7 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
 def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
     """The first mention in a short answer such as "the one in the kitchen" or "the red one"."""
     tokens, _ = tokenize(text, vocabulary)
-    targets, _ = _ClauseParser(tokens).parse(keep_headless=True)
+    targets = _ClauseParser(tokens).parse(keep_headless=True).targets
     return targets[0] if targets else None
 
 
@@ -313,14 +391,28 @@ def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
 
 
-def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], list[Mention]]:
+def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     """Order the clauses' targets into steps according to the cues."""
     runs: list[Run] = []
-    excluded: list[Mention] = []
+    read = Linearised()
     carried, carried_first, correcting = Cue.NONE, False, False
+    stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
+    stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     for clause in clauses:
-        targets, negated = _ClauseParser(clause.tokens).parse()
-        excluded.extend(negated)
+        reading = _ClauseParser(clause.tokens).parse()
+        read.excluded.extend(reading.excluded)
+        read.avoided.extend(reading.avoided)
+        read.skipped.extend(reading.skipped)
+        _qualify_previous(reading, runs, read)
+        stating = is_statement(clause.tokens) or (
+            stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
+        )
+        if stating:  # a statement names no target, but "it" may refer to what it names
+            stated = [m for m in reading.targets if m.head] or stated
+        targets = [] if stating else [
+            stated[-1] if m.anaphoric and stated and not runs and i == 0 else m
+            for i, m in enumerate(reading.targets)
+        ]
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
         if not targets:
@@ -399,7 +491,8 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> tuple[list[Step], 
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content
         carried, carried_first = Cue.NONE, False
-    return _place(runs, any_order), excluded
+    read.steps = _place(runs, any_order)
+    return read
 
 
 def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
@@ -512,26 +605,27 @@ class _ClauseParser:
         j = self.i + offset
         return self.tokens[j] if 0 <= j < len(self.tokens) else None
 
-    def parse(self, keep_headless: bool = False) -> tuple[list[Mention], list[Mention]]:
-        targets: list[Mention] = []
-        excluded: list[Mention] = []
-        negated = False
+    def parse(self, keep_headless: bool = False) -> ClauseReading:
+        reading = ClauseReading()
+        into = reading.targets  # where the next mention goes: negation, skip or avoid switch it
         while (token := self.peek()) is not None:
-            if token.cls is T.NEGATION:
-                negated = True
+            if token.cls in _SWITCHES:
+                into = getattr(reading, _SWITCHES[token.cls])
                 self.i += 1
-            elif token.cls is T.PURPOSE or (token.text == "to" and self.purpose_follows(targets)):
+            elif token.cls is T.PURPOSE or (
+                token.text == "to" and self.purpose_follows(reading.targets)
+            ):
                 break  # "to watch TV", "so that you can check": a purpose, not a target
             elif token.cls in _NP_START:
                 mention = self.noun_phrase()
                 if mention is not None and (keep_headless or _is_target(mention)):
-                    (excluded if negated else targets).append(mention)
+                    into.append(mention)
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
-                (excluded if negated else targets).append(Mention(text=token.text, anaphoric=True))
+                into.append(Mention(text=token.text, anaphoric=True))
             else:
                 self.i += 1
-        return targets, excluded
+        return reading
 
     def purpose_follows(self, targets: list[Mention]) -> bool:
         """After "to": a verb of doing, not of going ("to make some tea", "to boil water")."""
@@ -632,13 +726,20 @@ class _ClauseParser:
         if ordinal is not None and not room_words and not head:
             return None
         relation: Relation | None = None
+        other_rooms: list[RoomRef] = []
+        not_rooms: list[RoomRef] = []
+        not_modifiers: list[str] = []
         if with_relations:
-            named = room
-            room, relation, extra = self.post_modifiers(room, superlative)
-            modifiers.extend(extra)
-            if not head and named is not None and room is not named:
+            after = self.post_modifiers(room, superlative)
+            rooms, relation = after.rooms, after.relation
+            modifiers.extend(after.modifiers)
+            not_rooms, not_modifiers = after.not_rooms, after.not_modifiers
+            if not head and room is not None and len(rooms) > 1:
                 # "the sauna in the kitchen": a room word used for a thing inside a room
-                head = [w for w in named.words if w not in lexicon.ROOM_GENERIC]
+                head = [w for w in room.words if w not in lexicon.ROOM_GENERIC]
+                rooms = rooms[1:]
+            room = rooms[0] if rooms else None
+            other_rooms = rooms[1:]  # "the garage freezer in the kitchen": both must hold
         elif superlative:
             relation = Relation(kind=superlative)  # type: ignore[arg-type]
         if relation is not None and rank > 1 and relation.kind != "near":
@@ -652,18 +753,25 @@ class _ClauseParser:
             head=tuple(head),
             modifiers=tuple(modifiers),
             room=room,
+            other_rooms=tuple(other_rooms),
+            not_rooms=tuple(not_rooms),
+            not_modifiers=tuple(not_modifiers),
             relation=relation,
             quantity=quantity,
             count=count,
         )
 
-    def post_modifiers(
-        self, room: RoomRef | None, superlative: str | None
-    ) -> tuple[RoomRef | None, Relation | None, list[str]]:
-        relation: Relation | None = Relation(kind=superlative) if superlative else None  # type: ignore[arg-type]
-        modifiers: list[str] = []
+    def post_modifiers(self, room: RoomRef | None, superlative: str | None) -> _After:
+        """What follows a noun: rooms, a relation, "that is white", "that is not in the den"."""
+        after = _After(rooms=[room] if room is not None else [])
+        if superlative:
+            after.relation = Relation(kind=superlative)  # type: ignore[arg-type]
+        modifiers = after.modifiers
         after_linker = False
         while (token := self.peek()) is not None:
+            relation = after.relation
+            if token.cls is T.NEGATION and self.negated_qualifier(after):
+                continue
             if token.text in _LINKERS:
                 self.i += 1  # "the sofa (that is) located in the living room"
                 after_linker = True
@@ -677,21 +785,25 @@ class _ClauseParser:
                 if parsed is None:
                     if token.text == "in" and self._front_of():
                         self.i += 3
-                        relation = self.reference("near") or relation
+                        after.relation = self.reference("near") or relation
                         continue
                     break
-                room, self.i = parsed
+                after.rooms.append(parsed[0])
+                self.i = parsed[1]
             elif token.cls is T.ANAPHOR and token.text == "there":
-                room = RoomRef(anaphoric=True)
+                after.rooms.append(RoomRef(anaphoric=True))
                 self.i += 1
-            elif token.cls is T.ROOM and room is None and (parsed := self.room_phrase(self.i)):
+            elif (
+                token.cls is T.ROOM and not after.rooms and (parsed := self.room_phrase(self.i))
+            ):
                 if parsed[1] < len(self.tokens):
                     break  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
-                room, self.i = parsed
+                after.rooms.append(parsed[0])
+                self.i = parsed[1]
             elif token.cls in {T.NEAREST, T.FARTHEST}:
                 self.i += 1
                 kind = "nearest" if token.cls is T.NEAREST else "farthest"
-                relation = self.reference(kind) or Relation(kind=kind)  # type: ignore[arg-type]
+                after.relation = self.reference(kind) or Relation(kind=kind)  # type: ignore[arg-type]
             elif (
                 relation is not None
                 and relation.reference is None
@@ -701,16 +813,17 @@ class _ClauseParser:
                 found = self.reference(relation.kind)
                 if found is None:
                     break
-                relation = found
+                after.relation = found
             elif token.cls is T.NEAR:
                 self.i += 1
                 if (nxt := self.peek()) is not None and nxt.text in {"to", "by", "of"}:
                     self.i += 1
                 parsed = self.room_phrase(self.i)
                 if parsed is not None:
-                    room, self.i = parsed
+                    after.rooms.append(parsed[0])
+                    self.i = parsed[1]
                     continue
-                relation = self.reference("near", skip_preposition=False) or relation
+                after.relation = self.reference("near", skip_preposition=False) or relation
             elif token.text in {"with", "made"}:
                 j = self.i + 1
                 skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
@@ -731,7 +844,24 @@ class _ClauseParser:
                 self.i = j
             else:
                 break
-        return room, relation, modifiers
+        return after
+
+    def negated_qualifier(self, after: _After) -> bool:
+        """ "not in the den", "not white": a qualifier the target must not have; consumed."""
+        nxt = self.peek(1)
+        if nxt is None:
+            return False
+        if nxt.cls is T.PREPOSITION and nxt.text in ROOM_PREPOSITIONS:
+            parsed = self.room_phrase(self.i + 2)
+            if parsed is not None:
+                after.not_rooms.append(parsed[0])
+                self.i = parsed[1]
+                return True
+        if nxt.cls is T.ADJECTIVE:
+            after.not_modifiers.append(nxt.word)
+            self.i += 2
+            return True
+        return False
 
     def _front_of(self) -> bool:
         a, b = self.peek(1), self.peek(2)

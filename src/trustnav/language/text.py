@@ -19,6 +19,36 @@ ARROWS = frozenset({"->", "=>", "\u2192", ">"})
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 
+CONTRACTIONS = {
+    "i'll": "i will",
+    "i'm": "i am",
+    "i've": "i have",
+    "i'd": "i would",
+    "we'll": "we will",
+    "we're": "we are",
+    "we've": "we have",
+    "you're": "you are",
+    "you'll": "you will",
+    "you've": "you have",
+    "you'd": "you would",
+    "they're": "they are",
+    "it's": "it is",
+    "that's": "that is",
+    "there's": "there is",
+    "he's": "he is",
+    "she's": "she is",
+    "can't": "can not",
+    "won't": "will not",
+    "isn't": "is not",
+    "aren't": "are not",
+    "wasn't": "was not",
+    "thats": "that is",
+    "isnt": "is not",
+    "arent": "are not",
+    "whats": "what is",
+}
+"""Contractions spelt out, so that the subject and verb of a statement stay visible."""
+
 _IRREGULAR_PLURALS = {
     "shelves": "shelf",
     "knives": "knife",
@@ -71,6 +101,9 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
     for raw in _TOKEN.findall(text):
         if raw in object_ids or raw in ".,;:!?()" or raw in ARROWS:
             words.append(raw)
+            continue
+        if raw in CONTRACTIONS:  # "i'll iron my shirts later" is a statement, not a request
+            words.extend(CONTRACTIONS[raw].split())
             continue
         if raw.endswith("'s"):
             raw = raw[:-2]

@@ -12,7 +12,7 @@ from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.text import ARROWS, normalize, singular, split_words
-from trustnav.language.typos import correct_typo
+from trustnav.language.typos import correct_in_compound, correct_typo
 from trustnav.language.vocabulary import Phrase, Vocabulary
 
 
@@ -38,6 +38,8 @@ class T(Enum):
     ANAPHOR = "anaphor"
     PRONOUN = "pronoun"
     NEGATION = "negation"
+    SKIP = "skip"  # "skip the lamp": drop that target
+    AVOID = "avoid"  # "avoid the garage", "without going through the kitchen"
     VERB = "verb"
     PURPOSE_VERB = "purpose_verb"
     SEQUENCE = "sequence"
@@ -113,6 +115,11 @@ _LEXICON_WORDS: frozenset[str] = frozenset().union(
     {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
     {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
     {w for g in lexicon.ROOM_SYNONYMS for p in g for w in p.split()},
+    {w for table in (lexicon.CANCEL_PHRASES, lexicon.CANCEL_AT_END) for p in table for w in p},
+    {w for p in lexicon.AVOID_PHRASES for w in p},
+    lexicon.SKIP_WORDS,
+    lexicon.STATEMENT_SUBJECTS,
+    lexicon.REQUEST_MARKERS,
     {
         "but",
         "before",
@@ -144,6 +151,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         for fixed in lexicon.COMMON_TYPOS.get(word, word).split()
     ]
     notes: list[str] = []
+    words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
     for word in words:
         form = singular(word)
@@ -176,6 +184,9 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
             shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
     for i, token in enumerate(tokens):
+        if token.text in lexicon.VERB_NOUNS and _in_verb_slot(tokens, i):
+            token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
+    for i, token in enumerate(tokens):
         if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
     for i, token in enumerate(tokens):
@@ -189,6 +200,66 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
             token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
     return tokens, notes
+
+
+def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[str]:
+    """Read misheard words towards the map's words, never away from one the map has.
+
+    "bedroom for" is bedroom 4, "the flour lamp" a floor lamp, "fire place" the fireplace,
+    "toy chess" the toy chest; a word the map itself uses is never changed.
+    """
+    heard: list[str] = []
+    i = 0
+    while i < len(words):
+        word = words[i]
+        after = words[i + 1] if i + 1 < len(words) else ""
+        joined = word + after
+        if (
+            after
+            and (joined,) in vocabulary.kind_phrases
+            and (word, after) not in vocabulary.kind_phrases
+            and not ((word,) in vocabulary.kind_phrases and (after,) in vocabulary.kind_phrases)
+        ):
+            notes.append(f'read "{word} {after}" as "{joined}"')
+            heard.append(joined)
+            i += 2
+            continue
+        pair = (singular(word), singular(after))
+        if after and pair not in vocabulary.kind_phrases and pair not in vocabulary.absent_phrases:
+            fixed = correct_in_compound(*pair, _own_phrases(vocabulary), _is_known)
+            if fixed is not None:
+                notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
+                heard.extend(fixed)
+                i += 2
+                continue
+        heard.append(_homophone(word, heard[-1] if heard else "", vocabulary, notes))
+        i += 1
+    return heard
+
+
+def _own_phrases(vocabulary: Vocabulary) -> list[Phrase]:
+    """The map's own two-word kind names (not the lexicon's synonyms for them)."""
+    return [p for p, keys in vocabulary.kind_phrases.items() if len(p) == 2 and " ".join(p) in keys]
+
+
+def _is_known(word: str) -> bool:
+    """A word the lexicon gives a meaning to: never read as a mishearing of another."""
+    return word in _LEXICON_WORDS or lexicon.adjective_class(word) is not None
+
+
+def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str]) -> str:
+    meant = lexicon.HOMOPHONES.get(word)
+    if meant is None:
+        return word
+    if meant in lexicon.NUMBER_WORDS:  # only a room's number: "bedroom for", "bathroom too"
+        number = str(lexicon.NUMBER_WORDS[meant])
+        numbered = {w for r in vocabulary.rooms if number in r.identifiers for w in r.words}
+        if before not in numbered:
+            return word
+    elif word in vocabulary.known_words or meant not in vocabulary.known_words:
+        return word
+    notes.append(f'read "{word}" as "{meant}"')
+    return meant
 
 
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
@@ -296,6 +367,7 @@ _FIXED_CLASSES: tuple[tuple[T, frozenset[str]], ...] = (
     (T.ONCE, frozenset({"once"})),
     (T.BUT, frozenset({"but"})),
     (T.NEGATION, lexicon.NEGATIONS),
+    (T.SKIP, lexicon.SKIP_WORDS),
     (T.DEFINITE, lexicon.DETERMINERS_DEFINITE),
     (T.INDEFINITE, lexicon.DETERMINERS_INDEFINITE),
     (T.ALL, lexicon.QUANTIFIERS_ALL),
@@ -366,6 +438,30 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     if after.cls is T.PREPOSITION:
         return after.text in _MOTION_PARTICLES
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
+
+
+_VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT, T.FILLER})
+_VERB_COMPLEMENTS = frozenset(
+    {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
+)
+_PLACING = frozenset("in at on inside".split())
+_PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
+
+
+def _in_verb_slot(tokens: list[Token], i: int) -> bool:
+    """At the head of a clause and followed by what a verb takes: "stand next to", "plant
+    yourself by", "light up the hall". A noun there would need an article or a list around it."""
+    before = tokens[i - 1] if i > 0 else None
+    if before is not None and before.cls not in _VERB_SLOT_AFTER and before.text != "you":
+        return False
+    if before is not None and before.text in {")", "(", ":"}:
+        return False
+    after = tokens[i + 1] if i + 1 < len(tokens) else None
+    if after is None or before is not None and before.text in ARROWS:
+        return False
+    if tokens[i].cls is T.KIND and after.text in _PLACING:
+        return False  # "table in dining room": the map's own kind, placed
+    return after.cls in _VERB_COMPLEMENTS or after.text in _PARTICLES
 
 
 def _after_room_preposition(tokens: list[Token], i: int) -> bool:

@@ -7,7 +7,7 @@ word (wordfreq), and lies within a small edit distance of exactly one map word. 
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable
+from collections.abc import Callable, Collection, Iterable
 from functools import lru_cache
 
 from rapidfuzz import process
@@ -60,3 +60,36 @@ def correct_typo(
     if is_common_english_word(word):
         return None
     return best[0]
+
+
+COMPOUND_EDITS = 2
+"""In a two-word kind the other word anchors the reading: up to two edits ("ironing bored")."""
+
+
+def correct_in_compound(
+    first: str, second: str, phrases: Iterable[tuple[str, ...]], known: Callable[[str], bool]
+) -> tuple[str, str] | None:
+    """The map's two-word kind that ``first second`` mishears, if exactly one is that close.
+
+    One word must match exactly and the other differ by at most two edits ("toy chess" for a
+    toy chest, "filling cabinet" for a filing cabinet); speech recognisers give real words, so
+    the English-word test of :func:`correct_typo` does not apply here.
+    """
+    found = set()
+    for phrase in phrases:
+        if len(phrase) != 2 or phrase == (first, second):
+            continue
+        a, b = phrase
+        if a == first and _close(second, b, known):
+            found.add(phrase)
+        elif b == second and _close(first, a, known):
+            found.add(phrase)
+    if len(found) != 1:
+        return None
+    a, b = found.pop()
+    return a, b
+
+
+def _close(heard: str, meant: str, known: Callable[[str], bool]) -> bool:
+    """``heard`` may be a mishearing of ``meant``: long enough, near, and no word of its own."""
+    return len(heard) >= 4 and not known(heard) and OSA.distance(heard, meant) <= COMPOUND_EDITS

@@ -29,6 +29,7 @@ _DIMENSION: dict[Status, FlagKind] = {
     Status.UNRESOLVED: "ambiguity",
     Status.HALLUCINATION: "hallucination",
     Status.CONFLICT: "semantic_conflict",
+    Status.CANCELLED: "semantic_conflict",
 }
 
 

@@ -1,0 +1,131 @@
+"""What a person takes back, only says, or wants kept clear: read before any target is.
+
+People cancel ("Go to the oven. Actually, never mind."), skip ("skip the lamp"), tell the robot
+what to keep clear of ("without going through the garage") and say things that are not requests
+("I'll iron my shirts later"). These rules rewrite the token stream (cancellations, avoidance)
+or judge a clause (statements), from the phrase tables in :mod:`trustnav.language.lexicon`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from trustnav.language import lexicon
+from trustnav.language.tokens import NOUNISH, T, Token
+
+_QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
+"""What may follow an end-only cancellation ("... Stop! Thanks.")."""
+_KEPT = lexicon.REQUEST_MARKERS | lexicon.COPULAS | {"know", "are", "were"}
+_OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
+
+
+@dataclass
+class Discourse:
+    tokens: list[Token]
+    cancelled: bool = False
+    """Everything asked was taken back and nothing new followed."""
+    notes: list[str] = field(default_factory=list)
+
+
+def read_discourse(tokens: list[Token]) -> Discourse:
+    """Apply cancellations (the last one wins), then mark avoidance phrases."""
+    tokens, cancelled, notes = _cancel(tokens)
+    return Discourse(tokens=_mark_avoidance(tokens), cancelled=cancelled, notes=notes)
+
+
+def _cancel(tokens: list[Token]) -> tuple[list[Token], bool, list[str]]:
+    notes: list[str] = []
+    cancelled = False
+    i = 0
+    while i < len(tokens):
+        match = _cancel_at(tokens, i)
+        if match is None:
+            i += 1
+            continue
+        end, phrase = match
+        named = _named_object(tokens, end) if phrase in lexicon.CANCEL_TAKES_OBJECT else None
+        if named is not None:  # "never mind the sofa": skip the sofa, keep the rest
+            skip = Token(text="skip", word="skip", cls=T.SKIP)
+            tokens = tokens[:i] + [skip] + tokens[named:]
+            i += 1
+            continue
+        while end < len(tokens) and tokens[end].text in _OBJECT_PRONOUNS | {"about"}:
+            end += 1  # "cancel that", "forget about it"
+        notes.append(f'"{" ".join(t.text for t in tokens[i:end])}" cancels what came before it')
+        tokens = tokens[end:]
+        cancelled = not _has_content(tokens)
+        i = 0
+    return tokens, cancelled, notes
+
+
+def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
+    """The end of a cancellation phrase starting at ``i``, and the phrase."""
+    for phrase in lexicon.CANCEL_PHRASES:
+        if _matches(tokens, i, phrase):
+            return i + len(phrase), phrase
+    if i > 0 and tokens[i - 1].text in lexicon.STATEMENT_SUBJECTS | {"you"}:
+        return None  # "if you don't mind"
+    for phrase in lexicon.CANCEL_AT_END:
+        end = i + len(phrase)
+        if _matches(tokens, i, phrase) and all(t.cls in _QUIET for t in tokens[end:]):
+            return end, phrase
+    return None
+
+
+def _named_object(tokens: list[Token], j: int) -> int | None:
+    """Where the thing named right after "never mind" / "forget" starts, if a thing is named."""
+    k = j
+    while k < len(tokens) and tokens[k].cls in {T.DEFINITE, T.INDEFINITE, T.ADJECTIVE, T.ALL}:
+        if tokens[k].text in _OBJECT_PRONOUNS:
+            return None
+        k += 1
+    if k < len(tokens) and tokens[k].cls in {T.KIND, T.ROOM, T.OBJECT_ID}:
+        return j
+    return None
+
+
+def _matches(tokens: list[Token], i: int, phrase: tuple[str, ...]) -> bool:
+    words = [t.text for t in tokens[i : i + len(phrase)]]
+    return tuple(words) == phrase
+
+
+def _has_content(tokens: list[Token]) -> bool:
+    return any(t.cls in NOUNISH or t.cls in {T.ROOM, T.ANAPHOR} for t in tokens)
+
+
+def _mark_avoidance(tokens: list[Token]) -> list[Token]:
+    """Collapse "without going through" and friends into one AVOID token."""
+    marked: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        phrase = next((p for p in lexicon.AVOID_PHRASES if _matches(tokens, i, p)), None)
+        if phrase is None:
+            marked.append(tokens[i])
+            i += 1
+            continue
+        marked.append(Token(text=" ".join(phrase), word="avoid", cls=T.AVOID))
+        i += len(phrase)
+    return marked
+
+
+def is_statement(tokens: list[Token]) -> bool:
+    """A clause about the speaker or the world ("I'll iron my shirts later", "it's safe now").
+
+    It opens with a subject pronoun and holds no word of a request ("you", "please", "need").
+    """
+    words = [t.text for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
+    if any(tuple(words[: len(p)]) == p for p in lexicon.STATEMENT_OPENERS):
+        return True
+    if not words or words[0] not in lexicon.STATEMENT_SUBJECTS:
+        return False
+    if any(w in lexicon.REQUEST_MARKERS for w in words):
+        return False
+    if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
+        return any(w in lexicon.COPULAS for w in words[2:])
+    return True
+
+
+def opens_with_request_verb(tokens: list[Token]) -> bool:
+    """An imperative: the first word that is not a filler is a verb ("go to the oven")."""
+    first = next((t for t in tokens if t.cls is not T.FILLER), None)
+    return first is not None and first.cls in {T.VERB, T.PURPOSE_VERB}
