@@ -15,7 +15,9 @@ from trustnav.language.tokens import NOUNISH, T, Token
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
-_KEPT = lexicon.REQUEST_MARKERS | lexicon.COPULAS | {"know", "are", "were"}
+_KEPT = lexicon.REQUEST_MARKERS | lexicon.COPULAS | lexicon.HEDGES | lexicon.WISHES | {"know"}
+_LINKS = frozenset("that which who".split())
+_NOUN_OPENERS = frozenset({T.DEFINITE, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR})
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
@@ -51,6 +53,11 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], bool, list[str]]:
             continue
         while end < len(tokens) and tokens[end].text in _OBJECT_PRONOUNS | {"about"}:
             end += 1  # "cancel that", "forget about it"
+        if _refinement_follows(tokens, end):  # "the desk in bedroom two, scratch that, the one
+            no = Token(text="no", word="no", cls=T.FILLER)  # in bedroom three": a correction
+            tokens = tokens[:i] + [no] + tokens[end:]
+            i += 1
+            continue
         notes.append(f'"{" ".join(t.text for t in tokens[i:end])}" cancels what came before it')
         tokens = tokens[end:]
         cancelled = not _has_content(tokens)
@@ -70,6 +77,11 @@ def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | Non
         if _matches(tokens, i, phrase) and all(t.cls in _QUIET for t in tokens[end:]):
             return end, phrase
     return None
+
+
+def _refinement_follows(tokens: list[Token], j: int) -> bool:
+    rest = [t.text for t in tokens[j : j + 3] if t.cls is not T.PUNCT]
+    return len(rest) >= 2 and rest[0] in {"the", "that"} and rest[1] in {"one", "other"}
 
 
 def _named_object(tokens: list[Token], j: int) -> int | None:
@@ -108,21 +120,48 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     return marked
 
 
-def is_statement(tokens: list[Token]) -> bool:
+def is_statement(tokens: list[Token], opens_sentence: bool = True) -> bool:
     """A clause about the speaker or the world ("I'll iron my shirts later", "it's safe now").
 
     It opens with a subject pronoun and holds no word of a request ("you", "please", "need").
     """
-    words = [t.text for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
+    kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
+    words = [t.text for t in kept]
     if any(tuple(words[: len(p)]) == p for p in lexicon.STATEMENT_OPENERS):
         return True
-    if not words or words[0] not in lexicon.STATEMENT_SUBJECTS:
+    if not words or opens_with_request_verb(tokens):
         return False
-    if any(w in lexicon.REQUEST_MARKERS for w in words):
+    if words[0] not in lexicon.STATEMENT_SUBJECTS:
+        return opens_sentence and _describes(kept)
+    if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
         return any(w in lexicon.COPULAS for w in words[2:])
     return True
+
+
+def _describes(tokens: list[Token]) -> bool:
+    """ "The match is on later", "the bulb keeps flickering": a noun phrase and what it does."""
+    if tokens[0].cls not in _NOUN_OPENERS:
+        return False
+    seen_noun = False
+    for i in range(1, len(tokens)):
+        token, before = tokens[i], tokens[i - 1]
+        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        if token.text in lexicon.PREDICATE_STARTS and seen_noun and before.text not in _LINKS:
+            return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
+        if token.cls in {T.VERB, T.PUNCT}:
+            return False
+        seen_noun = seen_noun or token.cls in NOUNISH or token.cls is T.ROOM
+    return False
+
+
+def _wishes_to_go(tokens: list[Token]) -> bool:
+    """ "I need to check the printer": a wish followed by a verb of going is a request."""
+    for i, token in enumerate(tokens):
+        if token.text in lexicon.WISHES:
+            return any(t.cls is T.VERB for t in tokens[i + 1 : i + 4])
+    return False
 
 
 def opens_with_request_verb(tokens: list[Token]) -> bool:

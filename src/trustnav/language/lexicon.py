@@ -511,10 +511,25 @@ STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"
 """Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
 """A clause opened by one of these is about the speaker or the world, unless it asks for something."""
 
-REQUEST_MARKERS = frozenset(
-    "you your yourself robot please need needs want wants like let lets should must gotta".split()
+REQUEST_MARKERS = frozenset("you your yourself robot please let lets should must gotta".split())
+"""Words that make a first-person clause a request ("I'd like you to go", "please")."""
+WISHES = frozenset("need needs want wants like".split())
+""""I need to check the printer" asks; "I want to make tea" only says why: a wish is a
+request when a verb of going follows it."""
+
+PARTICIPLES_OF_GOING = frozenset(
+    "checked visited inspected cleaned seen reached covered handled examined looked verified done".split()
 )
-"""Words that make a first-person clause a request ("I need you to check the printer")."""
+""""make sure the sofa and the fridge are checked first" asks for a visit: not a statement."""
+
+SUBORDINATORS = frozenset("if whether until unless while".split())
+""""... I want to see if the tap is dripping": what follows is a condition, not a target."""
+
+PREDICATE_STARTS = frozenset(
+    "is are was were will would needs need keeps keep has have had been seems looks".split()
+)
+"""After a target, a verb of being or a modal starts what is said about it ("check the window
+is shut"), not another target; at the head of a clause they make a statement ("the match is on")."""
 
 VERB_NOUNS = frozenset(
     """stand light iron file press plant step park dress water store shower fan dock sink table
@@ -555,6 +570,7 @@ HOMOPHONES = {
     "hole": "hall",
     "haul": "hall",
     "draw": "drawer",
+    "drier": "dryer",
 }
 """Words a speech recogniser confuses: read as the right-hand word only where the map has it
 and not the left-hand one (numbers only right after a room word: "bedroom for")."""

@@ -26,7 +26,9 @@ from trustnav.language.model import (
     Step,
 )
 from trustnav.language.text import ARROWS
+from trustnav.language.lexicon import NAVIGATION_VERBS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
+from trustnav.language.typos import is_common_english_word
 from trustnav.language.vocabulary import Vocabulary
 
 
@@ -398,13 +400,16 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
+    sentence_of_last = -1
     for clause in clauses:
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
         _qualify_previous(reading, runs, read)
-        stating = is_statement(clause.tokens) or (
+        opens_sentence = clause.sentence != sentence_of_last
+        sentence_of_last = clause.sentence
+        stating = is_statement(clause.tokens, opens_sentence) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
@@ -617,15 +622,45 @@ class _ClauseParser:
             ):
                 break  # "to watch TV", "so that you can check": a purpose, not a target
             elif token.cls in _NP_START:
+                if self.after_predicate():
+                    break  # "check the window is shut": what follows says how it is
+                start = self.i
                 mention = self.noun_phrase()
                 if mention is not None and (keep_headless or _is_target(mention)):
-                    into.append(mention)
+                    if keep_headless or not self.names_no_thing(start):
+                        into.append(mention)
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))
             else:
                 self.i += 1
         return reading
+
+    def after_predicate(self) -> bool:
+        """Right after "is", "keeps", "needs" (not "that is"): the rest describes, not names."""
+        before, linker = self.peek(-1), self.peek(-2)
+        if before is None or before.text not in lexicon.PREDICATE_STARTS:
+            return False
+        return linker is None or linker.text not in _LINKERS
+
+    def names_no_thing(self, start: int) -> bool:
+        """Words that are English but no household thing, where no object is asked for: at the
+        head of a clause with no article ("Evening check."), or as what a chore is done to
+        ("change the sheets"). A thing nobody has heard of is still a hallucination."""
+        head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
+        if not head or any(t.cls is not T.UNKNOWN for t in head):
+            return False
+        before = self.tokens[start - 1] if start > 0 else None
+        first = self.tokens[start]
+        chore = before is not None and before.cls is T.PURPOSE_VERB or (
+            before is not None and before.cls is T.VERB and before.text not in NAVIGATION_VERBS
+        )
+        bare = first.cls is T.UNKNOWN and (
+            before is None or before.cls not in {T.VERB, T.PREPOSITION, T.NEAR}
+        )
+        if not (bare or chore and first.cls is T.DEFINITE or chore and first.cls is T.UNKNOWN):
+            return False
+        return all(is_common_english_word(t.word) for t in head)
 
     def purpose_follows(self, targets: list[Mention]) -> bool:
         """After "to": a verb of doing, not of going ("to make some tea", "to boil water")."""

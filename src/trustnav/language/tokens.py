@@ -120,6 +120,10 @@ _LEXICON_WORDS: frozenset[str] = frozenset().union(
     lexicon.SKIP_WORDS,
     lexicon.STATEMENT_SUBJECTS,
     lexicon.REQUEST_MARKERS,
+    lexicon.WISHES,
+    lexicon.HEDGES,
+    lexicon.SUBORDINATORS,
+    lexicon.PREDICATE_STARTS,
     {
         "but",
         "before",
@@ -171,7 +175,11 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
             unit.cls = T.UNIT
     for i, token in enumerate(tokens):
         following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        if (token.text, following) in _PURPOSE_OPENERS or token.text == "because":
+        if (
+            (token.text, following) in _PURPOSE_OPENERS
+            or token.text == "because"
+            or token.text in lexicon.SUBORDINATORS
+        ):
             token.cls = T.PURPOSE
         elif token.text == "prior" and following == "to":
             token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
@@ -435,8 +443,9 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         return False
     if after.text == ":" and before is None:
         return True  # "nav: sofa, fridge": a label before the list
-    if after.cls is T.PREPOSITION:
-        return after.text in _MOTION_PARTICLES
+    if after.cls is T.PREPOSITION or after.text in _PARTICLES:
+        at_head = before is None or before.cls in _VERB_SLOT_AFTER
+        return after.text in _MOTION_PARTICLES or at_head and after.text in _CHORE_PARTICLES
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -444,6 +453,9 @@ _VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT
 _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
+_CHORE_PARTICLES = frozenset("in out off on away back down up".split())
+""""push in the chair", "sweep out the fireplace": an unknown word at the head of a clause
+before these is a verb."""
 _PLACING = frozenset("in at on inside".split())
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
 
