@@ -688,10 +688,11 @@ class _Grounder:
                     for c in recorded[:4]
                 )
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is {word} ({values})", 0.95)
-            if attribute in lexicon.FACTUAL_ATTRIBUTES or word in vocabulary.value_objects:
+            if recorded or self.kind_records(candidates, attribute):
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
+            # unknown is not false: no object of this kind records it, so it cannot decide
             notes.append(unchecked_note(word, kind_name))
-            return [c for c in candidates if c not in recorded]
+            return candidates
         if word in vocabulary.value_objects or word.isdigit():  # a known value, or a measure
             raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
         if compound and word not in lexicon.OTHER_ADJECTIVES:
@@ -705,6 +706,16 @@ class _Grounder:
             )
         notes.append(unchecked_note(word, kind_name))
         return candidates
+
+    def kind_records(self, candidates: list[str], attribute: str) -> bool:
+        """Whether any object of the candidates' kinds, anywhere, records ``attribute``."""
+        vocabulary = self.vocabulary
+        kinds = {vocabulary.object_kind[c] for c in candidates}
+        return any(
+            attribute in vocabulary.object_value_words.get(i, {})
+            for kind in kinds
+            for i in vocabulary.kind_objects[kind]
+        )
 
     # --- rooms -------------------------------------------------------------------------
     def room_filter(self, mention: Mention, context: Context) -> set[str] | None:

@@ -15,7 +15,14 @@ from trustnav.language.tokens import NOUNISH, T, Token
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
-_KEPT = lexicon.REQUEST_MARKERS | lexicon.COPULAS | lexicon.HEDGES | lexicon.WISHES | {"know"}
+_KEPT = (
+    lexicon.REQUEST_MARKERS
+    | lexicon.COPULAS
+    | lexicon.HEDGES
+    | lexicon.WISHES
+    | lexicon.PREDICATE_STARTS
+    | {"know"}
+)
 _LINKS = frozenset("that which who".split())
 _NOUN_OPENERS = frozenset({T.DEFINITE, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR})
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
@@ -160,11 +167,17 @@ def _wishes_to_go(tokens: list[Token]) -> bool:
     """ "I need to check the printer": a wish followed by a verb of going is a request."""
     for i, token in enumerate(tokens):
         if token.text in lexicon.WISHES:
-            return any(t.cls is T.VERB for t in tokens[i + 1 : i + 4])
+            return any(
+                t.cls is T.VERB and t.text not in lexicon.VERBS_OF_DOING
+                for t in tokens[i + 1 : i + 4]
+            )
     return False
 
 
 def opens_with_request_verb(tokens: list[Token]) -> bool:
-    """An imperative: the first word that is not a filler is a verb ("go to the oven")."""
+    """An imperative: the first word that is not a filler is a verb of going ("go to the oven");
+    "knocking all night" after "it's been" goes on with the statement."""
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
-    return first is not None and first.cls in {T.VERB, T.PURPOSE_VERB}
+    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB}:
+        return False
+    return first.text in lexicon.NAVIGATION_VERBS or first.text in lexicon.VERB_NOUNS

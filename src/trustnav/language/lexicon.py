@@ -522,6 +522,11 @@ PARTICIPLES_OF_GOING = frozenset(
 )
 """"make sure the sofa and the fridge are checked first" asks for a visit: not a statement."""
 
+VERBS_OF_DOING = frozenset(
+    "make take bring drop open close turn switch clean tidy start begin end finish stay wait".split()
+)
+"""Navigation verbs that also do things: after "I want to" they say why, not where."""
+
 SUBORDINATORS = frozenset("if whether until unless while".split())
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
 

@@ -120,6 +120,8 @@ class _After:
     not_modifiers: list[str] = field(default_factory=list)
 
 
+_PARTICLES_AFTER_VERBS = frozenset("in out off on away back down up".split())
+
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
 
@@ -409,7 +411,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         _qualify_previous(reading, runs, read)
         opens_sentence = clause.sentence != sentence_of_last
         sentence_of_last = clause.sentence
-        stating = is_statement(clause.tokens, opens_sentence) or (
+        stating = is_statement(clause.tokens, opens_sentence or stating) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
@@ -650,8 +652,13 @@ class _ClauseParser:
         head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
         if not head or any(t.cls is not T.UNKNOWN for t in head):
             return False
-        before = self.tokens[start - 1] if start > 0 else None
+        back = start - 1
+        while back > 0 and self.tokens[back].text in _PARTICLES_AFTER_VERBS:
+            back -= 1  # "iron out your route": the verb before the particle
+        before = self.tokens[back] if back >= 0 else None
         first = self.tokens[start]
+        if before is not None and before.text == "for":
+            return all(is_common_english_word(t.word) for t in head)  # "check it for mould"
         chore = before is not None and before.cls is T.PURPOSE_VERB or (
             before is not None and before.cls is T.VERB and before.text not in NAVIGATION_VERBS
         )

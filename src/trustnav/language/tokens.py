@@ -191,6 +191,8 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     for shade, colour in itertools.pairwise(tokens):
         if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
             shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
+    for token in _header(tokens):
+        token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
     for i, token in enumerate(tokens):
         if token.text in lexicon.VERB_NOUNS and _in_verb_slot(tokens, i):
             token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
@@ -423,6 +425,9 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     a preposition, is a verb: nouns in instructions come after "the", "a", "to"."""
     before = tokens[i - 1] if i > 0 else None
     after = tokens[i + 1] if i + 1 < len(tokens) else None
+    placed = before is not None and before.cls in {T.ROOM, T.NUMBER}
+    if placed and after is not None and after.cls in {T.DEFINITE, T.INDEFINITE}:
+        return True  # "in bedroom 2 straighten the chair": no noun is followed by "the"
     if before is not None and before.cls in {
         T.DEFINITE,
         T.INDEFINITE,
@@ -458,6 +463,20 @@ _CHORE_PARTICLES = frozenset("in out off on away back down up".split())
 before these is a verb."""
 _PLACING = frozenset("in at on inside".split())
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
+
+
+HEADER_WORDS = 3
+
+
+def _header(tokens: list[Token]) -> list[Token]:
+    """A few words before a colon that opens the instruction, naming no room or thing here."""
+    colon = next((i for i, t in enumerate(tokens[: HEADER_WORDS + 1]) if t.text == ":"), None)
+    if colon is None or colon == 0:
+        return []
+    words = tokens[:colon]
+    if any(t.cls in {T.ROOM, T.OBJECT_ID} or t.cls is T.KIND and t.phrase for t in words):
+        return []
+    return words
 
 
 def _in_verb_slot(tokens: list[Token], i: int) -> bool:
