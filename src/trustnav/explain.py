@@ -1,0 +1,334 @@
+"""Why a decision was made, in words and numbers a person can check.
+
+Three things a reader of a result asks, answered from the result, the map and the decision
+layer's configuration alone (no re-grounding):
+
+- which rule of the decision layer decided ("semantic conflict 1.00 > 0.85 (δc): reject"),
+  with the rules checked before it and the thresholds to mark on each risk bar;
+- what each finding is about: the mention's words, the objects it concerns and, for a name the
+  map lacks, the nearest name it has ("no "stove"; there is an oven");
+- what tells clarification candidates apart (only the room, properties and distance that differ).
+
+The engine's findings are still plain strings in ``risk.flags``; :func:`read_findings` is the one
+place that reads them, so typed findings can replace it without touching anything else.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+from pydantic import BaseModel, Field
+
+from trustnav.config import DecisionConfig
+from trustnav.decision import RiskScores, overall_risk
+from trustnav.map.index import MapIndex
+from trustnav.results import Candidate, Decision, PlanResult
+
+Score = Literal["ambiguity", "hallucination", "semantic_conflict", "overall"]
+Threshold = Literal["delta_a", "delta_h", "delta_c", "tau_e", "tau_c"]
+FindingKind = Literal["ambiguity", "hallucination", "semantic_conflict", "refused", "note"]
+
+SCORE_WORDS: dict[Score, str] = {
+    "ambiguity": "ambiguity",
+    "hallucination": "hallucination",
+    "semantic_conflict": "semantic conflict",
+    "overall": "overall risk",
+}
+THRESHOLD_SYMBOLS: dict[Threshold, str] = {
+    "delta_a": "δa",
+    "delta_h": "δh",
+    "delta_c": "δc",
+    "tau_e": "τe",
+    "tau_c": "τc",
+}
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One row of the paper's decision equation: ``score > threshold`` (or ``<=``) decides."""
+
+    score: Score
+    above: bool
+    threshold: Threshold
+    decision: Decision
+
+
+RULES: tuple[Rule, ...] = (
+    Rule("hallucination", True, "delta_h", "reject"),
+    Rule("semantic_conflict", True, "delta_c", "reject"),
+    Rule("ambiguity", True, "delta_a", "clarify"),
+    Rule("overall", False, "tau_e", "execute"),
+    Rule("overall", False, "tau_c", "clarify"),
+    Rule("overall", True, "tau_c", "reject"),
+)
+"""In the paper's order; the first that holds decides (the last always holds when reached)."""
+
+
+class Check(BaseModel):
+    """A rule as applied to one result: the numbers, and whether it decided."""
+
+    score: Score
+    value: float
+    comparison: Literal[">", "≤"]
+    threshold: Threshold
+    threshold_value: float
+    decision: Decision
+    held: bool
+    text: str
+
+
+class Mark(BaseModel):
+    """A threshold to draw on a risk bar, and the decision past it."""
+
+    threshold: Threshold
+    symbol: str
+    value: float
+    decision: Decision
+
+
+class Finding(BaseModel):
+    """One finding about one mention, with the objects it concerns."""
+
+    kind: FindingKind
+    mention: str | None = Field(description="The mention's words, when the finding names them.")
+    text: str
+    objects: list[str] = Field(
+        default_factory=list,
+        description="Ids the finding is about: the candidates, or the objects in conflict.",
+    )
+    suggestion: str | None = Field(None, description='For a missing name: "there is an oven".')
+    suggested: list[str] = Field(default_factory=list, description="Ids of the suggested kind.")
+
+
+class Choice(BaseModel):
+    """A clarification candidate and what tells it apart from the others."""
+
+    id: str
+    label: str
+
+
+class Explanation(BaseModel):
+    """Why: the deciding rule, the rules before it, the bar marks, the findings, the choices."""
+
+    decision: Decision
+    rule: str = Field(description='e.g. "semantic conflict 1.00 > 0.85 (δc): reject".')
+    checks: list[Check]
+    overridden: str | None = Field(
+        None, description="Set when the planner or the plan check changed the rules' decision."
+    )
+    marks: dict[Score, list[Mark]]
+    findings: list[Finding]
+    choices: list[Choice]
+
+
+def explain(result: PlanResult, index: MapIndex, config: DecisionConfig) -> Explanation:
+    checks = apply_rules(result, config)
+    decided = checks[-1]
+    overridden = None
+    rule = decided.text
+    if decided.decision != result.decision:
+        refused = [f for f in result.risk.flags if f.startswith("plan refused: ")]
+        overridden = refused[0] if refused else f"the planner answered {result.decision}"
+        rule = f"{decided.text}, then {overridden}: {result.decision}"
+    return Explanation(
+        decision=result.decision,
+        rule=rule,
+        checks=checks,
+        overridden=overridden,
+        marks=threshold_marks(config),
+        findings=read_findings(result, index),
+        choices=distinguish(result.candidates, index),
+    )
+
+
+def apply_rules(result: PlanResult, config: DecisionConfig) -> list[Check]:
+    """The rules in order up to and including the one that decides."""
+    risk = result.risk
+    scores = RiskScores(risk.ambiguity, risk.hallucination, risk.semantic_conflict)
+    values: dict[Score, float] = {
+        "ambiguity": scores.ambiguity,
+        "hallucination": scores.hallucination,
+        "semantic_conflict": scores.semantic_conflict,
+        "overall": overall_risk(scores, config),
+    }
+    checks: list[Check] = []
+    for rule in RULES:
+        value = values[rule.score]
+        limit = float(getattr(config, rule.threshold))
+        held = value > limit if rule.above else value <= limit
+        checks.append(_check(rule, value, limit, held))
+        if held:
+            break
+    return checks
+
+
+def _check(rule: Rule, value: float, limit: float, held: bool) -> Check:
+    above = rule.above == held  # the comparison that is true of the numbers
+    comparison: Literal[">", "≤"] = ">" if above else "≤"
+    shown, shown_limit = _numbers(value, limit)
+    text = f"{SCORE_WORDS[rule.score]} {shown} {comparison} {shown_limit}"
+    if held:
+        text += f" ({THRESHOLD_SYMBOLS[rule.threshold]}): {rule.decision}"
+    return Check(
+        score=rule.score,
+        value=value,
+        comparison=comparison,
+        threshold=rule.threshold,
+        threshold_value=limit,
+        decision=rule.decision,
+        held=held,
+        text=text,
+    )
+
+
+def _numbers(value: float, limit: float) -> tuple[str, str]:
+    """Two decimals, or as many more as it takes for unequal numbers not to print equal."""
+    for places in (2, 3, 4):
+        shown, shown_limit = f"{value:.{places}f}", f"{limit:.{places}f}"
+        if shown != shown_limit or value == limit:
+            break
+    return shown, shown_limit
+
+
+def threshold_marks(config: DecisionConfig) -> dict[Score, list[Mark]]:
+    marks: dict[Score, list[Mark]] = {score: [] for score in SCORE_WORDS}
+    for rule in RULES:
+        value = float(getattr(config, rule.threshold))
+        mark = Mark(
+            threshold=rule.threshold,
+            symbol=THRESHOLD_SYMBOLS[rule.threshold],
+            value=value,
+            decision=rule.decision,
+        )
+        if all(m.threshold != rule.threshold for m in marks[rule.score]):
+            marks[rule.score].append(mark)
+    return marks
+
+
+# --- findings ---------------------------------------------------------------------------
+
+FLAG_PATTERNS: tuple[tuple[re.Pattern[str], FindingKind], ...] = (
+    (re.compile(r"^plan refused: "), "refused"),
+    (re.compile(r'^no room "(?P<words>[^"]+)"'), "hallucination"),
+    (re.compile(r'^no "(?P<words>[^"]+)" in this home'), "hallucination"),
+    (re.compile(r'^"(?P<words>[^"]+)" exists, but '), "semantic_conflict"),
+    (re.compile(r'^nothing is left of "(?P<words>[^"]+)"'), "semantic_conflict"),
+    (re.compile(r"^no (?P<words>[^\"]+?) is "), "semantic_conflict"),
+    (re.compile(r'objects match "(?P<words>[^"]+)"'), "ambiguity"),
+    (re.compile(r'^"(?P<words>[^"]+)": which one\?'), "ambiguity"),
+)
+"""How the engine's flag texts read today; the first pattern that matches classifies a flag."""
+
+_QUOTED = re.compile(r'"([^"]+)"')
+_TOKEN = re.compile(r"[\w\-.]+")
+SUGGESTION_CUTOFF = 65.0
+"""rapidfuzz ratio (0-100) below which no existing name is offered: "stove" / "oven" is 67,
+"piano" / "plant" is 60 (a spelling neighbour, not a stand-in)."""
+
+
+def read_findings(result: PlanResult, index: MapIndex) -> list[Finding]:
+    """The result's findings, one per flag, with the objects each one is about."""
+    findings = []
+    for text in result.risk.flags:
+        kind, words = _classify(text)
+        objects = [t for t in dict.fromkeys(_TOKEN.findall(text)) if t in index.objects]
+        finding = Finding(kind=kind, mention=words, text=text, objects=objects, suggestion=None)
+        if kind == "semantic_conflict" and words:
+            finding.objects = objects_named(words, index) or objects
+        if kind == "hallucination" and words and not text.startswith("no room"):
+            nearest = nearest_kind(words, index)
+            if nearest is not None:
+                finding.suggestion = f"there is {_article(nearest)} {nearest}"
+                finding.suggested = objects_named(nearest, index)
+        if kind == "ambiguity" and not objects:
+            finding.objects = [c.id for c in result.candidates]
+        findings.append(finding)
+    return findings
+
+
+def _classify(text: str) -> tuple[FindingKind, str | None]:
+    for pattern, kind in FLAG_PATTERNS:
+        match = pattern.search(text)
+        if match:
+            return kind, match.groupdict().get("words")
+    quoted = _QUOTED.search(text)
+    return "note", quoted.group(1) if quoted else None
+
+
+def _kind_name(object_type: str) -> str:
+    from trustnav.language.text import words_of_label
+
+    return " ".join(words_of_label(object_type))
+
+
+def objects_named(words: str, index: MapIndex) -> list[str]:
+    """Ids of the kinds ``words`` names: same last word (or a synonym of it), and every other
+    word of the kind said too ("fridge" names refrigerator; "rack" does not name shoe rack)."""
+    from trustnav.language.lexicon import synonym_words
+    from trustnav.language.text import words_of_label
+
+    said = words_of_label(words)
+    if not said:
+        return []
+    heads = {said[-1], *synonym_words(said[-1])}
+    found: list[str] = []
+    for object_type, ids in index.by_type.items():
+        kind = words_of_label(object_type)
+        if kind and kind[-1] in heads and set(kind[:-1]) <= set(said[:-1]):
+            found.extend(ids)
+    return list(dict.fromkeys(found))
+
+
+def nearest_kind(words: str, index: MapIndex) -> str | None:
+    """The map's kind name closest in spelling to ``words`` (rapidfuzz), if any is close enough."""
+    from rapidfuzz import fuzz, process
+
+    names = sorted({_kind_name(t) for t in index.by_type})
+    best = process.extractOne(
+        _kind_name(words), names, scorer=fuzz.ratio, score_cutoff=SUGGESTION_CUTOFF
+    )
+    return None if best is None else str(best[0])
+
+
+def _article(name: str) -> str:
+    return "an" if name[:1].lower() in "aeiou" else "a"
+
+
+# --- clarification choices ------------------------------------------------------------
+
+
+def distinguish(candidates: Sequence[Candidate], index: MapIndex) -> list[Choice]:
+    """Label each candidate with only what differs among them (kind, room, properties), then
+    its distance; a person choosing between two brown wooden chairs learns nothing from
+    "brown, wood"."""
+    if not candidates:
+        return []
+    features = [_features(c, index) for c in candidates]
+    names = list(dict.fromkeys(name for f in features for name in f))
+    varying = [n for n in names if len({f.get(n) for f in features}) > 1]
+    choices = []
+    for candidate, feature in zip(candidates, features, strict=True):
+        parts = [feature[n] for n in varying if n in feature]
+        parts.append(f"{candidate.distance:.1f} m away")
+        choices.append(Choice(id=candidate.id, label=" · ".join(parts)))
+    return choices
+
+
+def _features(candidate: Candidate, index: MapIndex) -> dict[str, str]:
+    features = {"kind": candidate.type.replace("_", " "), "room": candidate.room}
+    entry = index.objects.get(candidate.id)
+    for name, value in entry.properties if entry else ():
+        features[f"property {name}"] = (
+            f"{name} {value}" if isinstance(value, int | float) else str(value)
+        )
+    return features
+
+
+def answer_matched(before: PlanResult, after: PlanResult) -> bool:
+    """False when an answer left the same question with the same candidates: it matched nothing."""
+    if after.decision != "clarify" or before.decision != "clarify":
+        return True
+    return [c.id for c in after.candidates] != [c.id for c in before.candidates]
