@@ -6,27 +6,51 @@ from collections import Counter
 
 from rich.console import Console
 
+from trustnav.config import DecisionConfig
+from trustnav.explain import explain
 from trustnav.map.index import MapIndex
 from trustnav.results import PlanResult
 
 _DECISION_STYLE = {"execute": "bold green", "clarify": "bold yellow", "reject": "bold red"}
 
 
-def print_result(result: PlanResult, index: MapIndex, console: Console | None = None) -> None:
+def print_result(
+    result: PlanResult,
+    index: MapIndex,
+    decision: DecisionConfig,
+    console: Console | None = None,
+    unmatched_answer: str | None = None,
+) -> None:
+    """Decision, plan, answer, scores, the rule that decided and the findings, one per line."""
     console = console or Console()
+    why = explain(result, index, decision)
+
+    def say(text: str) -> None:
+        console.print(text, highlight=False, markup=False, soft_wrap=True)
+
     console.print(f"decision: [{_DECISION_STYLE[result.decision]}]{result.decision}[/]")
+    say(f"because: {why.rule}")
     if result.plan:
         steps = [f"{i}. {index.describe(object_id)}" for i, object_id in enumerate(result.plan, 1)]
-        console.print("plan:\n  " + "\n  ".join(steps), highlight=False)
-    console.print(f"answer: {result.answer}", highlight=False, markup=False)
+        say("plan:\n  " + "\n  ".join(steps))
+    if unmatched_answer is not None:
+        say(f'note: the answer "{unmatched_answer}" matched none of the candidates')
+    say(f"answer: {result.answer}")
     risk = result.risk
-    console.print(
+    say(
         f"risk: ambiguity {risk.ambiguity:.2f} · hallucination {risk.hallucination:.2f} · "
-        f"semantic conflict {risk.semantic_conflict:.2f} · overall {risk.overall:.2f}",
-        highlight=False,
+        f"semantic conflict {risk.semantic_conflict:.2f} · overall {risk.overall:.2f}"
     )
-    for flag in risk.flags:
-        console.print(f"  - {flag}", highlight=False, markup=False)
+    for finding in why.findings:
+        if finding.text in result.answer and not finding.suggestion:
+            continue  # already said in the answer
+        suggestion = f"; {finding.suggestion}" if finding.suggestion else ""
+        say(f"  - {finding.text}{suggestion}")
+    if why.choices:
+        say("answer with --answer ID (or words such as 'the one in the kitchen'):")
+        width = max(len(choice.id) for choice in why.choices)
+        for choice in why.choices:
+            say(f"  {choice.id:<{width}}  {choice.label}")
 
 
 def print_map(index: MapIndex, console: Console | None = None) -> None:
@@ -41,7 +65,8 @@ def print_map(index: MapIndex, console: Console | None = None) -> None:
     def describe(object_id: str) -> str:
         entry = index.objects[object_id]
         position = f"({entry.position.x:g}, {entry.position.y:g})"
-        return f"  {object_id:<{id_width}}  {entry.type:<{type_width}}  {position:<14} {entry.property_text()}".rstrip()
+        line = f"  {object_id:<{id_width}}  {entry.type:<{type_width}}  {position:<14} "
+        return (line + entry.property_text()).rstrip()
 
     for room in index.rooms.values():
         lines.append(f"{room.name} ({room.id}): {len(room.object_ids)} objects")

@@ -7,22 +7,72 @@ clients, the web server) are imported inside the commands that need them.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, NoReturn
+from typing import TYPE_CHECKING, Annotated, Any, NoReturn
 
 import typer
+from typer.core import TyperCommand, TyperGroup
 
 if TYPE_CHECKING:
     from trustnav.geometry import Point
     from trustnav.map.index import MapIndex
 
-app = typer.Typer(
+
+class _FlagHelp:
+    """Help that shows an on/off flag as ``--json``, not ``--json <bool>``: it takes no value."""
+
+    def get_params(self, ctx: Any) -> list[Any]:
+        params: list[Any] = super().get_params(ctx)  # type: ignore[misc]
+        for param in params:
+            if getattr(param, "is_bool_flag", False):
+                param.metavar = ""
+        return params
+
+
+class FlagCommand(_FlagHelp, TyperCommand):
+    pass
+
+
+class FlagGroup(_FlagHelp, TyperGroup):
+    pass
+
+
+class _Typer(typer.Typer):
+    """A Typer whose commands all use :class:`FlagCommand` unless they ask for another class."""
+
+    def command(self, *args: Any, cls: Any = None, **kwargs: Any) -> Any:
+        return super().command(*args, cls=cls or FlagCommand, **kwargs)
+
+
+app = _Typer(
+    cls=FlagGroup,
     help="Risk-aware semantic grounding for robot navigation: execute, clarify or reject.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
 )
-map_app = typer.Typer(help="Inspect semantic maps.", no_args_is_help=True)
+map_app = _Typer(cls=FlagGroup, help="Inspect semantic maps.", no_args_is_help=True)
 app.add_typer(map_app, name="map")
+
+
+def _print_version(wanted: bool) -> None:
+    if wanted:
+        from trustnav import __version__
+
+        typer.echo(f"trustnav {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def main(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_print_version, is_eager=True, help="Print the version and exit."
+        ),
+    ] = False,
+) -> None:
+    """Risk-aware semantic grounding for robot navigation: execute, clarify or reject."""
+
 
 MapOption = Annotated[
     Path | None, typer.Option("--map", help="Semantic map JSON (default: the bundled smart home).")
@@ -56,5 +106,3 @@ def open_index(path: Path | None) -> MapIndex:
     from trustnav import open_map
 
     return open_map(path)
-
-

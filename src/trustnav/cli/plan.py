@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import inspect
 import json
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -18,6 +19,10 @@ from trustnav.cli.common import (
     parse_start,
 )
 from trustnav.errors import TrustnavError
+from trustnav.limits import MAX_ANSWER_CHARS, MAX_ANSWERS, MAX_INSTRUCTION_CHARS
+
+EXIT_CODES = {"execute": 0, "clarify": 3, "reject": 4}
+"""With ``--exit-code``: what a script branches on (2 stays "bad input", as for every command)."""
 
 
 @app.command()
@@ -27,16 +32,32 @@ def plan(
     ],
     map_path: MapOption = None,
     start: StartOption = None,
+    answer: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--answer",
+            help="Reply to the clarification question, as the API's answers: a candidate id or "
+            'words such as "the one in the kitchen" (repeatable, oldest first).',
+        ),
+    ] = None,
     planner: Annotated[
         str, typer.Option("--planner", help="Planner name (see `trustnav planners`).")
     ] = "ra-sgf",
     config: ConfigOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
+    exit_code: Annotated[
+        bool,
+        typer.Option(
+            "--exit-code", help="Exit 0, 3 or 4 for execute, clarify or reject (default: 0)."
+        ),
+    ] = False,
     no_cache: Annotated[
         bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")
     ] = False,
 ) -> None:
     """Decide whether to execute, clarify or reject an instruction, and plan it."""
+    answers = tuple(answer or ())
+    check_text(instruction, answers)
     from trustnav.config import load_config
     from trustnav.llm.cache import without_cache
     from trustnav.registry import build_navigator, check_planner_name
@@ -49,15 +70,44 @@ def plan(
         index = open_index(map_path)
         origin = parse_start(start)
         navigator = build_navigator(planner, index, settings)
-        result = navigator.handle(instruction, origin)
+        if not answers:
+            result, before = navigator.handle(instruction, origin), None
+        elif "answers" in inspect.signature(navigator.handle).parameters:
+            gate: Any = navigator  # the RA-SGF pipelines take answers; the Navigator protocol not
+            result = gate.handle(instruction, origin, answers)
+            before = gate.handle(instruction, origin, answers[:-1])
+        else:
+            fail(f"--answer: planner {planner!r} never asks, so it takes no answers")
     except TrustnavError as exc:
         fail(str(exc))
     if as_json:
         typer.echo(json.dumps(result.contract(), ensure_ascii=False))
-        return
-    from trustnav.render import print_result
+    else:
+        from trustnav.explain import answer_matched
+        from trustnav.render import print_result
 
-    print_result(result, index)
+        unmatched = answers[-1] if before and not answer_matched(before, result) else None
+        print_result(result, index, settings.decision, unmatched_answer=unmatched)
+    if exit_code:
+        raise typer.Exit(code=EXIT_CODES[result.decision])
+
+
+def check_text(instruction: str, answers: tuple[str, ...]) -> None:
+    """The API's limits (trustnav.limits), refused in one line as the API's 422 does."""
+    if not instruction.strip():
+        fail('the instruction is empty; say what the robot should do, e.g. "Go to the sofa"')
+    if len(instruction) > MAX_INSTRUCTION_CHARS:
+        fail(
+            f"the instruction is {len(instruction)} characters long; "
+            f"at most {MAX_INSTRUCTION_CHARS} are accepted"
+        )
+    if len(answers) > MAX_ANSWERS:
+        fail(f"--answer: at most {MAX_ANSWERS} answers, got {len(answers)}")
+    for number, text in enumerate(answers, 1):
+        if not text.strip():
+            fail(f"--answer {number}: an answer must not be blank")
+        if len(text) > MAX_ANSWER_CHARS:
+            fail(f"--answer {number}: at most {MAX_ANSWER_CHARS} characters, got {len(text)}")
 
 
 @app.command()

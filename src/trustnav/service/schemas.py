@@ -12,10 +12,7 @@ from typing import Annotated
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, field_validator
 
 from trustnav.geometry import Point
-
-MAX_INSTRUCTION_CHARS = 1000
-MAX_ANSWERS = 8
-MAX_ANSWER_CHARS = 200
+from trustnav.limits import MAX_ANSWER_CHARS, MAX_ANSWERS, MAX_INSTRUCTION_CHARS
 
 
 class StartPosition(BaseModel):
