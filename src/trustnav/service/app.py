@@ -22,14 +22,16 @@ from fastapi.staticfiles import StaticFiles
 from fastapi_offline import FastAPIOffline
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from trustnav.config import DecisionConfig
 from trustnav.errors import TrustnavError
+from trustnav.explain import explain
 from trustnav.geometry import Point
 from trustnav.map.index import MapIndex
 from trustnav.map.model import SemanticMap
 from trustnav.results import PlanResult
 from trustnav.service.auth import bearer_check
 from trustnav.service.middleware import BodyLimit, SecurityHeaders
-from trustnav.service.schemas import ErrorBody, Health, MapSummary, PlanRequest
+from trustnav.service.schemas import ErrorBody, Health, MapSummary, PlanRequest, PlanResponse
 
 log = logging.getLogger(__name__)
 
@@ -100,9 +102,11 @@ def create_app(
     max_request_bytes: int = MAX_REQUEST_BYTES,
     max_map_bytes: int = MAX_MAP_BYTES,
     pipeline_threads: int = PIPELINE_THREADS,
+    decision: DecisionConfig | None = None,
 ) -> FastAPI:
     """The service over ``semantic_map``; ``token=None`` leaves /v1 open (loopback use only)."""
     slot = MapSlot(semantic_map, factory)
+    rules = decision or DecisionConfig.model_validate({})  # what explanations are computed from
     workers = anyio.CapacityLimiter(pipeline_threads)
     app = FastAPIOffline(
         title="trustnav",
@@ -117,21 +121,23 @@ def create_app(
     }
     api = APIRouter(prefix="/v1", dependencies=[Depends(bearer_check(token))], responses=errors)
 
-    @api.post("/plan", response_model=PlanResult, tags=["gate"])
-    async def plan(body: PlanRequest) -> PlanResult:
+    @api.post("/plan", response_model=PlanResponse, tags=["gate"])
+    async def plan(body: PlanRequest) -> PlanResponse:
         """Decide execute, clarify or reject for one instruction, and plan it when executing.
 
         A clarify reply lists its candidates; send the same instruction again with the chosen
         candidate id (or a phrase such as "the one in the kitchen") appended to ``answers``.
         """
         start = body.start.point() if body.start else None
-        gate = slot.current.gate
+        loaded = slot.current
         try:
-            return await anyio.to_thread.run_sync(
-                gate.handle, body.instruction, start, tuple(body.answers), limiter=workers
+            result = await anyio.to_thread.run_sync(
+                loaded.gate.handle, body.instruction, start, tuple(body.answers), limiter=workers
             )
         except TrustnavError as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
+        why = explain(result, loaded.index, rules)
+        return PlanResponse.model_validate({**dict(result), "explanation": why})
 
     @api.get("/map", tags=["map"])
     async def get_map() -> JSONResponse:

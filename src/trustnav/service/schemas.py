@@ -11,8 +11,10 @@ from typing import Annotated
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, field_validator
 
+from trustnav.explain import Explanation
 from trustnav.geometry import Point
 from trustnav.limits import MAX_ANSWER_CHARS, MAX_ANSWERS, MAX_INSTRUCTION_CHARS
+from trustnav.results import PlanResult
 
 
 class StartPosition(BaseModel):
@@ -71,6 +73,12 @@ class PlanRequest(BaseModel):
         if any(not value.strip() for value in values):
             raise ValueError("an answer must not be blank")
         return values
+
+
+class PlanResponse(PlanResult):
+    """The pipeline's result and why: the deciding rule, findings per mention, choices."""
+
+    explanation: Explanation
 
 
 class MapSummary(BaseModel):

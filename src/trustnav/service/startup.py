@@ -71,4 +71,4 @@ def build_app(map_path: Path | None, config_path: Path | None, token: str | None
 
         return build_ra_sgf(index, settings)
 
-    return create_app(semantic_map, factory, token)
+    return create_app(semantic_map, factory, token, decision=settings.decision)
