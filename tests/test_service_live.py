@@ -1,10 +1,9 @@
 """``trustnav serve`` for real: a uvicorn process on loopback, the RA-SGF pipeline, httpx as the
-client, and headless Chromium (Debian's) driven by Playwright for the web page.
+client. The web page's browser tests are in test_page_browser.py.
 """
 
 from __future__ import annotations
 
-import os
 import socket
 import subprocess
 import sys
@@ -25,17 +24,6 @@ from trustnav.errors import DatasetError, MapError
 from trustnav.jsonio import read_json
 
 TOKEN = "live-test-token-9f8e7d6c5b4a"
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
 
 
 @dataclass
@@ -217,101 +205,3 @@ def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> No
             raw_socket.recv(1024)
         assert client.get("/healthz").status_code == 200
         assert client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()["decision"] == "execute"
-
-
-def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp_path: Path) -> None:
-    """Type instructions as a person would; check the decision, the bars, the route and the
-    candidate buttons against the API's own answers; keep a screenshot to look at."""
-    if not CHROMIUM.exists():
-        pytest.skip("Debian's chromium is not installed (apt-get install chromium chromium-driver)")
-    playwright_api = pytest.importorskip("playwright.sync_api")
-    instruction = "Go to the sofa, then the fridge"
-    with server.client() as client:
-        expected = client.post("/v1/plan", json={"instruction": instruction}).json()
-    assert expected["decision"] == "execute"
-    assert [type_of(home, i) for i in expected["plan"]] == ["sofa", "refrigerator"]
-    shots = Path(os.environ.get("TRUSTNAV_SCREENSHOT_DIR", tmp_path))
-    shots.mkdir(parents=True, exist_ok=True)
-
-    with playwright_api.sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_FLAGS)
-        try:
-            page = browser.new_page(viewport={"width": 1400, "height": 900})
-            errors: list[str] = []
-            page.on("pageerror", lambda error: errors.append(str(error)))
-            page.goto(server.url + "/")
-            assert "Not connected" in page.text_content("#status")
-            page.fill("#token", TOKEN)
-            page.click("#token-form button")
-            page.wait_for_selector("#objects .object")
-            assert page.locator("#objects .object").count() == len(home["objects"])
-            assert page.locator("#rooms .room").count() == len(home["rooms"])
-            assert page.locator("#robot").count() == 1
-
-            page.fill("#instruction", instruction)
-            page.press("#instruction", "Enter")
-            page.wait_for_selector("#result:not([hidden])")
-            assert page.text_content("#decision") == "execute"
-            for score in ("ambiguity", "hallucination", "semantic_conflict", "overall"):
-                bar = page.locator(f'#bars .bar[data-score="{score}"]')
-                assert float(bar.get_attribute("data-value")) == pytest.approx(expected["risk"][score])
-                drawn = bar.evaluate(
-                    "node => node.querySelector('.fill').getBoundingClientRect().width"
-                    " / node.querySelector('.track').getBoundingClientRect().width"
-                )
-                assert drawn == pytest.approx(expected["risk"][score], abs=0.01)
-            stops = page.locator("#route .stop")
-            assert [stops.nth(i).get_attribute("data-id") for i in range(stops.count())] == expected["plan"]
-            assert [stops.nth(i).text_content() for i in range(stops.count())] == ["1", "2"]
-            line = page.get_attribute("#route .route-line", "points")
-            assert line is not None and len(line.split()) == len(expected["plan"]) + 1
-            assert page.text_content("#answer") == expected["answer"]
-            page.screenshot(path=str(shots / "serve-execute.png"), full_page=True)
-
-            page.fill("#instruction", "Go to the chair")
-            page.click("#send")
-            page.wait_for_selector("#decision.clarify")
-            buttons = page.locator("#candidates button")
-            assert buttons.count() >= 2
-            assert page.locator("#objects .object.candidate").count() == buttons.count()
-            assert page.locator("#route .stop").count() == 0
-            ambiguity = float(page.get_attribute('#bars .bar[data-score="ambiguity"]', "data-value"))
-            assert ambiguity > 0.4
-            drawn = page.locator('#bars .bar[data-score="ambiguity"]').evaluate(
-                "node => node.querySelector('.fill').getBoundingClientRect().width"
-                " / node.querySelector('.track').getBoundingClientRect().width"
-            )
-            assert drawn == pytest.approx(ambiguity, abs=0.01)
-            page.screenshot(path=str(shots / "serve-clarify.png"), full_page=True)
-            chosen = buttons.last.get_attribute("data-id")
-            other = buttons.first.get_attribute("data-id")
-            buttons.last.click()
-            page.wait_for_selector("#decision.execute")
-            assert page.get_attribute("#route .stop", "data-id") == chosen
-
-            page.click("#send")  # the same question again, answered in words this time
-            page.wait_for_selector("#decision.clarify")
-            office_chairs = [
-                o["id"] for o in home["objects"]
-                if o["type"] == "chair" and room_of(home, o["id"]) == "office"
-            ]
-            page.fill("#reply", "the one in the office")
-            page.press("#reply", "Enter")
-            page.wait_for_selector("#decision.execute")
-            assert [page.get_attribute("#route .stop", "data-id")] == office_chairs
-
-            # Clicking the plan moves the robot; "the nearest chair" is then measured from there.
-            for chair in (other, chosen):
-                box = page.locator(f'#objects .object[data-id="{chair}"] circle').bounding_box()
-                assert box is not None
-                page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
-                page.fill("#instruction", "Go to the nearest chair")
-                page.click("#send")
-                page.wait_for_selector("#decision.execute")
-                assert page.get_attribute("#route .stop", "data-id") == chair
-            page.screenshot(path=str(shots / "serve-moved-start.png"), full_page=True)
-            assert errors == []
-        finally:
-            browser.close()
-    for name in ("serve-execute.png", "serve-clarify.png", "serve-moved-start.png"):
-        assert (shots / name).read_bytes().startswith(b"\x89PNG")

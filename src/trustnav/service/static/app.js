@@ -340,6 +340,7 @@ function render() {
   }
 
   const placer = new Placer(w, h);
+  placer.take(drawScale(layers.scale, step)); // names never go under the scale bar
   const onScreen = (px, py) => px >= -MARKER_R && py >= -MARKER_R && px <= w + MARKER_R && py <= h + MARKER_R;
   const marks = objectStates();
   const visible = [];
@@ -366,8 +367,11 @@ function render() {
   placer.take({ x: rx - 11, y: ry - 11, w: 22, h: 22 });
 
   const stops = drawRoute(layers, placer);
-  const startLabel = measure(layers.labels, "robot start", { class: "label robot-label" });
-  placeAround(startLabel, rx + 4, ry, placer, [0, 12, 28, 48], layers.leaders);
+  for (const text of ["robot start", "start"]) { // the start is always named
+    const startLabel = measure(layers.labels, text, { class: "label robot-label" });
+    if (placeAround(startLabel, rx + 4, ry, placer, [0, 12, 28, 48, 72], layers.leaders)) break;
+    startLabel.node.remove();
+  }
 
   const hiddenRooms = drawRoomNames(layers.labels, placer);
   const priority = (v) => (stops.has(v.o.id) ? 0 : v.marks.size > 0 ? 1 : 2);
@@ -382,7 +386,6 @@ function render() {
       hidden += 1;
     }
   }
-  drawScale(layers.scale, step);
   $("hidden-names").textContent = hidden || hiddenRooms
     ? `${hidden} object name${hidden === 1 ? "" : "s"}${hiddenRooms ? ` and ${hiddenRooms} room name${hiddenRooms === 1 ? "" : "s"}` : ""} hidden to keep labels apart: zoom in, or hover a dot (dots without a name have a white centre).`
     : "";
@@ -419,7 +422,7 @@ function drawRoomNames(layer, placer) {
     const ys = pixels.map((p) => p[1]);
     const spots = [[cx, cy]];
     const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
-    for (let i = 1; i < 6; i += 1) for (let j = 1; j < 6; j += 1) spots.push([x0 + ((x1 - x0) * i) / 6, y0 + ((y1 - y0) * j) / 6]);
+    for (let i = 1; i < 10; i += 1) for (let j = 1; j < 10; j += 1) spots.push([x0 + ((x1 - x0) * i) / 10, y0 + ((y1 - y0) * j) / 10]);
     spots.sort((a, b) => Math.hypot(a[0] - cx, a[1] - cy) - Math.hypot(b[0] - cx, b[1] - cy));
     let placed = false;
     for (const size of ["l", "m", "s"]) {
@@ -439,7 +442,8 @@ function drawRoomNames(layer, placer) {
       }
       if (placed) break;
     }
-    if (!placed) hidden += 1;
+    const seen = cx >= 0 && cy >= 0 && cx <= state.size.w && cy <= state.size.h;
+    if (!placed && seen) hidden += 1;
   }
   return hidden;
 }
@@ -535,10 +539,12 @@ function drawScale(layer, step) {
   const length = step * state.view.k;
   const x = 12;
   const y = state.size.h - 14;
-  svg("rect", { class: "scale-back", x: x - 6, y: y - 20, width: length + 12, height: 28, rx: 3 }, layer);
+  const box = { x: x - 6, y: y - 20, w: length + 12, h: 28 };
+  svg("rect", { class: "scale-back", x: box.x, y: box.y, width: box.w, height: box.h, rx: 3 }, layer);
   svg("path", { class: "scale-bar", d: `M${x},${y - 5} V${y} H${x + length} V${y - 5}` }, layer);
   const text = svg("text", { class: "scale-text", x: x + length / 2, y: y - 8 }, layer);
   text.textContent = `${step} m (grid ${step} m)`;
+  return box;
 }
 
 function drawLegend() {
@@ -647,7 +653,7 @@ function renderFindings(result) {
     html("span", { class: "tag" }, kindWords[finding.kind] || finding.kind, li);
     if (finding.mention) html("q", { class: "mention" }, finding.mention, li);
     html("span", { class: "evidence" }, finding.text, li);
-    if (finding.suggestion) html("span", { class: "suggestion" }, `Did you mean it? ${finding.suggestion}.`, li);
+    if (finding.suggestion) html("span", { class: "suggestion" }, `No "${finding.mention}" here; ${finding.suggestion}.`, li);
     const ids = [...finding.objects, ...(finding.suggested || [])];
     if (ids.length) {
       const chips = html("span", { class: "chips" }, undefined, li);
@@ -666,7 +672,7 @@ function renderDialogue() {
     const question = html("li", { class: "question" }, undefined, list);
     html("span", {}, turn.question, question);
     const r = turn.risk;
-    html("span", { class: "turn-scores" }, `${turn.rule} · ambiguity ${r.ambiguity.toFixed(2)}, hallucination ${r.hallucination.toFixed(2)}, conflict ${r.semantic_conflict.toFixed(2)}, R ${r.overall.toFixed(2)}`, question);
+    html("span", { class: "turn-scores" }, `${turn.rule} (scores then: ambiguity ${r.ambiguity.toFixed(2)}, hallucination ${r.hallucination.toFixed(2)}, conflict ${r.semantic_conflict.toFixed(2)}, R ${r.overall.toFixed(2)})`, question);
     html("li", { class: `reply${turn.unmatched ? " unmatched" : ""}` }, turn.unmatched ? `You: ${turn.answer} (matched none of them)` : `You: ${turn.answer}`, list);
   }
 }
