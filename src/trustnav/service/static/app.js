@@ -948,5 +948,6 @@ document.addEventListener("DOMContentLoaded", () => {
     resizing = setTimeout(() => { if (state.map) { fit(); render(); } }, 150);
   });
   wireFloor();
+  $("legend-box").open = window.matchMedia("(min-width: 52rem)").matches; // folded on a phone
   connect(true); // works at once on a server started with --insecure-local; else waits quietly
 });
