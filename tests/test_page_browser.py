@@ -429,3 +429,41 @@ def test_phone_width_keyboard_and_contrast(browser: Any, server: Server, shots: 
     page.screenshot(path=str(shots / "page-phone.png"), full_page=True)
     assert page.errors == []
     page.close()
+
+
+def test_map_version_in_responses_is_followed(
+    browser: Any, server: Server, api: httpx.Client, home: dict[str, Any]
+) -> None:
+    """A server that stamps map_version on its answers: the page shows the version, trusts an
+    answer stamped with the version it draws, and reloads when the stamp moves on."""
+    version = {"now": 7}
+
+    def stamp(route: Any) -> None:
+        response = route.fetch()
+        body = response.json()
+        body["map_version"] = version["now"]
+        route.fulfill(response=response, json=body)
+
+    page = open_page(browser, server)
+    page.route("**/v1/plan", stamp)
+    send(page, "Go to the sofa")
+    page.wait_for_function("document.querySelector('#map-version').textContent.includes('v7')")
+    assert page.is_hidden("#notice")
+    try:
+        smaller = dict(home, objects=home["objects"][:-1])
+        smaller["rooms"] = [
+            dict(room, objects=[i for i in room["objects"] if i != home["objects"][-1]["id"]])
+            for room in home["rooms"]
+        ]
+        assert api.put("/v1/map", json=smaller).status_code == 200
+        version["now"] = 8
+        page.fill("#instruction", "Go to the sofa")
+        page.press("#instruction", "Enter")
+        page.wait_for_selector("#notice:not([hidden])")
+        assert "(v7 → v8)" in page.text_content("#notice") and page.is_hidden("#result")
+        assert page.locator("#objects .object").count() == len(home["objects"]) - 1
+        assert "map v8" in page.text_content("#map-version")
+    finally:
+        api.put("/v1/map", json=home)
+    assert page.errors == []
+    page.close()
