@@ -132,3 +132,23 @@ def test_an_answer_that_matches_nothing_is_noticed(gate: Pipeline) -> None:
         before, gate.handle("Go to the chair", answers=["the one in the kitchen"])
     )
     assert answer_matched(before, gate.handle("Go to the chair", answers=["chair_k_1"]))
+
+
+@pytest.mark.parametrize(
+    ("instruction", "kind", "mention"),
+    [
+        ("go to the garage", "hallucination", "garage"),
+        ("go to the bedroom 5", "hallucination", "bedroom 5"),
+        ("go to the sofa or the chair", "ambiguity", "the sofa or the chair"),
+        ("go to the purple chair", "semantic_conflict", "chair"),
+        ("go to the wooden oven", "semantic_conflict", "oven"),
+    ],
+)
+def test_the_engines_flag_texts_are_read_as_findings(
+    index: MapIndex, gate: Pipeline, instruction: str, kind: str, mention: str
+) -> None:
+    """The flag texts as the engine writes them today; when they change, this says where."""
+    first = explain(gate.handle(instruction), index, DEFAULTS).findings[0]
+    assert (first.kind, first.mention) == (kind, mention)
+    if kind == "semantic_conflict":
+        assert first.objects and all(index.objects[i].type == mention for i in first.objects)

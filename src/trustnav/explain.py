@@ -217,8 +217,9 @@ FLAG_PATTERNS: tuple[tuple[re.Pattern[str], FindingKind], ...] = (
     (re.compile(r'^"(?P<words>[^"]+)" exists, but '), "semantic_conflict"),
     (re.compile(r'^nothing is left of "(?P<words>[^"]+)"'), "semantic_conflict"),
     (re.compile(r"^no (?P<words>[^\"]+?) is "), "semantic_conflict"),
-    (re.compile(r'objects match "(?P<words>[^"]+)"'), "ambiguity"),
+    (re.compile(r"^no (?P<words>[^\"]+?) in this home"), "hallucination"),
     (re.compile(r'^"(?P<words>[^"]+)": which one\?'), "ambiguity"),
+    (re.compile(r'objects match "(?P<words>[^"]+)"'), "ambiguity"),
 )
 """How the engine's flag texts read today; the first pattern that matches classifies a flag."""
 
