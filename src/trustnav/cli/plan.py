@@ -75,7 +75,9 @@ def plan(
         elif "answers" in inspect.signature(navigator.handle).parameters:
             gate: Any = navigator  # the RA-SGF pipelines take answers; the Navigator protocol not
             result = gate.handle(instruction, origin, answers)
-            before = gate.handle(instruction, origin, answers[:-1])
+            # The question before the last answer, to tell a person when that answer matched
+            # nothing; scripts reading --json do not pay for it.
+            before = None if as_json else gate.handle(instruction, origin, answers[:-1])
         else:
             fail(f"--answer: planner {planner!r} never asks, so it takes no answers")
     except TrustnavError as exc:
