@@ -1,29 +1,21 @@
-// The trustnav try-it page: draws the map in service, sends instructions, shows the decision.
-// Plain DOM and SVG, no libraries; the token stays in this page's memory only.
-"use strict";
+// The trustnav try-it page: draws the map in service, sends instructions, shows the decision and
+// why. Plain DOM and SVG, no libraries; the token stays in this page's memory only.
 
-const SVG_NS = "http://www.w3.org/2000/svg";
-const SCALE = 60; // pixels per map metre
-const PAD = 0.6; // metres of margin around the home
-const LABEL_ROOM = 1.6; // extra metres on the right, where the labels of the last objects go
+import { ZOOM_STEP, drawLegend, fit, hoverable, prepareMap, render, wireFloor, zoomAt } from "./floorplan.js";
+import { $, findingsOf, html, kindName, state } from "./state.js";
 
-const state = {
-  token: "",
-  map: null,
-  start: null, // {x, y} in map metres
-  instruction: "",
-  answers: [],
-  toPixels: null,
-  fromPixels: null,
-};
+const SCORES = [
+  ["ambiguity", "Ambiguity"],
+  ["hallucination", "Hallucination"],
+  ["semantic_conflict", "Semantic conflict"],
+  ["overall", "Overall risk R"],
+];
 
-const $ = (id) => document.getElementById(id);
-
-function svg(tag, attributes, parent) {
-  const node = document.createElementNS(SVG_NS, tag);
-  for (const [name, value] of Object.entries(attributes)) node.setAttribute(name, String(value));
-  if (parent) parent.appendChild(node);
-  return node;
+class HttpError extends Error {
+  constructor(status, detail) {
+    super(`${status}: ${detail}`);
+    this.status = status;
+  }
 }
 
 async function call(method, path, body) {
@@ -33,19 +25,31 @@ async function call(method, path, body) {
   const response = await fetch(path, {
     method,
     headers,
+    cache: "no-store",
     body: body === undefined ? undefined : JSON.stringify(body),
   });
+  const text = await response.text();
   let payload = null;
   try {
-    payload = await response.json();
+    payload = JSON.parse(text);
   } catch {
     payload = null;
   }
   if (!response.ok) {
     const detail = payload && typeof payload.detail === "string" ? payload.detail : response.statusText;
-    throw new Error(`${response.status}: ${detail}`);
+    throw new HttpError(response.status, detail);
   }
-  return payload;
+  return { payload, text, headers: response.headers };
+}
+
+function fingerprintOf(text) {
+  // FNV-1a over the map document: enough to notice that the map changed.
+  let hash = 0x811c9dc5;
+  for (let i = 0; i < text.length; i += 1) {
+    hash ^= text.charCodeAt(i);
+    hash = Math.imul(hash, 0x01000193) >>> 0;
+  }
+  return hash.toString(16).padStart(8, "0");
 }
 
 function setStatus(text, kind) {
@@ -60,174 +64,148 @@ function showError(text) {
   error.hidden = !text;
 }
 
-// ---- the floor plan -------------------------------------------------------------------------
-
-function roomOutline(room, objectsById) {
-  if (Array.isArray(room.polygon) && room.polygon.length >= 3) return room.polygon;
-  const points = room.objects.map((id) => objectsById.get(id)).filter(Boolean).map((o) => o.position);
-  if (points.length === 0) return null;
-  const xs = points.map((p) => p.x);
-  const ys = points.map((p) => p.y);
-  const [x0, x1, y0, y1] = [Math.min(...xs) - 0.4, Math.max(...xs) + 0.4, Math.min(...ys) - 0.4, Math.max(...ys) + 0.4];
-  return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
-}
-
-function centroid(points) {
-  // The area centroid of a simple polygon, where its name is least likely to hit a wall.
-  let area = 0;
-  let cx = 0;
-  let cy = 0;
-  points.forEach(([x0, y0], i) => {
-    const [x1, y1] = points[(i + 1) % points.length];
-    const cross = x0 * y1 - x1 * y0;
-    area += cross;
-    cx += (x0 + x1) * cross;
-    cy += (y0 + y1) * cross;
-  });
-  if (Math.abs(area) < 1e-9) {
-    return [points.reduce((s, p) => s + p[0], 0) / points.length, points.reduce((s, p) => s + p[1], 0) / points.length];
-  }
-  return [cx / (3 * area), cy / (3 * area)];
-}
-
-function roomNames(rooms) {
-  // Rooms that share a type are told apart by their id, as the server's messages do.
-  const counts = new Map();
-  for (const room of rooms) counts.set(room.type.toLowerCase(), (counts.get(room.type.toLowerCase()) || 0) + 1);
-  return new Map(rooms.map((room) => {
-    if (counts.get(room.type.toLowerCase()) === 1) return [room.id, room.type];
-    const words = room.id.split(/[_\-\s]+/).filter(Boolean);
-    return [room.id, words.map((w) => w.charAt(0).toUpperCase() + w.slice(1)).join(" ")];
-  }));
-}
-
-function drawMap() {
-  const map = state.map;
-  const floor = $("floor");
-  floor.replaceChildren();
-  const objectsById = new Map(map.objects.map((o) => [o.id, o]));
-  const outlines = map.rooms.map((room) => [room, roomOutline(room, objectsById)]);
-  const xs = [state.start.x];
-  const ys = [state.start.y];
-  for (const [, outline] of outlines) for (const [x, y] of outline || []) { xs.push(x); ys.push(y); }
-  for (const o of map.objects) { xs.push(o.position.x); ys.push(o.position.y); }
-  const minX = Math.min(...xs) - PAD;
-  const maxX = Math.max(...xs) + LABEL_ROOM;
-  const minY = Math.min(...ys) - PAD;
-  const maxY = Math.max(...ys) + PAD;
-  state.toPixels = (x, y) => [(x - minX) * SCALE, (maxY - y) * SCALE]; // map y grows upwards
-  state.fromPixels = (px, py) => ({ x: px / SCALE + minX, y: maxY - py / SCALE });
-  floor.setAttribute("viewBox", `0 0 ${(maxX - minX) * SCALE} ${(maxY - minY) * SCALE}`);
-
-  const names = roomNames(map.rooms);
-  const roomLayer = svg("g", { id: "rooms" }, floor);
-  for (const [room, outline] of outlines) {
-    if (!outline) continue;
-    const pixels = outline.map(([x, y]) => state.toPixels(x, y));
-    const shape = svg("polygon", { class: "room", "data-id": room.id, points: pixels.map((p) => p.join(",")).join(" ") }, roomLayer);
-    svg("title", {}, shape).textContent = names.get(room.id);
-    const [cx, cy] = centroid(pixels);
-    svg("text", { class: "room-label", x: cx, y: cy }, roomLayer).textContent = names.get(room.id);
-  }
-  const objectLayer = svg("g", { id: "objects" }, floor);
-  for (const o of map.objects) {
-    const [px, py] = state.toPixels(o.position.x, o.position.y);
-    const group = svg("g", { class: "object", "data-id": o.id }, objectLayer);
-    svg("circle", { cx: px, cy: py, r: 5 }, group);
-    svg("text", { x: px + 7, y: py + 3 }, group).textContent = o.type.replace(/_/g, " ");
-    const details = (o.properties || []).map((p) => `${p.name}: ${p.value}`).join(", ");
-    svg("title", {}, group).textContent = details ? `${o.id} (${details})` : o.id;
-  }
-  const [rx, ry] = state.toPixels(state.start.x, state.start.y);
-  const robot = svg("g", { id: "robot" }, floor);
-  svg("circle", { class: "robot", cx: rx, cy: ry, r: 9 }, robot);
-  svg("text", { class: "robot-label", x: rx + 11, y: ry - 9 }, robot).textContent = "robot";
-  svg("g", { id: "route" }, floor); // last, so a stop is never hidden under the robot
-  $("start-text").textContent = `Start: (${state.start.x.toFixed(2)}, ${state.start.y.toFixed(2)})`;
-}
-
-function drawRoute(plan, candidateIds) {
-  const objectsById = new Map(state.map.objects.map((o) => [o.id, o]));
-  for (const node of document.querySelectorAll("#objects .object")) {
-    node.classList.toggle("on-route", plan.includes(node.dataset.id));
-    node.classList.toggle("candidate", candidateIds.includes(node.dataset.id));
-  }
-  const layer = $("route");
-  layer.replaceChildren();
-  const stops = plan.map((id) => objectsById.get(id)).filter(Boolean);
-  if (stops.length === 0) return;
-  const points = [state.toPixels(state.start.x, state.start.y), ...stops.map((o) => state.toPixels(o.position.x, o.position.y))];
-  svg("polyline", { class: "route-line", points: points.map((p) => p.join(",")).join(" ") }, layer);
-  stops.forEach((o, i) => {
-    const [px, py] = state.toPixels(o.position.x, o.position.y);
-    const stop = svg("g", { class: "stop", "data-id": o.id, "data-order": i + 1 }, layer);
-    svg("circle", { cx: px, cy: py, r: 10 }, stop);
-    svg("text", { x: px, y: py }, stop).textContent = String(i + 1);
-  });
+function showNotice(text) {
+  const notice = $("notice");
+  notice.textContent = text;
+  notice.hidden = !text;
 }
 
 function describeObject(id) {
-  const object = state.map.objects.find((o) => o.id === id);
+  const object = state.geometry.objectsById.get(id);
   if (!object) return id;
-  const room = state.map.rooms.find((r) => r.objects.includes(id));
-  const where = room ? ` in ${roomNames(state.map.rooms).get(room.id)}` : "";
-  return `${id}: ${object.type.replace(/_/g, " ")}${where}`;
+  const room = state.geometry.names.get(state.geometry.roomOf.get(id));
+  return `${kindName(object.type)} (${id})${room ? ` in ${room}` : ""}`;
 }
 
-// ---- the gate -------------------------------------------------------------------------------
+function renderBars(result) {
+  const bars = $("bars");
+  bars.replaceChildren();
+  const explanation = result.explanation;
+  const decided = explanation ? explanation.checks[explanation.checks.length - 1].score : "";
+  for (const [score, title] of SCORES) {
+    const value = Number(result.risk[score]);
+    const row = html("div", { class: `bar${score === "overall" ? " overall" : ""}${score === decided ? " decided" : ""}`, "data-score": score, "data-value": String(value) }, undefined, bars);
+    html("span", { class: "name" }, title, row);
+    const meter = html("span", { class: "meter" }, undefined, row);
+    const track = html("span", { class: "track" }, undefined, meter);
+    html("span", { class: "fill" }, undefined, track).style.width = `${value * 100}%`;
+    for (const mark of explanation ? explanation.marks[score] || [] : []) {
+      const tick = html("span", { class: "mark", "data-threshold": mark.threshold, title: `${mark.symbol} = ${mark.value.toFixed(2)}` }, undefined, meter);
+      tick.style.left = `${mark.value * 100}%`;
+      html("span", { class: "mark-label" }, `${mark.symbol} ${mark.value.toFixed(2)}`, tick);
+    }
+    html("span", { class: "value" }, value.toFixed(2), row);
+  }
+}
+
+function renderFindings(result) {
+  const list = $("findings");
+  list.replaceChildren();
+  const findings = findingsOf(result);
+  $("findings-title").hidden = findings.length === 0;
+  const kindWords = { ambiguity: "ambiguous", hallucination: "missing", semantic_conflict: "conflict", refused: "refused", note: "note" };
+  for (const finding of findings) {
+    const li = html("li", { class: `finding ${finding.kind}` }, undefined, list);
+    html("span", { class: "tag" }, kindWords[finding.kind] || finding.kind, li);
+    if (finding.mention) html("q", { class: "mention" }, finding.mention, li);
+    html("span", { class: "evidence" }, finding.text, li);
+    if (finding.suggestion) html("span", { class: "suggestion" }, `No "${finding.mention}" here; ${finding.suggestion}.`, li);
+    const ids = [...finding.objects, ...(finding.suggested || [])];
+    if (ids.length) {
+      const chips = html("span", { class: "chips" }, undefined, li);
+      for (const id of ids) hoverable(html("button", { type: "button", class: "chip" }, id, chips), id);
+    }
+  }
+}
+
+function renderDialogue() {
+  const list = $("dialogue");
+  list.replaceChildren();
+  list.hidden = state.turns.length === 0;
+  if (state.turns.length === 0) return;
+  html("li", { class: "said" }, `You: ${state.instruction}`, list);
+  for (const turn of state.turns) {
+    const question = html("li", { class: "question" }, undefined, list);
+    html("span", {}, turn.question, question);
+    const r = turn.risk;
+    html("span", { class: "turn-scores" }, `${turn.rule} (scores then: ambiguity ${r.ambiguity.toFixed(2)}, hallucination ${r.hallucination.toFixed(2)}, conflict ${r.semantic_conflict.toFixed(2)}, R ${r.overall.toFixed(2)})`, question);
+    html("li", { class: `reply${turn.unmatched ? " unmatched" : ""}` }, turn.unmatched ? `You: ${turn.answer} (matched none of them)` : `You: ${turn.answer}`, list);
+  }
+}
 
 function showResult(result) {
+  state.result = result;
   $("result").hidden = false;
   const decision = $("decision");
   decision.textContent = result.decision;
   decision.className = `decision ${result.decision}`;
-  for (const bar of document.querySelectorAll("#bars .bar")) {
-    const value = Number(result.risk[bar.dataset.score]);
-    bar.dataset.value = String(value);
-    bar.querySelector(".fill").style.width = `${Math.round(value * 100)}%`;
-    bar.querySelector(".value").textContent = value.toFixed(2);
-  }
+  const explanation = result.explanation;
+  $("rule").textContent = explanation ? `Decided by: ${explanation.rule}` : "";
+  const before = explanation ? explanation.checks.slice(0, -1).map((c) => c.text) : [];
+  $("checks").textContent = before.length ? `Checked first: ${before.join(" · ")}` : "";
+  renderBars(result);
   $("answer").textContent = result.answer;
   const routeList = $("route-list");
   routeList.replaceChildren();
-  for (const id of result.plan) {
-    const item = document.createElement("li");
-    item.textContent = describeObject(id);
-    routeList.appendChild(item);
-  }
-  const candidates = result.decision === "clarify" ? result.candidates || [] : [];
-  $("clarify").hidden = result.decision !== "clarify";
+  result.plan.forEach((id, i) => {
+    const item = html("li", { tabindex: 0 }, undefined, routeList);
+    html("span", { class: "order" }, String(i + 1), item);
+    html("span", {}, describeObject(id), item);
+    hoverable(item, id);
+  });
+  const clarify = result.decision === "clarify";
+  $("clarify").hidden = !clarify;
   const buttons = $("candidates");
   buttons.replaceChildren();
-  for (const candidate of candidates) {
-    const button = document.createElement("button");
-    button.type = "button";
-    button.dataset.id = candidate.id;
-    button.textContent = `${candidate.description} · ${candidate.distance.toFixed(1)} m`;
-    button.addEventListener("click", () => answer(candidate.id));
-    buttons.appendChild(button);
+  const choices = explanation && explanation.choices.length
+    ? explanation.choices
+    : (result.candidates || []).map((c) => ({ id: c.id, label: `${c.description} · ${c.distance.toFixed(1)} m` }));
+  for (const choice of clarify ? choices : []) {
+    const button = html("button", { type: "button", class: "choice" }, undefined, buttons);
+    html("span", { class: "choice-id" }, choice.id, button);
+    html("span", { class: "choice-label" }, choice.label, button);
+    hoverable(button, choice.id);
+    button.addEventListener("click", () => answer(choice.id));
   }
-  const flags = $("flags");
-  flags.replaceChildren();
-  for (const flag of result.risk.flags) {
-    const item = document.createElement("li");
-    item.textContent = flag;
-    flags.appendChild(item);
-  }
-  drawRoute(result.plan, candidates.map((c) => c.id));
+  renderFindings(result);
+  renderDialogue();
+  render();
+}
+
+function clearResult() {
+  state.result = null;
+  state.turns = [];
+  state.answers = [];
+  $("result").hidden = true;
+  $("dialogue").hidden = true;
+  $("reply-note").hidden = true;
 }
 
 async function ask() {
   if (!state.map) {
-    showError("Connect first: enter the API token.");
+    showError("Connect first: enter the API token and press Connect.");
     return;
   }
   const send = $("send");
   send.disabled = true;
   showError("");
+  showNotice("");
+  const previous = state.result;
   try {
     const body = { instruction: state.instruction, start: state.start, answers: state.answers };
-    showResult(await call("POST", "/v1/plan", body));
+    const { payload } = await call("POST", "/v1/plan", body);
+    if (await mapChanged(payload.map_version)) return;
+    const answered = state.answers.length > 0 && previous && previous.decision === "clarify";
+    if (answered) {
+      const unmatched = payload.decision === "clarify" && sameCandidates(previous, payload);
+      const text = state.answers[state.answers.length - 1];
+      state.turns.push({ question: previous.answer, answer: text, rule: previous.explanation ? previous.explanation.rule : previous.decision, risk: previous.risk, unmatched });
+      if (unmatched) state.answers = state.answers.slice(0, -1); // it narrowed nothing: do not send it again
+      const note = $("reply-note");
+      note.textContent = unmatched ? `"${text}" matched none of the candidates: choose one below, or say it another way.` : "";
+      note.hidden = !unmatched;
+    }
+    showResult(payload);
   } catch (error) {
     showError(error.message);
   } finally {
@@ -235,44 +213,115 @@ async function ask() {
   }
 }
 
+function sameCandidates(before, after) {
+  const ids = (r) => (r.candidates || []).map((c) => c.id).join(" ");
+  return ids(before) === ids(after);
+}
+
 function answer(text) {
   state.answers = [...state.answers, text];
   ask();
 }
 
-async function connect() {
-  state.token = $("token").value.trim();
-  try {
-    state.map = await call("GET", "/v1/map");
-  } catch (error) {
-    state.map = null;
-    setStatus(`Not connected (${error.message}).`, "bad");
-    return;
-  }
-  state.start = state.map.start ? { x: state.map.start.x, y: state.map.start.y } : { x: 0, y: 0 };
-  drawMap();
-  setStatus(`Connected: ${state.map.rooms.length} rooms, ${state.map.objects.length} objects.`, "ok");
+function cancel() {
+  clearResult();
+  showNotice("Cancelled: nothing was executed. Type a new instruction.");
+  render();
+  $("instruction").focus();
 }
 
-function moveStart(event) {
-  if (!state.map) return;
-  const floor = $("floor");
-  const point = floor.createSVGPoint();
-  point.x = event.clientX;
-  point.y = event.clientY;
-  const local = point.matrixTransform(floor.getScreenCTM().inverse());
-  const spot = state.fromPixels(local.x, local.y);
+async function fetchMap() {
+  const { payload, text, headers } = await call("GET", "/v1/map");
+  const header = headers.get("X-Map-Version") || headers.get("ETag");
+  const version = payload && payload.map_version !== undefined ? payload.map_version : header ? header.replace(/^W\/|"/g, "") : null;
+  return { map: payload, fingerprint: fingerprintOf(text), version };
+}
+
+function useMap(fetched) {
+  state.map = fetched.map;
+  state.fingerprint = fetched.fingerprint;
+  state.mapVersion = fetched.version;
+  state.geometry = prepareMap(fetched.map);
+  if (!state.start) state.start = fetched.map.start ? { x: fetched.map.start.x, y: fetched.map.start.y } : { x: 0, y: 0 };
+  fit();
+  drawLegend();
+  showVersion();
+  updateStartText();
+  render();
+}
+
+function showVersion() {
+  const label = state.mapVersion !== null && state.mapVersion !== undefined ? `map v${state.mapVersion}` : `map #${state.fingerprint.slice(0, 6)}`;
+  $("map-version").textContent = state.map ? `${label} · ${state.map.rooms.length} rooms, ${state.map.objects.length} objects` : "";
+}
+
+async function mapChanged(version) {
+  // A result is for the map in service when it was made; if that is not the map drawn here,
+  // reload the map and drop the result rather than show it over the wrong plan.
+  if (version !== undefined && version !== null && String(version) === String(state.mapVersion)) return false;
+  const fetched = await fetchMap();
+  const same = fetched.fingerprint === state.fingerprint;
+  if (same) {
+    if (version !== undefined && version !== null) state.mapVersion = version;
+    else if (fetched.version !== null) state.mapVersion = fetched.version;
+    showVersion();
+    return false;
+  }
+  const before = state.mapVersion !== null && state.mapVersion !== undefined ? `v${state.mapVersion}` : `#${state.fingerprint.slice(0, 6)}`;
+  state.start = null;
+  clearResult();
+  useMap(fetched);
+  if (version !== undefined && version !== null) state.mapVersion = version;
+  showVersion();
+  const after = state.mapVersion !== null && state.mapVersion !== undefined ? `v${state.mapVersion}` : `#${state.fingerprint.slice(0, 6)}`;
+  showNotice(`The map in service changed (${before} → ${after}): the plan now shows the new map, and the result, made for it, was dropped. Send the instruction again.`);
+  return true;
+}
+
+async function connect(quiet) {
+  state.token = $("token").value.trim();
+  try {
+    const fetched = await fetchMap();
+    state.start = null;
+    clearResult();
+    showError("");
+    useMap(fetched);
+    setStatus("Connected.", "ok");
+  } catch (error) {
+    state.map = null;
+    state.geometry = null;
+    clearResult();
+    $("floor").replaceChildren();
+    $("legend").replaceChildren();
+    $("map-version").textContent = "";
+    $("hidden-names").textContent = "";
+    if (quiet && error instanceof HttpError && error.status === 401) {
+      setStatus("Not connected: enter the API token and press Connect.", "");
+    } else if (error instanceof HttpError && error.status === 401) {
+      setStatus("Not connected: the server refused this token.", "bad");
+    } else {
+      setStatus(`Not connected (${error.message}).`, "bad");
+    }
+  }
+}
+
+function updateStartText() {
+  $("start-input").value = `${state.start.x.toFixed(2)}, ${state.start.y.toFixed(2)}`;
+}
+
+function moveStart(spot) {
   state.start = { x: Math.round(spot.x * 100) / 100, y: Math.round(spot.y * 100) / 100 };
-  drawMap();
-  $("result").hidden = true;
+  updateStartText();
+  clearResult();
+  render();
 }
 
 document.addEventListener("DOMContentLoaded", () => {
-  $("token-form").addEventListener("submit", (event) => { event.preventDefault(); connect(); });
+  $("token-form").addEventListener("submit", (event) => { event.preventDefault(); connect(false); });
   $("ask-form").addEventListener("submit", (event) => {
     event.preventDefault();
     state.instruction = $("instruction").value.trim();
-    state.answers = [];
+    clearResult();
     if (state.instruction) ask();
   });
   $("reply-form").addEventListener("submit", (event) => {
@@ -281,6 +330,26 @@ document.addEventListener("DOMContentLoaded", () => {
     $("reply").value = "";
     if (text) answer(text);
   });
-  $("floor").addEventListener("click", moveStart);
-  connect(); // works at once on a server started with --insecure-local
+  $("cancel").addEventListener("click", cancel);
+  $("start-form").addEventListener("submit", (event) => {
+    event.preventDefault();
+    const parts = $("start-input").value.split(/[,\s]+/).filter(Boolean).map(Number);
+    if (!state.map || parts.length !== 2 || !parts.every(Number.isFinite)) {
+      showError("Start: type two numbers, x and y in metres, e.g. 2.5, 4");
+      return;
+    }
+    showError("");
+    moveStart({ x: parts[0], y: parts[1] });
+  });
+  $("zoom-in").addEventListener("click", () => state.map && zoomAt(ZOOM_STEP, state.size.w / 2, state.size.h / 2));
+  $("zoom-out").addEventListener("click", () => state.map && zoomAt(1 / ZOOM_STEP, state.size.w / 2, state.size.h / 2));
+  $("zoom-fit").addEventListener("click", () => { if (state.map) { fit(); render(); } });
+  let resizing = 0;
+  window.addEventListener("resize", () => {
+    clearTimeout(resizing);
+    resizing = setTimeout(() => { if (state.map) { fit(); render(); } }, 150);
+  });
+  wireFloor(moveStart);
+  $("legend-box").open = window.matchMedia("(min-width: 52rem)").matches; // folded on a phone
+  connect(true); // works at once on a server started with --insecure-local; else waits quietly
 });
