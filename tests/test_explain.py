@@ -141,7 +141,7 @@ def test_an_answer_that_matches_nothing_is_noticed(gate: Pipeline) -> None:
         ("go to the bedroom 5", "hallucination", "bedroom 5"),
         ("go to the sofa or the chair", "ambiguity", "the sofa or the chair"),
         ("go to the purple chair", "semantic_conflict", "chair"),
-        ("go to the wooden oven", "semantic_conflict", "oven"),
+        ("go to the metal desk", "semantic_conflict", "desk"),
     ],
 )
 def test_the_engines_flag_texts_are_read_as_findings(
