@@ -87,6 +87,9 @@ def ground(
                     if rooms is not None:
                         context.scope, room_sent_to = Scope(rooms, named=True, routine=True), mention
                         continue
+                if grounder.is_bare_building_part(mention) and len(mentions) > 1:
+                    context.notes.append(f'"{mention.text}" is not on the map; left out')
+                    continue  # "the high chair in the corner"
                 context.position = step_start
                 result = grounder.resolve(mention, context)
                 results.append(result)
@@ -174,7 +177,10 @@ class _Grounder:
                 self.index.objects[candidates[0]].room_id not in scope.rooms
             )
             scoped = self.sub_kinds_in(mention, scope.rooms) if scope and outside else []
-            return _first(scoped, candidates) if scoped and mention.quantity == "one" else candidates
+            if not scoped or mention.quantity != "one":
+                return candidates
+            # "In the cellar, ... the cooler": the cellar's wine cooler, not the garage's cooler
+            return self.favour(mention, _first(scoped, candidates), scoped, "the room named", notes)
         if mention.quantity == "all":  # "In the den, check all the lamps"
             if scope is not None and scope.routine:
                 inside = self.in_rooms_of(candidates, set(scope.rooms))
@@ -296,6 +302,10 @@ class _Grounder:
 
     # --- whole mentions ----------------------------------------------------------------
     def resolve(self, mention: Mention, context: Context) -> MentionGrounding:
+        reference = mention.relation.reference if mention.relation else None
+        if mention.head and self.is_building_part(mention.head) and reference is not None:
+            # "the corner of the kitchen by the fridge": the fridge is where to go
+            mention = reference.model_copy(update={"room": reference.room or mention.room})
         notes: list[str] = []
         try:
             candidates = self.candidates(mention, context, notes)
@@ -504,6 +514,11 @@ class _Grounder:
             )
         return frozenset(found - keys)
 
+    def is_bare_building_part(self, mention: Mention) -> bool:
+        return bool(mention.head) and self.is_building_part(mention.head) and not (
+            mention.relation or mention.room
+        )
+
     def is_building_part(self, head: Phrase) -> bool:
         return head[-1] in lexicon.BUILDING_PARTS and tuple(head) not in self.vocabulary.kind_phrases
 
@@ -557,11 +572,14 @@ class _Grounder:
 
         Without an answer only the nearest few are ordered: they are all a person is offered.
         """
+        unmatched = ""
         if context.answers:
             ordered = self.by_distance(candidates, context.position)
-            narrowed = self.apply_answer(context.answers.pop(0), ordered, context)
+            answer = context.answers.pop(0)
+            narrowed = self.apply_answer(answer, ordered, context)
             if len(narrowed) == 1:
                 return narrowed
+            unmatched = "" if narrowed else f'your answer "{answer}" matches none of them; '
             ordered = narrowed or ordered
             count = len(ordered)
         else:
@@ -572,7 +590,7 @@ class _Grounder:
         listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if count > 6 else "")
         raise _Failure(
             Status.AMBIGUOUS,
-            f'{count} objects match "{mention.text}": {listing}',
+            f'{unmatched}{count} objects match "{mention.text}": {listing}',
             1.0 - 1.0 / count,
             ordered,
         )
@@ -798,6 +816,11 @@ class _Grounder:
         relation = mention.relation
         assert relation is not None
         reference_id: str | None = None
+        if relation.reference is not None and self.is_building_part(relation.reference.head):
+            context.notes.append(
+                f'"{relation.reference.text}" is not on the map; it does not narrow "{mention.text}"'
+            )
+            return candidates
         if relation.reference_is_previous:
             if context.previous is None:
                 raise _Failure(
@@ -853,6 +876,7 @@ class _Grounder:
     ) -> list[str]:
         """ "The desk near the window": next to the one window, or alone next to one of several."""
         references = self.reference_candidates(reference, mention, context)
+        references = self.in_context(reference, references, context, context.notes)
         if reference.quantity == "any" and len(references) > 1:
             references = self.by_distance(references, context.position)[:1]
         if len(references) == 1:
@@ -882,15 +906,25 @@ class _Grounder:
     def reference(self, reference: Mention, mention: Mention, context: Context) -> str:
         """The one object a relation is measured from; its failure is the mention's failure."""
         candidates = self.reference_candidates(reference, mention, context)
+        candidates = self.in_context(reference, candidates, context, context.notes)
         if len(candidates) == 1:
             return candidates[0]
         if reference.quantity == "any":
             return self.by_distance(candidates, context.position)[0]
         ordered = self.by_distance(candidates, context.position)
+        unmatched = ""
+        if context.answers:  # "which window?" is answered like any other question
+            answer = context.answers.pop(0)
+            narrowed = self.apply_answer(answer, ordered, context)
+            if len(narrowed) == 1:
+                return narrowed[0]
+            unmatched = "" if narrowed else f'your answer "{answer}" matches none of them; '
+            ordered = narrowed or ordered
         listing = ", ".join(self.label(i) for i in ordered[:6])
         raise _Failure(
             Status.AMBIGUOUS,
-            f'{len(ordered)} objects match "{reference.text}", the reference of "{mention.text}": {listing}',
+            f'{unmatched}{len(ordered)} objects match "{reference.text}", '
+            f'the reference of "{mention.text}": {listing}',
             1.0 - 1.0 / len(ordered),
             ordered,
         )

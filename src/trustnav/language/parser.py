@@ -120,6 +120,7 @@ class _After:
     not_modifiers: list[str] = field(default_factory=list)
 
 
+_PLACE_ADVERBS = frozenset("down up over out back".split())
 _PARTICLES_AFTER_VERBS = frozenset("in out off on away back down up".split())
 
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
@@ -822,6 +823,9 @@ class _ClauseParser:
                 modifiers.append(token.word)
                 self.i += 1
                 continue
+            if token.text in _PLACE_ADVERBS and self.room_follows(self.i + 1):
+                self.i += 1  # "the cooler down in the cellar", "up in the attic"
+                continue
             if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
                 parsed = self.room_phrase(self.i + 1)
                 if parsed is None:
@@ -888,6 +892,12 @@ class _ClauseParser:
                 break
         return after
 
+    def room_follows(self, j: int) -> bool:
+        token = self.tokens[j] if j < len(self.tokens) else None
+        return token is not None and token.text in ROOM_PREPOSITIONS and (
+            self.room_phrase(j + 1) is not None
+        )
+
     def negated_qualifier(self, after: _After) -> bool:
         """ "not in the den", "not white": a qualifier the target must not have; consumed."""
         nxt = self.peek(1)
@@ -895,10 +905,13 @@ class _ClauseParser:
             return False
         if nxt.cls is T.PREPOSITION and nxt.text in ROOM_PREPOSITIONS:
             parsed = self.room_phrase(self.i + 2)
-            if parsed is not None:
+            while parsed is not None:  # "not in bedroom 1 or bedroom 2"
                 after.not_rooms.append(parsed[0])
                 self.i = parsed[1]
-                return True
+                joiner = self.peek()
+                more = joiner is not None and joiner.text in {"or", "nor", "and"}
+                parsed = self.room_phrase(self.i + 1) if more else None
+            return True
         if nxt.cls is T.ADJECTIVE:
             after.not_modifiers.append(nxt.word)
             self.i += 2
@@ -976,6 +989,8 @@ class _ClauseParser:
                     anaphoric = True
             elif token.cls is T.ORDINAL or token.cls is T.NUMBER and words:
                 number = token.number
+            elif token.cls is T.ALL and not words and number is None:
+                pass  # "in both bedrooms", "in all the bathrooms": every room so named
             elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
                 words.append(token.word)
             elif token.cls is T.ANAPHOR and token.text == "there":
