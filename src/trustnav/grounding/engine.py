@@ -303,9 +303,15 @@ class _Grounder:
     # --- whole mentions ----------------------------------------------------------------
     def resolve(self, mention: Mention, context: Context) -> MentionGrounding:
         reference = mention.relation.reference if mention.relation else None
-        if mention.head and self.is_building_part(mention.head) and reference is not None:
+        if reference is not None and mention.head and self.is_building_part(mention.head):
             # "the corner of the kitchen by the fridge": the fridge is where to go
             mention = reference.model_copy(update={"room": reference.room or mention.room})
+        elif reference is not None and reference.head and self.is_building_part(reference.head):
+            # "the lamp by the wall in the office": the wall cannot narrow, its room can
+            context.notes.append(f'"{reference.text}" is not on the map; it does not narrow')
+            mention = mention.model_copy(
+                update={"relation": None, "room": mention.room or reference.room}
+            )
         notes: list[str] = []
         try:
             candidates = self.candidates(mention, context, notes)
@@ -492,7 +498,10 @@ class _Grounder:
         for word in mention.modifiers:
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
         for word in mention.not_modifiers:  # "the lamp that is not white"
-            having = set(self.apply_modifier(word, candidates, where, [], compound=False))
+            try:
+                having = set(self.apply_modifier(word, candidates, where, [], compound=False))
+            except _Failure:
+                continue  # none of them is: nothing to leave out
             if having != set(candidates):
                 candidates = [c for c in candidates if c not in having]
         return candidates
@@ -816,11 +825,6 @@ class _Grounder:
         relation = mention.relation
         assert relation is not None
         reference_id: str | None = None
-        if relation.reference is not None and self.is_building_part(relation.reference.head):
-            context.notes.append(
-                f'"{relation.reference.text}" is not on the map; it does not narrow "{mention.text}"'
-            )
-            return candidates
         if relation.reference_is_previous:
             if context.previous is None:
                 raise _Failure(

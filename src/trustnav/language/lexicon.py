@@ -180,6 +180,7 @@ ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("dining room", "dining area"),
     ("laundry room", "laundry", "utility room"),
     ("kids room", "children room", "childrens room"),
+    ("attic", "loft"),
 )
 
 ROOM_NOUNS = frozenset(

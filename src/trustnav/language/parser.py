@@ -157,6 +157,40 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
     ]
 
 
+def _distribute_rooms(steps: list[Step]) -> list[Step]:
+    """ "the windows in bedroom 1, bedroom 2 and the kids' room": each room has its windows."""
+    previous: Mention | None = None
+    distributed: list[Step] = []
+    for step in steps:
+        targets: list[Mention] = []
+        for mention in step.targets:
+            if mention.names_room_only and mention.quantity == "all" and previous is not None:
+                # "the rug, the ottoman and the sofa, all in the den": the room is theirs
+                distributed = [_placed(s, mention.room) for s in distributed]
+                targets = [_placed_mention(m, mention.room) for m in targets]
+                continue
+            if (
+                mention.names_room_only
+                and previous is not None
+                and previous.quantity == "all"
+                and previous.room is not None
+                and previous.head
+            ):
+                mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+            targets.append(mention)
+            previous = mention
+        distributed.append(step.model_copy(update={"targets": tuple(targets)}))
+    return distributed
+
+
+def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
+    return mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
+
+
+def _placed(step: Step, room: RoomRef | None) -> Step:
+    return step.model_copy(update={"targets": tuple(_placed_mention(m, room) for m in step.targets)})
+
+
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
     return any(_identity(m) == _identity(mention) for step in steps for m in step.targets)
 
@@ -203,7 +237,9 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     tokens, any_order = _drop_order_phrases(discourse.tokens)
     clauses = _split_clauses(tokens)
     read = _linearise(clauses, any_order)
-    steps = _without_skipped(read.steps, read.skipped)
+    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    if discourse.notes and not any(step.targets for step in steps):
+        return ParsedInstruction(cancelled=True, notes=tuple(notes))  # "Forget it, I'll do it"
     return ParsedInstruction(
         steps=tuple(step for step in steps if step.targets),
         excluded=tuple(read.excluded)
@@ -444,7 +480,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             ]
         if targets[0].refines and runs and runs[-1].targets:
             previous = runs[-1].targets[-1][-1]
-            if cue is Cue.NONE and clause.opens_main and len(targets) == 1:
+            if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
                 continue  # "the bed, the one in bedroom 2": says more about the bed
             targets = [_another(previous, targets[0])] + targets[

@@ -191,7 +191,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     for shade, colour in itertools.pairwise(tokens):
         if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
             shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
-    for token in _header(tokens):
+    for token in _header(tokens, vocabulary):
         token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
     for i, token in enumerate(tokens):
         if token.text in lexicon.VERB_NOUNS and _in_verb_slot(tokens, i):
@@ -468,13 +468,14 @@ _PARTICLES = frozenset("up down out over on by next near beside yourself still b
 HEADER_WORDS = 3
 
 
-def _header(tokens: list[Token]) -> list[Token]:
+def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     """A few words before a colon that opens the instruction, naming no room or thing here."""
     colon = next((i for i, t in enumerate(tokens[: HEADER_WORDS + 1]) if t.text == ":"), None)
     if colon is None or colon == 0:
         return []
     words = tokens[:colon]
-    if any(t.cls in {T.ROOM, T.OBJECT_ID} or t.cls is T.KIND and t.phrase for t in words):
+    here = [t for t in words if t.cls is T.KIND and t.phrase in vocabulary.kind_phrases]
+    if here or any(t.cls in {T.ROOM, T.OBJECT_ID} for t in words):
         return []
     return words
 
