@@ -129,7 +129,11 @@ def test_single_step_entries_have_one_target(home) -> None:
 
 
 def test_multi_step_plans_are_the_nearest_first_order_of_their_groups(home) -> None:
+    """Groups are how our own datasets record the order rule; blind writers' homes (labelled
+    by their own distance scripts, kept as they wrote them) carry none and are not checked."""
     _, index, data, start = home
+    if not any("groups" in entry for entry in data["dataset"]):
+        pytest.skip("this dataset records no groups")
     for entry in data["dataset"]:
         if entry["category"] != "multi_step":
             continue

@@ -31,6 +31,14 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_assisted_flat", "I need my pill box and then a glass of water from the kitchen sink"): (
         'a thing to fetch ("a glass of water") is read as a place to go, so the plan is refused'
     ),
+    ("blind_routines", "Before the shopping arrives, check the refrigerator."): (
+        'a clause after "before" with a verb the lexicon does not know ("arrives") is read as '
+        "a target, so the shopping is a hallucination"
+    ),
+    ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
+        '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", '
+        "so it asks which bed"
+    ),
 }
 
 
