@@ -125,6 +125,15 @@ def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:
     return GroundedInstruction(parsed=parsed, groundings=(finding,), plan=(), notes=parsed.notes)
 
 
+def _unmatched(answer: str, narrowed: list[str], candidates: list[str]) -> str:
+    """What to tell a person whose answer did not pick one: so the question never just repeats."""
+    if not narrowed:
+        return f'your answer "{answer}" matches none of them; '
+    if len(narrowed) == len(candidates):
+        return f'your answer "{answer}" does not tell them apart; '
+    return ""
+
+
 def _first(favoured: list[str], candidates: list[str]) -> list[str]:
     return list(dict.fromkeys(favoured + candidates))
 
@@ -588,7 +597,7 @@ class _Grounder:
             narrowed = self.apply_answer(answer, ordered, context)
             if len(narrowed) == 1:
                 return narrowed
-            unmatched = "" if narrowed else f'your answer "{answer}" matches none of them; '
+            unmatched = _unmatched(answer, narrowed, ordered)
             ordered = narrowed or ordered
             count = len(ordered)
         else:
@@ -922,7 +931,7 @@ class _Grounder:
             narrowed = self.apply_answer(answer, ordered, context)
             if len(narrowed) == 1:
                 return narrowed[0]
-            unmatched = "" if narrowed else f'your answer "{answer}" matches none of them; '
+            unmatched = _unmatched(answer, narrowed, ordered)
             ordered = narrowed or ordered
         listing = ", ".join(self.label(i) for i in ordered[:6])
         raise _Failure(

@@ -175,8 +175,10 @@ def _wishes_to_go(tokens: list[Token]) -> bool:
 
 
 def opens_with_request_verb(tokens: list[Token]) -> bool:
-    """An imperative: the first word that is not a filler is a verb of going ("go to the oven");
+    """A request: "you" / "please", or a first word that is a verb of going ("go to the oven");
     "knocking all night" after "it's been" goes on with the statement."""
+    if any(t.text in lexicon.REQUEST_MARKERS for t in tokens):
+        return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
     if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB}:
         return False

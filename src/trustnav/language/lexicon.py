@@ -504,7 +504,7 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
 """Phrases after which a room (or object) is to be kept clear of, not visited."""
 
 STATEMENT_SUBJECTS = frozenset("i we it he she they".split())
-HEDGES = frozenset("guess think suppose mean reckon believe".split())
+HEDGES = frozenset("guess think suppose reckon believe".split())
 """"and then I guess the sofa": a hedge before a target, not a statement, unless a verb of
 being follows ("I think the kettle is in the kitchen")."""
 COPULAS = frozenset("is are was were".split())

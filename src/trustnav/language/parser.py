@@ -15,7 +15,7 @@ from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
-from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
+from trustnav.language.lexicon import NAVIGATION_VERBS, ROBOT_WORDS, ROOM_PREPOSITIONS
 from trustnav.language.model import (
     Choice,
     Mention,
@@ -26,7 +26,6 @@ from trustnav.language.model import (
     Step,
 )
 from trustnav.language.text import ARROWS
-from trustnav.language.lexicon import NAVIGATION_VERBS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
 from trustnav.language.vocabulary import Vocabulary
