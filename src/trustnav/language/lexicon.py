@@ -66,19 +66,18 @@ ROBOT_WORDS = frozenset("me you robot yourself here".split())
 NEGATIONS = frozenset("not never except excluding dont don't nor instead".split())
 
 FILLER = frozenset(
-    """please kindly could can would will shall should may might must need want like let lets
-    let's hey hi hello ok okay now just quickly slowly carefully away immediately also too
-    again over there thanks thank sure way make your way quick look glance peek trip
-    is are be been being was were am do does did done have has had having get got going gone
-    so very really then yes no maybe perhaps actually up out around about ever soon once more
-    time moment minute while robot buddy mate checked visited inspected cleaned seen reached
-    covered handled examined looked verified made taken done finished completed like prefer
-    said mentioned listed given wish wanted located situated placed positioned standing sitting
-    found lying kept sits stands if whether facing overlooking pointing mind favor favour chance possible able help assist
-    asap today tonight house home apartment flat building everywhere anywhere fine good great
-    alright dear darling honey love sweetie sweetheart cheers pal erm um umm uh uhm hmm hm ah oh
-    er eh well think guess believe suppose reckon probably possibly place places spot spots
-    location locations following however moreover furthermore also kind kindly""".split()
+    """please kindly could can would will shall should may might must need want like let lets let's
+    hey hi hello ok okay now just quickly slowly carefully away immediately too again thanks
+    thank sure way quick glance peek trip is are be been being was were am do does did done have
+    has had having get got gone so very really yes no maybe perhaps actually about ever soon
+    once more time moment minute while robot buddy mate checked visited inspected cleaned seen
+    reached covered handled examined looked verified made taken finished completed prefer said
+    mentioned listed given wish wanted located situated placed positioned standing sitting found
+    lying kept sits stands if whether facing overlooking pointing mind favor favour chance
+    possible able help assist asap today tonight house home apartment flat building everywhere
+    anywhere fine good great alright dear darling honey love sweetie sweetheart cheers pal erm
+    um umm uh uhm hmm hm ah oh er eh think guess believe suppose reckon probably possibly place
+    places spot spots location locations following however moreover furthermore kind""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -147,7 +146,6 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("laptop", "notebook computer"),
     ("charging station", "charging dock", "charger", "dock", "docking station", "charging base"),
     ("coffee machine", "coffee maker", "espresso machine", "coffeemaker"),
-    ("trash can",),
     ("shower", "shower cabin", "shower stall"),
     ("cupboard", "cabinet"),
     ("curtain", "drape"),
@@ -161,7 +159,6 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("air conditioner", "ac", "air conditioning", "aircon"),
     ("fan", "ceiling fan"),
     ("staircase", "stairs", "stair", "stairway", "steps"),
-    ("oven", "cooker"),
     ("crib", "cot"),
     ("laundry basket", "hamper", "clothes hamper"),
     ("bicycle", "bike", "cycle"),
@@ -175,7 +172,7 @@ ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("bedroom", "sleeping room"),
     ("office", "study", "workroom"),
     ("corridor", "hallway", "passage", "passageway", "hall"),
-    ("entrance hall", "entrance", "entry", "entryway", "foyer", "hall", "vestibule", "lobby"),
+    ("entrance hall", "entrance", "entry", "entryway", "foyer", "vestibule", "lobby"),
     ("kitchen", "kitchenette"),
     ("dining room", "dining area"),
     ("laundry room", "laundry", "utility room"),

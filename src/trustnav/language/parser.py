@@ -940,13 +940,15 @@ class _ClauseParser:
             return False
         if nxt.cls is T.PREPOSITION and nxt.text in ROOM_PREPOSITIONS:
             parsed = self.room_phrase(self.i + 2)
+            found = parsed is not None
             while parsed is not None:  # "not in bedroom 1 or bedroom 2"
                 after.not_rooms.append(parsed[0])
                 self.i = parsed[1]
                 joiner = self.peek()
                 more = joiner is not None and joiner.text in {"or", "nor", "and"}
                 parsed = self.room_phrase(self.i + 1) if more else None
-            return True
+            if found:
+                return True
         if nxt.cls is T.ADJECTIVE:
             after.not_modifiers.append(nxt.word)
             self.i += 2
@@ -1017,7 +1019,7 @@ class _ClauseParser:
         k = j
         while k < len(self.tokens):
             token = self.tokens[k]
-            if token.cls is T.DEFINITE or token.text in {"same", "this", "that"}:
+            if token.cls in {T.DEFINITE, T.INDEFINITE} or token.text in {"same", "this", "that"}:
                 if words or number is not None:
                     break  # "in bedroom 1 the dresser": the next phrase begins
                 if token.text in {"that", "same", "this"}:
