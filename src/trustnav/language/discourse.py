@@ -21,10 +21,11 @@ _KEPT = (
     | lexicon.HEDGES
     | lexicon.WISHES
     | lexicon.PREDICATE_STARTS
+    | lexicon.PARTICIPLES_OF_GOING
     | {"know"}
 )
 _LINKS = frozenset("that which who".split())
-_NOUN_OPENERS = frozenset({T.DEFINITE, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR})
+_NOUN_OPENERS = frozenset({T.DEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR})
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
@@ -127,7 +128,7 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     return marked
 
 
-def is_statement(tokens: list[Token], opens_sentence: bool = True) -> bool:
+def is_statement(tokens: list[Token]) -> bool:
     """A clause about the speaker or the world ("I'll iron my shirts later", "it's safe now").
 
     It opens with a subject pronoun and holds no word of a request ("you", "please", "need").
@@ -139,7 +140,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = True) -> bool:
     if not words or opens_with_request_verb(tokens):
         return False
     if words[0] not in lexicon.STATEMENT_SUBJECTS:
-        return opens_sentence and _describes(kept)
+        return _describes(kept)
     if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
@@ -156,6 +157,8 @@ def _describes(tokens: list[Token]) -> bool:
         token, before = tokens[i], tokens[i - 1]
         after = tokens[i + 1] if i + 1 < len(tokens) else None
         if token.text in lexicon.PREDICATE_STARTS and seen_noun and before.text not in _LINKS:
+            if token.text in lexicon.WISHES:
+                return False  # "both bikes in the garage need a look": asks for a visit
             return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
         if token.cls in {T.VERB, T.PUNCT}:
             return False

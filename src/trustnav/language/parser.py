@@ -128,7 +128,8 @@ _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> None:
     """ "the plants, except the one in the hall": a qualifier the previous target must not have."""
     for negated in list(reading.excluded):
-        if not negated.refines or negated.head or not (negated.room or negated.modifiers):
+        refines = negated.refines or negated.names_room_only  # "and not in the study"
+        if not refines or negated.head or not (negated.room or negated.modifiers):
             continue
         if reading.targets:
             group, index = reading.targets, len(reading.targets) - 1
@@ -176,6 +177,10 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
                 and previous.head
             ):
                 mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+                listed = not {"one", "ones"} & set(mention.text.split())  # not "the one in C"
+                if listed and not targets and distributed:  # one set: "all the lamps in A and B"
+                    last = distributed.pop()
+                    targets = list(last.targets)
             targets.append(mention)
             previous = mention
         distributed.append(step.model_copy(update={"targets": tuple(targets)}))
@@ -438,16 +443,13 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
-    sentence_of_last = -1
     for clause in clauses:
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
         _qualify_previous(reading, runs, read)
-        opens_sentence = clause.sentence != sentence_of_last
-        sentence_of_last = clause.sentence
-        stating = is_statement(clause.tokens, opens_sentence or stating) or (
+        stating = is_statement(clause.tokens) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
@@ -477,7 +479,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             targets = [
                 t if t.room or t.anaphoric else t.model_copy(update={"room": room}) for t in targets
             ]
-        if targets[0].refines and runs and runs[-1].targets:
+        if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
@@ -507,15 +509,27 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             targets, cue = targets[1:], Cue.NONE
             clause = replace(clause, opens_main=True)
         if correcting and runs and runs[-1].targets:
-            runs[-1].targets[-1].pop()  # "the hospital bed, no wait, Mary's chair"
+            previous = runs[-1].targets[-1].pop()  # "the hospital bed, no wait, Mary's chair"
             if not runs[-1].targets[-1]:
                 runs[-1].targets.pop()
+            if len(targets) == 1 and previous.head and not targets[0].head:
+                # "the blue chair, sorry, the green one"; "the plant in the garage, no, I mean
+                # the conservatory": the correction replaces what it names, keeps the rest
+                targets = [_corrected(previous, targets[0])]
             runs[-1].targets.append(targets)
             correcting, carried = False, Cue.NONE
             continue
         correcting = False
+        # "the shelf, and the bike first": with a comma, "first" is the bike's alone; "make
+        # sure A and B are checked first" is a set
+        alone_first = (
+            clause.first_after_content
+            and clause.opens_main
+            and not any(t.text in lexicon.PARTICIPLES_OF_GOING for t in clause.tokens)
+        )
         joins = (
-            cue is Cue.NONE
+            not alone_first
+            and cue is Cue.NONE
             and runs
             and runs[-1].sentence == clause.sentence
             and not (clause.opens_main and runs[-1].cue in _SUBORDINATE)
@@ -532,7 +546,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         run.last = run.last or clause.last
         run.either = run.either or clause.either
         run.first = run.first or clause.first or carried_first
-        run.as_set = run.as_set or clause.first_after_content
+        run.as_set = run.as_set or clause.first_after_content and not alone_first
         carried, carried_first = Cue.NONE, False
     read.steps = _place(runs, any_order)
     return read
@@ -1094,6 +1108,18 @@ def _another(mention: Mention, detail: Mention) -> Mention:
             "modifiers": detail.modifiers,
             "quantity": "one",
             "count": None,
+        }
+    )
+
+
+def _corrected(mention: Mention, detail: Mention) -> Mention:
+    """The mention with what the correction names put in place of what it said before."""
+    return mention.model_copy(
+        update={
+            "text": detail.text,
+            "room": detail.room or mention.room,
+            "relation": detail.relation or mention.relation,
+            "modifiers": detail.modifiers or mention.modifiers,
         }
     )
 

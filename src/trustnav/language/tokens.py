@@ -461,7 +461,7 @@ _VERB_COMPLEMENTS = frozenset(
 _CHORE_PARTICLES = frozenset("in out off on away back down up".split())
 """"push in the chair", "sweep out the fireplace": an unknown word at the head of a clause
 before these is a verb."""
-_PLACING = frozenset("in at on inside".split())
+_PLACING = frozenset("in at inside".split())
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
 
 
