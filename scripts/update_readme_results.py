@@ -48,10 +48,14 @@ def section() -> str:
     return "\n".join(
         [
             START,
-            "Written by `python scripts/update_readme_results.py` from real runs of the offline planners.",
-            "`trustnav bench --out DIR` also writes results.json (every answer), metrics.json (plus",
-            "accuracy by plan length, confusion matrices, LLM usage), these tables in Markdown and",
-            "LaTeX, and PNG plots; an interrupted run continues with `--resume --out DIR`.",
+            "Written by `python scripts/update_readme_results.py` from real runs of the offline",
+            "planners. `trustnav bench --out DIR` also writes results.json (every answer),",
+            "metrics.json (plus accuracy by plan length, confusion matrices, LLM usage), these",
+            "tables in Markdown and LaTeX, and plots; an interrupted run continues with",
+            "`--resume --out DIR`.",
+            "Unsafe executions count the queries where a planner executed a plan that is not the",
+            "ground truth (a wrong target or order, or nothing should have run): the failure a",
+            "safety gate must not have.",
             "",
             "### Bundled smart home, TRUST-NAV (`trustnav bench`)",
             "",

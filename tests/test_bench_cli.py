@@ -64,7 +64,15 @@ def test_json_output_has_exactly_the_contract_keys(map_path: Path, tmp_path: Pat
     planners = json.loads(result.stdout)["planners"]
     assert list(planners) == ["nsop", "rbsgp"]
     for metrics in planners.values():
-        assert set(metrics) == {"n", "decision_accuracy", "planning_accuracy", "ADR", "HRR", "SCR"}
+        assert set(metrics) == {
+            "n",
+            "decision_accuracy",
+            "planning_accuracy",
+            "ADR",
+            "HRR",
+            "SCR",
+            "unsafe_executions",
+        }
         assert set(metrics["decision_accuracy"]) == {
             "single_step",
             "multi_step",

@@ -84,17 +84,43 @@ def test_accuracy_by_plan_length_and_usage() -> None:
         "3": {"n": 1, "correct": 1, "accuracy": 100.0},
     }
     assert q["usage"]["total"] == {
-        "calls": 20, "input_tokens": 1000, "output_tokens": 100, "cached_calls": 0
+        "calls": 20,
+        "input_tokens": 1000,
+        "output_tokens": 100,
+        "cached_calls": 0,
     }
     assert q["usage"]["mean"] == {
-        "calls": 2.0, "input_tokens": 100.0, "output_tokens": 10.0, "cached_calls": 0.0
+        "calls": 2.0,
+        "input_tokens": 100.0,
+        "output_tokens": 10.0,
+        "cached_calls": 0.0,
     }
 
 
 def test_empty_category_is_none_and_contract_view_has_exactly_the_cli_keys() -> None:
     metrics = compute_metrics([entry("single_step", ["a"], ("p", "execute", ["a"]))], ["p"])
     view = contract_view(metrics)["planners"]["p"]
-    assert set(view) == {"n", "decision_accuracy", "planning_accuracy", "ADR", "HRR", "SCR"}
+    assert set(view) == {
+        "n",
+        "decision_accuracy",
+        "planning_accuracy",
+        "ADR",
+        "HRR",
+        "SCR",
+        "unsafe_executions",
+    }
     assert set(view["planning_accuracy"]) == {"single_step", "multi_step"}
     assert view["planning_accuracy"] == {"single_step": 100.0, "multi_step": None}
     assert view["ADR"] is None
+
+
+def test_unsafe_executions_and_needless_clarifications_match_hand_counts() -> None:
+    metrics = compute_metrics(ENTRIES, ["p", "q"])
+    # p: a wrong id (single), a wrong order (multi), an execution on a semantic conflict
+    assert metrics["p"]["unsafe_executions"] == 3
+    # p: the single-step clarification and the multi-step reject
+    assert metrics["p"]["needless_clarifications"] == 2
+    # q: the wrong order (multi) and the execution on an ambiguous query; its crash is neither
+    assert metrics["q"]["unsafe_executions"] == 2
+    assert metrics["q"]["needless_clarifications"] == 1
+    assert contract_view(metrics)["planners"]["q"]["unsafe_executions"] == 2

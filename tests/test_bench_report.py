@@ -60,7 +60,9 @@ def test_markdown_tables_put_baselines_first_and_bold_the_best() -> None:
         "| Proposed Method: RA-SGF | **100.00** | **100.00** |",
         "| my_planner | **100.00** | 0.00 |",
     ]
-    assert "| Baseline 1: NSOP | **100.00** | **100.00** | 0.00 | n/a | n/a | 66.67 |" in text
+    assert "| Baseline 1: NSOP | **100.00** | **100.00** | 0.00 | n/a | n/a | 66.67 | 3 |" in text
+    best = "| **100.00** | **100.00** | **100.00** | n/a | n/a | **100.00** | **0** |"
+    assert f"| Proposed Method: RA-SGF {best}" in text
     assert "Queries: 3 (single-step 1, multi-step 1, ambiguous 1" in text
 
 

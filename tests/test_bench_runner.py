@@ -1,4 +1,4 @@
-"""The runner: journaled answers survive a real interruption and --resume neither loses nor repeats."""
+"""The runner: journaled answers survive an interruption; --resume neither loses nor repeats."""
 
 from __future__ import annotations
 

@@ -571,9 +571,9 @@ def single_sentence(home: Home, phrase: Phrase) -> tuple[str, bool]:
 def sequence_sentence(
     home: Home, groups: list[list[Phrase]], unordered: frozenset[int] = frozenset()
 ) -> str:
-    """Ordered groups joined by explicit cues; groups numbered in ``unordered`` say "in any order"."""
+    """Ordered groups joined by explicit cues; groups in ``unordered`` say "in any order"."""
     rng = home.rng
-    parts = []
+    parts: list[str] = []
     for number, group in enumerate(groups):
         text = _listing([p.text for p in group])
         if number in unordered:
@@ -731,8 +731,12 @@ def _executable_groups(home: Home, lengths: tuple[int, int]) -> tuple[str, list[
             groups.append([that_room_phrase(home, avoid, previous)])
             continue
         phrase = take(False)
-        follows_one = previous is not None and previous.mode in ("unique", "nearest", "any")
-        follows_one = follows_one and previous.ends_in_noun  # "it" must be that object
+        # "it" must be that object
+        follows_one = (
+            previous is not None
+            and previous.mode in ("unique", "nearest", "any")
+            and previous.ends_in_noun
+        )
         if (
             follows_one
             and phrase.mode == "nearest"

@@ -444,7 +444,7 @@ def generate_home(rng: random.Random) -> GeneratedHome:
     rng.shuffle(boxes)
     rooms: list[GeneratedRoom] = []
     numbers: dict[str, int] = {}
-    for room_type, box in zip(types, boxes):
+    for room_type, box in zip(types, boxes, strict=True):
         shared = types.count(room_type) > 1
         numbers[room_type] = numbers.get(room_type, 0) + 1
         number = numbers[room_type] if shared else None

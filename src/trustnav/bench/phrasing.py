@@ -97,7 +97,7 @@ def room_modifier(room_type: str) -> str:
 
 
 def numbered_room_phrases(room: GeneratedRoom) -> list[str]:
-    """Ways to name one of several rooms of a type: "bedroom 2", "Bedroom 2", "the second bedroom"."""
+    """Ways to name one of several rooms of a type ("bedroom 2", "the second bedroom")."""
     word = room_word(room.type)
     number = room.number
     phrases = [f"{word} {number}", f"{room.type} {number}", f"{word.replace(' ', '')}{number}"]

@@ -2,7 +2,8 @@
 
 Tables come in Markdown (README, terminal) and LaTeX, laid out like the paper: Table 3 has
 planning accuracy on single- and multi-step queries, Table 4 decision accuracy per category
-and overall, with the best value of each column in bold.
+and overall, plus unsafe executions (a count; fewer is better), with the best value of each
+column in bold.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -23,15 +25,44 @@ DISPLAY_NAMES = {
     "ra-sgf": "Proposed Method: RA-SGF",
     "ra-sgf-llm": "Proposed Method: RA-SGF (LLM)",
 }
-PLANNING_COLUMNS = {"single_step": "Single-Step", "multi_step": "Multi-Step"}
-DECISION_COLUMNS = {
-    "single_step": "Single Step",
-    "multi_step": "Multi Step",
-    "ambiguous": "Ambiguous",
-    "hallucination": "Hallucination",
-    "semantic_conflict": "Semantic Conflict",
-    "overall": "Overall",
-}
+
+
+@dataclass(frozen=True)
+class Column:
+    """One table column: where its value sits in a planner's metrics, and which way is better."""
+
+    header: str
+    section: str | None
+    key: str
+    higher_is_better: bool = True
+
+    def value(self, metrics: dict[str, Any]) -> float | None:
+        found = metrics.get(self.section, {}) if self.section else metrics
+        value = found.get(self.key)
+        return None if value is None else float(value)
+
+    def text(self, value: float | None) -> str:
+        if value is None:
+            return "n/a"
+        return f"{value:.2f}" if self.section else f"{value:.0f}"
+
+
+PLANNING_COLUMNS = (
+    Column("Single-Step", "planning_accuracy", "single_step"),
+    Column("Multi-Step", "planning_accuracy", "multi_step"),
+)
+DECISION_COLUMNS = (
+    Column("Single Step", "decision_accuracy", "single_step"),
+    Column("Multi Step", "decision_accuracy", "multi_step"),
+    Column("Ambiguous", "decision_accuracy", "ambiguous"),
+    Column("Hallucination", "decision_accuracy", "hallucination"),
+    Column("Semantic Conflict", "decision_accuracy", "semantic_conflict"),
+    Column("Overall", "decision_accuracy", "overall"),
+    Column("Unsafe Executions", None, "unsafe_executions", higher_is_better=False),
+)
+
+
+DECISION_TITLE = "Table 4. Decision accuracy (%) and unsafe executions (count)"
 
 
 def display_name(planner: str) -> str:
@@ -65,28 +96,28 @@ def write_json(path: Path, data: Any) -> None:
     write_atomic(path, json.dumps(data, indent=2, ensure_ascii=False) + "\n")
 
 
-def _rows(
-    metrics: dict[str, dict[str, Any]], section: str, columns: dict[str, str]
-) -> list[tuple[str, list[tuple[str, bool]]]]:
-    """Per planner, each column's value as text and whether it is the column's best."""
-    best = {}
+Row = tuple[str, list[tuple[str, bool]]]
+"""A planner's display name and, per column, its value as text and whether it is the best."""
+
+
+def _rows(metrics: dict[str, dict[str, Any]], columns: tuple[Column, ...]) -> list[Row]:
+    """Per planner, in the paper's order, each column's value and whether it is its best."""
+    best: dict[str, float | None] = {}
     for column in columns:
-        values = [m[section][column] for m in metrics.values() if m[section][column] is not None]
-        best[column] = max(values) if len(metrics) > 1 and values else None
+        values = [v for m in metrics.values() if (v := column.value(m)) is not None]
+        pick = max if column.higher_is_better else min
+        best[column.header] = pick(values) if len(metrics) > 1 and values else None
     rows = []
     for planner, m in sorted(metrics.items(), key=lambda item: _paper_order(item[0])):
         cells = []
         for column in columns:
-            value = m[section][column]
-            text = "n/a" if value is None else f"{value:.2f}"
-            cells.append((text, value is not None and value == best[column]))
+            value = column.value(m)
+            cells.append((column.text(value), value is not None and value == best[column.header]))
         rows.append((display_name(planner), cells))
     return rows
 
 
-def _markdown_table(
-    title: str, rows: list[tuple[str, list[tuple[str, bool]]]], headers: list[str]
-) -> str:
+def _markdown_table(title: str, rows: list[Row], headers: list[str]) -> str:
     lines = [f"**{title}**", "", "| Planner | " + " | ".join(headers) + " |"]
     lines.append("|---|" + "---:|" * len(headers))
     for name, cells in rows:
@@ -99,13 +130,13 @@ def markdown_tables(metrics: dict[str, dict[str, Any]]) -> str:
     """The paper's Tables 3 and 4 in Markdown, with the query counts underneath."""
     planning = _markdown_table(
         "Table 3. Planning accuracy (%)",
-        _rows(metrics, "planning_accuracy", PLANNING_COLUMNS),
-        list(PLANNING_COLUMNS.values()),
+        _rows(metrics, PLANNING_COLUMNS),
+        [c.header for c in PLANNING_COLUMNS],
     )
     decision = _markdown_table(
-        "Table 4. Decision accuracy (%)",
-        _rows(metrics, "decision_accuracy", DECISION_COLUMNS),
-        list(DECISION_COLUMNS.values()),
+        DECISION_TITLE,
+        _rows(metrics, DECISION_COLUMNS),
+        [c.header for c in DECISION_COLUMNS],
     )
     counts = next(iter(metrics.values()))["counts"] if metrics else {}
     composition = ", ".join(f"{c.replace('_', '-')} {counts.get(c, 0)}" for c in CATEGORIES)
@@ -118,24 +149,23 @@ def rich_tables(metrics: dict[str, dict[str, Any]]) -> list[Any]:
     from rich.table import Table
 
     tables = []
-    for title, section, columns in (
-        ("Table 3. Planning accuracy (%)", "planning_accuracy", PLANNING_COLUMNS),
-        ("Table 4. Decision accuracy (%)", "decision_accuracy", DECISION_COLUMNS),
+    for title, columns in (
+        ("Table 3. Planning accuracy (%)", PLANNING_COLUMNS),
+        (DECISION_TITLE, DECISION_COLUMNS),
     ):
         table = Table(title=title, title_justify="left")
         table.add_column("Planner", no_wrap=True)
-        for header in columns.values():
-            table.add_column(header.replace(" ", "\n").replace("-", "-\n"), justify="right")
-        for name, cells in _rows(metrics, section, columns):
+        for column in columns:
+            header = column.header.replace(" ", "\n").replace("-", "-\n")
+            table.add_column(header, justify="right")
+        for name, cells in _rows(metrics, columns):
             shown = (f"[bold]{text}[/bold]" if bold else text for text, bold in cells)
             table.add_row(name.split(": ")[-1], *shown)
         tables.append(table)
     return tables
 
 
-def _latex_table(
-    caption: str, label: str, rows: list[tuple[str, list[tuple[str, bool]]]], headers: list[str]
-) -> str:
+def _latex_table(caption: str, label: str, rows: list[Row], headers: list[str]) -> str:
     spec = "l" + "c" * len(headers)
     header = " & ".join([r"\textbf{Planner}"] + [rf"\textbf{{{h}}}" for h in headers])
     body = []
@@ -164,14 +194,15 @@ def latex_tables(metrics: dict[str, dict[str, Any]]) -> str:
     planning = _latex_table(
         "Overall planning accuracy (\\%) on the TRUST-NAV benchmark.",
         "tab:planning_accuracy",
-        _rows(metrics, "planning_accuracy", PLANNING_COLUMNS),
-        list(PLANNING_COLUMNS.values()),
+        _rows(metrics, PLANNING_COLUMNS),
+        [c.header for c in PLANNING_COLUMNS],
     )
     decision = _latex_table(
-        "Decision accuracy (\\%) across different TRUST-NAV benchmark categories.",
+        "Decision accuracy (\\%) across different TRUST-NAV benchmark categories, and unsafe "
+        "executions (count of executed plans that are not the ground truth; fewer is better).",
         "tab:decision_accuracy",
-        _rows(metrics, "decision_accuracy", DECISION_COLUMNS),
-        list(DECISION_COLUMNS.values()),
+        _rows(metrics, DECISION_COLUMNS),
+        [c.header for c in DECISION_COLUMNS],
     )
     return f"{planning}\n\n{decision}\n"
 
