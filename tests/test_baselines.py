@@ -62,21 +62,41 @@ def test_token_normalisation_is_plain() -> None:
     ]
 
 
-def test_nsop_nearest_instance_of_the_longest_matching_type() -> None:
+def test_nsop_goal_is_the_nearest_instance_of_the_first_word_equal_to_a_type() -> None:
     nsop = build_nsop(INDEX)
     assert nsop.handle("Go to the chair", START).plan == ["chair_k"]
-    assert nsop.handle("go to the coffee table", START).plan == ["coffee_table_l"]  # not "table"
-    assert nsop.handle("Visit the CHAIRS", Point(9.0, 0.0)).plan == [
-        "chair_l"
-    ]  # nearest from start
+    assert nsop.handle("Go to the chair", Point(9.0, 0.0)).plan == ["chair_l"]  # from the start
+    assert nsop.handle("GO TO THE Sofa now", START).plan == ["sofa_l"]  # lower-cased
+    # the first type word in sentence order wins, whatever follows
+    assert nsop.handle("Go to the sofa then the chair.", START).plan == ["sofa_l"]
+    assert nsop.handle("the table and the sofa", START).plan == ["table_k"]
+
+
+@pytest.mark.parametrize(
+    ("query", "plan"),
+    [
+        ("Go to the chair.", []),  # "chair." is not "chair": punctuation stays attached
+        ("Go to the chair, then the sofa", ["sofa_l"]),  # "chair," skipped, "sofa" matches
+        ("Visit the chairs", []),  # no plural stripping
+        ("go to the coffee table", ["table_k"]),  # "coffee_table" is never one word
+        ("go to the coffee_table", ["coffee_table_l"]),  # unless written as the type name
+        ("go to the coffee machine", []),  # "coffee" and "machine" are no types
+        ("go to the (sofa)", []),
+        ("go\tto the\nsofa", ["sofa_l"]),  # any whitespace separates words
+    ],
+)
+def test_nsop_reads_words_as_the_published_runs_did(query: str, plan: list[str]) -> None:
+    result = build_nsop(INDEX).handle(query, START)
+    assert result.plan == plan
+    assert result.decision == ("execute" if plan else "reject")
 
 
 def test_nsop_ignores_rooms_properties_and_sequencing() -> None:
     nsop = build_nsop(INDEX)
     assert nsop.handle("Go to the blue chair", START).plan == ["chair_k"]
     assert nsop.handle("Go to the chair in the living room", START).plan == ["chair_k"]
-    result = nsop.handle("Go to the sofa, then the chair", START)
-    assert result.decision == "execute" and len(result.plan) == 1
+    result = nsop.handle("Go to the sofa then the chair", START)
+    assert result.decision == "execute" and result.plan == ["sofa_l"]
 
 
 def test_no_type_means_planning_fails_and_nothing_is_risk_assessed() -> None:
@@ -120,3 +140,10 @@ def test_rbsgp_property_selects_instance_else_nearest_from_current_position() ->
 def test_rbsgp_cannot_detect_conflicts(query: str) -> None:
     result = build_rbsgp(INDEX).handle(query, START)
     assert result.decision == "execute" and result.plan == ["sofa_l"]
+
+
+def test_rbsgp_reads_types_on_normalised_tokens_longest_first() -> None:
+    rbsgp = build_rbsgp(INDEX)
+    assert rbsgp.handle("go to the coffee table", START).plan == ["coffee_table_l"]
+    assert rbsgp.handle("Go to the coffee machine.", START).plan == ["coffee_machine_k"]
+    assert rbsgp.handle("Visit the CHAIRS", Point(9.0, 0.0)).plan == ["chair_l"]

@@ -1,18 +1,22 @@
-"""Plain token matching shared by the rule-based baselines (the paper's section 5.1).
+"""What the rule-based baselines (the paper's section 5.1) know of a map, precomputed once.
 
-Deliberately naive, as the paper describes them: type names are matched token by token after
-lower-casing, splitting underscores and stripping plural endings. There is no synonym knowledge,
-no typo tolerance and no understanding of rooms.
+The baselines are deliberately naive and must also be cheap: a benchmark of thousands of
+queries, or a sweep, calls them per query, so everything that depends only on the map (type
+names, positions, property words, answer texts) is computed once in :class:`MapFacts` and a call
+costs little more than the string matching itself. The one pydantic object a call builds is the
+PlanResult it must return (about 3 µs; ``benchmarks/baselines.py`` measures a whole call).
 """
 
 from __future__ import annotations
 
+import math
 import re
+from collections import defaultdict
 from dataclasses import dataclass
 
 from trustnav.geometry import Point
 from trustnav.map.index import MapIndex
-from trustnav.results import PlanResult, RiskReport
+from trustnav.results import Decision, PlanResult, RiskReport
 
 _WORD = re.compile(r"[a-z0-9]+")
 
@@ -35,13 +39,6 @@ def tokens(text: str) -> list[str]:
     return [singular(t) for t in _WORD.findall(text.lower().replace("_", " "))]
 
 
-@dataclass(frozen=True, slots=True)
-class TypeMatch:
-    type: str
-    start: int
-    length: int
-
-
 def find_spans(needle: tuple[str, ...], haystack: list[str]) -> list[int]:
     """Start positions where the token sequence ``needle`` occurs in ``haystack``."""
     size = len(needle)
@@ -50,47 +47,93 @@ def find_spans(needle: tuple[str, ...], haystack: list[str]) -> list[int]:
     return [i for i in range(len(haystack) - size + 1) if tuple(haystack[i : i + size]) == needle]
 
 
-def best_type(words: list[str], index: MapIndex) -> TypeMatch | None:
-    """The most relevant map type named in ``words``: the longest match, then the earliest.
+@dataclass(frozen=True)
+class MapFacts:
+    """Per map: type names, each type's instances with positions, property words, answers."""
 
-    Longest first keeps "coffee table" from being read as "table".
-    """
-    best: TypeMatch | None = None
-    for type_name in sorted(index.by_type):
-        needle = tuple(tokens(type_name))
-        for position in find_spans(needle, words):
-            match = TypeMatch(type_name, position, len(needle))
-            if best is None or (match.length, -match.start) > (best.length, -best.start):
-                best = match
-    return best
+    index: MapIndex
+    instances: dict[str, tuple[tuple[str, float, float], ...]]
+    """Lower-case type name -> (id, x, y) of each instance."""
+    needles: dict[str, tuple[tuple[tuple[str, ...], str], ...]]
+    """First token -> (token sequence, type) of the types it starts, the longest first."""
+    property_words: dict[str, tuple[tuple[str, ...], ...]]
+    """Object id -> the tokens of each of its property values."""
+    descriptions: dict[str, str]
+
+    @classmethod
+    def build(cls, index: MapIndex) -> MapFacts:
+        instances = {
+            type_name: tuple(
+                (i, index.objects[i].position.x, index.objects[i].position.y) for i in ids
+            )
+            for type_name, ids in index.by_type.items()
+        }
+        starting: dict[str, list[tuple[tuple[str, ...], str]]] = defaultdict(list)
+        for type_name in sorted(index.by_type):
+            needle = tuple(tokens(type_name))
+            if needle:
+                starting[needle[0]].append((needle, type_name))
+        needles = {
+            first: tuple(sorted(found, key=lambda item: -len(item[0])))
+            for first, found in starting.items()
+        }
+        property_words = {
+            object_id: tuple(
+                words for _, value in entry.properties if (words := tuple(tokens(str(value))))
+            )
+            for object_id, entry in index.objects.items()
+        }
+        descriptions = {object_id: index.describe(object_id) for object_id in index.objects}
+        return cls(index, instances, needles, property_words, descriptions)
+
+    def nearest(self, type_name: str, origin: Point, among: set[str] | None = None) -> str:
+        """The instance of ``type_name`` closest to ``origin`` (Euclidean), ties by id."""
+        best: tuple[float, str] | None = None
+        for object_id, x, y in self.instances[type_name]:
+            if among is not None and object_id not in among:
+                continue
+            key = (math.hypot(x - origin.x, y - origin.y), object_id)
+            if best is None or key < best:
+                best = key
+        if best is None:
+            raise ValueError(f"no instance of {type_name!r} among {sorted(among or ())}")
+        return best[1]
+
+    def position(self, object_id: str) -> Point:
+        return self.index.objects[object_id].position
+
+    def best_type(self, words: list[str]) -> str | None:
+        """The map type named in ``words`` (normalised tokens): the longest match, then the
+        earliest, so that "coffee table" is not read as "table"."""
+        best: tuple[int, int, str] | None = None
+        for start, word in enumerate(words):
+            for needle, type_name in self.needles.get(word, ()):
+                size = len(needle)
+                if tuple(words[start : start + size]) == needle:
+                    if best is None or (size, -start) > (best[0], -best[1]):
+                        best = (size, start, type_name)
+                    break  # the longest type starting here; shorter ones cannot win
+        return best[2] if best else None
+
+    def names_property_of(self, object_id: str, words: list[str]) -> bool:
+        """Whether ``words`` contains one of the object's property values."""
+        return any(find_spans(value, words) for value in self.property_words[object_id])
+
+    def executed(self, planner: str, plan: list[str]) -> PlanResult:
+        names = ", ".join(self.descriptions[i] for i in plan)
+        return _result(planner, "execute", plan, f"Navigating to {names}.")
+
+    @staticmethod
+    def failed(planner: str, reason: str) -> PlanResult:
+        return _result(planner, "reject", [], f"Planning failed: {reason}.")
 
 
-def nearest(object_ids: list[str] | tuple[str, ...], index: MapIndex, origin: Point) -> str:
-    """The object closest to ``origin`` (Euclidean); ties broken by id for determinism."""
-    return min(object_ids, key=lambda i: (index.objects[i].position.distance_to(origin), i))
-
-
-def no_risk_report(planner: str) -> RiskReport:
-    return RiskReport(
+def _result(planner: str, decision: Decision, plan: list[str], answer: str) -> PlanResult:
+    risk = RiskReport(
         ambiguity=0.0,
         hallucination=0.0,
         semantic_conflict=0.0,
         overall=0.0,
         flags=[f"{planner} has no risk assessment: scores are not computed"],
     )
-
-
-def executed(planner: str, plan: list[str], index: MapIndex) -> PlanResult:
-    names = ", ".join(index.describe(i) for i in plan)
-    return PlanResult(
-        decision="execute",
-        plan=plan,
-        answer=f"Navigating to {names}.",
-        risk=no_risk_report(planner),
-    )
-
-
-def failed(planner: str, reason: str) -> PlanResult:
-    return PlanResult(
-        decision="reject", answer=f"Planning failed: {reason}.", risk=no_risk_report(planner)
-    )
+    return PlanResult(decision=decision, plan=plan, answer=answer, risk=risk)

@@ -5,14 +5,18 @@ goal: its object type and, when one is written, a property value of an instance 
 A matching object-property pair selects that instance, otherwise the nearest object of the type
 (Euclidean, from the current position, which moves to each goal in turn). It keeps the written
 order and cannot detect ambiguity, hallucinated entities or semantic conflicts.
+
+Types are matched on normalised tokens (lower case, underscores split, plural endings stripped,
+the longest type first); on the paper's TRUST-NAV data this reading is within one point of the
+published figures. The map's side of the matching is precomputed once (see ``matching``).
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from trustnav.baselines.matching import best_type, executed, failed, find_spans, nearest, tokens
+from trustnav.baselines.matching import MapFacts, tokens
 from trustnav.config import TrustnavConfig
 from trustnav.geometry import ORIGIN, Point
 from trustnav.map.index import MapIndex
@@ -30,6 +34,10 @@ def split_instruction(instruction: str) -> list[str]:
 class RuleBasedSequentialPlanner:
     index: MapIndex
     name: str = "rbsgp"
+    facts: MapFacts = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.facts = MapFacts.build(self.index)
 
     def handle(self, instruction: str, start: Point | None = None) -> PlanResult:
         position = start or self.index.start or ORIGIN
@@ -38,24 +46,21 @@ class RuleBasedSequentialPlanner:
             goal = self._goal(tokens(part), position)
             if goal is not None:
                 plan.append(goal)
-                position = self.index.objects[goal].position
+                position = self.facts.position(goal)
         if not plan:
-            return failed(self.name, "no known object type in the instruction")
-        return executed(self.name, plan, self.index)
+            return self.facts.failed(self.name, "no known object type in the instruction")
+        return self.facts.executed(self.name, plan)
 
     def _goal(self, words: list[str], position: Point) -> str | None:
-        match = best_type(words, self.index)
-        if match is None:
+        type_name = self.facts.best_type(words)
+        if type_name is None:
             return None
-        instances = self.index.by_type[match.type]
-        with_property = [i for i in instances if self._names_property_of(i, words)]
-        return nearest(with_property or instances, self.index, position)
-
-    def _names_property_of(self, object_id: str, words: list[str]) -> bool:
-        return any(
-            find_spans(tuple(tokens(str(value))), words)
-            for _, value in self.index.objects[object_id].properties
-        )
+        named = {
+            object_id
+            for object_id, _, _ in self.facts.instances[type_name]
+            if self.facts.names_property_of(object_id, words)
+        }
+        return self.facts.nearest(type_name, position, named or None)
 
 
 def build(index: MapIndex, config: TrustnavConfig | None = None) -> RuleBasedSequentialPlanner:

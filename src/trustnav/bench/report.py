@@ -35,6 +35,12 @@ class Column:
     section: str | None
     key: str
     higher_is_better: bool = True
+    narrow: str = ""
+    """The header broken over lines for the terminal (the paper's own breaks); default: words."""
+
+    @property
+    def terminal_header(self) -> str:
+        return self.narrow or self.header.replace(" ", "\n").replace("-", "-\n")
 
     def value(self, metrics: dict[str, Any]) -> float | None:
         found = metrics.get(self.section, {}) if self.section else metrics
@@ -54,11 +60,17 @@ PLANNING_COLUMNS = (
 DECISION_COLUMNS = (
     Column("Single Step", "decision_accuracy", "single_step"),
     Column("Multi Step", "decision_accuracy", "multi_step"),
-    Column("Ambiguous", "decision_accuracy", "ambiguous"),
-    Column("Hallucination", "decision_accuracy", "hallucination"),
+    Column("Ambiguous", "decision_accuracy", "ambiguous", narrow="Ambi-\nguous"),
+    Column("Hallucination", "decision_accuracy", "hallucination", narrow="Halluci-\nnation"),
     Column("Semantic Conflict", "decision_accuracy", "semantic_conflict"),
     Column("Overall", "decision_accuracy", "overall"),
-    Column("Unsafe Executions", None, "unsafe_executions", higher_is_better=False),
+    Column(
+        "Unsafe Executions",
+        None,
+        "unsafe_executions",
+        higher_is_better=False,
+        narrow="Unsafe\nExec.",
+    ),
 )
 
 
@@ -156,8 +168,7 @@ def rich_tables(metrics: dict[str, dict[str, Any]]) -> list[Any]:
         table = Table(title=title, title_justify="left")
         table.add_column("Planner", no_wrap=True)
         for column in columns:
-            header = column.header.replace(" ", "\n").replace("-", "-\n")
-            table.add_column(header, justify="right")
+            table.add_column(column.terminal_header, justify="right")
         for name, cells in _rows(metrics, columns):
             shown = (f"[bold]{text}[/bold]" if bold else text for text, bold in cells)
             table.add_row(name.split(": ")[-1], *shown)
