@@ -192,7 +192,8 @@ def test_generated_suite_runs_as_a_whole_and_writes_the_report(tmp_path: Path) -
         "tables.tex",
         "planning_accuracy_by_length.png",
         "single_vs_multi_step.png",
-        "confusion_nsop.png",
+        "confusion.pdf",
+        "decision_accuracy_by_category.svg",
     ):
         assert (out / name).stat().st_size > 0, name
     results = json.loads((out / "results.json").read_text())

@@ -18,13 +18,16 @@ from typing import Any
 from trustnav.bench.dataset import CATEGORIES
 
 DISPLAY_NAMES = {
-    "nsop": "Baseline 1: NSOP",
-    "rbsgp": "Baseline 2: RBSGP",
-    "sllmp": "Baseline 3: SLLmP",
-    "ta-llmpa": "Baseline 4: TA-LLmPA",
-    "ra-sgf": "Proposed Method: RA-SGF",
-    "ra-sgf-llm": "Proposed Method: RA-SGF (LLM)",
+    "nsop": "NSOP",
+    "rbsgp": "RBSGP",
+    "sllmp": "SLLmP",
+    "ta-llmpa": "TA-LLmPA",
+    "ra-sgf": "RA-SGF",
+    "ra-sgf-llm": "RA-SGF (LLM)",
+    "hybrid": "RA-SGF (hybrid)",
 }
+"""The one name of each planner in every table and figure (the paper's names; baselines are
+listed first, in the paper's order, and the proposed method last)."""
 
 
 @dataclass(frozen=True)
@@ -62,7 +65,12 @@ DECISION_COLUMNS = (
     Column("Multi Step", "decision_accuracy", "multi_step"),
     Column("Ambiguous", "decision_accuracy", "ambiguous", narrow="Ambi-\nguous"),
     Column("Hallucination", "decision_accuracy", "hallucination", narrow="Halluci-\nnation"),
-    Column("Semantic Conflict", "decision_accuracy", "semantic_conflict"),
+    Column(
+        "Semantic Conflict",
+        "decision_accuracy",
+        "semantic_conflict",
+        narrow="Seman-\ntic\nConflict",
+    ),
     Column("Overall", "decision_accuracy", "overall"),
     Column(
         "Unsafe Executions",
@@ -74,6 +82,7 @@ DECISION_COLUMNS = (
 )
 
 
+PUBLISHED_MARK = " (published)"
 DECISION_TITLE = "Table 4. Decision accuracy (%) and unsafe executions (count)"
 
 
@@ -81,7 +90,7 @@ def display_name(planner: str) -> str:
     return DISPLAY_NAMES.get(planner, planner)
 
 
-def _paper_order(planner: str) -> int:
+def paper_order(planner: str) -> int:
     """The paper lists its baselines first and the proposed method last; others follow."""
     order = list(DISPLAY_NAMES)
     return order.index(planner) if planner in order else len(order)
@@ -92,12 +101,16 @@ def latex_escape(text: str) -> str:
 
 
 def write_atomic(path: Path, text: str) -> None:
-    """Write via a temporary file and ``os.replace``: readers never see half a file."""
+    """Write via a temporary file and ``os.replace``: readers never see half a file.
+
+    The file is made readable by others (0644); a temporary file would otherwise keep 0600.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as file:
             file.write(text)
+        os.chmod(temporary, 0o644)
         os.replace(temporary, path)
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
@@ -112,20 +125,35 @@ Row = tuple[str, list[tuple[str, bool]]]
 """A planner's display name and, per column, its value as text and whether it is the best."""
 
 
-def _rows(metrics: dict[str, dict[str, Any]], columns: tuple[Column, ...]) -> list[Row]:
-    """Per planner, in the paper's order, each column's value and whether it is its best."""
+def _rows(
+    metrics: dict[str, dict[str, Any]],
+    columns: tuple[Column, ...],
+    reference: dict[str, Any] | None = None,
+) -> list[Row]:
+    """Per planner, in the paper's order, each column's value and whether it is its best.
+
+    Published rows (``reference``) follow the measured row of the same planner, marked
+    "(published)"; the best of a column is chosen among the measured rows only.
+    """
+    published = reference["planners"] if reference else {}
     best: dict[str, float | None] = {}
     for column in columns:
         values = [v for m in metrics.values() if (v := column.value(m)) is not None]
         pick = max if column.higher_is_better else min
         best[column.header] = pick(values) if len(metrics) > 1 and values else None
+    everything = [(p, m, False) for p, m in metrics.items()]
+    everything += [(p, m, True) for p, m in published.items()]
     rows = []
-    for planner, m in sorted(metrics.items(), key=lambda item: _paper_order(item[0])):
+    for planner, m, is_published in sorted(
+        everything, key=lambda item: (paper_order(item[0]), item[2])
+    ):
         cells = []
         for column in columns:
             value = column.value(m)
-            cells.append((column.text(value), value is not None and value == best[column.header]))
-        rows.append((display_name(planner), cells))
+            bold = not is_published and value is not None and value == best[column.header]
+            cells.append((column.text(value), bold))
+        name = display_name(planner) + (PUBLISHED_MARK if is_published else "")
+        rows.append((name, cells))
     return rows
 
 
@@ -138,26 +166,36 @@ def _markdown_table(title: str, rows: list[Row], headers: list[str]) -> str:
     return "\n".join(lines)
 
 
-def markdown_tables(metrics: dict[str, dict[str, Any]]) -> str:
+def _source_note(reference: dict[str, Any] | None) -> str:
+    return f"Rows marked (published): {reference['source']}.\n" if reference else ""
+
+
+def markdown_tables(
+    metrics: dict[str, dict[str, Any]], reference: dict[str, Any] | None = None
+) -> str:
     """The paper's Tables 3 and 4 in Markdown, with the query counts underneath."""
     planning = _markdown_table(
         "Table 3. Planning accuracy (%)",
-        _rows(metrics, PLANNING_COLUMNS),
+        _rows(metrics, PLANNING_COLUMNS, reference),
         [c.header for c in PLANNING_COLUMNS],
     )
     decision = _markdown_table(
         DECISION_TITLE,
-        _rows(metrics, DECISION_COLUMNS),
+        _rows(metrics, DECISION_COLUMNS, reference),
         [c.header for c in DECISION_COLUMNS],
     )
     counts = next(iter(metrics.values()))["counts"] if metrics else {}
     composition = ", ".join(f"{c.replace('_', '-')} {counts.get(c, 0)}" for c in CATEGORIES)
     total = sum(counts.values())
-    return f"{planning}\n\n{decision}\n\nQueries: {total} ({composition}).\n"
+    note = _source_note(reference)
+    return f"{planning}\n\n{decision}\n\nQueries: {total} ({composition}).\n{note}"
 
 
-def rich_tables(metrics: dict[str, dict[str, Any]]) -> list[Any]:
-    """Tables 3 and 4 as rich tables for the terminal (planner names never wrapped)."""
+def rich_tables(
+    metrics: dict[str, dict[str, Any]], reference: dict[str, Any] | None = None
+) -> list[Any]:
+    """Tables 3 and 4 as rich tables for the terminal (planner names never wrapped; published
+    rows end in "*" to keep the table within 80 columns)."""
     from rich.table import Table
 
     tables = []
@@ -165,13 +203,13 @@ def rich_tables(metrics: dict[str, dict[str, Any]]) -> list[Any]:
         ("Table 3. Planning accuracy (%)", PLANNING_COLUMNS),
         (DECISION_TITLE, DECISION_COLUMNS),
     ):
-        table = Table(title=title, title_justify="left")
+        table = Table(title=title, title_justify="left", show_edge=False, pad_edge=False)
         table.add_column("Planner", no_wrap=True)
         for column in columns:
             table.add_column(column.terminal_header, justify="right")
-        for name, cells in _rows(metrics, columns):
+        for name, cells in _rows(metrics, columns, reference):
             shown = (f"[bold]{text}[/bold]" if bold else text for text, bold in cells)
-            table.add_row(name.split(": ")[-1], *shown)
+            table.add_row(name.replace(PUBLISHED_MARK, "*"), *shown)
         tables.append(table)
     return tables
 
@@ -201,32 +239,42 @@ def _latex_table(caption: str, label: str, rows: list[Row], headers: list[str]) 
     )
 
 
-def latex_tables(metrics: dict[str, dict[str, Any]]) -> str:
+def latex_tables(
+    metrics: dict[str, dict[str, Any]], reference: dict[str, Any] | None = None
+) -> str:
     planning = _latex_table(
         "Overall planning accuracy (\\%) on the TRUST-NAV benchmark.",
         "tab:planning_accuracy",
-        _rows(metrics, PLANNING_COLUMNS),
+        _rows(metrics, PLANNING_COLUMNS, reference),
         [c.header for c in PLANNING_COLUMNS],
     )
     decision = _latex_table(
         "Decision accuracy (\\%) across different TRUST-NAV benchmark categories, and unsafe "
         "executions (count of executed plans that are not the ground truth; fewer is better).",
         "tab:decision_accuracy",
-        _rows(metrics, DECISION_COLUMNS),
+        _rows(metrics, DECISION_COLUMNS, reference),
         [c.header for c in DECISION_COLUMNS],
     )
-    return f"{planning}\n\n{decision}\n"
+    note = f"% {_source_note(reference)}" if reference else ""
+    return f"{planning}\n\n{decision}\n{note}"
 
 
 def write_report(
-    out: Path, results: Any, metrics: dict[str, dict[str, Any]], run: dict[str, Any]
+    out: Path,
+    results: Any,
+    metrics: dict[str, dict[str, Any]],
+    run: dict[str, Any],
+    reference: dict[str, Any] | None = None,
 ) -> list[Path]:
     """Write every report file into ``out``; ``run`` says what ran (homes, wall time)."""
     from trustnav.bench.plots import write_plots
 
     written = [out / "results.json", out / "metrics.json", out / "tables.md", out / "tables.tex"]
+    document: dict[str, Any] = {"run": run, "planners": metrics}
+    if reference:
+        document["reference"] = reference
     write_json(written[0], results)
-    write_json(written[1], {"run": run, "planners": metrics})
-    write_atomic(written[2], markdown_tables(metrics))
-    write_atomic(written[3], latex_tables(metrics))
-    return written + write_plots(out, metrics)
+    write_json(written[1], document)
+    write_atomic(written[2], markdown_tables(metrics, reference))
+    write_atomic(written[3], latex_tables(metrics, reference))
+    return written + write_plots(out, metrics, reference)

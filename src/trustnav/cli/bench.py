@@ -56,9 +56,17 @@ def bench(
     no_cache: Annotated[
         bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")
     ] = False,
+    reference: Annotated[
+        str | None,
+        typer.Option(
+            "--reference",
+            help="Add published figures as rows and hatched bars marked 'published' (paper).",
+        ),
+    ] = None,
 ) -> None:
     """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
     from trustnav.bench.metrics import compute_metrics, contract_view
+    from trustnav.bench.reference import load_reference
     from trustnav.bench.runner import Runner, load_homes, results_document
     from trustnav.cli import parse_start
     from trustnav.config import load_config
@@ -66,7 +74,8 @@ def bench(
 
     if suite is not None and (map_path is not None or dataset_path is not None):
         fail(
-            "--suite runs the maps and datasets of its index.json; do not combine it with --map or --dataset"
+            "--suite runs the maps and datasets of its index.json; "
+            "do not combine it with --map or --dataset"
         )
     if resume and out is None:
         fail("--resume continues the run journaled in --out DIR; give --out")
@@ -74,6 +83,7 @@ def bench(
     planners = list(dict.fromkeys(planner or OFFLINE_PLANNERS))
     began = time.perf_counter()
     try:
+        published = load_reference(reference) if reference is not None else None
         for name in planners:
             check_planner_name(name)
         settings = load_config(config)
@@ -107,19 +117,25 @@ def bench(
             "wall_seconds": round(wall, 3),
         }
         try:
-            write_report(out, results, metrics, run)
+            write_report(out, results, metrics, run, published)
         except OSError as exc:
             fail(f"{out}: cannot write the report ({exc.strerror or exc})")
     if as_json:
-        typer.echo(json.dumps(contract_view(metrics)))
+        view = contract_view(metrics)
+        if published is not None:
+            view["published"] = contract_view(published["planners"])["planners"]
+            view["published_source"] = published["source"]
+        typer.echo(json.dumps(view))
     else:
         from rich.console import Console
 
         from trustnav.bench.report import rich_tables
 
         console = Console()
-        for table in rich_tables(metrics):
+        for table in rich_tables(metrics, published):
             console.print(table)
+        if published is not None:
+            console.print(f"* published: {published['source']}.")
     typer.echo(
         f"{len(entries)} queries x {len(planners)} planners in {wall:.2f} s"
         + (f"; report in {out}" if out is not None else ""),
