@@ -13,6 +13,7 @@ figures (``--reference``) are hatched bars in the colour of their planner.
 from __future__ import annotations
 
 import os
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -237,3 +238,64 @@ def write_plots(
         *plot_decision_by_category(out, metrics, reference),
         *plot_confusion(out, metrics),
     ]
+
+
+def plot_tradeoff(
+    out: Path,
+    grid: list[dict[str, Any]],
+    ablation: list[dict[str, Any]],
+    executable: int,
+    total: int,
+    title: str,
+) -> list[Path]:
+    """Unsafe executions against needless clarifications, one point per setting (KnowNo-style):
+    the grid in grey with its Pareto front, the base configuration and each ablation named."""
+    from trustnav.bench.sweep import pareto_front
+
+    plt = _pyplot()
+    figure, axes = plt.subplots(figsize=(6.0, 4.2))
+    if grid:
+        where = Counter((r["needless_clarifications"], r["unsafe_executions"]) for r in grid)
+        axes.scatter(
+            [x for x, _ in where],
+            [y for _, y in where],
+            s=[14 + 6 * min(c, 30) for c in where.values()],
+            color="#9a9a9a",
+            alpha=0.5,
+            label=f"grid setting (n={len(grid)}; area: settings at that point)",
+        )
+        front = pareto_front(grid)
+        axes.step(
+            [r["needless_clarifications"] for r in front],
+            [r["unsafe_executions"] for r in front],
+            where="post",
+            color="#4c72b0",
+            linewidth=1.2,
+            label="Pareto front of the grid",
+        )
+    markers = "*ovsD^<>"
+    # the base on top, large and hollow, so that an ablation at the same point stays visible
+    for number, row in enumerate(ablation):
+        base = row["label"] == "base"
+        axes.scatter(
+            row["needless_clarifications"],
+            row["unsafe_executions"],
+            s=220 if base else 45,
+            marker=markers[number % len(markers)],
+            facecolor="none" if base else PALETTE[number % len(PALETTE)],
+            edgecolor="black",
+            linewidth=1.0 if base else 0.5,
+            zorder=5 if base else 3,
+            label=row["label"],
+        )
+    everything = grid + ablation
+    top_x = max((r["needless_clarifications"] for r in everything), default=1)
+    top_y = max((r["unsafe_executions"] for r in everything), default=1)
+    axes.set_xlim(-0.05 * max(top_x, 1) - 0.5, 1.08 * max(top_x, 1) + 0.5)
+    axes.set_ylim(-0.05 * max(top_y, 1) - 0.5, 1.08 * max(top_y, 1) + 0.5)
+    axes.set_xlabel(f"Needless clarifications (of {executable} executable queries)")
+    axes.set_ylabel(f"Unsafe executions (of {total} queries)")
+    axes.set_title(title)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize="x-small", loc="upper right")
+    return save(figure, out, "tradeoff")
