@@ -40,11 +40,23 @@ class Home:
     index: MapIndex
     dataset: Dataset
     start: Point
+    map_path: Path | None = None
+    dataset_path: Path | None = None
+    """The files read, for the report's provenance (None for homes built in memory)."""
 
     @classmethod
-    def make(cls, name: str, index: MapIndex, dataset: Dataset, start: Point | None) -> Home:
+    def make(
+        cls,
+        name: str,
+        index: MapIndex,
+        dataset: Dataset,
+        start: Point | None,
+        paths: tuple[Path, Path] | None = None,
+    ) -> Home:
         """``start`` (e.g. from --start) wins over the dataset's, which wins over the map's."""
-        return cls(name, index, dataset, start or dataset.start_point() or index.start or ORIGIN)
+        origin = start or dataset.start_point() or index.start or ORIGIN
+        map_path, dataset_path = paths or (None, None)
+        return cls(name, index, dataset, origin, map_path, dataset_path)
 
 
 Key = tuple[str, str, int]
@@ -284,11 +296,16 @@ def load_homes(
     from trustnav import open_map
 
     if suite is None:
+        from trustnav.data import bundled_map_path
+
         index = open_map(map_path)
-        dataset = load_dataset(dataset_path or bundled_dataset_path(), index)
-        return [Home.make("home", index, dataset, start)]
+        dataset_file = dataset_path or bundled_dataset_path()
+        dataset = load_dataset(dataset_file, index)
+        paths = (map_path or bundled_map_path(), dataset_file)
+        return [Home.make("home", index, dataset, start, paths)]
     homes = []
     for name, home_map, home_dataset in read_suite_index(suite):
         index = open_map(home_map)
-        homes.append(Home.make(name, index, load_dataset(home_dataset, index), start))
+        dataset = load_dataset(home_dataset, index)
+        homes.append(Home.make(name, index, dataset, start, (home_map, home_dataset)))
     return homes
