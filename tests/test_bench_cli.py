@@ -232,3 +232,47 @@ def test_category_and_decision_spellings_are_forgiven(tmp_path: Path) -> None:
         ("semantic_conflict", "reject"),
         ("multi_step", "execute"),
     ]
+
+
+def test_report_records_what_produced_it_without_keys_and_is_readable_by_others(
+    map_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import hashlib
+
+    from trustnav import __version__
+
+    monkeypatch.setenv("TRUSTNAV_LLM_API_KEY", "sk-do-not-leak")
+    monkeypatch.setenv("TRUSTNAV_LLM_BASE_URL", "http://user:pw@llm.example.org:8080/v1")
+    data = write(
+        tmp_path / "d.json", dataset(item("go to the sink", "single_step", "execute", ["sink_1"]))
+    )
+    config = write(tmp_path / "c.toml", "[decision]\ntau_e = 0.25\n")
+    out = tmp_path / "report"
+    args = ["--map", str(map_path), "--dataset", str(data), "--config", str(config)]
+    result = bench(*args, "--planner", "nsop", "--reference", "paper", "--out", str(out))
+    assert result.exit_code == 0, result.output
+    metrics = json.loads((out / "metrics.json").read_text())
+    results = json.loads((out / "results.json").read_text())
+    assert metrics["provenance"] == results["provenance"]
+    facts = metrics["provenance"]
+    assert facts["trustnav_version"] == __version__ and facts["decision"]["tau_e"] == 0.25
+    assert facts["planner_settings"]["base_url_host"] == "llm.example.org"
+    home = facts["data"][0]
+    assert home["map_sha256"] == hashlib.sha256(map_path.read_bytes()).hexdigest()
+    assert home["dataset_sha256"] == hashlib.sha256(data.read_bytes()).hexdigest()
+    assert metrics["reference"]["planners"]["rbsgp"]["decision_accuracy"]["overall"] == 60.68
+    for path in out.iterdir():
+        assert "sk-do-not-leak" not in path.read_text(errors="ignore"), path.name
+        assert "pw@" not in path.read_text(errors="ignore"), path.name
+        assert path.stat().st_mode & 0o777 == 0o644, path.name
+
+
+def test_json_with_reference_keeps_the_contract_and_adds_the_published_figures() -> None:
+    result = bench("--planner", "nsop", "--reference", "paper", "--json")
+    assert result.exit_code == 0, result.output
+    view = json.loads(result.stdout)
+    assert list(view["planners"]) == ["nsop"]
+    assert view["published"]["nsop"]["decision_accuracy"]["overall"] == 46.60
+    assert "risk-aware-semantic-grounding.tex" in view["published_source"]
+    bad = bench("--reference", "arxiv")
+    assert bad.exit_code == 2 and "unknown reference 'arxiv'" in bad.stderr

@@ -265,12 +265,18 @@ def write_report(
     metrics: dict[str, dict[str, Any]],
     run: dict[str, Any],
     reference: dict[str, Any] | None = None,
+    provenance: dict[str, Any] | None = None,
 ) -> list[Path]:
-    """Write every report file into ``out``; ``run`` says what ran (homes, wall time)."""
+    """Write every report file into ``out``; ``run`` says what ran (homes, wall time) and
+    ``provenance`` what produced it (version, settings, data digests: see ``provenance``)."""
     from trustnav.bench.plots import write_plots
 
     written = [out / "results.json", out / "metrics.json", out / "tables.md", out / "tables.tex"]
-    document: dict[str, Any] = {"run": run, "planners": metrics}
+    document: dict[str, Any] = {"run": run}
+    if provenance:
+        document["provenance"] = provenance
+        results = {"provenance": provenance, **results}
+    document["planners"] = metrics
     if reference:
         document["reference"] = reference
     write_json(written[0], results)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import os
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor, as_completed
@@ -130,6 +131,7 @@ class Journal:
         else:
             path.parent.mkdir(parents=True, exist_ok=True)
             self._file = path.open("w", encoding="utf-8")
+            os.chmod(path, 0o644)  # readable by others, whatever the umask
             self._write({"fingerprint": run_fingerprint})
 
     def _read(self, run_fingerprint: str) -> None:

@@ -117,7 +117,10 @@ def bench(
             "wall_seconds": round(wall, 3),
         }
         try:
-            write_report(out, results, metrics, run, published)
+            from trustnav.bench.provenance import provenance
+
+            facts = provenance(homes, settings, planners)
+            write_report(out, results, metrics, run, published, facts)
         except OSError as exc:
             fail(f"{out}: cannot write the report ({exc.strerror or exc})")
     if as_json:
