@@ -119,40 +119,84 @@ def run_query(navigator: Navigator, query: str, start: Point) -> dict[str, Any]:
     }
 
 
+Shard = tuple[int, int]
+"""(K, N): this process answers the queries whose position in the run is K-1 modulo N."""
+
+
+def parse_shard(text: str) -> Shard:
+    """``"2/4"`` into (2, 4); raises ValueError with what to write instead."""
+    part, sep, total = text.partition("/")
+    try:
+        k, n = int(part), int(total)
+    except ValueError:
+        k = n = 0
+    if not sep or not 1 <= k <= n:
+        raise ValueError(f"--shard {text!r}: write K/N with 1 <= K <= N, e.g. 2/4")
+    return k, n
+
+
+@dataclass(frozen=True)
+class JournalFile:
+    """A journal as read back: its header and its records (a torn line is skipped)."""
+
+    path: Path
+    header: dict[str, Any]
+    records: dict[Key, dict[str, Any]]
+
+    @property
+    def shard(self) -> Shard | None:
+        found = self.header.get("shard")
+        return (int(found[0]), int(found[1])) if found else None
+
+
+def read_journal(path: Path) -> JournalFile:
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except FileNotFoundError:
+        raise DatasetError(f"{path}: no journal here; give the --out DIR of a bench run") from None
+    try:
+        header = json.loads(lines[0]) if lines else {}
+    except json.JSONDecodeError:
+        header = {}
+    records = {}
+    for line in lines[1:]:
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError:
+            log.warning("%s: ignoring a torn journal line", path)
+            continue
+        records[(record["home"], record["planner"], record["query"])] = record
+    return JournalFile(path, header if isinstance(header, dict) else {}, records)
+
+
 class Journal:
     """The append-only record of a run; see the module docstring."""
 
-    def __init__(self, path: Path, run_fingerprint: str, resume: bool) -> None:
+    def __init__(
+        self, path: Path, run_fingerprint: str, resume: bool, shard: Shard | None = None
+    ) -> None:
         self.path = path
         self.records = RunRecords()
         if resume and path.exists():
-            self._read(run_fingerprint)
+            self._read(run_fingerprint, shard)
             self._file: TextIO = path.open("a", encoding="utf-8")
         else:
             path.parent.mkdir(parents=True, exist_ok=True)
             self._file = path.open("w", encoding="utf-8")
             os.chmod(path, 0o644)  # readable by others, whatever the umask
-            self._write({"fingerprint": run_fingerprint})
+            header: dict[str, Any] = {"fingerprint": run_fingerprint}
+            if shard is not None:
+                header["shard"] = list(shard)
+            self._write(header)
 
-    def _read(self, run_fingerprint: str) -> None:
-        lines = self.path.read_text(encoding="utf-8").splitlines()
-        try:
-            header = json.loads(lines[0]) if lines else {}
-        except json.JSONDecodeError:
-            header = {}
-        if header.get("fingerprint") != run_fingerprint:
+    def _read(self, run_fingerprint: str, shard: Shard | None) -> None:
+        found = read_journal(self.path)
+        if found.header.get("fingerprint") != run_fingerprint or found.shard != shard:
             raise DatasetError(
                 f"{self.path}: cannot resume, this journal is of another run (different maps, "
-                "datasets or start); run without --resume or use another --out"
+                "datasets, start or shard); run without --resume or use another --out"
             )
-        for line in lines[1:]:
-            try:
-                record = json.loads(line)
-            except json.JSONDecodeError:
-                log.warning("%s: ignoring a torn journal line", self.path)
-                continue
-            key = (record["home"], record["planner"], record["query"])
-            self.records.records[key] = record
+        self.records.records.update(found.records)
         with self.path.open("rb+") as handle:  # drop a torn last line before appending
             data = handle.read()
             if data and not data.endswith(b"\n"):
@@ -198,31 +242,53 @@ class Runner:
     resume: bool = False
     factory: Callable[[str, MapIndex, TrustnavConfig], Navigator] = build_navigator
     """Builds a planner by name over a map (the registry; tests pass their own)."""
+    shard: Shard | None = None
+    """Answer only this shard's queries (``bench --shard K/N``; merged by ``merge_journals``)."""
+
+    def mine(self, homes: list[Home]) -> dict[str, list[int]]:
+        """Per home, the numbers of the queries this run answers (all of them, or its shard's)."""
+        found: dict[str, list[int]] = {}
+        position = 0
+        for home in homes:
+            numbers = range(len(home.dataset.dataset))
+            if self.shard is None:
+                found[home.name] = list(numbers)
+            else:
+                k, n = self.shard
+                found[home.name] = [i for i in numbers if (position + i) % n == k - 1]
+            position += len(numbers)
+        return found
 
     def total(self, homes: list[Home]) -> int:
-        return len(self.planners) * sum(len(h.dataset.dataset) for h in homes)
+        return len(self.planners) * sum(len(v) for v in self.mine(homes).values())
 
     def run(self, homes: list[Home], progress: Progress = lambda n: None) -> RunRecords:
         journal: Journal | MemoryJournal = (
-            Journal(self.journal_dir / JOURNAL_NAME, fingerprint(homes), self.resume)
+            Journal(self.journal_dir / JOURNAL_NAME, fingerprint(homes), self.resume, self.shard)
             if self.journal_dir is not None
             else MemoryJournal()
         )
+        mine = self.mine(homes)
         try:
             progress(len(journal.records.records))
             for home in homes:
                 for planner in self.planners:
-                    self._run_planner(home, planner, journal, progress)
+                    self._run_planner(home, mine[home.name], planner, journal, progress)
         finally:
             journal.close()
         return journal.records
 
     def _run_planner(
-        self, home: Home, planner: str, journal: Journal | MemoryJournal, progress: Progress
+        self,
+        home: Home,
+        numbers: list[int],
+        planner: str,
+        journal: Journal | MemoryJournal,
+        progress: Progress,
     ) -> None:
         pending = [
-            (number, entry.query)
-            for number, entry in enumerate(home.dataset.dataset)
+            (number, home.dataset.dataset[number].query)
+            for number in numbers
             if journal.records.get(home.name, planner, number) is None
         ]
         if not pending:
@@ -260,6 +326,43 @@ class Runner:
                     yield number, future.result()
             raise
         pool.shutdown(wait=True)
+
+
+def merge_journals(directories: list[Path], homes: list[Home], planners: list[str]) -> RunRecords:
+    """The records of several shards' journals as one run's; refuses journals of another run,
+    a query answered in two of them, and a merge that leaves answers missing."""
+    run_fingerprint = fingerprint(homes)
+    merged = RunRecords()
+    came_from: dict[Key, Path] = {}
+    for directory in directories:
+        journal = read_journal(directory / JOURNAL_NAME)
+        if journal.header.get("fingerprint") != run_fingerprint:
+            raise DatasetError(
+                f"{journal.path}: this journal is of another run (different maps, datasets or "
+                "start); give the same --map/--dataset/--suite/--start as the shards"
+            )
+        for key, record in journal.records.items():
+            if key in came_from:
+                raise DatasetError(
+                    f"{journal.path}: {key[0]} query {key[2]} ({key[1]}) is also answered in "
+                    f"{came_from[key]}; merge each shard once"
+                )
+            came_from[key] = journal.path
+            merged.records[key] = record
+    missing = [
+        (home.name, planner, number)
+        for home in homes
+        for planner in planners
+        for number in range(len(home.dataset.dataset))
+        if (home.name, planner, number) not in merged.records
+    ]
+    if missing:
+        name, planner, number = missing[0]
+        raise DatasetError(
+            f"the merged journals lack {len(missing)} answers (first: {name} query {number}, "
+            f"planner {planner}); run or --resume the missing shards and merge them all"
+        )
+    return merged
 
 
 def results_document(

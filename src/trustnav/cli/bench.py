@@ -56,6 +56,18 @@ def bench(
     no_cache: Annotated[
         bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")
     ] = False,
+    shard: Annotated[
+        str | None,
+        typer.Option("--shard", help="Run only shard K/N of the queries (merge with --merge)."),
+    ] = None,
+    merge: Annotated[
+        list[Path] | None,
+        typer.Option(
+            "--merge",
+            help="Merge the journals of these shard --out directories into one report in --out "
+            "(repeatable; give the same --map/--dataset/--suite/--planner as the shards).",
+        ),
+    ] = None,
     reference: Annotated[
         str | None,
         typer.Option(
@@ -67,7 +79,13 @@ def bench(
     """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
     from trustnav.bench.metrics import compute_metrics, contract_view
     from trustnav.bench.reference import load_reference
-    from trustnav.bench.runner import Runner, load_homes, results_document
+    from trustnav.bench.runner import (
+        Runner,
+        load_homes,
+        merge_journals,
+        parse_shard,
+        results_document,
+    )
     from trustnav.cli import parse_start
     from trustnav.config import load_config
     from trustnav.registry import OFFLINE_PLANNERS, check_planner_name
@@ -79,6 +97,12 @@ def bench(
         )
     if resume and out is None:
         fail("--resume continues the run journaled in --out DIR; give --out")
+    if merge and (out is None or resume or shard is not None):
+        fail("--merge DIR... writes one report into --out DIR; do not add --resume or --shard")
+    try:
+        part = parse_shard(shard) if shard is not None else None
+    except ValueError as exc:
+        fail(str(exc))
     origin = parse_start(start)
     planners = list(dict.fromkeys(planner or OFFLINE_PLANNERS))
     began = time.perf_counter()
@@ -92,8 +116,13 @@ def bench(
 
             settings = without_cache(settings)
         homes = load_homes(map_path, dataset_path, suite, origin)
-        runner = Runner(planners, settings, jobs=jobs, journal_dir=out, resume=resume)
-        records = _run_with_progress(runner, homes)
+        if merge:
+            records = merge_journals(merge, homes, planners)
+        else:
+            runner = Runner(
+                planners, settings, jobs=jobs, journal_dir=out, resume=resume, shard=part
+            )
+            records = _run_with_progress(runner, homes)
     except TrustnavError as exc:
         fail(str(exc))
     except OSError as exc:
@@ -116,6 +145,8 @@ def bench(
             "planners": planners,
             "wall_seconds": round(wall, 3),
         }
+        if part is not None:
+            run["shard"] = list(part)
         try:
             from trustnav.bench.provenance import provenance
 
