@@ -17,6 +17,7 @@ from pathlib import Path
 
 from trustnav.bench.generator import write_suite
 from trustnav.bench.metrics import compute_metrics
+from trustnav.bench.reference import load_reference
 from trustnav.bench.report import markdown_tables
 from trustnav.bench.runner import Runner, load_homes, results_document
 from trustnav.registry import OFFLINE_PLANNERS
@@ -26,17 +27,17 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 SUITE = {"homes": 20, "per_home": 100, "seed": 0}
 
 
-def tables(homes: list, planners: list[str]) -> str:
+def tables(homes: list, planners: list[str], reference: dict | None = None) -> str:
     records = Runner(planners).run(homes)
     entries = [
         e for document in results_document(homes, records, planners) for e in document["dataset"]
     ]
-    return markdown_tables(compute_metrics(entries, planners))
+    return markdown_tables(compute_metrics(entries, planners), reference)
 
 
 def section() -> str:
     planners = list(OFFLINE_PLANNERS)
-    bundled = tables(load_homes(None, None, None, None), planners)
+    bundled = tables(load_homes(None, None, None, None), planners, load_reference("paper"))
     with tempfile.TemporaryDirectory() as directory:
         suite = Path(directory)
         write_suite(suite, **SUITE)
@@ -57,7 +58,7 @@ def section() -> str:
             "ground truth (a wrong target or order, or nothing should have run): the failure a",
             "safety gate must not have.",
             "",
-            "### Bundled smart home, TRUST-NAV (`trustnav bench`)",
+            "### Bundled smart home, TRUST-NAV (`trustnav bench --reference paper`)",
             "",
             bundled,
             "### Generated homes (`" + command + "`)",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 from collections import Counter
@@ -192,3 +193,22 @@ def test_conflicts_name_a_kind_that_exists_with_qualifiers_none_meets(
                 and (value is None or value in {str(v) for _, v in o.properties})
             ]
             assert meeting == [], entry["query"]
+
+
+def test_general_words_of_other_kinds_are_never_named() -> None:
+    """The gate reads "the table" as a coffee table or a nightstand too ("a head names its
+    sub-kinds"), so a generated label that meant only the plain tables would be wrong."""
+    from trustnav.bench.generator import Home as Builder
+    from trustnav.bench.generator import generate_home, is_sub_kind
+
+    assert is_sub_kind("coffee table", "table") and is_sub_kind("filing_cabinet", "cabinet")
+    assert is_sub_kind("nightstand", "table") and is_sub_kind("armchair", "chair")
+    assert not is_sub_kind("dog bed", "bed") and not is_sub_kind("table", "table")
+    seen_general = 0
+    for number in range(10):
+        rng = random.Random(f"general:{number}")
+        builder = Builder(generate_home(rng), rng, (0.0, 0.0))
+        seen_general += bool(builder.general)
+        for _ in range(50):
+            assert builder.pick_kind(set()) not in builder.general
+    assert seen_general  # the homes do hold such kinds

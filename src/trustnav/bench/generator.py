@@ -39,6 +39,7 @@ from trustnav.bench.homes import (
     synonym_group,
 )
 from trustnav.errors import DatasetError
+from trustnav.language import lexicon
 
 MARGIN = 0.3
 """Metres by which the chosen object must beat the runner-up wherever distance decides."""
@@ -117,16 +118,30 @@ class Home:
     by_kind: dict[str, list[GeneratedObject]] = field(init=False)
     qualifiers: list[Qualifier] = field(init=False)
 
+    general: frozenset[str] = field(init=False)
+    """Kinds whose name is the general word of another kind of this home ("table" beside a
+    "coffee table" or a "nightstand"): the gate reads "the table" as any of them, so the
+    labels by construction would not hold; instructions never name these kinds."""
+
     def __post_init__(self) -> None:
         self.objects = {o.id: o for o in self.home.objects}
         self.by_kind = {}
         for obj in self.home.objects:
             self.by_kind.setdefault(obj.kind, []).append(obj)
         self.qualifiers = _qualifiers(self.home.rooms)
+        names = self.home.type_names
+        self.general = frozenset(
+            k for k in self.by_kind if any(is_sub_kind(names[o], names[k]) for o in self.by_kind)
+        )
 
     def pick_kind(self, avoid: set[str], minimum: int = 1) -> str:
-        """A kind with at least ``minimum`` objects, not in ``avoid`` (Retry if there is none)."""
-        kinds = [k for k, objs in self.by_kind.items() if len(objs) >= minimum and k not in avoid]
+        """A kind with at least ``minimum`` objects, not in ``avoid`` nor ``general``
+        (Retry if there is none)."""
+        kinds = [
+            k
+            for k, objs in self.by_kind.items()
+            if len(objs) >= minimum and k not in avoid and k not in self.general
+        ]
         return pick(self.rng, kinds)
 
     def noun(self, kind: str) -> str:
@@ -135,6 +150,17 @@ class Home:
     def position(self, object_id: str) -> tuple[float, float]:
         obj = self.objects[object_id]
         return (obj.x, obj.y)
+
+
+def is_sub_kind(name: str, general: str) -> bool:
+    """Whether the gate reads ``general`` as also naming ``name``: a compound ending in it
+    ("coffee table" for "table", not "dog bed" for "bed") or a lexicon sub-kind ("nightstand")."""
+    words, head = name.replace("_", " ").split(), general.replace("_", " ").split()
+    if words == head:
+        return False
+    if len(words) > len(head) and words[-len(head) :] == head:
+        return words[0] not in lexicon.NOT_SUB_KIND_MODIFIERS
+    return len(words) == 1 and (lexicon.SUB_KINDS.get(words[0]),) == tuple(head)
 
 
 def _qualifiers(rooms: list[GeneratedRoom]) -> list[Qualifier]:
@@ -447,6 +473,8 @@ def _absent_kinds(home: Home) -> list[str]:
             continue  # a generic word whose compound is here ("table" beside "coffee table")
         if candidate.split()[-1] in present_words:
             continue  # a kind of something that is here ("grand piano" beside a piano)
+        if any(is_sub_kind(home.home.type_names[k], candidate) for k in home.by_kind):
+            continue  # the general word of something here ("chair" beside an armchair)
         found.append(candidate)
     return sorted(set(found))
 
@@ -456,7 +484,10 @@ def hallucinated_phrase(home: Home, avoid: set[str]) -> tuple[Phrase, str]:
     rng = home.rng
     if rng.random() < 0.75:
         absent = rng.choice(_absent_kinds(home))
-        single = pick(rng, [k for k, objs in home.by_kind.items() if len(objs) == 1])
+        single = pick(
+            rng,
+            [k for k, objs in home.by_kind.items() if len(objs) == 1 and k not in home.general],
+        )
         forms = [
             f"the {absent}",
             f"the {absent}",
@@ -885,6 +916,8 @@ def _typo(home: Home, text: str, nouns: list[str]) -> str:
             continue  # "widow" for "window" is another word, not a typo
         if any(say.edit_distance(wrong, other) < 2 for other in vocabulary if other != word):
             continue
+        if say.edit_distance(wrong, say.plural(word)) < 2:
+            continue  # "bookcaes" reads as "bookcases" as well as "bookcase"
         pattern = re.compile(rf"\b{re.escape(word)}\b")
         if pattern.search(text):
             return pattern.sub(wrong, text, count=1)
