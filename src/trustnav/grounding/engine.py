@@ -87,6 +87,9 @@ def ground(
                     if rooms is not None:
                         context.scope, room_sent_to = Scope(rooms, named=True, routine=True), mention
                         continue
+                if grounder.is_bare_building_part(mention) and len(mentions) > 1:
+                    context.notes.append(f'"{mention.text}" is not on the map; left out')
+                    continue  # "the high chair in the corner"
                 context.position = step_start
                 result = grounder.resolve(mention, context)
                 results.append(result)
@@ -174,7 +177,10 @@ class _Grounder:
                 self.index.objects[candidates[0]].room_id not in scope.rooms
             )
             scoped = self.sub_kinds_in(mention, scope.rooms) if scope and outside else []
-            return _first(scoped, candidates) if scoped and mention.quantity == "one" else candidates
+            if not scoped or mention.quantity != "one":
+                return candidates
+            # "In the cellar, ... the cooler": the cellar's wine cooler, not the garage's cooler
+            return self.favour(mention, _first(scoped, candidates), scoped, "the room named", notes)
         if mention.quantity == "all":  # "In the den, check all the lamps"
             if scope is not None and scope.routine:
                 inside = self.in_rooms_of(candidates, set(scope.rooms))
@@ -296,6 +302,16 @@ class _Grounder:
 
     # --- whole mentions ----------------------------------------------------------------
     def resolve(self, mention: Mention, context: Context) -> MentionGrounding:
+        reference = mention.relation.reference if mention.relation else None
+        if reference is not None and mention.head and self.is_building_part(mention.head):
+            # "the corner of the kitchen by the fridge": the fridge is where to go
+            mention = reference.model_copy(update={"room": reference.room or mention.room})
+        elif reference is not None and reference.head and self.is_building_part(reference.head):
+            # "the lamp by the wall in the office": the wall cannot narrow, its room can
+            context.notes.append(f'"{reference.text}" is not on the map; it does not narrow')
+            mention = mention.model_copy(
+                update={"relation": None, "room": mention.room or reference.room}
+            )
         notes: list[str] = []
         try:
             candidates = self.candidates(mention, context, notes)
@@ -482,7 +498,10 @@ class _Grounder:
         for word in mention.modifiers:
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
         for word in mention.not_modifiers:  # "the lamp that is not white"
-            having = set(self.apply_modifier(word, candidates, where, [], compound=False))
+            try:
+                having = set(self.apply_modifier(word, candidates, where, [], compound=False))
+            except _Failure:
+                continue  # none of them is: nothing to leave out
             if having != set(candidates):
                 candidates = [c for c in candidates if c not in having]
         return candidates
@@ -503,6 +522,11 @@ class _Grounder:
                 for key in self.vocabulary.kind_phrases.get((sub,), frozenset())
             )
         return frozenset(found - keys)
+
+    def is_bare_building_part(self, mention: Mention) -> bool:
+        return bool(mention.head) and self.is_building_part(mention.head) and not (
+            mention.relation or mention.room
+        )
 
     def is_building_part(self, head: Phrase) -> bool:
         return head[-1] in lexicon.BUILDING_PARTS and tuple(head) not in self.vocabulary.kind_phrases
@@ -557,11 +581,14 @@ class _Grounder:
 
         Without an answer only the nearest few are ordered: they are all a person is offered.
         """
+        unmatched = ""
         if context.answers:
             ordered = self.by_distance(candidates, context.position)
-            narrowed = self.apply_answer(context.answers.pop(0), ordered, context)
+            answer = context.answers.pop(0)
+            narrowed = self.apply_answer(answer, ordered, context)
             if len(narrowed) == 1:
                 return narrowed
+            unmatched = "" if narrowed else f'your answer "{answer}" matches none of them; '
             ordered = narrowed or ordered
             count = len(ordered)
         else:
@@ -572,7 +599,7 @@ class _Grounder:
         listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if count > 6 else "")
         raise _Failure(
             Status.AMBIGUOUS,
-            f'{count} objects match "{mention.text}": {listing}',
+            f'{unmatched}{count} objects match "{mention.text}": {listing}',
             1.0 - 1.0 / count,
             ordered,
         )
@@ -688,10 +715,11 @@ class _Grounder:
                     for c in recorded[:4]
                 )
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is {word} ({values})", 0.95)
-            if attribute in lexicon.FACTUAL_ATTRIBUTES or word in vocabulary.value_objects:
+            if recorded or self.kind_records(candidates, attribute):
                 raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
+            # unknown is not false: no object of this kind records it, so it cannot decide
             notes.append(unchecked_note(word, kind_name))
-            return [c for c in candidates if c not in recorded]
+            return candidates
         if word in vocabulary.value_objects or word.isdigit():  # a known value, or a measure
             raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
         if compound and word not in lexicon.OTHER_ADJECTIVES:
@@ -705,6 +733,16 @@ class _Grounder:
             )
         notes.append(unchecked_note(word, kind_name))
         return candidates
+
+    def kind_records(self, candidates: list[str], attribute: str) -> bool:
+        """Whether any object of the candidates' kinds, anywhere, records ``attribute``."""
+        vocabulary = self.vocabulary
+        kinds = {vocabulary.object_kind[c] for c in candidates}
+        return any(
+            attribute in vocabulary.object_value_words.get(i, {})
+            for kind in kinds
+            for i in vocabulary.kind_objects[kind]
+        )
 
     # --- rooms -------------------------------------------------------------------------
     def room_filter(self, mention: Mention, context: Context) -> set[str] | None:
@@ -842,6 +880,7 @@ class _Grounder:
     ) -> list[str]:
         """ "The desk near the window": next to the one window, or alone next to one of several."""
         references = self.reference_candidates(reference, mention, context)
+        references = self.in_context(reference, references, context, context.notes)
         if reference.quantity == "any" and len(references) > 1:
             references = self.by_distance(references, context.position)[:1]
         if len(references) == 1:
@@ -871,15 +910,25 @@ class _Grounder:
     def reference(self, reference: Mention, mention: Mention, context: Context) -> str:
         """The one object a relation is measured from; its failure is the mention's failure."""
         candidates = self.reference_candidates(reference, mention, context)
+        candidates = self.in_context(reference, candidates, context, context.notes)
         if len(candidates) == 1:
             return candidates[0]
         if reference.quantity == "any":
             return self.by_distance(candidates, context.position)[0]
         ordered = self.by_distance(candidates, context.position)
+        unmatched = ""
+        if context.answers:  # "which window?" is answered like any other question
+            answer = context.answers.pop(0)
+            narrowed = self.apply_answer(answer, ordered, context)
+            if len(narrowed) == 1:
+                return narrowed[0]
+            unmatched = "" if narrowed else f'your answer "{answer}" matches none of them; '
+            ordered = narrowed or ordered
         listing = ", ".join(self.label(i) for i in ordered[:6])
         raise _Failure(
             Status.AMBIGUOUS,
-            f'{len(ordered)} objects match "{reference.text}", the reference of "{mention.text}": {listing}',
+            f'{unmatched}{len(ordered)} objects match "{reference.text}", '
+            f'the reference of "{mention.text}": {listing}',
             1.0 - 1.0 / len(ordered),
             ordered,
         )

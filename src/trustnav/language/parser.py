@@ -26,7 +26,9 @@ from trustnav.language.model import (
     Step,
 )
 from trustnav.language.text import ARROWS
+from trustnav.language.lexicon import NAVIGATION_VERBS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
+from trustnav.language.typos import is_common_english_word
 from trustnav.language.vocabulary import Vocabulary
 
 
@@ -118,6 +120,9 @@ class _After:
     not_modifiers: list[str] = field(default_factory=list)
 
 
+_PLACE_ADVERBS = frozenset("down up over out back".split())
+_PARTICLES_AFTER_VERBS = frozenset("in out off on away back down up".split())
+
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
 
@@ -150,6 +155,40 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
         step.model_copy(update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)})
         for step in steps
     ]
+
+
+def _distribute_rooms(steps: list[Step]) -> list[Step]:
+    """ "the windows in bedroom 1, bedroom 2 and the kids' room": each room has its windows."""
+    previous: Mention | None = None
+    distributed: list[Step] = []
+    for step in steps:
+        targets: list[Mention] = []
+        for mention in step.targets:
+            if mention.names_room_only and mention.quantity == "all" and previous is not None:
+                # "the rug, the ottoman and the sofa, all in the den": the room is theirs
+                distributed = [_placed(s, mention.room) for s in distributed]
+                targets = [_placed_mention(m, mention.room) for m in targets]
+                continue
+            if (
+                mention.names_room_only
+                and previous is not None
+                and previous.quantity == "all"
+                and previous.room is not None
+                and previous.head
+            ):
+                mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+            targets.append(mention)
+            previous = mention
+        distributed.append(step.model_copy(update={"targets": tuple(targets)}))
+    return distributed
+
+
+def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
+    return mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
+
+
+def _placed(step: Step, room: RoomRef | None) -> Step:
+    return step.model_copy(update={"targets": tuple(_placed_mention(m, room) for m in step.targets)})
 
 
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
@@ -198,7 +237,9 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     tokens, any_order = _drop_order_phrases(discourse.tokens)
     clauses = _split_clauses(tokens)
     read = _linearise(clauses, any_order)
-    steps = _without_skipped(read.steps, read.skipped)
+    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    if discourse.notes and not any(step.targets for step in steps):
+        return ParsedInstruction(cancelled=True, notes=tuple(notes))  # "Forget it, I'll do it"
     return ParsedInstruction(
         steps=tuple(step for step in steps if step.targets),
         excluded=tuple(read.excluded)
@@ -398,13 +439,16 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
+    sentence_of_last = -1
     for clause in clauses:
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
         _qualify_previous(reading, runs, read)
-        stating = is_statement(clause.tokens) or (
+        opens_sentence = clause.sentence != sentence_of_last
+        sentence_of_last = clause.sentence
+        stating = is_statement(clause.tokens, opens_sentence or stating) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
@@ -436,7 +480,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             ]
         if targets[0].refines and runs and runs[-1].targets:
             previous = runs[-1].targets[-1][-1]
-            if cue is Cue.NONE and clause.opens_main and len(targets) == 1:
+            if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
                 continue  # "the bed, the one in bedroom 2": says more about the bed
             targets = [_another(previous, targets[0])] + targets[
@@ -617,15 +661,50 @@ class _ClauseParser:
             ):
                 break  # "to watch TV", "so that you can check": a purpose, not a target
             elif token.cls in _NP_START:
+                if self.after_predicate():
+                    break  # "check the window is shut": what follows says how it is
+                start = self.i
                 mention = self.noun_phrase()
                 if mention is not None and (keep_headless or _is_target(mention)):
-                    into.append(mention)
+                    if keep_headless or not self.names_no_thing(start):
+                        into.append(mention)
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))
             else:
                 self.i += 1
         return reading
+
+    def after_predicate(self) -> bool:
+        """Right after "is", "keeps", "needs" (not "that is"): the rest describes, not names."""
+        before, linker = self.peek(-1), self.peek(-2)
+        if before is None or before.text not in lexicon.PREDICATE_STARTS:
+            return False
+        return linker is None or linker.text not in _LINKERS
+
+    def names_no_thing(self, start: int) -> bool:
+        """Words that are English but no household thing, where no object is asked for: at the
+        head of a clause with no article ("Evening check."), or as what a chore is done to
+        ("change the sheets"). A thing nobody has heard of is still a hallucination."""
+        head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
+        if not head or any(t.cls is not T.UNKNOWN for t in head):
+            return False
+        back = start - 1
+        while back > 0 and self.tokens[back].text in _PARTICLES_AFTER_VERBS:
+            back -= 1  # "iron out your route": the verb before the particle
+        before = self.tokens[back] if back >= 0 else None
+        first = self.tokens[start]
+        if before is not None and before.text == "for":
+            return all(is_common_english_word(t.word) for t in head)  # "check it for mould"
+        chore = before is not None and before.cls is T.PURPOSE_VERB or (
+            before is not None and before.cls is T.VERB and before.text not in NAVIGATION_VERBS
+        )
+        bare = first.cls is T.UNKNOWN and (
+            before is None or before.cls not in {T.VERB, T.PREPOSITION, T.NEAR}
+        )
+        if not (bare or chore and first.cls is T.DEFINITE or chore and first.cls is T.UNKNOWN):
+            return False
+        return all(is_common_english_word(t.word) for t in head)
 
     def purpose_follows(self, targets: list[Mention]) -> bool:
         """After "to": a verb of doing, not of going ("to make some tea", "to boil water")."""
@@ -780,6 +859,9 @@ class _ClauseParser:
                 modifiers.append(token.word)
                 self.i += 1
                 continue
+            if token.text in _PLACE_ADVERBS and self.room_follows(self.i + 1):
+                self.i += 1  # "the cooler down in the cellar", "up in the attic"
+                continue
             if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
                 parsed = self.room_phrase(self.i + 1)
                 if parsed is None:
@@ -846,6 +928,12 @@ class _ClauseParser:
                 break
         return after
 
+    def room_follows(self, j: int) -> bool:
+        token = self.tokens[j] if j < len(self.tokens) else None
+        return token is not None and token.text in ROOM_PREPOSITIONS and (
+            self.room_phrase(j + 1) is not None
+        )
+
     def negated_qualifier(self, after: _After) -> bool:
         """ "not in the den", "not white": a qualifier the target must not have; consumed."""
         nxt = self.peek(1)
@@ -853,10 +941,13 @@ class _ClauseParser:
             return False
         if nxt.cls is T.PREPOSITION and nxt.text in ROOM_PREPOSITIONS:
             parsed = self.room_phrase(self.i + 2)
-            if parsed is not None:
+            while parsed is not None:  # "not in bedroom 1 or bedroom 2"
                 after.not_rooms.append(parsed[0])
                 self.i = parsed[1]
-                return True
+                joiner = self.peek()
+                more = joiner is not None and joiner.text in {"or", "nor", "and"}
+                parsed = self.room_phrase(self.i + 1) if more else None
+            return True
         if nxt.cls is T.ADJECTIVE:
             after.not_modifiers.append(nxt.word)
             self.i += 2
@@ -934,6 +1025,8 @@ class _ClauseParser:
                     anaphoric = True
             elif token.cls is T.ORDINAL or token.cls is T.NUMBER and words:
                 number = token.number
+            elif token.cls is T.ALL and not words and number is None:
+                pass  # "in both bedrooms", "in all the bathrooms": every room so named
             elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
                 words.append(token.word)
             elif token.cls is T.ANAPHOR and token.text == "there":

@@ -120,6 +120,10 @@ _LEXICON_WORDS: frozenset[str] = frozenset().union(
     lexicon.SKIP_WORDS,
     lexicon.STATEMENT_SUBJECTS,
     lexicon.REQUEST_MARKERS,
+    lexicon.WISHES,
+    lexicon.HEDGES,
+    lexicon.SUBORDINATORS,
+    lexicon.PREDICATE_STARTS,
     {
         "but",
         "before",
@@ -171,7 +175,11 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
             unit.cls = T.UNIT
     for i, token in enumerate(tokens):
         following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        if (token.text, following) in _PURPOSE_OPENERS or token.text == "because":
+        if (
+            (token.text, following) in _PURPOSE_OPENERS
+            or token.text == "because"
+            or token.text in lexicon.SUBORDINATORS
+        ):
             token.cls = T.PURPOSE
         elif token.text == "prior" and following == "to":
             token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
@@ -183,6 +191,8 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     for shade, colour in itertools.pairwise(tokens):
         if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
             shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
+    for token in _header(tokens, vocabulary):
+        token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
     for i, token in enumerate(tokens):
         if token.text in lexicon.VERB_NOUNS and _in_verb_slot(tokens, i):
             token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
@@ -415,6 +425,9 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     a preposition, is a verb: nouns in instructions come after "the", "a", "to"."""
     before = tokens[i - 1] if i > 0 else None
     after = tokens[i + 1] if i + 1 < len(tokens) else None
+    placed = before is not None and before.cls in {T.ROOM, T.NUMBER}
+    if placed and after is not None and after.cls in {T.DEFINITE, T.INDEFINITE}:
+        return True  # "in bedroom 2 straighten the chair": no noun is followed by "the"
     if before is not None and before.cls in {
         T.DEFINITE,
         T.INDEFINITE,
@@ -435,8 +448,9 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         return False
     if after.text == ":" and before is None:
         return True  # "nav: sofa, fridge": a label before the list
-    if after.cls is T.PREPOSITION:
-        return after.text in _MOTION_PARTICLES
+    if after.cls is T.PREPOSITION or after.text in _PARTICLES:
+        at_head = before is None or before.cls in _VERB_SLOT_AFTER
+        return after.text in _MOTION_PARTICLES or at_head and after.text in _CHORE_PARTICLES
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -444,8 +458,26 @@ _VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT
 _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
+_CHORE_PARTICLES = frozenset("in out off on away back down up".split())
+""""push in the chair", "sweep out the fireplace": an unknown word at the head of a clause
+before these is a verb."""
 _PLACING = frozenset("in at on inside".split())
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
+
+
+HEADER_WORDS = 3
+
+
+def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """A few words before a colon that opens the instruction, naming no room or thing here."""
+    colon = next((i for i, t in enumerate(tokens[: HEADER_WORDS + 1]) if t.text == ":"), None)
+    if colon is None or colon == 0:
+        return []
+    words = tokens[:colon]
+    here = [t for t in words if t.cls is T.KIND and t.phrase in vocabulary.kind_phrases]
+    if here or any(t.cls in {T.ROOM, T.OBJECT_ID} for t in words):
+        return []
+    return words
 
 
 def _in_verb_slot(tokens: list[Token], i: int) -> bool:
