@@ -56,24 +56,58 @@ def bench(
     no_cache: Annotated[
         bool, typer.Option("--no-cache", help="Bypass the LLM response cache.")
     ] = False,
+    shard: Annotated[
+        str | None,
+        typer.Option("--shard", help="Run only shard K/N of the queries (merge with --merge)."),
+    ] = None,
+    merge: Annotated[
+        list[Path] | None,
+        typer.Option(
+            "--merge",
+            help="Merge the journals of these shard --out directories into one report in --out "
+            "(repeatable; give the same --map/--dataset/--suite/--planner as the shards).",
+        ),
+    ] = None,
+    reference: Annotated[
+        str | None,
+        typer.Option(
+            "--reference",
+            help="Add published figures as rows and hatched bars marked 'published' (paper).",
+        ),
+    ] = None,
 ) -> None:
     """Run planners over a TRUST-NAV dataset and report the paper's metrics."""
     from trustnav.bench.metrics import compute_metrics, contract_view
-    from trustnav.bench.runner import Runner, load_homes, results_document
+    from trustnav.bench.reference import load_reference
+    from trustnav.bench.runner import (
+        Runner,
+        load_homes,
+        merge_journals,
+        parse_shard,
+        results_document,
+    )
     from trustnav.cli import parse_start
     from trustnav.config import load_config
     from trustnav.registry import OFFLINE_PLANNERS, check_planner_name
 
     if suite is not None and (map_path is not None or dataset_path is not None):
         fail(
-            "--suite runs the maps and datasets of its index.json; do not combine it with --map or --dataset"
+            "--suite runs the maps and datasets of its index.json; "
+            "do not combine it with --map or --dataset"
         )
     if resume and out is None:
         fail("--resume continues the run journaled in --out DIR; give --out")
+    if merge and (out is None or resume or shard is not None):
+        fail("--merge DIR... writes one report into --out DIR; do not add --resume or --shard")
+    try:
+        part = parse_shard(shard) if shard is not None else None
+    except ValueError as exc:
+        fail(str(exc))
     origin = parse_start(start)
     planners = list(dict.fromkeys(planner or OFFLINE_PLANNERS))
     began = time.perf_counter()
     try:
+        published = load_reference(reference) if reference is not None else None
         for name in planners:
             check_planner_name(name)
         settings = load_config(config)
@@ -82,8 +116,13 @@ def bench(
 
             settings = without_cache(settings)
         homes = load_homes(map_path, dataset_path, suite, origin)
-        runner = Runner(planners, settings, jobs=jobs, journal_dir=out, resume=resume)
-        records = _run_with_progress(runner, homes)
+        if merge:
+            records = merge_journals(merge, homes, planners)
+        else:
+            runner = Runner(
+                planners, settings, jobs=jobs, journal_dir=out, resume=resume, shard=part
+            )
+            records = _run_with_progress(runner, homes)
     except TrustnavError as exc:
         fail(str(exc))
     except OSError as exc:
@@ -106,20 +145,31 @@ def bench(
             "planners": planners,
             "wall_seconds": round(wall, 3),
         }
+        if part is not None:
+            run["shard"] = list(part)
         try:
-            write_report(out, results, metrics, run)
+            from trustnav.bench.provenance import provenance
+
+            facts = provenance(homes, settings, planners)
+            write_report(out, results, metrics, run, published, facts)
         except OSError as exc:
             fail(f"{out}: cannot write the report ({exc.strerror or exc})")
     if as_json:
-        typer.echo(json.dumps(contract_view(metrics)))
+        view = contract_view(metrics)
+        if published is not None:
+            view["published"] = contract_view(published["planners"])["planners"]
+            view["published_source"] = published["source"]
+        typer.echo(json.dumps(view))
     else:
         from rich.console import Console
 
         from trustnav.bench.report import rich_tables
 
         console = Console()
-        for table in rich_tables(metrics):
+        for table in rich_tables(metrics, published):
             console.print(table)
+        if published is not None:
+            console.print(f"* published: {published['source']}.")
     typer.echo(
         f"{len(entries)} queries x {len(planners)} planners in {wall:.2f} s"
         + (f"; report in {out}" if out is not None else ""),
