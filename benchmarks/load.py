@@ -154,10 +154,12 @@ def free_port() -> int:
 def start_server(workdir: Path, token: str) -> tuple[str, subprocess.Popen[bytes]]:
     token_file = workdir / "token"
     token_file.write_text(token, encoding="utf-8")
+    token_file.chmod(0o600)
     port = free_port()
     process = subprocess.Popen(
         [sys.executable, "-c", "from trustnav.cli import app; app()", "serve", "--port", str(port),
-         "--token-file", str(token_file), "--log-level", "warning"],
+         "--token-file", str(token_file), "--log-level", "warning", "--rate-limit", "0",
+         "--store", str(workdir / "store.sqlite3")],
     )
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30

@@ -1,80 +1,27 @@
-"""The HTTP API through httpx (FastAPI's TestClient), over a recording stand-in for the pipeline.
-
-The stand-in answers from the map it was built for, so the tests can tell which map served a
-request; the real pipeline is exercised by test_service_live.py.
+"""The HTTP API through httpx (FastAPI's TestClient), over a recording stand-in for the pipeline
+and a real SQLite store.
 """
 
 from __future__ import annotations
 
 import re
 import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import anyio
 import pytest
 from fastapi.responses import JSONResponse
 from fastapi.testclient import TestClient
+from service_support import AUTH, HOME, OTHER_HOME, TOKEN, EchoGate, make_app, seeded_store
 
 from trustnav.errors import TrustnavError
 from trustnav.geometry import Point
 from trustnav.map import MapIndex, parse_map
-from trustnav.results import Candidate, PlanResult, RiskReport
-from trustnav.service.app import MapSlot, create_app
+from trustnav.service.app import Limits
 from trustnav.service.middleware import BodyLimit
 from trustnav.service.schemas import MAX_INSTRUCTION_CHARS
-
-TOKEN = "test-token-0123456789abcdef"
-AUTH = {"Authorization": f"Bearer {TOKEN}"}
-
-HOME = {
-    "start": {"x": 0.5, "y": 0.5},
-    "rooms": [
-        {"id": "kitchen", "type": "Kitchen", "objects": ["chair_k", "fridge_k"]},
-        {"id": "office", "type": "Office", "objects": ["chair_o"]},
-    ],
-    "objects": [
-        {"id": "chair_k", "type": "chair", "position": {"x": 1.0, "y": 1.0}},
-        {"id": "fridge_k", "type": "fridge", "position": {"x": 2.0, "y": 1.0}},
-        {"id": "chair_o", "type": "chair", "position": {"x": 5.0, "y": 3.0}},
-    ],
-}
-OTHER_HOME = {
-    "rooms": [{"id": "garage", "type": "Garage", "objects": ["bike_g"]}],
-    "objects": [{"id": "bike_g", "type": "bike", "position": {"x": 9.0, "y": 9.0}}],
-}
-
-NO_RISK = RiskReport(ambiguity=0.0, hallucination=0.0, semantic_conflict=0.0, overall=0.0)
-
-
-class EchoGate:
-    """Clarifies "chair" until answered; executes the answer or the first object of its map."""
-
-    def __init__(self, index: MapIndex) -> None:
-        self.index = index
-        self.calls: list[tuple[str, Point | None, tuple[str, ...]]] = []
-
-    def handle(
-        self, instruction: str, start: Point | None = None, answers: Sequence[str] = ()
-    ) -> PlanResult:
-        self.calls.append((instruction, start, tuple(answers)))
-        if instruction == "explode":
-            raise RuntimeError("secret internal detail")
-        if instruction == "bad":
-            raise TrustnavError("the gate cannot read this")
-        if "chair" in instruction and not answers:
-            chairs = self.index.by_type["chair"]
-            return PlanResult(
-                decision="clarify",
-                answer="Which chair?",
-                risk=NO_RISK.model_copy(update={"ambiguity": 0.6}),
-                candidates=[
-                    Candidate(id=c, type="chair", room="?", description=c, distance=1.0)
-                    for c in chairs
-                ],
-            )
-        target = answers[-1] if answers else next(iter(self.index.objects))
-        return PlanResult(decision="execute", plan=[target], answer="Going.", risk=NO_RISK)
 
 
 @pytest.fixture
@@ -83,13 +30,16 @@ def gates() -> list[EchoGate]:
 
 
 @pytest.fixture
-def client(gates: list[EchoGate]) -> Iterator[TestClient]:
+def client(gates: list[EchoGate], tmp_path: Path) -> Iterator[TestClient]:
     def factory(index: MapIndex) -> EchoGate:
         gates.append(EchoGate(index))
         return gates[-1]
 
-    app = create_app(parse_map(HOME), factory, TOKEN, max_request_bytes=4096, max_map_bytes=8192)
+    limits = Limits(max_request_bytes=4096, max_map_bytes=8192, rate_per_second=0)
+    app = make_app(seeded_store(tmp_path / "store.sqlite3"), factory, limits)
     with TestClient(app, raise_server_exceptions=False) as test_client:
+        plan(test_client, {"instruction": "warm up"})  # builds the default home's gate
+        gates[0].calls.clear()
         yield test_client
 
 
@@ -236,7 +186,7 @@ def test_get_map_returns_the_map_in_service(client: TestClient) -> None:
 def test_put_map_swaps_map_and_pipeline(client: TestClient, gates: list[EchoGate]) -> None:
     response = client.put("/v1/map", json=OTHER_HOME, headers=AUTH)
     assert response.status_code == 200
-    assert response.json() == {"rooms": 1, "objects": 1}
+    assert response.json() == {"home": "default", "map_version": 2, "rooms": 1, "objects": 1}
     assert client.get("/v1/map", headers=AUTH).json()["rooms"][0]["id"] == "garage"
     assert plan(client, {"instruction": "go"}).json()["plan"] == ["bike_g"]
     assert len(gates) == 2 and gates[1].calls and not gates[0].calls
@@ -263,22 +213,19 @@ def test_a_bad_map_leaves_the_old_one_in_service(
     assert len(gates) == 1
 
 
-def test_a_pipeline_that_fails_to_build_leaves_the_old_one() -> None:
+def test_a_pipeline_that_fails_to_build_leaves_the_old_one(tmp_path: Path) -> None:
     def factory(index: MapIndex) -> EchoGate:
         if "garage" in index.rooms:
             raise TrustnavError("cannot build a vocabulary for this map")
         return EchoGate(index)
 
-    slot = MapSlot(parse_map(HOME), factory)
-    before = slot.current
-    with pytest.raises(TrustnavError):
-        slot.replace(parse_map(OTHER_HOME))
-    assert slot.current is before
-    app = create_app(parse_map(HOME), factory, TOKEN)
-    with TestClient(app) as test_client:
+    store = seeded_store(tmp_path / "store.sqlite3")
+    with TestClient(make_app(store, factory)) as test_client:
         response = test_client.put("/v1/map", json=OTHER_HOME, headers=AUTH)
         assert response.status_code == 422
         assert response.json() == {"detail": "cannot build a vocabulary for this map"}
+        assert test_client.get("/v1/map", headers=AUTH).json()["rooms"][0]["id"] == "kitchen"
+    assert store.latest_version("default") == 1
 
 
 def test_requests_during_map_swaps_see_one_whole_map(client: TestClient) -> None:
@@ -307,8 +254,8 @@ def test_requests_during_map_swaps_see_one_whole_map(client: TestClient) -> None
     assert seen <= {"chair_k", "bike_g"} and seen
 
 
-def test_without_a_token_the_api_is_open() -> None:
-    app = create_app(parse_map(HOME), EchoGate, None)
+def test_without_a_token_the_api_is_open(tmp_path: Path) -> None:
+    app = make_app(seeded_store(tmp_path / "store.sqlite3"), EchoGate, open_access=True)
     with TestClient(app) as test_client:
         assert test_client.post("/v1/plan", json={"instruction": "go"}).status_code == 200
 

@@ -24,6 +24,7 @@ def test_token_comes_from_the_environment_or_is_absent() -> None:
 def test_a_token_file_wins_over_the_environment(tmp_path: Path) -> None:
     path = tmp_path / "token"
     path.write_text(GOOD + "\n", encoding="utf-8")
+    path.chmod(0o600)
     assert load_token(path, {TOKEN_ENV: "another-token-0123456789"}) == GOOD
 
 
@@ -34,6 +35,7 @@ def test_a_token_file_wins_over_the_environment(tmp_path: Path) -> None:
 def test_bad_token_files_are_refused_with_the_reason(tmp_path: Path, content: str, message: str) -> None:
     path = tmp_path / "token"
     path.write_text(content, encoding="utf-8")
+    path.chmod(0o600)
     with pytest.raises(ConfigError, match=message):
         load_token(path, {})
 

@@ -58,13 +58,16 @@ def start_server(tmp: Path, *extra: str) -> Server:
     """``trustnav serve`` on a free loopback port, with the test token unless ``extra`` says."""
     token_file = tmp / "token"
     token_file.write_text(TOKEN, encoding="utf-8")
+    token_file.chmod(0o600)
     port = free_port()
     auth = list(extra) if "--insecure-local" in extra else ["--token-file", str(token_file), *extra]
+    if "--store" not in extra:
+        auth += ["--store", str(tmp / "store.sqlite3")]
     command = [
         sys.executable, "-c", "from trustnav.cli import app; app()", "serve",
-        "--port", str(port), "--log-level", "warning", *auth,
+        "--port", str(port), "--log-level", "warning", "--rate-limit", "0", *auth,
     ]
-    log = (tmp / "server.log").open("wb")
+    log = (tmp / "server.log").open("ab")
     process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
@@ -194,7 +197,8 @@ def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> No
     }
     with server.client() as client:
         try:
-            assert client.put("/v1/map", json=garage).json() == {"rooms": 1, "objects": 2}
+            summary = client.put("/v1/map", json=garage).json()
+            assert (summary["rooms"], summary["objects"], summary["home"]) == (1, 2, "default")
             green = client.post("/v1/plan", json={"instruction": "go to the green bike"}).json()
             assert (green["decision"], green["plan"]) == ("execute", ["bike_g_2"])
             sofa = client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()

@@ -12,6 +12,7 @@ from typing import Annotated
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, field_validator
 
 from trustnav.geometry import Point
+from trustnav.results import PlanResult
 
 MAX_INSTRUCTION_CHARS = 1000
 MAX_ANSWERS = 8
@@ -61,6 +62,13 @@ class PlanRequest(BaseModel):
         )
     )
 
+    map_version: int | None = Field(
+        default=None,
+        ge=1,
+        description="The map_version of the reply that the answers respond to; if the home's map "
+        "has changed since, the request is refused with 409 (ask again without answers).",
+    )
+
     @field_validator("instruction")
     @classmethod
     def _not_blank(cls, value: str) -> str:
@@ -76,15 +84,71 @@ class PlanRequest(BaseModel):
         return values
 
 
-class MapSummary(BaseModel):
-    """What PUT /v1/map reports once the new map is in service."""
+class PlanResponse(PlanResult):
+    """The gate's answer, tied to the home and the map version that produced it."""
 
+    home: str
+    map_version: int
+
+
+class MapSummary(BaseModel):
+    """What PUT /v1/map reports once the new map is stored and in service."""
+
+    home: str
+    map_version: int
     rooms: int
     objects: int
 
 
+class HomeEntry(BaseModel):
+    home: str
+    map_version: int
+    updated_at: float
+
+
+class HomeList(BaseModel):
+    homes: list[HomeEntry]
+
+
+class DecisionEntry(BaseModel):
+    """One audited plan request."""
+
+    id: int
+    at: float
+    request_id: str
+    token_name: str
+    home: str
+    map_version: int
+    instruction: str
+    answers: list[str]
+    decision: str
+    plan: list[str]
+    findings: dict[str, object]
+    latency_ms: float
+
+
+class DecisionPage(BaseModel):
+    decisions: list[DecisionEntry]
+    next_after: int | None = Field(
+        description="Pass as ``after`` for the next page; null when this is the last one."
+    )
+
+
+class VersionInfo(BaseModel):
+    version: str
+    api: str = "1"
+    planner: str
+    store: str
+
+
 class Health(BaseModel):
     status: str = "ok"
+
+
+class Readiness(BaseModel):
+    status: str = "ready"
+    busy_threads: int
+    waiting: int
 
 
 class ErrorBody(BaseModel):
