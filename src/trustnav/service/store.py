@@ -165,7 +165,12 @@ class Store:
         url = engine_url(store)
         try:
             engine = create_engine(url, pool_pre_ping=url.startswith("postgresql"))
-        except (ArgumentError, ImportError) as exc:
+        except ImportError:
+            raise ConfigError(
+                f"--store {_safe(url)}: the PostgreSQL driver is missing "
+                "(pip install 'trustnav[postgresql]')"
+            ) from None
+        except ArgumentError as exc:
             raise ConfigError(f"--store {_safe(url)}: {exc}") from None
         if engine.dialect.name == "sqlite":
             event.listen(engine, "connect", _sqlite_pragmas)
