@@ -47,8 +47,11 @@ class RateLimiter:
         return 0.0 if level >= 1.0 else (1.0 - level) / self.per_second
 
 
-class GroundingTimeout(Exception):
-    """Raised inside a pipeline thread that ran past its time budget."""
+class GroundingTimeout(BaseException):
+    """Raised inside a pipeline thread that ran past its time budget.
+
+    A BaseException, like KeyboardInterrupt, so that a pipeline's own ``except Exception``
+    (which turns a failing assessor into a reject) does not swallow it."""
 
 
 class Watchdog:
