@@ -80,8 +80,12 @@ class Connection:
 
 
 async def client_loop(
-    connection: Connection, bodies: list[bytes], offset: int, budget: list[int],
-    deadline: float, tally: Tally,
+    connection: Connection,
+    bodies: list[bytes],
+    offset: int,
+    budget: list[int],
+    deadline: float,
+    tally: Tally,
 ) -> None:
     i = offset
     try:
@@ -105,7 +109,9 @@ async def client_loop(
         connection.close()
 
 
-async def run_load(url: str, token: str, clients: int, requests: int, seconds: float) -> dict[str, object]:
+async def run_load(
+    url: str, token: str, clients: int, requests: int, seconds: float
+) -> dict[str, object]:
     bodies = [json.dumps({"instruction": q}).encode() for q in instructions()]
     parts = urlsplit(url)
     host, port = parts.hostname or "127.0.0.1", parts.port or 80
@@ -136,7 +142,9 @@ async def run_load(url: str, token: str, clients: int, requests: int, seconds: f
         "seconds": round(elapsed, 2),
         "throughput_rps": round(done / elapsed, 1) if elapsed else 0.0,
         "latency_ms": {
-            "p50": pct(0.50), "p90": pct(0.90), "p99": pct(0.99),
+            "p50": pct(0.50),
+            "p90": pct(0.90),
+            "p99": pct(0.99),
             "max": round(ms[-1], 2) if ms else 0.0,
             "mean": round(statistics.fmean(ms), 2) if ms else 0.0,
         },
@@ -157,9 +165,22 @@ def start_server(workdir: Path, token: str) -> tuple[str, subprocess.Popen[bytes
     token_file.chmod(0o600)
     port = free_port()
     process = subprocess.Popen(
-        [sys.executable, "-c", "from trustnav.cli import app; app()", "serve", "--port", str(port),
-         "--token-file", str(token_file), "--log-level", "warning", "--rate-limit", "0",
-         "--store", str(workdir / "store.sqlite3")],
+        [
+            sys.executable,
+            "-c",
+            "from trustnav.cli import app; app()",
+            "serve",
+            "--port",
+            str(port),
+            "--token-file",
+            str(token_file),
+            "--log-level",
+            "warning",
+            "--rate-limit",
+            "0",
+            "--store",
+            str(workdir / "store.sqlite3"),
+        ],
     )
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
@@ -180,7 +201,9 @@ def main() -> None:
     parser.add_argument("--url", help="a running server on loopback (default: start one)")
     parser.add_argument("--token-file", type=Path, help="its API token (with --url)")
     parser.add_argument("--clients", type=int, default=32, help="concurrent clients (1-256)")
-    parser.add_argument("--requests", type=int, default=3000, help="total requests (at most 100000)")
+    parser.add_argument(
+        "--requests", type=int, default=3000, help="total requests (at most 100000)"
+    )
     parser.add_argument("--seconds", type=float, default=60.0, help="time bound (at most 600)")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args()
@@ -199,7 +222,9 @@ def main() -> None:
         with tempfile.TemporaryDirectory() as workdir:
             url, process = start_server(Path(workdir), token)
             try:
-                report = asyncio.run(run_load(url, token, args.clients, args.requests, args.seconds))
+                report = asyncio.run(
+                    run_load(url, token, args.clients, args.requests, args.seconds)
+                )
             finally:
                 process.terminate()
                 process.wait(timeout=10)

@@ -53,8 +53,13 @@ def plan(client: TestClient, body: Any) -> Any:
 )
 @pytest.mark.parametrize(
     "headers",
-    [{}, {"Authorization": "Bearer wrong-token-0123456789"}, {"Authorization": f"Basic {TOKEN}"},
-     {"Authorization": f"Bearer {TOKEN}x"}, {"Authorization": f"Bearer {TOKEN[:-1]}"}],
+    [
+        {},
+        {"Authorization": "Bearer wrong-token-0123456789"},
+        {"Authorization": f"Basic {TOKEN}"},
+        {"Authorization": f"Bearer {TOKEN}x"},
+        {"Authorization": f"Bearer {TOKEN[:-1]}"},
+    ],
     ids=["none", "wrong", "basic-scheme", "longer", "prefix"],
 )
 def test_every_v1_route_needs_the_bearer_token(
@@ -83,7 +88,13 @@ def test_plan_passes_instruction_start_and_answers_to_the_pipeline(
     assert response.status_code == 200
     body = response.json()
     assert {"decision", "plan", "answer", "risk", "candidates"} <= body.keys()
-    assert set(body["risk"]) == {"ambiguity", "hallucination", "semantic_conflict", "overall", "flags"}
+    assert set(body["risk"]) == {
+        "ambiguity",
+        "hallucination",
+        "semantic_conflict",
+        "overall",
+        "flags",
+    }
     assert gates[0].calls == [("go home", Point(1.5, -2.0), ())]
     plan(client, {"instruction": "go home"})
     assert gates[0].calls[-1] == ("go home", None, ())
@@ -197,8 +208,10 @@ def test_put_map_swaps_map_and_pipeline(client: TestClient, gates: list[EchoGate
     [
         ({"rooms": []}, "objects: required field is missing"),
         ({"rooms": [{"id": "a", "type": "A", "objects": ["ghost"]}], "objects": []}, "ghost"),
-        ({"rooms": [], "objects": [{"id": "o", "type": "t", "position": {"x": "1", "y": 2}}]},
-         "objects[0].position.x"),
+        (
+            {"rooms": [], "objects": [{"id": "o", "type": "t", "position": {"x": "1", "y": 2}}]},
+            "objects[0].position.x",
+        ),
         ([1, 2, 3], "must be a JSON object"),
     ],
 )
@@ -243,7 +256,9 @@ def test_requests_during_map_swaps_see_one_whole_map(client: TestClient) -> None
 
     def swap() -> None:
         for i in range(20):
-            assert client.put("/v1/map", json=OTHER_HOME if i % 2 == 0 else HOME, headers=AUTH).is_success
+            assert client.put(
+                "/v1/map", json=OTHER_HOME if i % 2 == 0 else HOME, headers=AUTH
+            ).is_success
 
     threads = [threading.Thread(target=ask) for _ in range(4)] + [threading.Thread(target=swap)]
     for thread in threads:

@@ -30,9 +30,15 @@ def test_a_token_file_wins_over_the_environment(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     "content, message",
-    [("", "token file is empty"), ("short", "at least 16"), ("has a space in it ok", "without spaces")],
+    [
+        ("", "token file is empty"),
+        ("short", "at least 16"),
+        ("has a space in it ok", "without spaces"),
+    ],
 )
-def test_bad_token_files_are_refused_with_the_reason(tmp_path: Path, content: str, message: str) -> None:
+def test_bad_token_files_are_refused_with_the_reason(
+    tmp_path: Path, content: str, message: str
+) -> None:
     path = tmp_path / "token"
     path.write_text(content, encoding="utf-8")
     path.chmod(0o600)
@@ -96,4 +102,7 @@ def test_a_port_in_use_is_one_line_and_exit_2() -> None:
         port = taken.getsockname()[1]
         result = CliRunner().invoke(app, ["serve", "--insecure-local", "--port", str(port)])
     assert result.exit_code == 2
-    assert result.stderr.strip() == f"error: cannot listen on 127.0.0.1:{port} (Address already in use)"
+    assert (
+        result.stderr.strip()
+        == f"error: cannot listen on 127.0.0.1:{port} (Address already in use)"
+    )

@@ -14,7 +14,6 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
 from test_service_live import Server, start_server
 
@@ -54,8 +53,10 @@ def test_a_restart_serves_the_same_maps_and_keeps_the_audit(tmp_path: Path) -> N
             assert sofa.json()["plan"] == ["sofa_1"]
             chair = client.post("/v1/plan", json={"instruction": "Go to the chair"}).json()
             before_homes = client.get("/v1/homes").json()
-            before_maps = {h["home"]: client.get(f"/v1/homes/{h['home']}/map").content
-                           for h in before_homes["homes"]}
+            before_maps = {
+                h["home"]: client.get(f"/v1/homes/{h['home']}/map").content
+                for h in before_homes["homes"]
+            }
     finally:
         stop(first)
     again = start_server(tmp_path, "--store", str(store))
@@ -69,14 +70,25 @@ def test_a_restart_serves_the_same_maps_and_keeps_the_audit(tmp_path: Path) -> N
                 ("cabin", "go to the sofa", "execute"),
                 ("default", "Go to the chair", chair["decision"]),
             ]
-            assert client.post("/v1/homes/cabin/plan", json={"instruction": "go to the sofa"}).json()[
-                "plan"] == ["sofa_1"]
+            assert client.post(
+                "/v1/homes/cabin/plan", json={"instruction": "go to the sofa"}
+            ).json()["plan"] == ["sofa_1"]
     finally:
         stop(again)
     audit = subprocess.run(
-        [sys.executable, "-c", "from trustnav.cli import app; app()", "audit", "--store", str(store),
-         "--json"],
-        capture_output=True, text=True, timeout=60, check=True,
+        [
+            sys.executable,
+            "-c",
+            "from trustnav.cli import app; app()",
+            "audit",
+            "--store",
+            str(store),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
     )
     homes = [json.loads(line)["home"] for line in audit.stdout.splitlines()]
     assert homes == ["cabin", "default", "cabin"]  # the two before the restart, one after
@@ -164,7 +176,9 @@ def test_the_servers_own_errors_are_one_json_line(tmp_path: Path) -> None:
                 connection.close()
         time.sleep(0.3)
         with capped.client() as client:
-            assert client.post("/v1/plan", json={"instruction": "Go to the sofa"}).status_code == 200
+            assert (
+                client.post("/v1/plan", json={"instruction": "Go to the sofa"}).status_code == 200
+            )
     finally:
         stop(capped)
 
@@ -191,10 +205,12 @@ def test_all_the_lamps_of_a_50k_object_map_is_bounded(tmp_path: Path) -> None:
     try:
         with server.client() as client, ThreadPoolExecutor(max_workers=4) as pool:
             began = time.monotonic()
-            lamps = list(pool.map(
-                lambda _: client.post("/v1/plan", json={"instruction": "visit all the lamps"}),
-                range(4),
-            ))
+            lamps = list(
+                pool.map(
+                    lambda _: client.post("/v1/plan", json={"instruction": "visit all the lamps"}),
+                    range(4),
+                )
+            )
             assert time.monotonic() - began < 15
             assert [r.status_code for r in lamps] == [422] * 4
             assert "longer than 1.5 s" in lamps[0].json()["detail"]
@@ -220,10 +236,14 @@ def test_stale_answers_and_nan_maps_live(served: Server) -> None:
         chosen = first["candidates"][0]["id"]
         original = admin.get("/v1/map").content
         assert admin.put("/v1/map", json=SMALL).status_code == 200
-        stale = robot.post("/v1/plan", json={
-            "instruction": "Go to the chair", "answers": [chosen],
-            "map_version": first["map_version"],
-        })
+        stale = robot.post(
+            "/v1/plan",
+            json={
+                "instruction": "Go to the chair",
+                "answers": [chosen],
+                "map_version": first["map_version"],
+            },
+        )
         assert stale.status_code == 409 and "send the instruction again" in stale.json()["detail"]
         nan = admin.put(
             "/v1/map",
@@ -233,10 +253,16 @@ def test_stale_answers_and_nan_maps_live(served: Server) -> None:
         )
         assert nan.status_code == 422 and "rooms[0].polygon[0][0]" in nan.json()["detail"]
         assert admin.get("/v1/map").status_code == 200
-        assert admin.put("/v1/map", content=original,
-                         headers={"Content-Type": "application/json"}).status_code == 200
-        assert robot.post("/v1/plan", json={"instruction": "Go to the sofa"}).json()[
-            "decision"] == "execute"
+        assert (
+            admin.put(
+                "/v1/map", content=original, headers={"Content-Type": "application/json"}
+            ).status_code
+            == 200
+        )
+        assert (
+            robot.post("/v1/plan", json={"instruction": "Go to the sofa"}).json()["decision"]
+            == "execute"
+        )
 
 
 def test_two_workers_share_one_store(tmp_path: Path) -> None:
@@ -251,7 +277,9 @@ def test_two_workers_share_one_store(tmp_path: Path) -> None:
             found: set[int] = set()
             for _ in range(n):  # a new connection each time, so both workers answer
                 with server.client() as fresh:
-                    reply = fresh.post(f"/v1/homes/{home}/plan", json={"instruction": "go to the sofa"})
+                    reply = fresh.post(
+                        f"/v1/homes/{home}/plan", json={"instruction": "go to the sofa"}
+                    )
                     assert reply.status_code == 200
                     found.add(reply.json()["map_version"])
             return found

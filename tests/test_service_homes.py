@@ -95,7 +95,8 @@ def test_answers_to_an_older_map_version_get_409(client: TestClient) -> None:
 
 def test_a_map_version_the_store_does_not_have_is_409(client: TestClient) -> None:
     ahead = client.post(
-        "/v1/plan", json={"instruction": "go", "answers": ["chair_k"], "map_version": 9},
+        "/v1/plan",
+        json={"instruction": "go", "answers": ["chair_k"], "map_version": 9},
         headers=AUTH,
     )
     assert ahead.status_code == 409
@@ -104,11 +105,17 @@ def test_a_map_version_the_store_does_not_have_is_409(client: TestClient) -> Non
 @pytest.mark.parametrize(
     "raw, where",
     [
-        (b'{"rooms": [{"id": "k", "type": "K", "objects": [], "polygon": [[0, 0], [NaN, 1]]}],'
-         b' "objects": []}', "rooms[0].polygon[1][0]"),
+        (
+            b'{"rooms": [{"id": "k", "type": "K", "objects": [], "polygon": [[0, 0], [NaN, 1]]}],'
+            b' "objects": []}',
+            "rooms[0].polygon[1][0]",
+        ),
         (b'{"rooms": [], "objects": [], "extra": {"scale": Infinity}}', "extra.scale"),
-        (b'{"rooms": [], "objects": [{"id": "o", "type": "t", "position": {"x": -Infinity,'
-         b' "y": 0}}]}', "objects[0].position.x"),
+        (
+            b'{"rooms": [], "objects": [{"id": "o", "type": "t", "position": {"x": -Infinity,'
+            b' "y": 0}}]}',
+            "objects[0].position.x",
+        ),
     ],
 )
 def test_non_finite_numbers_anywhere_are_422_and_get_still_works(
@@ -133,7 +140,8 @@ def test_the_map_read_back_is_accepted_by_put_without_growing(store: Store) -> N
             served = client.get("/v1/map", headers=AUTH)
             assert len(served.content) <= limit
             again = client.put(
-                "/v1/map", content=served.content,
+                "/v1/map",
+                content=served.content,
                 headers={**AUTH, "Content-Type": "application/json"},
             )
             assert again.status_code == 200
@@ -178,7 +186,8 @@ def test_readyz_says_not_ready_while_the_pool_is_saturated(store: Store) -> None
         assert client.get("/readyz").json()["status"] == "ready"
         spinners = [
             threading.Thread(
-                target=client.post, args=("/v1/plan",),
+                target=client.post,
+                args=("/v1/plan",),
                 kwargs={"json": {"instruction": "spin"}, "headers": AUTH},
             )
             for _ in range(2)
@@ -205,7 +214,8 @@ def test_version_head_and_cors(store: Store) -> None:
             head = client.head(path)
             assert head.status_code == 200 and head.content == b""
         preflight = {
-            "Origin": "https://ops.example", "Access-Control-Request-Method": "POST",
+            "Origin": "https://ops.example",
+            "Access-Control-Request-Method": "POST",
             "Access-Control-Request-Headers": "authorization,content-type",
         }
         allowed = client.options("/v1/plan", headers=preflight)
@@ -255,7 +265,9 @@ def test_every_plan_is_audited_and_the_trail_filters_and_pages(client: TestClien
     client.post("/v1/homes/garage/plan", json={"instruction": "go"}, headers=AUTH)
     rows = client.get("/v1/decisions", headers=AUTH).json()["decisions"]
     assert [(r["token_name"], r["home"], r["decision"]) for r in rows] == [
-        ("robot", "default", "clarify"), ("env", "default", "execute"), ("env", "garage", "execute")
+        ("robot", "default", "clarify"),
+        ("env", "default", "execute"),
+        ("env", "garage", "execute"),
     ]
     assert rows[1]["answers"] == ["chair_o"] and rows[1]["plan"] == ["chair_o"]
     assert rows[0]["findings"]["candidates"] == ["chair_k", "chair_o"]
@@ -289,7 +301,9 @@ def test_one_json_log_line_per_request_and_never_a_token(
     lines = [JsonFormatter().format(r) for r in caplog.records]
     requests = [json.loads(line) for line in lines if '"message": "request"' in line]
     assert [(r["route"], r["status"], r["token_name"]) for r in requests] == [
-        ("/v1/plan", 200, "robot"), ("/v1/map", 401, None), ("/v1/map", 200, "env")
+        ("/v1/plan", 200, "robot"),
+        ("/v1/map", 401, None),
+        ("/v1/map", 200, "env"),
     ]
     assert requests[0]["request_id"] == answer.headers["x-request-id"]
     assert all(r["latency_ms"] >= 0 for r in requests)

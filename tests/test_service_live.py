@@ -64,8 +64,17 @@ def start_server(tmp: Path, *extra: str) -> Server:
     if "--store" not in extra:
         auth += ["--store", str(tmp / "store.sqlite3")]
     command = [
-        sys.executable, "-c", "from trustnav.cli import app; app()", "serve",
-        "--port", str(port), "--log-level", "warning", "--rate-limit", "0", *auth,
+        sys.executable,
+        "-c",
+        "from trustnav.cli import app; app()",
+        "serve",
+        "--port",
+        str(port),
+        "--log-level",
+        "warning",
+        "--rate-limit",
+        "0",
+        *auth,
     ]
     log = (tmp / "server.log").open("ab")
     process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
@@ -145,7 +154,8 @@ def test_live_clarification_dialogue(server: Server, home: dict[str, Any]) -> No
         office_chairs = [c for c in chairs if room_of(home, c) == "office"]
         assert len(office_chairs) == 1
         in_words = client.post(
-            "/v1/plan", json={"instruction": "Go to the chair", "answers": ["the one in the office"]}
+            "/v1/plan",
+            json={"instruction": "Go to the chair", "answers": ["the one in the office"]},
         ).json()
         assert (in_words["decision"], in_words["plan"]) == ("execute", office_chairs)
 
@@ -177,6 +187,7 @@ def test_concurrent_requests_get_the_same_answers_as_one_at_a_time(server: Serve
     alone = build_ra_sgf(open_map())
     expected = {q: alone.handle(q).contract() for q in queries}
     with server.client() as client, ThreadPoolExecutor(max_workers=16) as pool:
+
         def ask(query: str) -> tuple[str, Any]:
             return query, client.post("/v1/plan", json={"instruction": query}).json()
 
@@ -189,10 +200,18 @@ def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> No
     garage = {
         "rooms": [{"id": "garage", "type": "Garage", "objects": ["bike_g_1", "bike_g_2"]}],
         "objects": [
-            {"id": "bike_g_1", "type": "bike", "position": {"x": 1.0, "y": 1.0},
-             "properties": [{"name": "color", "value": "red"}]},
-            {"id": "bike_g_2", "type": "bike", "position": {"x": 3.0, "y": 1.0},
-             "properties": [{"name": "color", "value": "green"}]},
+            {
+                "id": "bike_g_1",
+                "type": "bike",
+                "position": {"x": 1.0, "y": 1.0},
+                "properties": [{"name": "color", "value": "red"}],
+            },
+            {
+                "id": "bike_g_2",
+                "type": "bike",
+                "position": {"x": 3.0, "y": 1.0},
+                "properties": [{"name": "color", "value": "green"}],
+            },
         ],
     }
     with server.client() as client:
@@ -216,14 +235,21 @@ def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> No
             )
             assert 400 <= response.status_code < 500
             assert isinstance(response.json()["detail"], str)
-        with socket.create_connection(("127.0.0.1", int(server.url.rsplit(":", 1)[1]))) as raw_socket:
+        with socket.create_connection(
+            ("127.0.0.1", int(server.url.rsplit(":", 1)[1]))
+        ) as raw_socket:
             raw_socket.sendall(b"NONSENSE /v1/plan HTTP/9.9\r\n\r\n")
             raw_socket.recv(1024)
         assert client.get("/healthz").status_code == 200
-        assert client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()["decision"] == "execute"
+        assert (
+            client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()["decision"]
+            == "execute"
+        )
 
 
-def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp_path: Path) -> None:
+def test_the_page_in_headless_chromium(
+    server: Server, home: dict[str, Any], tmp_path: Path
+) -> None:
     """Type instructions as a person would; check the decision, the bars, the route and the
     candidate buttons against the API's own answers; keep a screenshot to look at."""
     if not CHROMIUM.exists():
@@ -258,14 +284,18 @@ def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp
             assert page.text_content("#decision") == "execute"
             for score in ("ambiguity", "hallucination", "semantic_conflict", "overall"):
                 bar = page.locator(f'#bars .bar[data-score="{score}"]')
-                assert float(bar.get_attribute("data-value")) == pytest.approx(expected["risk"][score])
+                assert float(bar.get_attribute("data-value")) == pytest.approx(
+                    expected["risk"][score]
+                )
                 drawn = bar.evaluate(
                     "node => node.querySelector('.fill').getBoundingClientRect().width"
                     " / node.querySelector('.track').getBoundingClientRect().width"
                 )
                 assert drawn == pytest.approx(expected["risk"][score], abs=0.01)
             stops = page.locator("#route .stop")
-            assert [stops.nth(i).get_attribute("data-id") for i in range(stops.count())] == expected["plan"]
+            assert [
+                stops.nth(i).get_attribute("data-id") for i in range(stops.count())
+            ] == expected["plan"]
             assert [stops.nth(i).text_content() for i in range(stops.count())] == ["1", "2"]
             line = page.get_attribute("#route .route-line", "points")
             assert line is not None and len(line.split()) == len(expected["plan"]) + 1
@@ -279,7 +309,9 @@ def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp
             assert buttons.count() >= 2
             assert page.locator("#objects .object.candidate").count() == buttons.count()
             assert page.locator("#route .stop").count() == 0
-            ambiguity = float(page.get_attribute('#bars .bar[data-score="ambiguity"]', "data-value"))
+            ambiguity = float(
+                page.get_attribute('#bars .bar[data-score="ambiguity"]', "data-value")
+            )
             assert ambiguity > 0.4
             drawn = page.locator('#bars .bar[data-score="ambiguity"]').evaluate(
                 "node => node.querySelector('.fill').getBoundingClientRect().width"
@@ -296,7 +328,8 @@ def test_the_page_in_headless_chromium(server: Server, home: dict[str, Any], tmp
             page.click("#send")  # the same question again, answered in words this time
             page.wait_for_selector("#decision.clarify")
             office_chairs = [
-                o["id"] for o in home["objects"]
+                o["id"]
+                for o in home["objects"]
                 if o["type"] == "chair" and room_of(home, o["id"]) == "office"
             ]
             page.fill("#reply", "the one in the office")

@@ -22,8 +22,16 @@ OTHER_TEXT = canonical_map(OTHER_HOME)
 
 def record(home: str, decision: str, at: float) -> AuditRecord:
     return AuditRecord(
-        at=at, request_id="r", token_name="t", home=home, map_version=1, instruction="go",
-        answers=["a"], decision=decision, plan=["x"], findings={"risk": {"overall": 0.1}},
+        at=at,
+        request_id="r",
+        token_name="t",
+        home=home,
+        map_version=1,
+        instruction="go",
+        answers=["a"],
+        decision=decision,
+        plan=["x"],
+        findings={"risk": {"overall": 0.1}},
         latency_ms=2.0,
     )
 
@@ -111,7 +119,9 @@ def test_other_workers_puts_are_seen_within_the_refresh_bound(tmp_path: Path) ->
 def test_canonical_maps_and_bounds() -> None:
     assert json.loads(HOME_TEXT) == HOME and " " not in HOME_TEXT
     with pytest.raises(MapError, match=r"^rooms\[0\]\.polygon\[0\]\[1\]: must be a finite"):
-        canonical_map({**OTHER_HOME, "rooms": [{**OTHER_HOME["rooms"][0], "polygon": [[0, float("nan")]]}]})
+        canonical_map(
+            {**OTHER_HOME, "rooms": [{**OTHER_HOME["rooms"][0], "polygon": [[0, float("nan")]]}]}
+        )
     with pytest.raises(MapError, match="invalid map"):
         canonical_map({"rooms": []})
     bounds = map_bounds(HOME)

@@ -42,8 +42,9 @@ def test_weak_tokens_are_refused_with_the_reason(token: str, problem: str) -> No
 
 def test_generated_tokens_pass(tmp_path: Path) -> None:
     tokens = tmp_path / "tokens.toml"
-    result = CliRunner().invoke(app, ["token", "add", "kitchen-robot", "--role", "operator",
-                                      "--tokens", str(tokens)])
+    result = CliRunner().invoke(
+        app, ["token", "add", "kitchen-robot", "--role", "operator", "--tokens", str(tokens)]
+    )
     assert result.exit_code == 0
     token = result.stdout.strip()
     assert check_token_strength(token, "x") == token
@@ -66,7 +67,9 @@ def test_token_add_writes_a_hash_prints_the_token_once_and_it_works(tmp_path: Pa
     tokens = tmp_path / "tokens.toml"
     runner = CliRunner()
     first = runner.invoke(app, ["token", "add", "ops", "--role", "admin", "--tokens", str(tokens)])
-    second = runner.invoke(app, ["token", "add", "r2", "--role", "operator", "--tokens", str(tokens)])
+    second = runner.invoke(
+        app, ["token", "add", "r2", "--role", "operator", "--tokens", str(tokens)]
+    )
     assert first.exit_code == 0 and second.exit_code == 0
     admin_token, operator_token = first.stdout.strip(), second.stdout.strip()
     assert stat.S_IMODE(tokens.stat().st_mode) == 0o600
@@ -108,9 +111,17 @@ def test_audit_prints_the_trail_with_filters(tmp_path: Path) -> None:
     for i, (decision, at) in enumerate([("execute", 1000.0), ("reject", 2e9)]):
         store.record(
             AuditRecord(
-                at=at, request_id=f"r{i}", token_name="robot", home="default", map_version=1,
-                instruction=f"go {i}", answers=[], decision=decision, plan=["chair_k"][: 1 - i],
-                findings={}, latency_ms=1.5,
+                at=at,
+                request_id=f"r{i}",
+                token_name="robot",
+                home="default",
+                map_version=1,
+                instruction=f"go {i}",
+                answers=[],
+                decision=decision,
+                plan=["chair_k"][: 1 - i],
+                findings={},
+                latency_ms=1.5,
             )
         )
     store.close()
@@ -118,7 +129,10 @@ def test_audit_prints_the_trail_with_filters(tmp_path: Path) -> None:
     everything = runner.invoke(app, ["audit", "--store", str(path), "--json"])
     assert everything.exit_code == 0
     rows = [json.loads(line) for line in everything.stdout.splitlines()]
-    assert [(r["instruction"], r["decision"]) for r in rows] == [("go 0", "execute"), ("go 1", "reject")]
+    assert [(r["instruction"], r["decision"]) for r in rows] == [
+        ("go 0", "execute"),
+        ("go 1", "reject"),
+    ]
     recent = runner.invoke(app, ["audit", "--store", str(path), "--since", "7d"])
     assert recent.exit_code == 0
     assert recent.stdout.count("\n") == 1 and "reject" in recent.stdout and "robot" in recent.stdout
