@@ -3,7 +3,7 @@
 SQLAlchemy Core over SQLite (a file, created on first start; the default) or PostgreSQL (shared
 by several replicas). A map write is committed before the call returns, so a 200 to a PUT means
 the map survives a restart. Versions count up from 1 per home; two writers racing for the same
-number are resolved by the primary key, and the loser retries with the next number.
+number are serialised by the row of ``homes`` that each PUT increments in its transaction.
 """
 
 from __future__ import annotations
@@ -27,12 +27,12 @@ from sqlalchemy import (
     Text,
     create_engine,
     event,
-    func,
     insert,
     select,
+    update,
 )
 from sqlalchemy.engine import make_url
-from sqlalchemy.exc import ArgumentError, IntegrityError, OperationalError, SQLAlchemyError
+from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
 from trustnav.errors import ConfigError
 
@@ -42,6 +42,15 @@ HOME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
 """A home id: what may appear in ``/v1/homes/{home}/...`` (no slashes, no spaces)."""
 
 metadata = MetaData()
+
+homes_table = Table(
+    "homes",
+    metadata,
+    Column("home", String(64), primary_key=True),
+    Column("version", Integer, nullable=False),
+    Column("updated_at", Float, nullable=False),
+)
+"""Each home's newest version: updating its row is what serialises concurrent PUTs."""
 
 maps = Table(
     "maps",
@@ -190,21 +199,25 @@ class Store:
             now = time.time()
             try:
                 with self.engine.begin() as connection:
-                    latest = connection.execute(
-                        select(func.max(maps.c.version)).where(maps.c.home == home)
+                    version = connection.execute(
+                        update(homes_table)
+                        .where(homes_table.c.home == home)
+                        .values(version=homes_table.c.version + 1, updated_at=now)
+                        .returning(homes_table.c.version)
                     ).scalar()
-                    version = (latest or 0) + 1
+                    if version is None:  # the home's first map
+                        version = 1
+                        connection.execute(
+                            insert(homes_table).values(home=home, version=1, updated_at=now)
+                        )
                     connection.execute(
                         insert(maps).values(
-                            home=home,
-                            version=version,
-                            document=document,
-                            created_at=now,
-                            author=author,
+                            home=home, version=version, document=document,
+                            created_at=now, author=author,
                         )
                     )
                 return StoredMap(home, version, document, now)
-            except (IntegrityError, OperationalError):  # another writer took the number
+            except IntegrityError:  # another writer created the home first: increment instead
                 continue
         raise ConfigError(f"home {home!r}: too many concurrent map writes, try again")
 
@@ -221,18 +234,14 @@ class Store:
     def latest_version(self, home: str) -> int | None:
         with self.engine.connect() as connection:
             version = connection.execute(
-                select(func.max(maps.c.version)).where(maps.c.home == home)
+                select(homes_table.c.version).where(homes_table.c.home == home)
             ).scalar()
         return int(version) if version is not None else None
 
     def homes(self) -> list[HomeSummary]:
         with self.engine.connect() as connection:
-            rows = connection.execute(
-                select(maps.c.home, func.max(maps.c.version), func.max(maps.c.created_at))
-                .group_by(maps.c.home)
-                .order_by(maps.c.home)
-            ).all()
-        return [HomeSummary(home, int(version), float(at)) for home, version, at in rows]
+            rows = connection.execute(select(homes_table).order_by(homes_table.c.home)).all()
+        return [HomeSummary(row.home, row.version, row.updated_at) for row in rows]
 
     def record(self, entry: AuditRecord) -> None:
         with self.engine.begin() as connection:
