@@ -119,6 +119,13 @@ def database(postgres: str, request: pytest.FixtureRequest) -> str:
     return postgres.rsplit("/", 1)[0] + "/" + name
 
 
+def own_dir(tmp_path: Path, name: str) -> Path:
+    """A directory per server, for its token file and log."""
+    path = tmp_path / name
+    path.mkdir()
+    return path
+
+
 @pytest.mark.parametrize("check", STORE_CHECKS, ids=lambda c: c.__name__)
 def test_postgresql_store(database: str, check: Callable[[Store], None]) -> None:
     store = Store.open(database)
@@ -131,15 +138,13 @@ def test_postgresql_store(database: str, check: Callable[[Store], None]) -> None
 
 def test_two_replicas_and_two_workers_share_maps_and_audit(database: str, tmp_path: Path) -> None:
     first = start_server(
-        tmp_path / "a" if (tmp_path / "a").mkdir() is None else tmp_path,
+        own_dir(tmp_path, "a"),
         "--store",
         database,
         "--workers",
         "2",
     )
-    second = start_server(
-        tmp_path / "b" if (tmp_path / "b").mkdir() is None else tmp_path, "--store", database
-    )
+    second = start_server(own_dir(tmp_path, "b"), "--store", database)
     try:
         with first.client() as one, second.client() as two:
             assert one.put("/v1/homes/cabin/map", json=SMALL).json()["map_version"] == 1
@@ -160,9 +165,7 @@ def test_two_replicas_and_two_workers_share_maps_and_audit(database: str, tmp_pa
     finally:
         stop(first)
         stop(second)
-    restarted = start_server(
-        tmp_path / "c" if (tmp_path / "c").mkdir() is None else tmp_path, "--store", database
-    )
+    restarted = start_server(own_dir(tmp_path, "c"), "--store", database)
     try:
         with restarted.client() as client:
             assert client.get("/v1/homes/cabin/map").headers["x-map-version"] == "2"
