@@ -80,9 +80,14 @@ def test_no_token_and_no_insecure_flag_refuses_to_start() -> None:
     ],
 )
 def test_serve_refuses_bad_setups_with_one_line_and_exit_2(
-    args: list[str], env: dict[str, str], message: str, monkeypatch: pytest.MonkeyPatch
+    args: list[str],
+    env: dict[str, str],
+    message: str,
+    monkeypatch: pytest.MonkeyPatch,
+    tmp_path: Path,
 ) -> None:
     monkeypatch.delenv(TOKEN_ENV, raising=False)
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path))  # the default store goes there
     result = CliRunner().invoke(app, ["serve", *args], env=env)
     assert result.exit_code == 2
     lines = result.output.strip().splitlines()
@@ -106,3 +111,17 @@ def test_a_port_in_use_is_one_line_and_exit_2() -> None:
         result.stderr.strip()
         == f"error: cannot listen on 127.0.0.1:{port} (Address already in use)"
     )
+
+
+def test_the_default_store_is_under_the_users_data_directory(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    from trustnav.service.startup import default_store_path
+
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path))
+    assert default_store_path() == tmp_path / "trustnav" / "store.sqlite3"
+    monkeypatch.delenv("XDG_DATA_HOME")
+    assert default_store_path() == Path.home() / ".local" / "share" / "trustnav" / "store.sqlite3"
+    help_text = CliRunner().invoke(app, ["serve", "--help"]).output
+    squeezed = "".join(c for c in help_text if not c.isspace() and c != "\u2502")  # rich's box
+    assert "(default:trustnav/store.sqlite3in$XDG_DATA_HOME,elsein~/.local/share)" in squeezed

@@ -13,8 +13,8 @@ from trustnav.cli.common import app, fail
 from trustnav.errors import TrustnavError
 
 STORE_HELP = (
-    "SQLite file or postgresql://user@host/db URL holding the maps and the audit trail "
-    "(default: $XDG_DATA_HOME/trustnav/store.sqlite3, i.e. ~/.local/share/trustnav/store.sqlite3)."
+    "Where the maps and the audit trail live: an SQLite file, or a postgresql:// URL "
+    "(default: trustnav/store.sqlite3 in $XDG_DATA_HOME, else in ~/.local/share)."
 )
 
 

@@ -97,6 +97,10 @@ def create_app(
     """The service over ``store``; the default home is what /v1/plan and /v1/map address."""
     limits = limits or Limits()
     homes = Homes(store, factory, refresh_seconds=limits.refresh_seconds)
+    try:  # built now, so that a planner that cannot be built fails at start-up, not per request
+        homes.get(default_home)
+    except UnknownHomeError:
+        pass
     threads = anyio.CapacityLimiter(limits.pipeline_threads)
     watchdog = Watchdog()
     failures = RateLimiter(limits.auth_failures_per_minute / 60, limits.auth_failures_per_minute)

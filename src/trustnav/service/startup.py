@@ -180,13 +180,14 @@ def build_app(settings: ServeSettings) -> FastAPI:
         settings.planner, load_config(Path(settings.config_path) if settings.config_path else None)
     )
     store: Store = Store.open(settings.store)
+    app = create_app(
+        store, factory, auth, limits, planner=settings.planner, default_home=settings.default_home
+    )
     log.info(
         "worker ready",
         extra={"store": store.kind, "planner": settings.planner, "pid": os.getpid()},
     )
-    return create_app(
-        store, factory, auth, limits, planner=settings.planner, default_home=settings.default_home
-    )
+    return app
 
 
 def app_from_env() -> FastAPI:
