@@ -2,12 +2,15 @@
 
     python benchmarks/load.py                      # starts its own server on a free loopback port
     python benchmarks/load.py --clients 64 --requests 5000 --seconds 60
+    python benchmarks/load.py --store postgresql://user@127.0.0.1:5432/db --workers 2
     python benchmarks/load.py --url http://127.0.0.1:8000 --token-file token   # a running server
 
 The workload is the bundled TRUST-NAV dataset's instructions, sent round-robin by each client
-(execute, clarify and reject alike), after one uncounted warm-up pass over all of them. Reports latency p50/p90/p99/max, throughput and errors
-(any status other than 200, or a transport failure). Client and server share this machine's
-cores, so the figures are a floor for a server with a machine to itself.
+(execute, clarify and reject alike), after one uncounted warm-up pass over all of them; every
+request is also written to the store's audit trail. Reports latency p50/p90/p99/max, throughput
+and errors (any status other than 200, or a transport failure). Client and server share this
+machine's cores, so the figures are a floor for a server with a machine to itself. The server
+it starts has no per-token rate limit (``--rate-limit 0``): the load comes from one token.
 """
 
 from __future__ import annotations
@@ -159,7 +162,9 @@ def free_port() -> int:
         return int(probe.getsockname()[1])
 
 
-def start_server(workdir: Path, token: str) -> tuple[str, subprocess.Popen[bytes]]:
+def start_server(
+    workdir: Path, token: str, store: str | None, workers: int
+) -> tuple[str, subprocess.Popen[bytes]]:
     token_file = workdir / "token"
     token_file.write_text(token, encoding="utf-8")
     token_file.chmod(0o600)
@@ -179,7 +184,9 @@ def start_server(workdir: Path, token: str) -> tuple[str, subprocess.Popen[bytes
             "--rate-limit",
             "0",
             "--store",
-            str(workdir / "store.sqlite3"),
+            store or str(workdir / "store.sqlite3"),
+            "--workers",
+            str(workers),
         ],
     )
     url = f"http://127.0.0.1:{port}"
@@ -205,6 +212,8 @@ def main() -> None:
         "--requests", type=int, default=3000, help="total requests (at most 100000)"
     )
     parser.add_argument("--seconds", type=float, default=60.0, help="time bound (at most 600)")
+    parser.add_argument("--store", help="the started server's store (default: a new SQLite file)")
+    parser.add_argument("--workers", type=int, default=1, help="the started server's workers")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args()
     if not (1 <= args.clients <= 256 and 1 <= args.requests <= 100_000 and 0 < args.seconds <= 600):
@@ -220,7 +229,7 @@ def main() -> None:
     else:
         token = secrets.token_urlsafe(24)
         with tempfile.TemporaryDirectory() as workdir:
-            url, process = start_server(Path(workdir), token)
+            url, process = start_server(Path(workdir), token, args.store, args.workers)
             try:
                 report = asyncio.run(
                     run_load(url, token, args.clients, args.requests, args.seconds)
