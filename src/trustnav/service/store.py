@@ -152,20 +152,32 @@ def engine_url(store: str) -> str:
     return f"sqlite:///{path}"
 
 
-def _sqlite_pragmas(connection: Any, _record: Any) -> None:
-    """WAL lets readers run beside the writer; FULL sync makes a commit survive power loss."""
-    cursor = connection.cursor()
-    cursor.execute("PRAGMA journal_mode=WAL")
-    cursor.execute("PRAGMA synchronous=FULL")
-    cursor.execute("PRAGMA busy_timeout=10000")
-    cursor.close()
+def _sqlite_pragmas(sync: str) -> Any:
+    """WAL lets readers run beside the writer; ``sync`` is how hard a commit is pushed to disk."""
+
+    def on_connect(connection: Any, _record: Any) -> None:
+        cursor = connection.cursor()
+        cursor.execute("PRAGMA journal_mode=WAL")
+        cursor.execute(f"PRAGMA synchronous={sync}")
+        cursor.execute("PRAGMA busy_timeout=10000")
+        cursor.close()
+
+    return on_connect
 
 
 class Store:
-    """Maps and audit rows in one database; safe to share between threads and processes."""
+    """Maps and audit rows in one database; safe to share between threads and processes.
 
-    def __init__(self, engine: Engine) -> None:
+    On SQLite, maps are written through connections with ``synchronous=FULL`` (the commit is on
+    disk before a PUT's 200, power loss included); audit rows and reads use ``NORMAL``, which in
+    WAL mode survives a crash of the process but may lose the last rows to a power loss: an
+    fsync per plan request would cost 3 ms each and cap the whole service near 300 requests a
+    second. PostgreSQL commits durably either way.
+    """
+
+    def __init__(self, engine: Engine, map_engine: Engine | None = None) -> None:
         self.engine = engine
+        self.map_engine = map_engine or engine
         self.kind = engine.dialect.name
 
     @classmethod
@@ -181,24 +193,28 @@ class Store:
             ) from None
         except ArgumentError as exc:
             raise ConfigError(f"--store {_safe(url)}: {exc}") from None
+        map_engine = None
         if engine.dialect.name == "sqlite":
-            event.listen(engine, "connect", _sqlite_pragmas)
+            event.listen(engine, "connect", _sqlite_pragmas("NORMAL"))
+            map_engine = create_engine(url)
+            event.listen(map_engine, "connect", _sqlite_pragmas("FULL"))
         try:
             metadata.create_all(engine)
         except SQLAlchemyError as exc:
             reason = str(getattr(exc, "orig", exc)).strip().splitlines()[0]
             raise ConfigError(f"--store {_safe(url)}: cannot open the store ({reason})") from None
-        return cls(engine)
+        return cls(engine, map_engine)
 
     def close(self) -> None:
         self.engine.dispose()
+        self.map_engine.dispose()
 
     def put_map(self, home: str, document: str, author: str) -> StoredMap:
         """Store ``document`` as the next version of ``home``; committed when this returns."""
         for _ in range(WRITE_RETRIES):
             now = time.time()
             try:
-                with self.engine.begin() as connection:
+                with self.map_engine.begin() as connection:
                     version = connection.execute(
                         update(homes_table)
                         .where(homes_table.c.home == home)
