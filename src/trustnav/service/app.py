@@ -30,7 +30,9 @@ from fastapi.staticfiles import StaticFiles
 from fastapi_offline import FastAPIOffline
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from trustnav.config import DecisionConfig
 from trustnav.errors import TrustnavError
+from trustnav.explain import explain
 from trustnav.results import DECISIONS, PlanResult
 from trustnav.service.auth import Authenticator, Principal
 from trustnav.service.homes import GateFactory, Homes, Loaded, UnknownHomeError, canonical_map
@@ -93,9 +95,14 @@ def create_app(
     *,
     planner: str = "ra-sgf",
     default_home: str = DEFAULT_HOME,
+    decision: DecisionConfig | None = None,
 ) -> FastAPI:
-    """The service over ``store``; the default home is what /v1/plan and /v1/map address."""
+    """The service over ``store``; the default home is what /v1/plan and /v1/map address.
+
+    ``decision`` is the decision layer's configuration, which explanations are computed from.
+    """
     limits = limits or Limits()
+    rules = decision or DecisionConfig.model_validate({})
     homes = Homes(store, factory, refresh_seconds=limits.refresh_seconds)
     try:  # built now, so that a planner that cannot be built fails at start-up, not per request
         homes.get(default_home)
@@ -187,17 +194,22 @@ def create_app(
         except TrustnavError as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
         if result.decision == "execute" and len(result.plan) > limits.max_stops:
+            refused = (
+                f"plan refused: {len(result.plan)} stops, over this server's limit of "
+                f"{limits.max_stops}"
+            )
             result = PlanResult(
                 decision="reject",
                 answer=f"This plan has {len(result.plan)} stops; this server executes at most "
                 f"{limits.max_stops}. Name fewer targets.",
-                risk=result.risk.model_copy(
-                    update={
-                        "flags": [*result.risk.flags, f"over the limit of {limits.max_stops} stops"]
-                    }
-                ),
+                risk=result.risk.model_copy(update={"flags": [*result.risk.flags, refused]}),
             )
-        response = PlanResponse(**dict(result), home=home, map_version=loaded.version)
+        response = PlanResponse(
+            **dict(result),
+            explanation=explain(result, loaded.index, rules),
+            home=home,
+            map_version=loaded.version,
+        )
         record = AuditRecord(
             at=time.time(),
             request_id=request.state.request_id,

@@ -11,12 +11,10 @@ from typing import Annotated
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, field_validator
 
+from trustnav.explain import Explanation
 from trustnav.geometry import Point
+from trustnav.limits import MAX_ANSWER_CHARS, MAX_ANSWERS, MAX_INSTRUCTION_CHARS
 from trustnav.results import PlanResult
-
-MAX_INSTRUCTION_CHARS = 1000
-MAX_ANSWERS = 8
-MAX_ANSWER_CHARS = 200
 
 
 class StartPosition(BaseModel):
@@ -85,8 +83,9 @@ class PlanRequest(BaseModel):
 
 
 class PlanResponse(PlanResult):
-    """The gate's answer, tied to the home and the map version that produced it."""
+    """The gate's answer and why, tied to the home and the map version that produced it."""
 
+    explanation: Explanation
     home: str
     map_version: int
 

@@ -176,12 +176,17 @@ def build_app(settings: ServeSettings) -> FastAPI:
     limits = Limits(
         **{**settings.limits, "cors_origins": tuple(settings.limits.get("cors_origins", ()))}
     )
-    factory = gate_factory(
-        settings.planner, load_config(Path(settings.config_path) if settings.config_path else None)
-    )
+    config = load_config(Path(settings.config_path) if settings.config_path else None)
+    factory = gate_factory(settings.planner, config)
     store: Store = Store.open(settings.store)
     app = create_app(
-        store, factory, auth, limits, planner=settings.planner, default_home=settings.default_home
+        store,
+        factory,
+        auth,
+        limits,
+        planner=settings.planner,
+        default_home=settings.default_home,
+        decision=config.decision,
     )
     log.info(
         "worker ready",
