@@ -165,6 +165,7 @@ def test_a_plan_over_the_stop_cap_is_rejected_with_the_reason(store: Store) -> N
         over = client.post("/v1/plan", json={"instruction": "every"}, headers=AUTH).json()
         assert (over["decision"], over["plan"]) == ("reject", [])
         assert "3 stops" in over["answer"] and "at most 2" in over["answer"]
+        assert over["explanation"]["overridden"].startswith("plan refused: 3 stops")
         rows = client.get("/v1/decisions", headers=AUTH).json()["decisions"]
         assert rows[-1]["decision"] == "reject"
 
@@ -222,6 +223,7 @@ def test_version_head_and_cors(store: Store) -> None:
         assert allowed.headers["access-control-allow-origin"] == "https://ops.example"
         other = client.options("/v1/plan", headers={**preflight, "Origin": "https://evil.example"})
         assert "access-control-allow-origin" not in other.headers
+        assert other.status_code == 400 and other.json() == {"detail": "Disallowed CORS origin"}
     with client_for(store) as plain:
         response = plain.get("/healthz", headers={"Origin": "https://ops.example"})
         assert "access-control-allow-origin" not in response.headers

@@ -23,7 +23,6 @@ from typing import Annotated, Any
 import anyio
 from fastapi import APIRouter, Depends, FastAPI, HTTPException, Path, Query, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from fastapi.staticfiles import StaticFiles
@@ -38,7 +37,7 @@ from trustnav.service.auth import Authenticator, Principal
 from trustnav.service.homes import GateFactory, Homes, Loaded, UnknownHomeError, canonical_map
 from trustnav.service.limits import GroundingTimeout, RateLimiter, Watchdog
 from trustnav.service.logs import RequestLog
-from trustnav.service.middleware import BodyLimit, SecurityHeaders
+from trustnav.service.middleware import BodyLimit, JsonCors, SecurityHeaders
 from trustnav.service.schemas import (
     DecisionEntry,
     DecisionPage,
@@ -388,7 +387,7 @@ def create_app(
     app.add_middleware(BodyLimit, limit_for=limit_for)
     if limits.cors_origins:
         app.add_middleware(
-            CORSMiddleware,
+            JsonCors,
             allow_origins=list(limits.cors_origins),
             allow_methods=["GET", "POST", "PUT"],
             allow_headers=["Authorization", "Content-Type"],

@@ -1,4 +1,5 @@
-"""Plain ASGI middleware: a bound on request bodies and the security headers on every reply.
+"""Plain ASGI middleware: a bound on request bodies, the security headers on every reply, and
+the CORS allow-list.
 
 Written as raw ASGI (not ``BaseHTTPMiddleware``) so it costs one function call per request and
 never buffers a body it is about to refuse.
@@ -9,8 +10,9 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import anyio
-from starlette.datastructures import MutableHeaders
-from starlette.responses import JSONResponse
+from starlette.datastructures import Headers, MutableHeaders
+from starlette.middleware.cors import CORSMiddleware
+from starlette.responses import JSONResponse, Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 PAGE_POLICY = (
@@ -104,3 +106,15 @@ class SecurityHeaders:
             await send(message)
 
         await self.app(scope, receive, send_with_headers)
+
+
+class JsonCors(CORSMiddleware):
+    """Starlette's CORS allow-list, with a refused preflight answered as one JSON line too."""
+
+    def preflight_response(self, request_headers: Headers) -> Response:
+        response = super().preflight_response(request_headers)
+        if response.status_code < 400:
+            return response
+        headers = {k: v for k, v in response.headers.items() if k.startswith("access-control-")}
+        detail = bytes(response.body).decode("utf-8", "replace")
+        return JSONResponse({"detail": detail}, status_code=response.status_code, headers=headers)
