@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from test_service_live import Server, start_server
+from test_service_live import TOKEN, Server, start_server
 
 SMALL = {
     "rooms": [{"id": "hall", "type": "Hall", "objects": ["lamp_1", "lamp_2", "sofa_1"]}],
@@ -292,3 +292,26 @@ def test_two_workers_share_one_store(tmp_path: Path) -> None:
         assert versions("shared", 20) == {2}
     finally:
         stop(server)
+
+
+def test_the_live_log_is_json_lines_without_tokens(tmp_path: Path) -> None:
+    server = start_server(tmp_path, "--log-level", "info")
+    try:
+        with server.client() as client:
+            client.post("/v1/plan", json={"instruction": "Go to the sofa"})
+            client.put("/v1/homes/cabin/map", json=SMALL)
+        with server.client(token="wrong-token-abcdefghij0123") as stranger:
+            stranger.get("/v1/map")
+    finally:
+        stop(server)
+    text = (tmp_path / "server.log").read_text(encoding="utf-8")
+    lines = [json.loads(line) for line in text.splitlines() if line.strip()]
+    requests = [
+        (r["route"], r["status"], r["token_name"]) for r in lines if r["message"] == "request"
+    ]
+    assert ("/v1/plan", 200, "env") in requests
+    assert ("/v1/homes/cabin/map", 200, "env") in requests
+    assert ("/v1/map", 401, None) in requests
+    assert any(r["message"] == "map replaced" and r["home"] == "cabin" for r in lines)
+    assert any(r["message"] == "worker ready" for r in lines)
+    assert TOKEN not in text and "wrong-token" not in text

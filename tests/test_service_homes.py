@@ -312,3 +312,15 @@ def test_one_json_log_line_per_request_and_never_a_token(
     assert any('"message": "map replaced"' in line for line in lines)
     text = "\n".join(lines)
     assert TOKEN not in text and OPERATOR_TOKEN not in text and "wrong-token" not in text
+
+
+def test_a_store_that_fails_is_503_not_a_trace(store: Store) -> None:
+    from sqlalchemy import create_engine
+
+    with client_for(store) as client:
+        store.engine = create_engine("sqlite:////nonexistent-dir/store.sqlite3")  # the disk went
+        response = client.post("/v1/homes/garage/plan", json={"instruction": "go"}, headers=AUTH)
+        assert response.status_code == 503
+        assert response.json() == {"detail": "the store is not available; try again shortly"}
+        assert client.get("/healthz").status_code == 200
+        assert client.get("/readyz").status_code == 503

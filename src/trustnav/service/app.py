@@ -27,6 +27,7 @@ from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from fastapi.staticfiles import StaticFiles
 from fastapi_offline import FastAPIOffline
+from sqlalchemy.exc import SQLAlchemyError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from trustnav.config import DecisionConfig
@@ -433,6 +434,14 @@ def _add_error_handlers(app: FastAPI) -> None:
             return JSONResponse({"detail": "request body is not valid JSON"}, status_code=400)
         return JSONResponse({"detail": describe_problems(problems)}, status_code=422)
 
+    async def store_down(request: Request, exc: Exception) -> JSONResponse:
+        log.error("store error on %s %s", request.method, request.url.path, exc_info=exc)
+        return JSONResponse(
+            {"detail": "the store is not available; try again shortly"},
+            status_code=503,
+            headers={"Retry-After": "5"},
+        )
+
     async def unexpected(request: Request, exc: Exception) -> JSONResponse:
         log.error("unexpected error on %s %s", request.method, request.url.path, exc_info=exc)
         return JSONResponse(
@@ -441,6 +450,7 @@ def _add_error_handlers(app: FastAPI) -> None:
 
     app.add_exception_handler(StarletteHTTPException, http_error)
     app.add_exception_handler(RequestValidationError, invalid_request)
+    app.add_exception_handler(SQLAlchemyError, store_down)
     app.add_exception_handler(Exception, unexpected)
 
 
