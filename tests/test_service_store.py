@@ -126,3 +126,22 @@ def test_canonical_maps_and_bounds() -> None:
         canonical_map({"rooms": []})
     bounds = map_bounds(HOME)
     assert (bounds.min_x, bounds.min_y, bounds.max_x, bounds.max_y) == (-4.5, -4.5, 10.0, 8.0)
+
+
+def test_seeding_the_default_home(tmp_path: Path) -> None:
+    from trustnav.service.startup import ServeSettings, seed_store
+
+    path = str(tmp_path / "store.sqlite3")
+    seed_store(ServeSettings(store=path))  # an empty store gets the bundled map
+    seed_store(ServeSettings(store=path))  # and keeps it
+    home_file = tmp_path / "home.json"
+    home_file.write_text(json.dumps(HOME, indent=2), encoding="utf-8")
+    seed_store(ServeSettings(store=path, map_path=str(home_file)))
+    seed_store(ServeSettings(store=path, map_path=str(home_file)))  # the same map: no new version
+    seed_store(ServeSettings(store=path))
+    store = Store.open(path)
+    latest = store.latest_map("default")
+    assert latest is not None and latest.version == 2 and latest.document == HOME_TEXT
+    with pytest.raises(MapError, match="NaN is not a valid JSON number"):
+        home_file.write_text('{"rooms": [], "objects": [], "start": {"x": NaN, "y": 0}}')
+        seed_store(ServeSettings(store=path, map_path=str(home_file)))
