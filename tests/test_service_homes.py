@@ -324,3 +324,28 @@ def test_a_store_that_fails_is_503_not_a_trace(store: Store) -> None:
         assert response.json() == {"detail": "the store is not available; try again shortly"}
         assert client.get("/healthz").status_code == 200
         assert client.get("/readyz").status_code == 503
+
+
+def test_refused_plan_requests_are_audited_too(store: Store) -> None:
+    with client_for(store, grounding_seconds=0.3) as client:
+        client.post("/v1/plan", json={"instruction": "spin"}, headers=OPERATOR)
+        client.post(
+            "/v1/plan", json={"instruction": "go", "start": {"x": 1e9, "y": 0}}, headers=AUTH
+        )
+        client.post("/v1/homes/attic/plan", json={"instruction": "go"}, headers=AUTH)
+        client.put("/v1/map", json=OTHER_HOME, headers=AUTH)
+        client.post(
+            "/v1/plan",
+            json={"instruction": "go", "answers": ["chair_k"], "map_version": 1},
+            headers=AUTH,
+        )
+        client.post("/v1/plan", json={"instruction": ""}, headers=AUTH)  # bad input: no plan
+        rows = client.get("/v1/decisions?decision=refused", headers=AUTH).json()["decisions"]
+    assert [(r["token_name"], r["home"], r["findings"]["status"]) for r in rows] == [
+        ("robot", "default", 422),
+        ("env", "default", 422),
+        ("env", "attic", 404),
+        ("env", "default", 409),
+    ]
+    assert "longer than 0.3 s" in rows[0]["findings"]["detail"]
+    assert rows[0]["instruction"] == "spin" and rows[3]["answers"] == ["chair_k"]

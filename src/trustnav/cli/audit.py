@@ -40,7 +40,7 @@ def audit(
     ] = None,
     home: Annotated[str | None, typer.Option("--home", help="Only this home.")] = None,
     decision: Annotated[
-        str | None, typer.Option("--decision", help="Only execute, clarify or reject.")
+        str | None, typer.Option("--decision", help="Only execute, clarify, reject or refused.")
     ] = None,
     limit: Annotated[int, typer.Option("--limit", min=1, help="At most this many rows.")] = 1000,
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object per line.")] = False,

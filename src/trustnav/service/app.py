@@ -32,7 +32,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from trustnav.config import DecisionConfig
 from trustnav.errors import TrustnavError
-from trustnav.explain import explain
+from trustnav.explain import Explanation, explain
 from trustnav.results import DECISIONS, PlanResult
 from trustnav.service.auth import Authenticator, Principal
 from trustnav.service.homes import GateFactory, Homes, Loaded, UnknownHomeError, canonical_map
@@ -58,6 +58,9 @@ log = logging.getLogger(__name__)
 
 STATIC_DIR = files("trustnav.service") / "static"
 DEFAULT_HOME = "default"
+AUDITED_REFUSALS = (404, 409, 422)
+"""Plan requests refused after authentication are audited too (decision ``refused``)."""
+AUDIT_DECISIONS = (*DECISIONS, "refused")
 
 
 @dataclass(frozen=True)
@@ -161,13 +164,30 @@ def create_app(
         except UnknownHomeError:
             raise HTTPException(404, f"home {home!r} has no map; PUT one first") from None
 
-    def run_gate(loaded: Loaded, body: PlanRequest) -> PlanResult:
+    def cap(result: PlanResult) -> PlanResult:
+        """An executed plan over the stop limit becomes a reject that says why."""
+        if result.decision != "execute" or len(result.plan) <= limits.max_stops:
+            return result
+        refused = (
+            f"plan refused: {len(result.plan)} stops, over this server's limit of "
+            f"{limits.max_stops}"
+        )
+        return PlanResult(
+            decision="reject",
+            answer=f"This plan has {len(result.plan)} stops; this server executes at most "
+            f"{limits.max_stops}. Name fewer targets.",
+            risk=result.risk.model_copy(update={"flags": [*result.risk.flags, refused]}),
+        )
+
+    def run_gate(loaded: Loaded, body: PlanRequest) -> tuple[PlanResult, Explanation]:
         start = body.start.point() if body.start else None
         with watchdog.deadline(limits.grounding_seconds):
-            return loaded.gate.handle(body.instruction, start, tuple(body.answers))
+            result = loaded.gate.handle(body.instruction, start, tuple(body.answers))
+        result = cap(result)
+        return result, explain(result, loaded.index, rules)
 
-    async def plan_for(home: str, body: PlanRequest, request: Request, who: Principal) -> Any:
-        began = time.perf_counter()
+    async def decide(home: str, body: PlanRequest) -> tuple[Loaded, PlanResult, Explanation]:
+        """The gate's answer for one request, or the HTTPException that refuses it."""
         loaded = await loaded_home(home, body.map_version)
         if body.answers and body.map_version is not None and body.map_version != loaded.version:
             raise HTTPException(
@@ -184,7 +204,7 @@ def create_app(
         if threads.statistics().tasks_waiting >= limits.max_waiting:
             raise HTTPException(503, "the gate is busy; try again shortly", {"Retry-After": "1"})
         try:
-            result = await anyio.to_thread.run_sync(run_gate, loaded, body, limiter=threads)
+            result, why = await anyio.to_thread.run_sync(run_gate, loaded, body, limiter=threads)
         except GroundingTimeout:
             raise HTTPException(
                 422,
@@ -193,31 +213,36 @@ def create_app(
             ) from None
         except TrustnavError as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
-        if result.decision == "execute" and len(result.plan) > limits.max_stops:
-            refused = (
-                f"plan refused: {len(result.plan)} stops, over this server's limit of "
-                f"{limits.max_stops}"
-            )
-            result = PlanResult(
-                decision="reject",
-                answer=f"This plan has {len(result.plan)} stops; this server executes at most "
-                f"{limits.max_stops}. Name fewer targets.",
-                risk=result.risk.model_copy(update={"flags": [*result.risk.flags, refused]}),
-            )
-        response = PlanResponse(
-            **dict(result),
-            explanation=explain(result, loaded.index, rules),
-            home=home,
-            map_version=loaded.version,
-        )
+        return loaded, result, why
+
+    async def plan_for(home: str, body: PlanRequest, request: Request, who: Principal) -> Any:
+        """Decide, and keep the request in the audit trail: answered, or refused and why."""
+        began = time.perf_counter()
+        entry = {
+            "request_id": request.state.request_id,
+            "token_name": who.name,
+            "home": home,
+            "instruction": body.instruction,
+            "answers": body.answers,
+        }
+        try:
+            loaded, result, why = await decide(home, body)
+        except HTTPException as exc:
+            if exc.status_code in AUDITED_REFUSALS:
+                refused = AuditRecord(
+                    at=time.time(),
+                    map_version=body.map_version or 0,
+                    decision="refused",
+                    plan=[],
+                    findings={"status": exc.status_code, "detail": exc.detail},
+                    latency_ms=round(1000 * (time.perf_counter() - began), 2),
+                    **entry,
+                )
+                await anyio.to_thread.run_sync(store.record, refused)
+            raise
         record = AuditRecord(
             at=time.time(),
-            request_id=request.state.request_id,
-            token_name=who.name,
-            home=home,
             map_version=loaded.version,
-            instruction=body.instruction,
-            answers=body.answers,
             decision=result.decision,
             plan=result.plan,
             findings={
@@ -225,9 +250,10 @@ def create_app(
                 "candidates": [c.id for c in result.candidates],
             },
             latency_ms=round(1000 * (time.perf_counter() - began), 2),
+            **entry,
         )
         await anyio.to_thread.run_sync(store.record, record)
-        return response
+        return PlanResponse(**dict(result), explanation=why, home=home, map_version=loaded.version)
 
     async def map_of(home: str) -> Response:
         loaded = await loaded_home(home)
@@ -324,7 +350,9 @@ def create_app(
         who: ReadAudit,
         home: Annotated[str | None, Query(pattern=HOME_PATTERN)] = None,
         since: Annotated[str | None, Query(description="Unix time or ISO 8601")] = None,
-        decision: Annotated[str | None, Query(pattern="^(" + "|".join(DECISIONS) + ")$")] = None,
+        decision: Annotated[
+            str | None, Query(pattern="^(" + "|".join(AUDIT_DECISIONS) + ")$")
+        ] = None,
         after: Annotated[int, Query(ge=0, description="The previous page's next_after")] = 0,
         limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     ) -> DecisionPage:
