@@ -14,6 +14,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
+import httpx
 import pytest
 from test_service_live import TOKEN, Server, start_server
 
@@ -315,3 +316,15 @@ def test_the_live_log_is_json_lines_without_tokens(tmp_path: Path) -> None:
     assert any(r["message"] == "map replaced" and r["home"] == "cabin" for r in lines)
     assert any(r["message"] == "worker ready" for r in lines)
     assert TOKEN not in text and "wrong-token" not in text
+
+
+def test_a_forged_forwarded_for_does_not_escape_the_auth_throttle(served: Server) -> None:
+    codes = []
+    with httpx.Client(base_url=served.url, timeout=10) as stranger:
+        for i in range(12):
+            headers = {
+                "Authorization": "Bearer guess-0123456789abcdef",
+                "X-Forwarded-For": f"10.0.0.{i}",
+            }
+            codes.append(stranger.get("/v1/map", headers=headers).status_code)
+    assert codes[:10] == [401] * 10 and codes[10:] == [429, 429]

@@ -85,6 +85,13 @@ def serve(
     max_connections: Annotated[
         int, typer.Option("--max-connections", min=1, help="Open connections per worker.")
     ] = 1024,
+    forwarded_allow_ips: Annotated[
+        str | None,
+        typer.Option(
+            "--forwarded-allow-ips",
+            help="Proxies whose X-Forwarded-For is believed (comma-separated; default: none).",
+        ),
+    ] = None,
     log_level: Annotated[
         LogLevel, typer.Option("--log-level", case_sensitive=False, help="Server log level.")
     ] = LogLevel.info,
@@ -149,4 +156,5 @@ def serve(
         log_config=log_config,
         header_timeout=header_timeout,
         max_connections=max_connections,
+        forwarded_allow_ips=forwarded_allow_ips,
     )

@@ -104,9 +104,12 @@ def run(
     log_config: dict[str, Any],
     header_timeout: float = HEADER_TIMEOUT,
     max_connections: int = MAX_CONNECTIONS,
+    forwarded_allow_ips: str | None = None,
 ) -> None:
     """Serve ``app``: an app object (one process), or for ``workers`` > 1 the import string of
-    a factory (``module:function``) that each worker process calls."""
+    a factory (``module:function``) that each worker process calls. X-Forwarded-For is believed
+    only from ``forwarded_allow_ips`` (none by default), so that a client cannot pick the
+    address its failed authentications are counted against."""
     import uvicorn
 
     os.environ[HEADER_TIMEOUT_ENV] = str(header_timeout)  # read by every worker's protocol
@@ -122,4 +125,6 @@ def run(
         server_header=False,
         timeout_keep_alive=5,
         limit_concurrency=max_connections,  # this protocol counts connections only
+        proxy_headers=forwarded_allow_ips is not None,
+        forwarded_allow_ips=forwarded_allow_ips,
     )
