@@ -145,3 +145,24 @@ def test_seeding_the_default_home(tmp_path: Path) -> None:
     with pytest.raises(MapError, match="NaN is not a valid JSON number"):
         home_file.write_text('{"rooms": [], "objects": [], "start": {"x": NaN, "y": 0}}')
         seed_store(ServeSettings(store=path, map_path=str(home_file)))
+
+
+def test_a_new_version_is_built_once_however_many_requests_find_it(tmp_path: Path) -> None:
+    store = Store.open(str(tmp_path / "store.sqlite3"))
+    store.put_map("a", HOME_TEXT, "t")
+    built: list[int] = []
+
+    def factory(index: object) -> EchoGate:
+        built.append(1)
+        time.sleep(0.05)
+        return EchoGate(index)  # type: ignore[arg-type]
+
+    homes = Homes(store, factory, refresh_seconds=0.0)
+    homes.get("a")
+    store.put_map("a", OTHER_TEXT, "another worker")
+    threads = [threading.Thread(target=homes.get, args=("a",)) for _ in range(8)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert len(built) == 2 and homes.get("a").version == 2

@@ -111,14 +111,17 @@ class Homes:
         self.refresh_seconds = refresh_seconds
         self._loaded: OrderedDict[str, Loaded] = OrderedDict()
         self._lock = threading.Lock()
-        self._builder = threading.Lock()  # one pipeline build at a time bounds memory
+        self._builder = threading.Lock()  # one pipeline build at a time bounds memory and work
 
     def build(self, home: str, version: int, document: str) -> Loaded:
         """Parse and index a map and build its pipeline (raises MapError/TrustnavError)."""
+        with self._builder:
+            return self._build(home, version, document)
+
+    def _build(self, home: str, version: int, document: str) -> Loaded:
         data = json.loads(document)
         index = MapIndex.build(parse_map(data))
-        with self._builder:
-            gate = self.factory(index)
+        gate = self.factory(index)
         return Loaded(home, version, document, index, gate, map_bounds(data), time.monotonic())
 
     def get(self, home: str, min_version: int | None = None) -> Loaded:
@@ -128,18 +131,26 @@ class Homes:
             if cached is not None:
                 self._loaded.move_to_end(home)
         now = time.monotonic()
-        fresh = cached is not None and now - cached.checked_at < self.refresh_seconds
-        if fresh and (min_version is None or cached.version >= min_version):  # type: ignore[union-attr]
-            return cached  # type: ignore[return-value]
+        if (
+            cached is not None
+            and now - cached.checked_at < self.refresh_seconds
+            and (min_version is None or cached.version >= min_version)
+        ):
+            return cached
         latest = self.store.latest_version(home)
         if latest is None:
             raise UnknownHomeError(home)
         if cached is not None and cached.version == latest:
             return self._keep(cached, now)
-        stored = self.store.latest_map(home)
-        if stored is None:
-            raise UnknownHomeError(home)
-        return self._keep(self.build(home, stored.version, stored.document), now)
+        with self._builder:  # many requests may find the same new version: build it once
+            with self._lock:
+                current = self._loaded.get(home)
+            if current is not None and current.version >= latest:
+                return self._keep(current, now)
+            stored = self.store.latest_map(home)
+            if stored is None:
+                raise UnknownHomeError(home)
+            return self._keep(self._build(home, stored.version, stored.document), now)
 
     def adopt(self, loaded: Loaded) -> None:
         """Serve a map this worker has just built and stored (a PUT)."""
