@@ -159,6 +159,9 @@ def create_app(
     HomeId = Annotated[str, Path(pattern=HOME_PATTERN, description="A home id.")]
 
     async def loaded_home(home: str, min_version: int | None = None) -> Loaded:
+        cached = homes.fresh(home, min_version)  # the common case: no thread, no store
+        if cached is not None:
+            return cached
         try:
             return await anyio.to_thread.run_sync(homes.get, home, min_version)
         except UnknownHomeError:

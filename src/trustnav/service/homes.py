@@ -124,19 +124,28 @@ class Homes:
         gate = self.factory(index)
         return Loaded(home, version, document, index, gate, map_bounds(data), time.monotonic())
 
-    def get(self, home: str, min_version: int | None = None) -> Loaded:
-        """The newest map of ``home`` this worker knows, refreshed from the store when stale."""
+    def fresh(self, home: str, min_version: int | None = None) -> Loaded | None:
+        """The cached map of ``home`` if it needs no look-up in the store (never blocks on I/O)."""
         with self._lock:
             cached = self._loaded.get(home)
             if cached is not None:
                 self._loaded.move_to_end(home)
-        now = time.monotonic()
         if (
             cached is not None
-            and now - cached.checked_at < self.refresh_seconds
+            and time.monotonic() - cached.checked_at < self.refresh_seconds
             and (min_version is None or cached.version >= min_version)
         ):
             return cached
+        return None
+
+    def get(self, home: str, min_version: int | None = None) -> Loaded:
+        """The newest map of ``home`` this worker knows, refreshed from the store when stale."""
+        cached = self.fresh(home, min_version)
+        if cached is not None:
+            return cached
+        now = time.monotonic()
+        with self._lock:
+            cached = self._loaded.get(home)
         latest = self.store.latest_version(home)
         if latest is None:
             raise UnknownHomeError(home)
