@@ -112,3 +112,27 @@ def test_serve_refuses_a_planner_it_cannot_build(
     assert result.exit_code == 2
     errors = [line for line in result.output.splitlines() if line.startswith("error:")]
     assert len(errors) == 1 and message in errors[0], result.output
+
+
+def test_serve_with_workers_checks_the_planner_before_forking(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    for name in ("TRUSTNAV_LLM_MODEL", "TRUSTNAV_LLM_BASE_URL", "TRUSTNAV_LLM_API_KEY"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    result = CliRunner().invoke(
+        app,
+        [
+            "serve",
+            "--store",
+            str(tmp_path / "s.sqlite3"),
+            "--port",
+            "1",
+            "--workers",
+            "2",
+            "--planner",
+            "hybrid",
+        ],
+        env={"TRUSTNAV_API_TOKEN": GOOD},
+    )
+    assert result.exit_code == 2 and "no LLM model configured" in result.output

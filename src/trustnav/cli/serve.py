@@ -101,7 +101,6 @@ def serve(
     try:
         import logging.config
 
-        from trustnav.config import load_config
         from trustnav.registry import check_planner_name
         from trustnav.service.auth import load_token, load_token_entries
         from trustnav.service.logs import logging_config
@@ -138,10 +137,8 @@ def serve(
             },
         )
         seed_store(settings)
-        if workers == 1:
-            served: object = build_app(settings)
-        else:  # each worker builds its own app from the settings; check them here first
-            load_config(config)
+        served: object = build_app(settings)  # with --workers, a check that each worker can too
+        if workers > 1:
             os.environ[SETTINGS_ENV] = settings.to_env()
             served = "trustnav.service.startup:app_from_env"
     except TrustnavError as exc:
