@@ -15,7 +15,7 @@ from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
-from trustnav.language.lexicon import ROBOT_WORDS, ROOM_PREPOSITIONS
+from trustnav.language.lexicon import NAVIGATION_VERBS, ROBOT_WORDS, ROOM_PREPOSITIONS
 from trustnav.language.model import (
     Choice,
     Mention,
@@ -26,7 +26,6 @@ from trustnav.language.model import (
     Step,
 )
 from trustnav.language.text import ARROWS
-from trustnav.language.lexicon import NAVIGATION_VERBS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
 from trustnav.language.vocabulary import Vocabulary
@@ -120,6 +119,7 @@ class _After:
     not_modifiers: list[str] = field(default_factory=list)
 
 
+_PLACE_ADVERBS = frozenset("down up over out back".split())
 _PARTICLES_AFTER_VERBS = frozenset("in out off on away back down up".split())
 
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
@@ -154,6 +154,40 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
         step.model_copy(update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)})
         for step in steps
     ]
+
+
+def _distribute_rooms(steps: list[Step]) -> list[Step]:
+    """ "the windows in bedroom 1, bedroom 2 and the kids' room": each room has its windows."""
+    previous: Mention | None = None
+    distributed: list[Step] = []
+    for step in steps:
+        targets: list[Mention] = []
+        for mention in step.targets:
+            if mention.names_room_only and mention.quantity == "all" and previous is not None:
+                # "the rug, the ottoman and the sofa, all in the den": the room is theirs
+                distributed = [_placed(s, mention.room) for s in distributed]
+                targets = [_placed_mention(m, mention.room) for m in targets]
+                continue
+            if (
+                mention.names_room_only
+                and previous is not None
+                and previous.quantity == "all"
+                and previous.room is not None
+                and previous.head
+            ):
+                mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+            targets.append(mention)
+            previous = mention
+        distributed.append(step.model_copy(update={"targets": tuple(targets)}))
+    return distributed
+
+
+def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
+    return mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
+
+
+def _placed(step: Step, room: RoomRef | None) -> Step:
+    return step.model_copy(update={"targets": tuple(_placed_mention(m, room) for m in step.targets)})
 
 
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
@@ -202,7 +236,9 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     tokens, any_order = _drop_order_phrases(discourse.tokens)
     clauses = _split_clauses(tokens)
     read = _linearise(clauses, any_order)
-    steps = _without_skipped(read.steps, read.skipped)
+    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    if discourse.notes and not any(step.targets for step in steps):
+        return ParsedInstruction(cancelled=True, notes=tuple(notes))  # "Forget it, I'll do it"
     return ParsedInstruction(
         steps=tuple(step for step in steps if step.targets),
         excluded=tuple(read.excluded)
@@ -443,7 +479,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             ]
         if targets[0].refines and runs and runs[-1].targets:
             previous = runs[-1].targets[-1][-1]
-            if cue is Cue.NONE and clause.opens_main and len(targets) == 1:
+            if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
                 continue  # "the bed, the one in bedroom 2": says more about the bed
             targets = [_another(previous, targets[0])] + targets[
@@ -822,6 +858,9 @@ class _ClauseParser:
                 modifiers.append(token.word)
                 self.i += 1
                 continue
+            if token.text in _PLACE_ADVERBS and self.room_follows(self.i + 1):
+                self.i += 1  # "the cooler down in the cellar", "up in the attic"
+                continue
             if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
                 parsed = self.room_phrase(self.i + 1)
                 if parsed is None:
@@ -888,6 +927,12 @@ class _ClauseParser:
                 break
         return after
 
+    def room_follows(self, j: int) -> bool:
+        token = self.tokens[j] if j < len(self.tokens) else None
+        return token is not None and token.text in ROOM_PREPOSITIONS and (
+            self.room_phrase(j + 1) is not None
+        )
+
     def negated_qualifier(self, after: _After) -> bool:
         """ "not in the den", "not white": a qualifier the target must not have; consumed."""
         nxt = self.peek(1)
@@ -895,10 +940,13 @@ class _ClauseParser:
             return False
         if nxt.cls is T.PREPOSITION and nxt.text in ROOM_PREPOSITIONS:
             parsed = self.room_phrase(self.i + 2)
-            if parsed is not None:
+            while parsed is not None:  # "not in bedroom 1 or bedroom 2"
                 after.not_rooms.append(parsed[0])
                 self.i = parsed[1]
-                return True
+                joiner = self.peek()
+                more = joiner is not None and joiner.text in {"or", "nor", "and"}
+                parsed = self.room_phrase(self.i + 1) if more else None
+            return True
         if nxt.cls is T.ADJECTIVE:
             after.not_modifiers.append(nxt.word)
             self.i += 2
@@ -976,6 +1024,8 @@ class _ClauseParser:
                     anaphoric = True
             elif token.cls is T.ORDINAL or token.cls is T.NUMBER and words:
                 number = token.number
+            elif token.cls is T.ALL and not words and number is None:
+                pass  # "in both bedrooms", "in all the bathrooms": every room so named
             elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
                 words.append(token.word)
             elif token.cls is T.ANAPHOR and token.text == "there":
