@@ -2,12 +2,15 @@
 
     python benchmarks/load.py                      # starts its own server on a free loopback port
     python benchmarks/load.py --clients 64 --requests 5000 --seconds 60
+    python benchmarks/load.py --store postgresql://user@127.0.0.1:5432/db --workers 2
     python benchmarks/load.py --url http://127.0.0.1:8000 --token-file token   # a running server
 
 The workload is the bundled TRUST-NAV dataset's instructions, sent round-robin by each client
-(execute, clarify and reject alike), after one uncounted warm-up pass over all of them. Reports latency p50/p90/p99/max, throughput and errors
-(any status other than 200, or a transport failure). Client and server share this machine's
-cores, so the figures are a floor for a server with a machine to itself.
+(execute, clarify and reject alike), after one uncounted warm-up pass over all of them; every
+request is also written to the store's audit trail. Reports latency p50/p90/p99/max, throughput
+and errors (any status other than 200, or a transport failure). Client and server share this
+machine's cores, so the figures are a floor for a server with a machine to itself. The server
+it starts has no per-token rate limit (``--rate-limit 0``): the load comes from one token.
 """
 
 from __future__ import annotations
@@ -80,8 +83,12 @@ class Connection:
 
 
 async def client_loop(
-    connection: Connection, bodies: list[bytes], offset: int, budget: list[int],
-    deadline: float, tally: Tally,
+    connection: Connection,
+    bodies: list[bytes],
+    offset: int,
+    budget: list[int],
+    deadline: float,
+    tally: Tally,
 ) -> None:
     i = offset
     try:
@@ -105,7 +112,9 @@ async def client_loop(
         connection.close()
 
 
-async def run_load(url: str, token: str, clients: int, requests: int, seconds: float) -> dict[str, object]:
+async def run_load(
+    url: str, token: str, clients: int, requests: int, seconds: float
+) -> dict[str, object]:
     bodies = [json.dumps({"instruction": q}).encode() for q in instructions()]
     parts = urlsplit(url)
     host, port = parts.hostname or "127.0.0.1", parts.port or 80
@@ -136,7 +145,9 @@ async def run_load(url: str, token: str, clients: int, requests: int, seconds: f
         "seconds": round(elapsed, 2),
         "throughput_rps": round(done / elapsed, 1) if elapsed else 0.0,
         "latency_ms": {
-            "p50": pct(0.50), "p90": pct(0.90), "p99": pct(0.99),
+            "p50": pct(0.50),
+            "p90": pct(0.90),
+            "p99": pct(0.99),
             "max": round(ms[-1], 2) if ms else 0.0,
             "mean": round(statistics.fmean(ms), 2) if ms else 0.0,
         },
@@ -151,13 +162,32 @@ def free_port() -> int:
         return int(probe.getsockname()[1])
 
 
-def start_server(workdir: Path, token: str) -> tuple[str, subprocess.Popen[bytes]]:
+def start_server(
+    workdir: Path, token: str, store: str | None, workers: int
+) -> tuple[str, subprocess.Popen[bytes]]:
     token_file = workdir / "token"
     token_file.write_text(token, encoding="utf-8")
+    token_file.chmod(0o600)
     port = free_port()
     process = subprocess.Popen(
-        [sys.executable, "-c", "from trustnav.cli import app; app()", "serve", "--port", str(port),
-         "--token-file", str(token_file), "--log-level", "warning"],
+        [
+            sys.executable,
+            "-c",
+            "from trustnav.cli import app; app()",
+            "serve",
+            "--port",
+            str(port),
+            "--token-file",
+            str(token_file),
+            "--log-level",
+            "warning",
+            "--rate-limit",
+            "0",
+            "--store",
+            store or str(workdir / "store.sqlite3"),
+            "--workers",
+            str(workers),
+        ],
     )
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
@@ -178,8 +208,12 @@ def main() -> None:
     parser.add_argument("--url", help="a running server on loopback (default: start one)")
     parser.add_argument("--token-file", type=Path, help="its API token (with --url)")
     parser.add_argument("--clients", type=int, default=32, help="concurrent clients (1-256)")
-    parser.add_argument("--requests", type=int, default=3000, help="total requests (at most 100000)")
+    parser.add_argument(
+        "--requests", type=int, default=3000, help="total requests (at most 100000)"
+    )
     parser.add_argument("--seconds", type=float, default=60.0, help="time bound (at most 600)")
+    parser.add_argument("--store", help="the started server's store (default: a new SQLite file)")
+    parser.add_argument("--workers", type=int, default=1, help="the started server's workers")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args()
     if not (1 <= args.clients <= 256 and 1 <= args.requests <= 100_000 and 0 < args.seconds <= 600):
@@ -195,9 +229,11 @@ def main() -> None:
     else:
         token = secrets.token_urlsafe(24)
         with tempfile.TemporaryDirectory() as workdir:
-            url, process = start_server(Path(workdir), token)
+            url, process = start_server(Path(workdir), token, args.store, args.workers)
             try:
-                report = asyncio.run(run_load(url, token, args.clients, args.requests, args.seconds))
+                report = asyncio.run(
+                    run_load(url, token, args.clients, args.requests, args.seconds)
+                )
             finally:
                 process.terminate()
                 process.wait(timeout=10)

@@ -46,13 +46,25 @@ def start_server(tmp: Path, *extra: str) -> Server:
     """``trustnav serve`` on a free loopback port, with the test token unless ``extra`` says."""
     token_file = tmp / "token"
     token_file.write_text(TOKEN, encoding="utf-8")
+    token_file.chmod(0o600)
     port = free_port()
     auth = list(extra) if "--insecure-local" in extra else ["--token-file", str(token_file), *extra]
+    if "--store" not in extra:
+        auth += ["--store", str(tmp / "store.sqlite3")]
     command = [
-        sys.executable, "-c", "from trustnav.cli import app; app()", "serve",
-        "--port", str(port), "--log-level", "warning", *auth,
+        sys.executable,
+        "-c",
+        "from trustnav.cli import app; app()",
+        "serve",
+        "--port",
+        str(port),
+        "--log-level",
+        "warning",
+        "--rate-limit",
+        "0",
+        *auth,
     ]
-    log = (tmp / "server.log").open("wb")
+    log = (tmp / "server.log").open("ab")
     process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
@@ -130,7 +142,8 @@ def test_live_clarification_dialogue(server: Server, home: dict[str, Any]) -> No
         office_chairs = [c for c in chairs if room_of(home, c) == "office"]
         assert len(office_chairs) == 1
         in_words = client.post(
-            "/v1/plan", json={"instruction": "Go to the chair", "answers": ["the one in the office"]}
+            "/v1/plan",
+            json={"instruction": "Go to the chair", "answers": ["the one in the office"]},
         ).json()
         assert (in_words["decision"], in_words["plan"]) == ("execute", office_chairs)
 
@@ -162,6 +175,7 @@ def test_concurrent_requests_get_the_same_answers_as_one_at_a_time(server: Serve
     alone = build_ra_sgf(open_map())
     expected = {q: alone.handle(q).contract() for q in queries}
     with server.client() as client, ThreadPoolExecutor(max_workers=16) as pool:
+
         def ask(query: str) -> tuple[str, Any]:
             return query, client.post("/v1/plan", json={"instruction": query}).json()
 
@@ -174,15 +188,24 @@ def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> No
     garage = {
         "rooms": [{"id": "garage", "type": "Garage", "objects": ["bike_g_1", "bike_g_2"]}],
         "objects": [
-            {"id": "bike_g_1", "type": "bike", "position": {"x": 1.0, "y": 1.0},
-             "properties": [{"name": "color", "value": "red"}]},
-            {"id": "bike_g_2", "type": "bike", "position": {"x": 3.0, "y": 1.0},
-             "properties": [{"name": "color", "value": "green"}]},
+            {
+                "id": "bike_g_1",
+                "type": "bike",
+                "position": {"x": 1.0, "y": 1.0},
+                "properties": [{"name": "color", "value": "red"}],
+            },
+            {
+                "id": "bike_g_2",
+                "type": "bike",
+                "position": {"x": 3.0, "y": 1.0},
+                "properties": [{"name": "color", "value": "green"}],
+            },
         ],
     }
     with server.client() as client:
         try:
-            assert client.put("/v1/map", json=garage).json() == {"rooms": 1, "objects": 2}
+            summary = client.put("/v1/map", json=garage).json()
+            assert (summary["rooms"], summary["objects"], summary["home"]) == (1, 2, "default")
             green = client.post("/v1/plan", json={"instruction": "go to the green bike"}).json()
             assert (green["decision"], green["plan"]) == ("execute", ["bike_g_2"])
             sofa = client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()
@@ -200,8 +223,13 @@ def test_live_map_swap_and_bad_input(server: Server, home: dict[str, Any]) -> No
             )
             assert 400 <= response.status_code < 500
             assert isinstance(response.json()["detail"], str)
-        with socket.create_connection(("127.0.0.1", int(server.url.rsplit(":", 1)[1]))) as raw_socket:
+        with socket.create_connection(
+            ("127.0.0.1", int(server.url.rsplit(":", 1)[1]))
+        ) as raw_socket:
             raw_socket.sendall(b"NONSENSE /v1/plan HTTP/9.9\r\n\r\n")
             raw_socket.recv(1024)
         assert client.get("/healthz").status_code == 200
-        assert client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()["decision"] == "execute"
+        assert (
+            client.post("/v1/plan", json={"instruction": "go to the sofa"}).json()["decision"]
+            == "execute"
+        )

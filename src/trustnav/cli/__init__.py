@@ -4,7 +4,15 @@ Each command lives in its own module of this package; importing them registers t
 Nothing outside this package imports typer.
 """
 
-from trustnav.cli import bench, calibrate, plan, serve, sweep  # noqa: F401  (registers them)
+from trustnav.cli import (  # noqa: F401  (importing them registers the commands)
+    audit,
+    bench,
+    calibrate,
+    plan,
+    serve,
+    sweep,
+    token,
+)
 from trustnav.cli.common import app, fail, parse_start
 
 __all__ = ["app", "fail", "parse_start"]
