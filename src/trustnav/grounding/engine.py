@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 
 from trustnav.geometry import Point
 from trustnav.grounding.context import Context, Scope
@@ -85,7 +84,10 @@ def ground(
                 if mention.names_room_only and followed:
                     rooms = grounder.room_hint(mention)
                     if rooms is not None:
-                        context.scope, room_sent_to = Scope(rooms, named=True, routine=True), mention
+                        context.scope, room_sent_to = (
+                            Scope(rooms, named=True, routine=True),
+                            mention,
+                        )
                         continue
                 if grounder.is_bare_building_part(mention) and len(mentions) > 1:
                     context.notes.append(f'"{mention.text}" is not on the map; left out')
@@ -182,8 +184,10 @@ class _Grounder:
             return candidates
         scope = context.scope
         if len(candidates) == 1:  # the plain kind elsewhere, or the routine room's sub-kind?
-            outside = scope is not None and scope.named and (
-                self.index.objects[candidates[0]].room_id not in scope.rooms
+            outside = (
+                scope is not None
+                and scope.named
+                and (self.index.objects[candidates[0]].room_id not in scope.rooms)
             )
             scoped = self.sub_kinds_in(mention, scope.rooms) if scope and outside else []
             if not scoped or mention.quantity != "one":
@@ -206,7 +210,9 @@ class _Grounder:
         if len(before) == 1 and len(after) == 1 and before != after:
             return _first(before + after, candidates)  # the neighbours disagree: ask
         if before:
-            return self.favour(mention, candidates, before, "the room of the previous target", notes)
+            return self.favour(
+                mention, candidates, before, "the room of the previous target", notes
+            )
         if after:
             return self.favour(mention, candidates, after, "the room of the next target", notes)
         return candidates
@@ -291,8 +297,10 @@ class _Grounder:
         ]
         if kept:
             return kept
-        said = {self.avoided_ids.get(c) or self.avoided_rooms.get(self.index.objects[c].room_id)
-                for c in candidates}
+        said = {
+            self.avoided_ids.get(c) or self.avoided_rooms.get(self.index.objects[c].room_id or "")
+            for c in candidates
+        }
         where = ", ".join(sorted({self.index.room_name_of(c) for c in candidates}))
         raise _Failure(
             Status.CONFLICT,
@@ -306,8 +314,10 @@ class _Grounder:
         if not plan or not (self.avoided_rooms or self.avoided_ids):
             return ()
         said = ", ".join(sorted(set(self.avoided_rooms.values()) | set(self.avoided_ids.values())))
-        return (f'the route is not checked against "avoid {said}": no target is there, '
-                "but the navigation stack must keep the path clear of it",)
+        return (
+            f'the route is not checked against "avoid {said}": no target is there, '
+            "but the navigation stack must keep the path clear of it",
+        )
 
     # --- whole mentions ----------------------------------------------------------------
     def resolve(self, mention: Mention, context: Context) -> MentionGrounding:
@@ -497,7 +507,7 @@ class _Grounder:
             candidates = [c for c in candidates if self.index.objects[c].room_id not in unwanted]
             if not candidates:
                 raise _Failure(
-                    Status.CONFLICT, f'every {kind_name} is in {" ".join(ref.words)}', 0.9
+                    Status.CONFLICT, f"every {kind_name} is in {' '.join(ref.words)}", 0.9
                 )
         where = kind_name
         if rooms is not None and mention.room is not None:  # "no lamp in Living Room is green"
@@ -533,12 +543,16 @@ class _Grounder:
         return frozenset(found - keys)
 
     def is_bare_building_part(self, mention: Mention) -> bool:
-        return bool(mention.head) and self.is_building_part(mention.head) and not (
-            mention.relation or mention.room
+        return (
+            bool(mention.head)
+            and self.is_building_part(mention.head)
+            and not (mention.relation or mention.room)
         )
 
     def is_building_part(self, head: Phrase) -> bool:
-        return head[-1] in lexicon.BUILDING_PARTS and tuple(head) not in self.vocabulary.kind_phrases
+        return (
+            head[-1] in lexicon.BUILDING_PARTS and tuple(head) not in self.vocabulary.kind_phrases
+        )
 
     def kind_name(self, object_id: str) -> str:
         return self.vocabulary.kind_names[self.vocabulary.object_kind[object_id]]
@@ -830,7 +844,9 @@ class _Grounder:
         return f'"{kind_name}" exists, but in {listed}, not in {asked}'
 
     # --- space -------------------------------------------------------------------------
-    def apply_relation(self, mention: Mention, candidates: list[str], context: Context) -> list[str]:
+    def apply_relation(
+        self, mention: Mention, candidates: list[str], context: Context
+    ) -> list[str]:
         relation = mention.relation
         assert relation is not None
         reference_id: str | None = None

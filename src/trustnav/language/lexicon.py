@@ -194,7 +194,7 @@ ROOM_GENERIC = frozenset("room area space zone".split())
 HOUSEHOLD_NOUNS = frozenset(
     """piano fireplace treadmill aquarium fish tank pool jacuzzi hot tub sauna  counter island
     chandelier clock vase statue sculpture guitar drum drums harp violin trampoline crib cradle
-    stroller pram bicycle bike motorcycle car boat grill barbecue bbq hammock  
+    stroller pram bicycle bike motorcycle car boat grill barbecue bbq hammock
     ladder stairs staircase elevator  escalator fountain pond  vault printer scanner
     projector  stereo radio console xbox playstation router modem server rack
     microwave toaster kettle blender  freezer dishwasher oven stove sink fridge table chair
@@ -202,13 +202,13 @@ HOUSEHOLD_NOUNS = frozenset(
     mirror lamp light window door curtain blind rug carpet mat cushion pillow blanket towel
     toilet bidet shower bathtub tub basin tap faucet plant tree flower painting picture poster
      photo tv television monitor computer laptop tablet phone telephone camera alarm
-    detector sensor thermostat heater radiator fan conditioner vent boiler washer dryer 
+    detector sensor thermostat heater radiator fan conditioner vent boiler washer dryer
     ironing  vacuum cleaner broom mop bucket bin  basket box crate chest trunk suitcase
     bag umbrella coat hat shoe shoes boot rack hanger hook   wallet bowl plate cup mug
      bottle jar pan pot knife fork spoon trophy globe  book books magazine newspaper
     candle candles ornament plushie toy toys doll puzzle   whiteboard blackboard
     easel sewing machine typewriter pinball jukebox billiard pool snooker dartboard telescope
-    microscope workbench anvil generator pump tank heater charger dock socket outlet 
+    microscope workbench anvil generator pump tank heater charger dock socket outlet
     doorbell intercom mailbox letterbox wine cellar cooler minibar cot playpen highchair
     wheelchair  treadmill rowing weights dumbbell barbell punching bag yoga mat
     sculpture mannequin gramophone  keyboard cello saxophone trumpet flute accordion

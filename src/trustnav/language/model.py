@@ -94,9 +94,7 @@ class ParsedInstruction(_Frozen):
     avoided: tuple[Mention, ...] = Field(
         default=(), description='"avoid the garage", "without going through the kitchen"'
     )
-    cancelled: bool = Field(
-        False, description='"..., never mind": everything asked was taken back'
-    )
+    cancelled: bool = Field(False, description='"..., never mind": everything asked was taken back')
     notes: tuple[str, ...] = Field(
         default=(), description="what the parser assumed, e.g. typo fixes"
     )

@@ -152,7 +152,9 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
     """Drop the targets a person said to skip ("the oven, the sink... skip the oven")."""
     keys = {_identity(m) for m in skipped}
     return [
-        step.model_copy(update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)})
+        step.model_copy(
+            update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)}
+        )
         for step in steps
     ]
 
@@ -188,11 +190,15 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
 
 
 def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
-    return mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
+    return (
+        mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
+    )
 
 
 def _placed(step: Step, room: RoomRef | None) -> Step:
-    return step.model_copy(update={"targets": tuple(_placed_mention(m, room) for m in step.targets)})
+    return step.model_copy(
+        update={"targets": tuple(_placed_mention(m, room) for m in step.targets)}
+    )
 
 
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
@@ -454,10 +460,14 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             stated = [m for m in reading.targets if m.head] or stated
-        targets = [] if stating else [
-            stated[-1] if m.anaphoric and stated and not runs and i == 0 else m
-            for i, m in enumerate(reading.targets)
-        ]
+        targets = (
+            []
+            if stating
+            else [
+                stated[-1] if m.anaphoric and stated and not runs and i == 0 else m
+                for i, m in enumerate(reading.targets)
+            ]
+        )
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
         if not targets:
@@ -579,7 +589,7 @@ def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
                 blocks[anchor : anchor + 1] = pieces
                 last = None if last is None else last + (len(pieces) - 1 if last > anchor else 0)
                 anchor = _anchor(block, blocks)
-            if anchor >= len(blocks):  # named last already
+            if anchor is None or anchor >= len(blocks):  # named last already
                 continue
             if run.last:
                 final.append(blocks.pop(anchor))
@@ -709,8 +719,10 @@ class _ClauseParser:
         first = self.tokens[start]
         if before is not None and before.text == "for":
             return all(is_common_english_word(t.word) for t in head)  # "check it for mould"
-        chore = before is not None and before.cls is T.PURPOSE_VERB or (
-            before is not None and before.cls is T.VERB and before.text not in NAVIGATION_VERBS
+        chore = (
+            before is not None
+            and before.cls is T.PURPOSE_VERB
+            or (before is not None and before.cls is T.VERB and before.text not in NAVIGATION_VERBS)
         )
         bare = first.cls is T.UNKNOWN and (
             before is None or before.cls not in {T.VERB, T.PREPOSITION, T.NEAR}
@@ -726,7 +738,8 @@ class _ClauseParser:
             return False
         if nxt.cls is T.PURPOSE_VERB:
             return True
-        if not targets or self.peek(-1) is None or self.peek(-1).cls not in NOUNISH | {T.ROOM}:
+        before = self.peek(-1)
+        if not targets or before is None or before.cls not in NOUNISH | {T.ROOM}:
             return False  # only right after a target: "to" + unknown word elsewhere is a place
         if nxt.text == "make":
             return after is None or after.text not in {"sure", "your", "my", "way"}
@@ -833,7 +846,7 @@ class _ClauseParser:
             room = rooms[0] if rooms else None
             other_rooms = rooms[1:]  # "the garage freezer in the kitchen": both must hold
         elif superlative:
-            relation = Relation(kind=superlative)  # type: ignore[arg-type]
+            relation = Relation(kind=superlative)
         if relation is not None and rank > 1 and relation.kind != "near":
             relation = relation.model_copy(update={"rank": rank})
         if plural and quantity == "one":
@@ -857,7 +870,7 @@ class _ClauseParser:
         """What follows a noun: rooms, a relation, "that is white", "that is not in the den"."""
         after = _After(rooms=[room] if room is not None else [])
         if superlative:
-            after.relation = Relation(kind=superlative)  # type: ignore[arg-type]
+            after.relation = Relation(kind=superlative)
         modifiers = after.modifiers
         after_linker = False
         while (token := self.peek()) is not None:
@@ -888,9 +901,7 @@ class _ClauseParser:
             elif token.cls is T.ANAPHOR and token.text == "there":
                 after.rooms.append(RoomRef(anaphoric=True))
                 self.i += 1
-            elif (
-                token.cls is T.ROOM and not after.rooms and (parsed := self.room_phrase(self.i))
-            ):
+            elif token.cls is T.ROOM and not after.rooms and (parsed := self.room_phrase(self.i)):
                 if parsed[1] < len(self.tokens):
                     break  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
                 after.rooms.append(parsed[0])
@@ -898,7 +909,7 @@ class _ClauseParser:
             elif token.cls in {T.NEAREST, T.FARTHEST}:
                 self.i += 1
                 kind = "nearest" if token.cls is T.NEAREST else "farthest"
-                after.relation = self.reference(kind) or Relation(kind=kind)  # type: ignore[arg-type]
+                after.relation = self.reference(kind) or Relation(kind=kind)
             elif (
                 relation is not None
                 and relation.reference is None
@@ -943,8 +954,10 @@ class _ClauseParser:
 
     def room_follows(self, j: int) -> bool:
         token = self.tokens[j] if j < len(self.tokens) else None
-        return token is not None and token.text in ROOM_PREPOSITIONS and (
-            self.room_phrase(j + 1) is not None
+        return (
+            token is not None
+            and token.text in ROOM_PREPOSITIONS
+            and (self.room_phrase(j + 1) is not None)
         )
 
     def negated_qualifier(self, after: _After) -> bool:
@@ -986,7 +999,7 @@ class _ClauseParser:
             return None
         if token.cls is T.ANAPHOR and token.text in {"it", "them"}:
             self.i += 1
-            return Relation(kind=kind, reference_is_previous=True)  # type: ignore[arg-type]
+            return Relation(kind=kind, reference_is_previous=True)
         if (
             token.text in ROBOT_WORDS
             or token.text in {"my", "your"}
@@ -1002,7 +1015,7 @@ class _ClauseParser:
                 "where",
             }:
                 self.i += 1
-            return Relation(kind=kind)  # type: ignore[arg-type]
+            return Relation(kind=kind)
         if token.cls in _NP_START:
             saved = self.i
             mention = self.noun_phrase(with_relations=False)
@@ -1017,7 +1030,7 @@ class _ClauseParser:
                     if parsed is not None:
                         mention = mention.model_copy(update={"room": parsed[0]})
                         self.i = parsed[1]
-                return Relation(kind=kind, reference=mention)  # type: ignore[arg-type]
+                return Relation(kind=kind, reference=mention)
             self.i = saved
         return None
 

@@ -47,7 +47,11 @@ def correct_typo(
     if not limit or not word.isalpha():
         return None
     matches = process.extract(
-        word, vocabulary_words, scorer=OSA.distance, score_cutoff=limit, limit=5
+        word,
+        vocabulary_words,
+        scorer=OSA.distance,  # type: ignore[arg-type]  # rapidfuzz's stub wants a float scorer
+        score_cutoff=limit,
+        limit=5,
     )
     if not matches:
         return None

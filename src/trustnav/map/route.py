@@ -14,9 +14,7 @@ def nearest_first(index: MapIndex, object_ids: Sequence[str], origin: Point) -> 
     ordered: list[str] = []
     position = origin
     while remaining:
-        nearest = min(
-            remaining, key=lambda i: (index.objects[i].position.distance_to(position), i)
-        )
+        nearest = min(remaining, key=lambda i: (index.objects[i].position.distance_to(position), i))
         ordered.append(nearest)
         remaining.remove(nearest)
         position = index.objects[nearest].position

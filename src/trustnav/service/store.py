@@ -228,8 +228,11 @@ class Store:
                         )
                     connection.execute(
                         insert(maps).values(
-                            home=home, version=version, document=document,
-                            created_at=now, author=author,
+                            home=home,
+                            version=version,
+                            document=document,
+                            created_at=now,
+                            author=author,
                         )
                     )
                 return StoredMap(home, version, document, now)
