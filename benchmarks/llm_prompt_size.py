@@ -79,7 +79,7 @@ def grown_map(size: int, seed: int = 7) -> MapIndex:
     for n in range(max(0, size - len(data["objects"]))):
         room = rng.choice(rooms)
         kind = rng.choice(CLUTTER)
-        xs, ys = zip(*room["polygon"]) if room.get("polygon") else ((0, 10), (0, 10))
+        xs, ys = zip(*room["polygon"], strict=True) if room.get("polygon") else ((0, 10), (0, 10))
         object_id = f"{kind}_{n}"
         data["objects"].append(
             {
