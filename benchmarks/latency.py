@@ -1,26 +1,47 @@
-"""Per-instruction latency of the offline pipeline, and map load time, as maps grow.
+"""Per-instruction latency of the planners against the paper's RBSGP, cold start, and map size.
 
-    python benchmarks/latency.py [--sizes 1000 10000 100000] [--repeats 5]
+    python benchmarks/latency.py [--generated 2000] [--repeats 3] [--cold-runs 20]
+                                 [--sizes 10000 100000]
 
-Maps of N objects are synthesised here (N/15 rooms, 40 kinds, a few properties each); the
-instructions cover all five categories. Load time is JSON parse + validation + index + grounding
-vocabulary. Prints a Markdown table; nothing is asserted (speed is measured, not tested).
+One run prints three Markdown tables; nothing is asserted (speed is measured, not tested):
+
+1. per-instruction median and p99 of ``ra-sgf``, ``rbsgp``, ``nsop`` and a *reference*, on the
+   bundled 206 TRUST-NAV queries and on a generated suite, with the ratio of each median to the
+   reference's. The reference is the paper's RBSGP (section 5.1) written plainly here over the
+   map's JSON dicts (split on "then"/"next"/"after"/punctuation, match a type name, take a named
+   property's instance or the nearest): the cost of string matching, the yardstick.
+2. cold start: the median of ``--cold-runs`` runs each, taken in turn, of
+   ``trustnav plan "Go to the chair"`` and of ``python -c "import pydantic, typer"``.
+3. maps of N synthetic objects (N/15 rooms, 40 kinds, a few properties each): load time (JSON
+   parse + validation + index + grounding vocabulary), memory the loaded map holds (tracemalloc),
+   and per-instruction median and p99 of ra-sgf.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import random
+import re
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
+import tracemalloc
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from trustnav import Point, build_navigator, load_map
-from trustnav.data import bundled_map_path
+from trustnav.bench.dataset import read_suite_index
+from trustnav.bench.generator import write_suite
+from trustnav.data import bundled_dataset_path, bundled_map_path
 from trustnav.language.typos import preload
 from trustnav.map import MapIndex
+
+PLANNERS = ("ra-sgf", "rbsgp", "nsop")
 
 KINDS = (
     "chair table sofa lamp window desk sink bed wardrobe bookshelf tv refrigerator oven "
@@ -83,11 +104,116 @@ def synthetic_map(objects: int, seed: int = 0) -> dict:
     return {"start": {"x": 0.0, "y": 0.0}, "rooms": rooms, "objects": items}
 
 
-def measure(path: Path, repeats: int) -> dict[str, float]:
+class Reference:
+    """The paper's RBSGP over plain dicts: the cost of string matching, as a yardstick."""
+
+    SPLIT = re.compile(r"[.,;:!?]|\b(?:then|next|after)\b")
+    WORD = re.compile(r"[a-z0-9]+")
+
+    def __init__(self, semantic_map: dict[str, Any]) -> None:
+        self.instances: dict[str, list[tuple[str, float, float, set[str]]]] = {}
+        for obj in semantic_map["objects"]:
+            values = {str(p["value"]).lower() for p in obj.get("properties", [])}
+            position = (obj["position"]["x"], obj["position"]["y"])
+            self.instances.setdefault(obj["type"].lower(), []).append(
+                (obj["id"], *position, values)
+            )
+        self.types = sorted(
+            ((tuple(self.words(name)), name) for name in self.instances), key=lambda t: -len(t[0])
+        )
+
+    def words(self, text: str) -> list[str]:
+        return [w[:-1] if w.endswith("s") else w for w in self.WORD.findall(text.replace("_", " "))]
+
+    def plan(self, instruction: str, x: float, y: float) -> list[str]:
+        plan = []
+        for part in self.SPLIT.split(instruction.lower()):
+            words = self.words(part)
+            text = " " + " ".join(words) + " "
+            found = next((t for needle, t in self.types if f" {' '.join(needle)} " in text), None)
+            if found is None:
+                continue
+            candidates = self.instances[found]
+            named = [c for c in candidates if any(v in words for v in c[3])]
+            goal = min(named or candidates, key=lambda c: math.hypot(c[1] - x, c[2] - y))
+            plan.append(goal[0])
+            x, y = goal[1], goal[2]
+        return plan
+
+
+def percentile(sorted_values: list[float], q: float) -> float:
+    return sorted_values[min(len(sorted_values) - 1, round(q * (len(sorted_values) - 1)))]
+
+
+def home_callables(
+    map_path: Path, dataset_path: Path
+) -> tuple[dict[str, Callable[[str], object]], list[str]]:
+    """One call per method (the planners and the reference) on one home, and its queries."""
+    index = MapIndex.build(load_map(map_path))
+    data = json.loads(dataset_path.read_text(encoding="utf-8"))
+    start = data.get("start") or json.loads(map_path.read_text(encoding="utf-8")).get("start")
+    point = Point(start["x"], start["y"]) if start else Point(0.0, 0.0)
+    calls: dict[str, Callable[[str], object]] = {}
+    for name in PLANNERS:
+        navigator = build_navigator(name, index)
+        calls[name] = lambda q, n=navigator: n.handle(q, point)
+    reference = Reference(json.loads(map_path.read_text(encoding="utf-8")))
+    calls["reference"] = lambda q: reference.plan(q, point.x, point.y)
+    return calls, [entry["query"] for entry in data["dataset"]]
+
+
+def compare(homes: list[tuple[Path, Path]], repeats: int) -> dict[str, tuple[float, float, int]]:
+    """Per method: median and p99 (µs) per instruction, and the number of calls timed.
+
+    The methods take turns on each instruction, so that a busy machine slows them alike."""
+    timings: dict[str, list[float]] = {name: [] for name in (*PLANNERS, "reference")}
+    clock = time.perf_counter
+    for map_path, dataset_path in homes:
+        calls, queries = home_callables(map_path, dataset_path)
+        for query in queries:  # warm up: caches and lazy imports are not per-instruction costs
+            for call in calls.values():
+                call(query)
+        for _ in range(repeats):
+            for query in queries:
+                for name, call in calls.items():
+                    t0 = clock()
+                    call(query)
+                    timings[name].append(clock() - t0)
+    out = {}
+    for name, values in timings.items():
+        values.sort()
+        out[name] = (statistics.median(values) * 1e6, percentile(values, 0.99) * 1e6, len(values))
+    return out
+
+
+def cold_start(runs: int) -> tuple[float, float]:
+    """Median wall time (ms) of `trustnav plan "Go to the chair"` and of importing pydantic+typer."""
+    trustnav = str(Path(sys.executable).with_name("trustnav"))
+    commands = (
+        [trustnav, "plan", "Go to the chair"],
+        [sys.executable, "-c", "import pydantic, typer"],
+    )
+    times: list[list[float]] = [[], []]
+    for _ in range(runs):
+        for slot, command in enumerate(commands):
+            t0 = time.perf_counter()
+            subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+            times[slot].append(time.perf_counter() - t0)
+    return statistics.median(times[0]) * 1000, statistics.median(times[1]) * 1000
+
+
+def measure_map(path: Path, repeats: int) -> dict[str, float]:
     started = time.perf_counter()
     index = MapIndex.build(load_map(path))
     navigator = build_navigator("ra-sgf", index)
     load_seconds = time.perf_counter() - started
+    del index, navigator
+    tracemalloc.start()
+    before = tracemalloc.get_traced_memory()[0]
+    index = MapIndex.build(load_map(path))
+    navigator = build_navigator("ra-sgf", index)
+    held = tracemalloc.get_traced_memory()[0] - before
+    tracemalloc.stop()
     timings = []
     for _ in range(repeats):
         for instruction in INSTRUCTIONS:
@@ -95,37 +221,58 @@ def measure(path: Path, repeats: int) -> dict[str, float]:
             navigator.handle(instruction, Point(0.0, 0.0))
             timings.append(time.perf_counter() - t0)
     timings.sort()
-    p99 = timings[min(len(timings) - 1, round(0.99 * (len(timings) - 1)))]
     return {
         "objects": len(index.objects),
         "load_ms": load_seconds * 1000,
+        "memory_mb": held / 1e6,
         "median_ms": statistics.median(timings) * 1000,
-        "p99_ms": p99 * 1000,
-        "instructions": len(timings),
+        "p99_ms": percentile(timings, 0.99) * 1000,
     }
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000, 100000])
-    parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    parser.add_argument("--generated", type=int, default=2000, help="generated instructions")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--cold-runs", type=int, default=20)
+    parser.add_argument("--sizes", type=int, nargs="*", default=[10000, 100000])
     args = parser.parse_args()
     preload()  # the word list for typo checks loads once per process (about 0.3 s); not a map cost
-    rows = [dict(measure(bundled_map_path(), args.repeats), map="bundled smart home")]
     with tempfile.TemporaryDirectory() as tmp:
+        per_home = 100
+        write_suite(Path(tmp) / "suite", math.ceil(args.generated / per_home), per_home, seed=1)
+        generated = [(m, d) for _, m, d in read_suite_index(Path(tmp) / "suite")]
+        suites = [
+            ("bundled TRUST-NAV", [(bundled_map_path(), bundled_dataset_path())]),
+            ("generated", generated),
+        ]
+        print("| queries | method | calls | median (µs) | p99 (µs) | median / reference |")
+        print("|---|---|---:|---:|---:|---:|")
+        for label, homes in suites:
+            figures = compare(homes, args.repeats)
+            reference = figures["reference"][0]
+            for name, (median, p99, calls) in figures.items():
+                print(
+                    f"| {label} | {name} | {calls:,} | {median:.1f} | {p99:.1f} | "
+                    f"{median / reference:.1f}x |"
+                )
+        if args.cold_runs:
+            plan_ms, import_ms = cold_start(args.cold_runs)
+            print(f"\n| cold start, median of {args.cold_runs} | ms |\n|---|---:|")
+            print(f'| trustnav plan "Go to the chair" | {plan_ms:.0f} |')
+            print(f'| python -c "import pydantic, typer" | {import_ms:.0f} |')
+            print(f"| ratio | {plan_ms / import_ms:.2f}x |")
+        rows = [dict(measure_map(bundled_map_path(), args.repeats), map="bundled smart home")]
         for size in args.sizes:
             path = Path(tmp) / f"map_{size}.json"
             path.write_text(json.dumps(synthetic_map(size)))
-            rows.append(dict(measure(path, args.repeats), map=f"synthetic {size:,}"))
-    if args.json:
-        print(json.dumps(rows, indent=2))
-        return
-    print("| map | objects | load (ms) | median per instruction (ms) | p99 (ms) |")
-    print("|---|---:|---:|---:|---:|")
+            rows.append(dict(measure_map(path, args.repeats), map=f"synthetic {size:,}"))
+    print("\n| map | objects | load (ms) | memory (MB) | ra-sgf median (ms) | p99 (ms) |")
+    print("|---|---:|---:|---:|---:|---:|")
     for row in rows:
         print(
-            f"| {row['map']} | {row['objects']:,} | {row['load_ms']:.1f} | {row['median_ms']:.2f} | {row['p99_ms']:.2f} |"
+            f"| {row['map']} | {row['objects']:,} | {row['load_ms']:.1f} | "
+            f"{row['memory_mb']:.1f} | {row['median_ms']:.2f} | {row['p99_ms']:.2f} |"
         )
 
 
