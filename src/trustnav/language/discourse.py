@@ -29,6 +29,20 @@ _NOUN_OPENERS = frozenset({T.DEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONO
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
+def _by_first_word(phrases: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """First word -> the phrases it starts, in table order: one look-up per token, not a scan."""
+    found: dict[str, list[tuple[str, ...]]] = {}
+    for phrase in phrases:
+        found.setdefault(phrase[0], []).append(phrase)
+    return {word: tuple(starting) for word, starting in found.items()}
+
+
+_STATEMENT_SUBJECTS_OR_YOU = lexicon.STATEMENT_SUBJECTS | {"you"}
+_CANCEL_STARTING = _by_first_word(lexicon.CANCEL_PHRASES)
+_CANCEL_AT_END_STARTING = _by_first_word(lexicon.CANCEL_AT_END)
+_AVOID_STARTING = _by_first_word(lexicon.AVOID_PHRASES)
+
+
 @dataclass
 class Discourse:
     tokens: list[Token]
@@ -75,12 +89,14 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], bool, list[str]]:
 
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
     """The end of a cancellation phrase starting at ``i``, and the phrase."""
-    for phrase in lexicon.CANCEL_PHRASES:
+    first = tokens[i].text
+    for phrase in _CANCEL_STARTING.get(first, ()):
         if _matches(tokens, i, phrase):
             return i + len(phrase), phrase
-    if i > 0 and tokens[i - 1].text in lexicon.STATEMENT_SUBJECTS | {"you"}:
+    at_end = _CANCEL_AT_END_STARTING.get(first, ())
+    if not at_end or (i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU):
         return None  # "if you don't mind"
-    for phrase in lexicon.CANCEL_AT_END:
+    for phrase in at_end:
         end = i + len(phrase)
         if _matches(tokens, i, phrase) and all(t.cls in _QUIET for t in tokens[end:]):
             return end, phrase
@@ -105,8 +121,7 @@ def _named_object(tokens: list[Token], j: int) -> int | None:
 
 
 def _matches(tokens: list[Token], i: int, phrase: tuple[str, ...]) -> bool:
-    words = [t.text for t in tokens[i : i + len(phrase)]]
-    return tuple(words) == phrase
+    return tuple([t.text for t in tokens[i : i + len(phrase)]]) == phrase
 
 
 def _has_content(tokens: list[Token]) -> bool:
@@ -118,7 +133,8 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     marked: list[Token] = []
     i = 0
     while i < len(tokens):
-        phrase = next((p for p in lexicon.AVOID_PHRASES if _matches(tokens, i, p)), None)
+        starting = _AVOID_STARTING.get(tokens[i].text, ())
+        phrase = next((p for p in starting if _matches(tokens, i, p)), None)
         if phrase is None:
             marked.append(tokens[i])
             i += 1

@@ -394,13 +394,22 @@ def canonical_adjective(word: str) -> str:
     return ADJECTIVE_CANONICAL.get(word, word)
 
 
+def _adjective_class_table() -> dict[str, str]:
+    """A word and its canonical form -> the first class listing either (one look-up per word)."""
+    table: dict[str, str] = {}
+    for name, words in ADJECTIVE_CLASSES.items():
+        for word in words:
+            table.setdefault(word, name)
+            table.setdefault(canonical_adjective(word), name)
+    return table
+
+
+_ADJECTIVE_CLASS_OF = _adjective_class_table()
+
+
 def adjective_class(word: str) -> str | None:
     """The attribute ("color", "material", "size", "shape") an adjective describes, if known."""
-    word = canonical_adjective(word)
-    for name, words in ADJECTIVE_CLASSES.items():
-        if word in words or any(canonical_adjective(w) == word for w in words):
-            return name
-    return None
+    return _ADJECTIVE_CLASS_OF.get(canonical_adjective(word))
 
 
 PROPERTY_NAME_CLASSES = {

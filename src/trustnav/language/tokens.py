@@ -19,6 +19,8 @@ from trustnav.language.vocabulary import Phrase, Vocabulary
 class T(Enum):
     """Token classes."""
 
+    __hash__ = object.__hash__  # members are singletons; Enum's own hash of the name is slow
+
     PUNCT = "punct"
     OBJECT_ID = "object_id"
     KIND = "kind"  # a kind of object (present in the map, or a known household noun)
@@ -236,7 +238,7 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
             continue
         pair = (singular(word), singular(after))
         if after and pair not in vocabulary.kind_phrases and pair not in vocabulary.absent_phrases:
-            fixed = correct_in_compound(*pair, _own_phrases(vocabulary), _is_known)
+            fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
             if fixed is not None:
                 notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
                 heard.extend(fixed)
@@ -245,11 +247,6 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
         heard.append(_homophone(word, heard[-1] if heard else "", vocabulary, notes))
         i += 1
     return heard
-
-
-def _own_phrases(vocabulary: Vocabulary) -> list[Phrase]:
-    """The map's own two-word kind names (not the lexicon's synonyms for them)."""
-    return [p for p, keys in vocabulary.kind_phrases.items() if len(p) == 2 and " ".join(p) in keys]
 
 
 def _is_known(word: str) -> bool:
@@ -288,9 +285,12 @@ def _group_phrases(
     tokens: list[Token] = []
     i = 0
     longest = max(vocabulary.max_phrase_length, 1)
+    adjusted = [lexicon.canonical_adjective(w) for w in canonical]
+    starts = vocabulary.phrase_starts
     while i < len(words):
-        for n in range(min(longest, len(words) - i), 1, -1):
-            phrase = tuple(lexicon.canonical_adjective(w) for w in canonical[i : i + n])
+        may_start = canonical[i] in starts or adjusted[i] in starts
+        for n in range(min(longest, len(words) - i) if may_start else 1, 1, -1):
+            phrase = tuple(adjusted[i : i + n])
             if tuple(canonical[i : i + n]) in vocabulary.room_phrases:  # "the half bath"
                 tokens.extend(
                     Token(text=w, word=c, cls=T.ROOM)

@@ -83,6 +83,11 @@ class Vocabulary:
     """The words of the map's own type names, room names and values (no synonyms)."""
     """Every word of the map's vocabulary: the targets a typo may be corrected to."""
     max_phrase_length: int
+    phrase_starts: frozenset[str]
+    """First words of the multi-word kind, absent and room phrases: where grouping may start."""
+    own_pairs: tuple[Phrase, ...]
+    """The map's own two-word kind names (not the lexicon's synonyms): what a misheard pair of
+    words may be read as."""
 
     @classmethod
     def build(cls, index: MapIndex) -> Vocabulary:
@@ -199,6 +204,10 @@ class Vocabulary:
                 | set(value_objects)
             ),
             max_phrase_length=max(lengths),
+            phrase_starts=frozenset(p[0] for p in present | absent | room_phrases if len(p) > 1),
+            own_pairs=tuple(
+                p for p, keys in kind_phrases.items() if len(p) == 2 and " ".join(p) in keys
+            ),
         )
 
     # --- what the LLM prompts show -------------------------------------------------------
