@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import random
 import re
 import statistics
@@ -187,18 +188,27 @@ def compare(homes: list[tuple[Path, Path]], repeats: int) -> dict[str, tuple[flo
 
 
 def cold_start(runs: int) -> tuple[float, float]:
-    """Median wall time (ms) of `trustnav plan "Go to the chair"` and of importing pydantic+typer."""
+    """Median wall time (ms) of `trustnav plan "Go to the chair"` and of importing pydantic+typer.
+
+    Both run with bytecode cached (in a temporary PYTHONPYCACHEPREFIX, after one run each), as an
+    installed package runs: with PYTHONDONTWRITEBYTECODE set, trustnav's own modules would be
+    compiled from source on every start, and the libraries' would not."""
     trustnav = str(Path(sys.executable).with_name("trustnav"))
     commands = (
         [trustnav, "plan", "Go to the chair"],
         [sys.executable, "-c", "import pydantic, typer"],
     )
     times: list[list[float]] = [[], []]
-    for _ in range(runs):
-        for slot, command in enumerate(commands):
-            t0 = time.perf_counter()
-            subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
-            times[slot].append(time.perf_counter() - t0)
+    with tempfile.TemporaryDirectory() as cache:
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+        env["PYTHONPYCACHEPREFIX"] = cache
+        for command in commands:
+            subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=env)
+        for _ in range(runs):
+            for slot, command in enumerate(commands):
+                t0 = time.perf_counter()
+                subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=env)
+                times[slot].append(time.perf_counter() - t0)
     return statistics.median(times[0]) * 1000, statistics.median(times[1]) * 1000
 
 

@@ -444,14 +444,21 @@ def is_postmodifier(word: str) -> bool:
     )
 
 
-def synonym_words(word: str) -> frozenset[str]:
-    """One-word synonyms of ``word`` ("television" -> "tv", "telly")."""
-    found: set[str] = set()
+def _synonym_word_table() -> dict[str, frozenset[str]]:
+    found: dict[str, set[str]] = {}
     for group in KIND_SYNONYMS:
         single = {p for p in group if " " not in p}
-        if word in single:
-            found |= single
-    return frozenset(found - {word})
+        for word in single:
+            found.setdefault(word, set()).update(single)
+    return {word: frozenset(words - {word}) for word, words in found.items()}
+
+
+_SYNONYM_WORDS = _synonym_word_table()
+
+
+def synonym_words(word: str) -> frozenset[str]:
+    """One-word synonyms of ``word`` ("television" -> "tv", "telly")."""
+    return _SYNONYM_WORDS.get(word, frozenset())
 
 
 # --- what a person takes back, only says, or wants kept clear ------------------------------

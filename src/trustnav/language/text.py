@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from functools import lru_cache
 
 MAX_INSTRUCTION_CHARS = 2000
 """Longer input is refused rather than parsed: no real instruction is longer, and cutting it
@@ -18,6 +19,7 @@ ARROWS = frozenset({"->", "=>", "\u2192", ">"})
 """Operators type "sofa -> fridge": an arrow orders what it joins."""
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
+_SEPARATORS = re.compile(r"[_\-]+")
 
 CONTRACTIONS = {
     "i'll": "i will",
@@ -90,7 +92,8 @@ _UNCHANGED_S = frozenset(
 def normalize(text: str) -> str:
     """Fold unicode, replace control characters by spaces, lower-case."""
     text = unicodedata.normalize("NFKC", text)
-    text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
+    if not text.isprintable():  # printable text has no character of a "C" category
+        text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     return text.lower()
 
@@ -109,7 +112,7 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
             raw = raw[:-2]
         elif "'" in raw and not raw.startswith(("don", "let")):
             raw = raw.split("'")[0]
-        for part in re.split(r"[_\-]+", raw):
+        for part in _SEPARATORS.split(raw):
             if not part:
                 continue
             if _ORDINAL_SUFFIX.match(part) or part.isalpha() or part.isdigit() or "'" in part:
@@ -119,6 +122,7 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
     return words
 
 
+@lru_cache(maxsize=65536)
 def singular(word: str) -> str:
     """A conservative English singular: ``chairs`` -> ``chair``, ``boxes`` -> ``box``."""
     if word in _IRREGULAR_PLURALS:

@@ -237,7 +237,12 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
             i += 2
             continue
         pair = (singular(word), singular(after))
-        if after and pair not in vocabulary.kind_phrases and pair not in vocabulary.absent_phrases:
+        if (
+            after
+            and (pair[0] in vocabulary.own_pair_words or pair[1] in vocabulary.own_pair_words)
+            and pair not in vocabulary.kind_phrases
+            and pair not in vocabulary.absent_phrases
+        ):
             fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
             if fixed is not None:
                 notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')

@@ -10,9 +10,6 @@ from __future__ import annotations
 from collections.abc import Callable, Collection, Iterable
 from functools import lru_cache
 
-from rapidfuzz import process
-from rapidfuzz.distance import OSA
-
 COMMON_WORD_ZIPF = 3.0
 """Words at least this frequent (about once per 100,000 words of English) are real words, not typos."""
 
@@ -46,6 +43,10 @@ def correct_typo(
     limit = max_edits(word)
     if not limit or not word.isalpha():
         return None
+    # rapidfuzz is loaded only when a word is unknown, so that `trustnav plan` starts fast
+    from rapidfuzz import process
+    from rapidfuzz.distance import OSA
+
     matches = process.extract(
         word,
         vocabulary_words,
@@ -96,4 +97,8 @@ def correct_in_compound(
 
 def _close(heard: str, meant: str, known: Callable[[str], bool]) -> bool:
     """``heard`` may be a mishearing of ``meant``: long enough, near, and no word of its own."""
-    return len(heard) >= 4 and not known(heard) and OSA.distance(heard, meant) <= COMPOUND_EDITS
+    if len(heard) < 4 or known(heard):
+        return False
+    from rapidfuzz.distance import OSA
+
+    return OSA.distance(heard, meant) <= COMPOUND_EDITS

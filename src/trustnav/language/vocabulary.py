@@ -88,6 +88,8 @@ class Vocabulary:
     own_pairs: tuple[Phrase, ...]
     """The map's own two-word kind names (not the lexicon's synonyms): what a misheard pair of
     words may be read as."""
+    own_pair_words: frozenset[str]
+    """The words of ``own_pairs``: a pair of words with neither is not misheard."""
 
     @classmethod
     def build(cls, index: MapIndex) -> Vocabulary:
@@ -169,6 +171,9 @@ class Vocabulary:
             if len(phrase := tuple(w for w in phrase_of(label) if w.isalpha() and len(w) > 1)) > 1
         )
         lengths = [len(p) for p in present | absent | room_phrases] or [1]
+        own_pairs = tuple(
+            p for p, keys in kind_phrases.items() if len(p) == 2 and " ".join(p) in keys
+        )
         return cls(
             index=index,
             kind_phrases={p: frozenset(k) for p, k in kind_phrases.items()},
@@ -205,9 +210,8 @@ class Vocabulary:
             ),
             max_phrase_length=max(lengths),
             phrase_starts=frozenset(p[0] for p in present | absent | room_phrases if len(p) > 1),
-            own_pairs=tuple(
-                p for p, keys in kind_phrases.items() if len(p) == 2 and " ".join(p) in keys
-            ),
+            own_pairs=own_pairs,
+            own_pair_words=frozenset(w for pair in own_pairs for w in pair),
         )
 
     # --- what the LLM prompts show -------------------------------------------------------
