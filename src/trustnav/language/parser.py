@@ -150,6 +150,8 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
 
 def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
     """Drop the targets a person said to skip ("the oven, the sink... skip the oven")."""
+    if not skipped:
+        return steps  # the steps are frozen: nothing to copy
     keys = {_identity(m) for m in skipped}
     return [
         step.model_copy(
@@ -185,7 +187,12 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
                     targets = list(last.targets)
             targets.append(mention)
             previous = mention
-        distributed.append(step.model_copy(update={"targets": tuple(targets)}))
+        unchanged = len(targets) == len(step.targets) and all(
+            a is b for a, b in zip(targets, step.targets, strict=True)
+        )
+        distributed.append(
+            step if unchanged else step.model_copy(update={"targets": tuple(targets)})
+        )
     return distributed
 
 
