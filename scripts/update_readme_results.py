@@ -22,7 +22,9 @@ from trustnav.bench.report import markdown_tables
 from trustnav.bench.runner import Runner, load_homes, results_document
 from trustnav.registry import OFFLINE_PLANNERS
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+ROOT = Path(__file__).resolve().parent.parent
+README = ROOT / "README.md"
+BLIND = ROOT / "tests" / "homes"
 START, END = "<!-- results:start -->", "<!-- results:end -->"
 SUITE = {"homes": 20, "per_home": 100, "seed": 0}
 
@@ -35,6 +37,19 @@ def tables(homes: list, planners: list[str], reference: dict | None = None) -> s
     return markdown_tables(compute_metrics(entries, planners), reference)
 
 
+def blind_homes() -> list:
+    """The test homes written by sessions that never read the engine (tests/homes/blind_*)."""
+    from trustnav import open_map
+    from trustnav.bench.dataset import load_dataset
+    from trustnav.bench.runner import Home
+
+    homes = []
+    for home in sorted(BLIND.glob("blind_*")):
+        index = open_map(home / "map.json")
+        homes.append(Home.make(home.name, index, load_dataset(home / "dataset.json", index), None))
+    return homes
+
+
 def section() -> str:
     planners = list(OFFLINE_PLANNERS)
     bundled = tables(load_homes(None, None, None, None), planners, load_reference("paper"))
@@ -42,6 +57,8 @@ def section() -> str:
         suite = Path(directory)
         write_suite(suite, **SUITE)
         generated = tables(load_homes(None, None, suite, None), planners)
+    blind = blind_homes()
+    blind_tables = tables(blind, planners)
     command = (
         f"trustnav generate --homes {SUITE['homes']} --per-home {SUITE['per_home']} "
         f"--seed {SUITE['seed']} --out generated && trustnav bench --suite generated"
@@ -63,7 +80,15 @@ def section() -> str:
             bundled,
             "### Generated homes (`" + command + "`)",
             "",
-            generated + END,
+            generated,
+            f"### Blind test homes ({len(blind)} homes in tests/homes/blind_*)",
+            "",
+            "Written by helper sessions that never read the engine, in a style each, labelled",
+            "before any run. These are the figures after fixing the causes their first contact",
+            "found (never the items); each home's NOTES.md records its first-contact figures, and",
+            "tests/test_homes.py lists the entries still wrong.",
+            "",
+            blind_tables + END,
         ]
     )
 
