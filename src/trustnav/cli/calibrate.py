@@ -14,6 +14,13 @@ from typing import Annotated, Any
 import typer
 
 from trustnav.cli.common import app, fail
+from trustnav.cli.options import (
+    BenchMapOption,
+    BenchStartOption,
+    DatasetOption,
+    DecisionPlannerOption,
+    SuiteOption,
+)
 from trustnav.errors import TrustnavError
 
 
@@ -31,17 +38,11 @@ def calibrate(
         typer.Option("--calibration-fraction", help="Share of each category that calibrates."),
     ] = 0.5,
     step: Annotated[float, typer.Option("--step", help="Grid step of the thresholds.")] = 0.1,
-    planner: Annotated[
-        str, typer.Option("--planner", help="A planner with a decision layer.")
-    ] = "ra-sgf",
-    map_path: Annotated[Path | None, typer.Option("--map", help="Semantic map JSON.")] = None,
-    dataset_path: Annotated[
-        Path | None, typer.Option("--dataset", help="TRUST-NAV dataset JSON (default: bundled).")
-    ] = None,
-    suite: Annotated[
-        Path | None, typer.Option("--suite", help="A directory made by `trustnav generate`.")
-    ] = None,
-    start: Annotated[str | None, typer.Option("--start", help="Start X,Y.")] = None,
+    planner: DecisionPlannerOption = "ra-sgf",
+    map_path: BenchMapOption = None,
+    dataset_path: DatasetOption = None,
+    suite: SuiteOption = None,
+    start: BenchStartOption = None,
     config: Annotated[
         Path | None,
         typer.Option("--config", help="TOML file: its weights are kept, its thresholds the base."),

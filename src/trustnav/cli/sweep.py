@@ -13,6 +13,13 @@ from typing import Annotated, Any
 import typer
 
 from trustnav.cli.common import app, fail
+from trustnav.cli.options import (
+    BenchMapOption,
+    BenchStartOption,
+    DatasetOption,
+    DecisionPlannerOption,
+    SuiteOption,
+)
 from trustnav.errors import TrustnavError
 
 
@@ -33,17 +40,11 @@ def sweep(
             help="Also remove each risk signal, the hard ceilings and the soft thresholds.",
         ),
     ] = False,
-    planner: Annotated[
-        str, typer.Option("--planner", help="A planner with a decision layer.")
-    ] = "ra-sgf",
-    map_path: Annotated[Path | None, typer.Option("--map", help="Semantic map JSON.")] = None,
-    dataset_path: Annotated[
-        Path | None, typer.Option("--dataset", help="TRUST-NAV dataset JSON (default: bundled).")
-    ] = None,
-    suite: Annotated[
-        Path | None, typer.Option("--suite", help="A directory made by `trustnav generate`.")
-    ] = None,
-    start: Annotated[str | None, typer.Option("--start", help="Start X,Y.")] = None,
+    planner: DecisionPlannerOption = "ra-sgf",
+    map_path: BenchMapOption = None,
+    dataset_path: DatasetOption = None,
+    suite: SuiteOption = None,
+    start: BenchStartOption = None,
     config: Annotated[
         Path | None,
         typer.Option("--config", help="TOML file; its \\[decision] is the base of the sweep."),
