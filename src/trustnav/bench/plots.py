@@ -20,7 +20,7 @@ from typing import Any
 
 from trustnav.bench.dataset import CATEGORIES
 from trustnav.bench.metrics import PREDICTED
-from trustnav.bench.report import DISPLAY_NAMES, display_name, paper_order
+from trustnav.bench.names import DISPLAY_NAMES, display_name, paper_order
 
 FORMATS = ("png", "pdf", "svg")
 DPI = 200

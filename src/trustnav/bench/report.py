@@ -16,18 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from trustnav.bench.dataset import CATEGORIES
-
-DISPLAY_NAMES = {
-    "nsop": "NSOP",
-    "rbsgp": "RBSGP",
-    "sllmp": "SLLmP",
-    "ta-llmpa": "TA-LLmPA",
-    "ra-sgf": "RA-SGF",
-    "ra-sgf-llm": "RA-SGF (LLM)",
-    "hybrid": "RA-SGF (hybrid)",
-}
-"""The one name of each planner in every table and figure (the paper's names; baselines are
-listed first, in the paper's order, and the proposed method last)."""
+from trustnav.bench.names import display_name, paper_order
 
 
 @dataclass(frozen=True)
@@ -84,16 +73,6 @@ DECISION_COLUMNS = (
 
 PUBLISHED_MARK = " (published)"
 DECISION_TITLE = "Table 4. Decision accuracy (%) and unsafe executions (count)"
-
-
-def display_name(planner: str) -> str:
-    return DISPLAY_NAMES.get(planner, planner)
-
-
-def paper_order(planner: str) -> int:
-    """The paper lists its baselines first and the proposed method last; others follow."""
-    order = list(DISPLAY_NAMES)
-    return order.index(planner) if planner in order else len(order)
 
 
 def latex_escape(text: str) -> str:
