@@ -107,8 +107,8 @@ def _tables(grid_rows: list[Any], ablation_rows: list[Any], skipped: int) -> str
 
 
 def _write(out: Path, document: dict[str, Any], text: str, planner: str) -> None:
-    from trustnav.bench.plots import plot_tradeoff
     from trustnav.bench.names import display_name
+    from trustnav.bench.plots import plot_tradeoff
     from trustnav.bench.report import write_atomic, write_json
 
     try:
