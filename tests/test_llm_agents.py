@@ -43,7 +43,7 @@ def index() -> MapIndex:
 
 
 def client_for(respond: Respond) -> LlmClient:
-    return LlmClient(FunctionModel(respond), LlmConfig())
+    return LlmClient(FunctionModel(respond), LlmConfig(output_mode="native"))
 
 
 def answer(payload: dict[str, object]) -> ModelResponse:

@@ -49,7 +49,7 @@ def replying(*texts: str) -> tuple[FunctionModel, list[str]]:
 
 def test_run_returns_validated_output_and_usage() -> None:
     model, prompts = replying('{"value": 7}')
-    reply = LlmClient(model, LlmConfig()).run(TASK, "seven?")
+    reply = LlmClient(model, LlmConfig(output_mode="native")).run(TASK, "seven?")
     assert reply.output == Answer(value=7)
     assert reply.usage.calls == 1
     assert reply.usage.input_tokens > 0 and reply.usage.output_tokens > 0
@@ -58,7 +58,7 @@ def test_run_returns_validated_output_and_usage() -> None:
 
 def test_invalid_output_is_retried_then_fails_with_usage(tmp_path) -> None:
     model, prompts = replying("not json at all")
-    client = LlmClient(model, LlmConfig(), cache=ResponseCache(tmp_path))
+    client = LlmClient(model, LlmConfig(output_mode="native"), cache=ResponseCache(tmp_path))
     with pytest.raises(LlmError, match="answer") as caught:
         client.run(TASK, "seven?")
     assert len(prompts) == 3  # the first answer and two corrections
@@ -68,7 +68,7 @@ def test_invalid_output_is_retried_then_fails_with_usage(tmp_path) -> None:
 
 def test_a_corrected_answer_is_accepted() -> None:
     model, _ = replying('{"value": "seven"}', '{"value": 7}')
-    reply = LlmClient(model, LlmConfig()).run(TASK, "seven?")
+    reply = LlmClient(model, LlmConfig(output_mode="native")).run(TASK, "seven?")
     assert reply.output.value == 7
     assert reply.usage.calls == 2
 
@@ -76,14 +76,16 @@ def test_a_corrected_answer_is_accepted() -> None:
 def test_cache_makes_a_rerun_free_and_is_keyed_by_prompt_and_parameters(tmp_path) -> None:
     model, prompts = replying('{"value": 7}')
     cache = ResponseCache(tmp_path)
-    client = LlmClient(model, LlmConfig(), cache=cache)
+    client = LlmClient(model, LlmConfig(output_mode="native"), cache=cache)
     first = client.run(TASK, "seven?")
     again = client.run(TASK, "seven?")
     assert again.output == first.output
     assert again.usage.calls == 0 and again.usage.cached_calls == 1
     assert len(prompts) == 1
     client.run(TASK, "eight?")
-    LlmClient(model, LlmConfig(temperature=0.5), cache=cache).run(TASK, "seven?")
+    LlmClient(model, LlmConfig(output_mode="native", temperature=0.5), cache=cache).run(
+        TASK, "seven?"
+    )
     assert len(prompts) == 3
     other_task = LlmTask(name="answer", instructions="Answer briefly.", output_type=Answer)
     client.run(other_task, "seven?")
@@ -92,7 +94,7 @@ def test_cache_makes_a_rerun_free_and_is_keyed_by_prompt_and_parameters(tmp_path
 
 def test_corrupt_cache_entry_is_a_miss(tmp_path) -> None:
     model, prompts = replying('{"value": 7}')
-    client = LlmClient(model, LlmConfig(), cache=ResponseCache(tmp_path))
+    client = LlmClient(model, LlmConfig(output_mode="native"), cache=ResponseCache(tmp_path))
     client.run(TASK, "seven?")
     for path in tmp_path.rglob("*.json"):
         path.write_text("{broken", encoding="utf-8")
@@ -115,7 +117,9 @@ def test_tool_steps_are_bounded() -> None:
         output_type=Answer,
         tools=(Tool(looping_tool, takes_ctx=True),),
     )
-    client = LlmClient(FunctionModel(always_call), LlmConfig(max_tool_calls=3))
+    client = LlmClient(
+        FunctionModel(always_call), LlmConfig(output_mode="native", max_tool_calls=3)
+    )
     with pytest.raises(LlmError, match="limit") as caught:
         client.run(task, "go")
     assert 3 <= caught.value.usage.calls <= 5
@@ -136,7 +140,7 @@ def test_concurrent_runs_are_bounded() -> None:
             active -= 1
         return ModelResponse(parts=[TextPart('{"value": 1}')])
 
-    client = LlmClient(FunctionModel(slow), LlmConfig(concurrency=2))
+    client = LlmClient(FunctionModel(slow), LlmConfig(output_mode="native", concurrency=2))
     with ThreadPoolExecutor(max_workers=6) as pool:
         replies = list(pool.map(lambda i: client.run(TASK, f"q{i}"), range(12)))
     assert [r.output.value for r in replies] == [1] * 12
@@ -230,7 +234,13 @@ ERROR = {"error": {"message": "busy", "type": "server_error"}}
 
 def test_429_and_5xx_are_retried_with_backoff(serve) -> None:
     server = serve([(429, ERROR, 0), (503, ERROR, 0), (200, completion('{"value": 5}'), 0)])
-    settings = LlmConfig(model="scripted", base_url=server.base_url, max_retries=3, use_cache=False)
+    settings = LlmConfig(
+        model="scripted",
+        base_url=server.base_url,
+        max_retries=3,
+        use_cache=False,
+        output_mode="native",
+    )
     reply = LlmClient.from_config(settings).run(TASK, "five?")
     assert reply.output.value == 5
     assert len(server.requests) == 3
@@ -242,7 +252,13 @@ def test_429_and_5xx_are_retried_with_backoff(serve) -> None:
 
 def test_persistent_server_errors_fail_after_the_retries(serve) -> None:
     server = serve([(500, ERROR, 0)])
-    settings = LlmConfig(model="scripted", base_url=server.base_url, max_retries=2, use_cache=False)
+    settings = LlmConfig(
+        model="scripted",
+        base_url=server.base_url,
+        max_retries=2,
+        use_cache=False,
+        output_mode="native",
+    )
     with pytest.raises(LlmError, match="500"):
         LlmClient.from_config(settings).run(TASK, "five?")
     assert len(server.requests) == 3
@@ -256,6 +272,7 @@ def test_a_slow_server_times_out(serve) -> None:
         timeout_seconds=0.2,
         max_retries=0,
         use_cache=False,
+        output_mode="native",
     )
     with pytest.raises(LlmError, match="(?i)time"):
         LlmClient.from_config(settings).run(TASK, "five?")
@@ -271,7 +288,12 @@ def test_an_unreachable_server_is_an_llm_error() -> None:
 
 def test_the_cache_works_against_a_real_endpoint(serve, tmp_path) -> None:
     server = serve([(200, completion('{"value": 5}'), 0)])
-    settings = LlmConfig(model="scripted", base_url=server.base_url, cache_dir=str(tmp_path))
+    settings = LlmConfig(
+        model="scripted",
+        base_url=server.base_url,
+        cache_dir=str(tmp_path),
+        output_mode="native",
+    )
     LlmClient.from_config(settings).run(TASK, "five?")
     again = LlmClient.from_config(settings).run(TASK, "five?")
     assert again.output.value == 5 and again.usage.cached_calls == 1
@@ -319,7 +341,7 @@ def test_plan_no_cache_bypasses_the_response_cache(serve, tmp_path) -> None:
     config = tmp_path / "trustnav.toml"
     config.write_text(
         f'[llm]\nmodel = "scripted"\nbase_url = "{server.base_url}"\n'
-        f'cache_dir = "{tmp_path / "cache"}"\n',
+        f'cache_dir = "{tmp_path / "cache"}"\noutput_mode = "native"\n',
         encoding="utf-8",
     )
     args = ["plan", "--json", "--planner", "sllmp", "--config", str(config), "Go to the sofa"]

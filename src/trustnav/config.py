@@ -10,6 +10,10 @@ Defaults are the paper's (section 3.2). A TOML file given with ``--config`` may 
     [llm]
     model = "gpt-4o-mini"
     base_url = "http://127.0.0.1:8080/v1"
+    output_mode = "auto"   # or native, json_object, tool, prompted
+
+The TRUSTNAV_LLM_MODEL, _BASE_URL, _API_KEY and _OUTPUT_MODE environment variables override the
+file's [llm] values.
 """
 
 from __future__ import annotations
@@ -18,7 +22,7 @@ import math
 import os
 import tomllib
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
@@ -26,6 +30,9 @@ from trustnav.errors import ConfigError
 from trustnav.jsonio import describe_validation_error
 
 _unit = Field(ge=0.0, le=1.0)
+
+OutputMode = Literal["auto", "native", "tool", "prompted", "json_object"]
+OUTPUT_MODES: tuple[OutputMode, ...] = get_args(OutputMode)
 
 
 class DecisionConfig(BaseModel):
@@ -68,10 +75,11 @@ class LlmConfig(BaseModel):
     temperature: float = Field(0.0, ge=0.0, le=2.0)
     cache_dir: str | None = None
     use_cache: bool = True
-    output_mode: Literal["native", "tool", "prompted", "json_object"] = "native"
+    output_mode: OutputMode = "auto"
     """How structured answers are asked for: the server's JSON-schema response format (native),
     a final-answer tool call (tool), the schema in the prompt (prompted, for servers with neither),
-    or the prompt plus a ``json_object`` response format carrying the schema (llama.cpp's server)."""
+    the prompt plus a ``json_object`` response format carrying the schema (llama.cpp's server), or
+    ``auto``: the best of these that the endpoint accepts, probed once and remembered."""
 
 
 class TrustnavConfig(BaseModel):
@@ -85,6 +93,7 @@ _ENV_KEYS = {
     "model": "TRUSTNAV_LLM_MODEL",
     "base_url": "TRUSTNAV_LLM_BASE_URL",
     "api_key": "TRUSTNAV_LLM_API_KEY",
+    "output_mode": "TRUSTNAV_LLM_OUTPUT_MODE",
 }
 
 
@@ -92,6 +101,11 @@ def _environment_llm_settings(environ: dict[str, str]) -> dict[str, str]:
     settings = {key: environ[var] for key, var in _ENV_KEYS.items() if environ.get(var)}
     if "api_key" not in settings and environ.get("OPENAI_API_KEY"):
         settings["api_key"] = environ["OPENAI_API_KEY"]
+    mode = settings.get("output_mode")
+    if mode is not None and mode not in OUTPUT_MODES:
+        raise ConfigError(
+            f"TRUSTNAV_LLM_OUTPUT_MODE={mode!r}: choose one of {', '.join(OUTPUT_MODES)}"
+        )
     return settings
 
 

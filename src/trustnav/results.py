@@ -33,20 +33,30 @@ class Candidate(BaseModel):
 
 
 class Usage(BaseModel):
-    """LLM calls and tokens spent on one instruction (all zero for offline planners)."""
+    """LLM calls and tokens spent on one instruction (all zero for offline planners).
+
+    The ``llm_*`` fields count LLM runs (one agent answering one prompt) by outcome, so that a
+    benchmark can tell a run whose LLM was never used from one whose LLM did the work.
+    """
 
     calls: int = 0
     input_tokens: int = 0
     output_tokens: int = 0
     cached_calls: int = 0
+    llm_used: int = 0
+    """Runs whose answer the result was built on (an answer from the cache counts)."""
+    llm_fell_back: int = 0
+    """Runs that failed or were unusable and were replaced by the rule parser."""
+    llm_failed: int = 0
+    """Runs that failed with nothing to replace them (the planner refused, as its fail-safe)."""
 
     def __add__(self, other: Usage) -> Usage:
-        return Usage(
-            calls=self.calls + other.calls,
-            input_tokens=self.input_tokens + other.input_tokens,
-            output_tokens=self.output_tokens + other.output_tokens,
-            cached_calls=self.cached_calls + other.cached_calls,
-        )
+        return Usage(**{k: getattr(self, k) + getattr(other, k) for k in Usage.model_fields})
+
+    def fell_back(self) -> Usage:
+        """The same usage with its used and failed runs counted as replaced by the rule parser."""
+        replaced = self.llm_used + self.llm_failed + self.llm_fell_back
+        return self.model_copy(update={"llm_used": 0, "llm_failed": 0, "llm_fell_back": replaced})
 
 
 class PlanResult(BaseModel):

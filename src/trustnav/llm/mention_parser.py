@@ -1,4 +1,4 @@
-"""The hybrid assessor: an LLM reads the instruction into mentions, the grounding engine scores them.
+"""The LLM-first hybrid assessor: an LLM reads the instruction, the grounding engine scores it.
 
 The LLM only parses (the same :class:`ParsedInstruction` structure the deterministic parser
 produces); which objects exist, match and are ambiguous is decided by the grounding engine, in
