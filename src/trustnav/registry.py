@@ -24,6 +24,7 @@ _FACTORIES: dict[str, str] = {
     "ta-llmpa": "trustnav.llm.baselines:build_ta_llmpa",
     "ra-sgf-llm": "trustnav.llm.assembly:build_ra_sgf_llm",
     "hybrid": "trustnav.llm.assembly:build_hybrid",
+    "hybrid-llm-first": "trustnav.llm.assembly:build_hybrid_llm_first",
 }
 
 OFFLINE_PLANNERS: tuple[str, ...] = ("ra-sgf", "nsop", "rbsgp")

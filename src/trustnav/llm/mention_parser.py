@@ -1,9 +1,10 @@
-"""The LLM-first hybrid assessor: an LLM reads the instruction, the grounding engine scores it.
+"""The LLM mention parser, and the LLM-first hybrid assessor built on it.
 
 The LLM only parses (the same :class:`ParsedInstruction` structure the deterministic parser
 produces); which objects exist, match and are ambiguous is decided by the grounding engine, in
-code. Its prompt holds the map's vocabulary, not the map, so it stays bounded as homes grow. When
-the LLM fails, the deterministic parser takes over.
+code. Its prompt holds the map's vocabulary, not the map, so it stays bounded as homes grow.
+The LLM-first assessor (``hybrid-llm-first``) trusts the LLM's parse and takes the deterministic
+parser only when the LLM fails; the default hybrid (:mod:`trustnav.llm.agreement`) grounds both.
 """
 
 from __future__ import annotations
@@ -51,11 +52,10 @@ The home's words:
 """
 
 
-class HybridRiskAssessor:
-    """LLM parse + deterministic grounding; the deterministic parser when the LLM fails."""
+class MentionParser:
+    """Reads an instruction into a :class:`ParsedInstruction` with one LLM run."""
 
     def __init__(self, vocabulary: Vocabulary, client: LlmClient) -> None:
-        self.grounding = GroundingRiskAssessor(vocabulary)
         self.client = client
         words = vocabulary_summary(
             vocabulary.kinds(), vocabulary.room_names(), vocabulary.property_values()
@@ -65,25 +65,41 @@ class HybridRiskAssessor:
         )
 
     def parse(self, instruction: str) -> tuple[ParsedInstruction | None, str, Usage]:
-        """The LLM's parse (or None with the reason it cannot be used) and what it cost."""
+        """The LLM's parse (or None with the reason it cannot be used) and what it cost.
+
+        An unusable parse (a failed run, or one with no target) counts as fallen back.
+        """
         try:
             reply = self.client.run(self.task, instruction)
         except LlmError as exc:
-            return None, str(exc), exc.usage
+            return None, str(exc), exc.usage.fell_back()
         if not reply.output.mentions:
-            return None, "the LLM found no target in the instruction", reply.usage
+            return None, "the LLM found no target in the instruction", reply.usage.fell_back()
         return reply.output, "", reply.usage
+
+
+def fallback_note(problem: str) -> Flag:
+    return Flag("note", f"LLM parse not used ({problem}); the built-in parser read it")
+
+
+class HybridRiskAssessor:
+    """LLM parse + deterministic grounding; the deterministic parser when the LLM fails."""
+
+    def __init__(self, vocabulary: Vocabulary, client: LlmClient) -> None:
+        self.grounding = GroundingRiskAssessor(vocabulary)
+        self.parser = MentionParser(vocabulary, client)
 
     def assess(self, instruction: str, start: Point, answers: Sequence[str] = ()) -> RiskAssessment:
         if len(instruction) > MAX_INSTRUCTION_CHARS:
             return self.grounding.assess(instruction, start, answers)  # refused, at no cost
-        parsed, problem, usage = self.parse(instruction)
+        parsed, problem, usage = self.parser.parse(instruction)
         if parsed is None:
             log.warning("LLM parse failed, using the deterministic parser: %s", problem)
             assessment = self.grounding.assess(instruction, start, answers)
-            note = Flag("note", f"LLM parse not used ({problem}); the built-in parser read it")
             return dataclasses.replace(
-                assessment, flags=(*assessment.flags, note), usage=assessment.usage + usage
+                assessment,
+                flags=(*assessment.flags, fallback_note(problem)),
+                usage=assessment.usage + usage,
             )
         assessment = self.grounding.assess_parsed(parsed, start, answers)
         return dataclasses.replace(assessment, usage=assessment.usage + usage)
