@@ -146,7 +146,9 @@ class LlmClient:
             max_retries=settings.max_retries,
         )
         model = OpenAIChatModel(
-            settings.model, provider=OpenAIProvider(openai_client=openai_client)
+            settings.model,
+            provider=OpenAIProvider(openai_client=openai_client),
+            profile=modes.answers_are_bounded(settings),
         )
         cache = None
         if settings.use_cache:
@@ -220,6 +222,24 @@ class LlmClient:
         except EndpointUnreachable as exc:
             where = self.endpoint or "(local)"
             raise LlmError(f"cannot reach the LLM endpoint {where}: {exc}") from exc
+
+    def list_models(self) -> list[str]:
+        """The model ids the endpoint lists (GET /models); LlmError if it cannot be reached."""
+        from openai import APIConnectionError
+        from pydantic_ai.models.openai import OpenAIChatModel
+
+        if not isinstance(self.model, OpenAIChatModel):
+            return [self.model.model_name]
+
+        async def fetch(model: OpenAIChatModel) -> list[str]:
+            page = await model.client.with_options(max_retries=0).models.list()
+            return [entry.id for entry in page.data]
+
+        future = asyncio.run_coroutine_threadsafe(fetch(self.model), _event_loop())
+        try:
+            return future.result()
+        except APIConnectionError as exc:
+            raise LlmError(f"cannot reach the LLM endpoint {self.endpoint}: {exc}") from exc
 
     def remember_mode(self, results: list[ModeResult]) -> None:
         """Store the best mode of a full probe, so that ``auto`` need not probe again."""
