@@ -136,18 +136,24 @@ class AgreementHybrid:
         earlier = answers[:-1]
         rule_before = self.rules.handle(instruction, start, earlier)
         llm_before = second.handle(instruction, start, earlier)
+        named = self._named(answers[-1])
         for before, now, other in ((rule_before, rule, llm), (llm_before, llm, rule)):
             answered = before.decision == "clarify" and now.decision == "execute"
-            if answered and (other.decision != "execute" or other.plan == now.plan):
+            agreed = other.decision != "execute" or other.plan == now.plan
+            chosen = bool(named) and named <= set(now.plan)
+            if answered and (agreed or chosen):
                 return now
         offered = self.combine(rule_before, llm_before, start).offered
         if not offered:
             return None
         if _affirms(answers[-1]):
             return offered[0]
-        named = {self._ids[w] for w in re.findall(r"[\w-]+", answers[-1].lower()) if w in self._ids}
         matching = [reading for reading in offered if named and named <= set(reading.plan)]
         return matching[0] if len(matching) == 1 else None
+
+    def _named(self, answer: str) -> set[str]:
+        """The map ids an answer names ("sink_k_1", "the one called chair_k_2")."""
+        return {self._ids[w] for w in re.findall(r"[\w-]+", answer.lower()) if w in self._ids}
 
     # --- questions ----------------------------------------------------------------------
     def ask(
