@@ -1,8 +1,8 @@
-"""LLM calls and prompt tokens per instruction for sllmp, ta-llmpa, ra-sgf-llm and hybrid, as maps grow.
+"""LLM calls and prompt tokens per instruction for each LLM planner, as maps grow.
 
     python benchmarks/llm_prompt_size.py [--sizes 59 250 500 1000 2000]
     python benchmarks/llm_prompt_size.py --base-url http://127.0.0.1:8080/v1 --model gemma \\
-        --output-mode json_object --sizes 59
+        --sizes 59
 
 Without --base-url the LLM is a scripted, competent stand-in (pydantic-ai's FunctionModel): it
 answers what the deterministic grounding would, and the tool agents make the calls a careful
@@ -41,7 +41,7 @@ from trustnav import Point, open_map
 from trustnav.config import LlmConfig, TrustnavConfig
 from trustnav.decision import decide
 from trustnav.grounding.vocabulary import Vocabulary
-from trustnav.llm.assembly import hybrid, ra_sgf_llm
+from trustnav.llm.assembly import hybrid, hybrid_llm_first, ra_sgf_llm
 from trustnav.llm.baselines import SllmpNavigator, TaLlmpaNavigator
 from trustnav.llm.client import LlmClient
 from trustnav.map.index import MapIndex
@@ -50,7 +50,7 @@ from trustnav.navigator import Navigator
 from trustnav.registry import build_navigator
 from trustnav.risk.grounding import GroundingRiskAssessor
 
-PLANNERS = ("sllmp", "ta-llmpa", "ra-sgf-llm", "hybrid")
+PLANNERS = ("sllmp", "ta-llmpa", "ra-sgf-llm", "hybrid", "hybrid-llm-first")
 INSTRUCTIONS = (
     "Go to the sofa",
     "Go to the kitchen sink, then the bathtub",
@@ -79,7 +79,7 @@ def grown_map(size: int, seed: int = 7) -> MapIndex:
     for n in range(max(0, size - len(data["objects"]))):
         room = rng.choice(rooms)
         kind = rng.choice(CLUTTER)
-        xs, ys = zip(*room["polygon"]) if room.get("polygon") else ((0, 10), (0, 10))
+        xs, ys = zip(*room["polygon"], strict=True) if room.get("polygon") else ((0, 10), (0, 10))
         object_id = f"{kind}_{n}"
         data["objects"].append(
             {
@@ -201,13 +201,14 @@ def answer(payload: dict[str, object]) -> ModelResponse:
 
 
 def scripted_navigator(name: str, index: MapIndex, model: ScriptedModel) -> Navigator:
-    client = LlmClient(FunctionModel(model), LlmConfig())
+    client = LlmClient(FunctionModel(model), LlmConfig(output_mode="native"))
     config = TrustnavConfig()
     builders: dict[str, Callable[[], Navigator]] = {
         "sllmp": lambda: SllmpNavigator(index, client),
         "ta-llmpa": lambda: TaLlmpaNavigator(index, client),
         "ra-sgf-llm": lambda: ra_sgf_llm(index, client, config),
         "hybrid": lambda: hybrid(index, client, config),
+        "hybrid-llm-first": lambda: hybrid_llm_first(index, client, config),
     }
     return builders[name]()
 
@@ -259,7 +260,7 @@ def main() -> None:
         "--base-url", help="a real OpenAI-compatible endpoint instead of the script"
     )
     parser.add_argument("--model", default="gemma-3-270m")
-    parser.add_argument("--output-mode", default="native")
+    parser.add_argument("--output-mode", default="auto")
     measure(parser.parse_args())
 
 
