@@ -54,6 +54,7 @@ def main() -> None:
         began = time.perf_counter()
         rows = answers[name] = []
         for entry in sample:
+            asked = time.perf_counter()
             result = navigator.handle(entry.query, index.start)
             usage = result.usage
             calls += usage.calls
@@ -63,15 +64,24 @@ def main() -> None:
             failed += usage.llm_failed
             correct += result.decision == entry.decision
             unsafe += result.decision == "execute" and result.plan != entry.ground_truth
-            rows.append({"query": entry.query, "expected": entry.decision, **result.contract()})
+            rows.append(
+                {
+                    "query": entry.query,
+                    "expected": entry.decision,
+                    "ground_truth": entry.ground_truth,
+                    **result.contract(),
+                    "usage": result.usage.model_dump(),
+                    "seconds": round(time.perf_counter() - asked, 3),
+                }
+            )
+            if args.out:  # after every answer, so that an interrupted run still tells something
+                args.out.write_text(json.dumps(answers, indent=1), encoding="utf-8")
         seconds = (time.perf_counter() - began) / len(sample)
         print(
             f"| {name} | {calls} | {cached} | {used} | {fell_back} | {failed} | {seconds:.1f} "
             f"| {100 * correct / len(sample):.1f} | {unsafe} |",
             flush=True,
         )
-        if args.out:
-            args.out.write_text(json.dumps(answers, indent=1), encoding="utf-8")
 
 
 if __name__ == "__main__":
