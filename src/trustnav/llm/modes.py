@@ -45,9 +45,6 @@ _WRAPPERS: dict[str, Callable[[type[BaseModel]], Any]] = {
 PROBE_TOKENS = 64
 """Output tokens a probe may use: its answer is a one-field JSON object."""
 
-PROBE_TIMEOUT_SECONDS = 30.0
-"""A mode whose tiny answer takes longer than this (or the configured timeout) does not work."""
-
 
 def output_spec(mode: str, output_type: type[BaseModel]) -> Any:
     """The pydantic-ai output wrapper that asks for ``output_type`` in ``mode``."""
@@ -123,11 +120,14 @@ def why_mode_failed(exc: BaseException) -> str:
 
 
 async def probe_mode(model: Model, mode: str, settings: LlmConfig) -> ModeResult:
-    """Ask the tiny question once in ``mode``: no retry, no correction, a few tokens."""
+    """Ask the tiny question once in ``mode``: no retry, no correction, a few tokens.
+
+    The configured timeout applies: a small model on a busy CPU may take many seconds even for
+    this, and a mode that merely waited in the server's queue must not be judged broken.
+    """
     tiny = settings.model_copy(update={"max_output_tokens": PROBE_TOKENS})
     options = model_settings(mode, ProbeAnswer, tiny)
     options["max_retries"] = 0
-    options["timeout"] = min(settings.timeout_seconds, PROBE_TIMEOUT_SECONDS)
     agent = Agent(
         model,
         output_type=output_spec(mode, ProbeAnswer),
