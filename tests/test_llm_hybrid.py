@@ -346,3 +346,12 @@ def test_registry_builds_every_llm_planner(index: MapIndex) -> None:
     endpoint = TrustnavConfig(llm=LlmConfig(model="m", base_url="http://127.0.0.1:9/v1"))
     for name in ("ra-sgf-llm", "hybrid", "hybrid-llm-first", "sllmp", "ta-llmpa"):
         assert build_navigator(name, index, endpoint).name == name
+
+
+def test_an_unreachable_endpoint_is_counted_as_fallen_back(index: MapIndex) -> None:
+    nowhere = LlmConfig(model="m", base_url="http://127.0.0.1:9/v1", max_retries=0, use_cache=False)
+    gate = hybrid(index, LlmClient.from_config(nowhere), TrustnavConfig())
+    for _ in range(2):  # the second time without probing again
+        result = gate.handle("Go to the sofa", START)
+        assert (result.decision, result.plan) == ("execute", ["sofa_lr_1"])
+        assert (result.usage.calls, result.usage.llm_used, result.usage.llm_fell_back) == (0, 0, 1)

@@ -166,7 +166,7 @@ def test_an_unreachable_endpoint_fails_fast_after_one_probe() -> None:
         client.run(TASK, "five?")
     with pytest.raises(LlmError, match="cannot reach") as again:
         client.run(TASK, "five?")
-    assert again.value.usage.calls == 0
+    assert (again.value.usage.calls, again.value.usage.llm_failed) == (0, 1)
 
 
 def test_no_usable_mode_is_one_error_naming_every_mode(server: LlamaLikeServer) -> None:

@@ -178,7 +178,8 @@ class LlmClient:
     def output_mode(self) -> str:
         """The output mode runs use: the configured one, or the probed best for ``auto``.
 
-        Raises :class:`LlmError` when the endpoint cannot be reached or accepts no mode.
+        Raises :class:`LlmError` (counted as one failed run) when the endpoint cannot be reached
+        or accepts no mode; after that, runs fail at once for ``PROBE_AGAIN_SECONDS``.
         """
         with self._mode_lock:
             if self._mode is not None:
@@ -186,7 +187,7 @@ class LlmClient:
             if self._unusable is not None:
                 since, why = self._unusable
                 if time.monotonic() - since < PROBE_AGAIN_SECONDS:
-                    raise LlmError(why)
+                    raise LlmError(why, Usage(llm_failed=1))
             remembered = self._remembered_mode()
             if remembered is not None:
                 self._mode = remembered
@@ -194,15 +195,15 @@ class LlmClient:
             try:
                 results = self.probe(every=False)
             except LlmError as exc:
-                self._unusable = (time.monotonic(), str(exc))
-                raise
+                results, why = [], str(exc)
             best = modes.best_mode(results)
             if best is None:
-                why = "no output mode works on this endpoint: " + "; ".join(
-                    f"{r.mode}: {r.detail}" for r in results
-                )
+                if results:
+                    why = "no output mode works on this endpoint: " + "; ".join(
+                        f"{r.mode}: {r.detail}" for r in results
+                    )
                 self._unusable = (time.monotonic(), why)
-                raise LlmError(why)
+                raise LlmError(why, Usage(llm_failed=1))
             log.info("LLM output mode for %s at %s: %s", self.model.model_name, self.endpoint, best)
             self._remember_mode(best, results)
             self._mode = best
