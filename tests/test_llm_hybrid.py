@@ -21,9 +21,9 @@ from trustnav.bench.dataset import Entry, load_dataset
 from trustnav.config import LlmConfig, TrustnavConfig
 from trustnav.data import bundled_dataset_path
 from trustnav.geometry import Point
-from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import Mention, ParsedInstruction, Step
 from trustnav.language.parser import parse_instruction
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.agreement import AgreementHybrid
 from trustnav.llm.assembly import hybrid, hybrid_llm_first, ra_sgf_llm
 from trustnav.llm.client import LlmClient

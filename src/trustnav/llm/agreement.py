@@ -32,9 +32,9 @@ from dataclasses import dataclass
 
 from trustnav.config import TrustnavConfig
 from trustnav.geometry import ORIGIN, Point
-from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.text import MAX_INSTRUCTION_CHARS
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.client import LlmClient
 from trustnav.llm.mention_parser import MentionParser, fallback_note
 from trustnav.map.index import MapIndex

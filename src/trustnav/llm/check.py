@@ -15,8 +15,8 @@ from openai import APIStatusError
 from trustnav.config import TrustnavConfig
 from trustnav.decision import decide
 from trustnav.geometry import ORIGIN
-from trustnav.grounding.vocabulary import Vocabulary
 from trustnav.language.model import Mention, ParsedInstruction
+from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.client import LlmClient, LlmError
 from trustnav.llm.mention_parser import MentionParser
 from trustnav.llm.modes import ModeResult, best_mode
