@@ -33,12 +33,13 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=40)
     parser.add_argument("--planners", nargs="+", default=list(PLANNERS))
     parser.add_argument("--config", type=Path)
+    parser.add_argument("--dataset", type=Path, help="a TRUST-NAV dataset (default: the bundled)")
     parser.add_argument("--out", type=Path, help="also write every answer to this JSON file")
     parser.add_argument("--cache", action="store_true", help="use the response cache")
     args = parser.parse_args()
 
     index = open_map()
-    entries = load_dataset(bundled_dataset_path(), index).dataset
+    entries = load_dataset(args.dataset or bundled_dataset_path(), index).dataset
     step = max(1, len(entries) // args.n)
     sample = entries[::step][: args.n]
     settings = load_config(args.config)
