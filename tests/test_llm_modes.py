@@ -256,3 +256,17 @@ def test_llm_check_exits_2_when_no_mode_works(server: LlamaLikeServer, tmp_path)
     assert result.exit_code == 2
     assert len(result.output.strip().splitlines()) == 1
     assert "no output mode works" in result.output
+
+
+def test_llm_check_exits_2_when_the_configured_mode_fails(
+    server: LlamaLikeServer, tmp_path
+) -> None:
+    env = {
+        "TRUSTNAV_LLM_MODEL": "fake-model",
+        "TRUSTNAV_LLM_BASE_URL": server.base_url,
+        "TRUSTNAV_LLM_OUTPUT_MODE": "native",
+    }
+    result = run_check(env, tmp_path)
+    assert result.exit_code == 2
+    assert len(result.output.strip().splitlines()) == 1
+    assert "'native' fails" in result.output and 'output_mode = "auto"' in result.output

@@ -51,8 +51,6 @@ def check(
         lines.append(f"  {result.mode:<12}{mark}  {result.seconds:5.2f} s{detail}")
     chosen = next(r for r in report.modes if r.mode == report.mode)
     how = "auto: the best that works" if report.configured_mode == "auto" else "configured"
-    if report.configured_mode != "auto" and not chosen.works:
-        how += ", but it failed the probe: set output_mode to auto or to a mode that works"
     lines.append(f"using        {report.mode} ({how})")
     lines.append(f"latency      {chosen.seconds:.2f} s for a tiny request")
     sample = report.sample

@@ -68,6 +68,12 @@ def check_endpoint(config: TrustnavConfig, index: MapIndex, instruction: str) ->
         raise LlmError(f"{client.endpoint}: no output mode works ({reasons})")
     LlmClient.from_config(config.llm).remember_mode(modes)
     mode = best if settings.output_mode == "auto" else settings.output_mode
+    configured = next(r for r in modes if r.mode == mode)
+    if not configured.works:
+        raise LlmError(
+            f"{client.endpoint}: the configured output_mode {mode!r} fails ({configured.detail}); "
+            f'{best!r} works: set output_mode = "auto" or "{best}"'
+        )
     used = LlmClient.from_config(settings.model_copy(update={"output_mode": mode}))
     return CheckReport(
         endpoint=client.endpoint,
