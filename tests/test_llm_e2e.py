@@ -159,12 +159,19 @@ def test_hybrid_falls_back_to_the_deterministic_parser(
 def test_auto_finds_a_mode_the_server_accepts_and_the_llm_is_used(
     base_url: str, index: MapIndex, tmp_path: Path
 ) -> None:
+    """Gemma 3 270M's risk scores are valid JSON in the mode auto picks, so they are used.
+
+    (Its mention parses rarely are: most run out of tokens or name no target, and the hybrid
+    counts them as fallen back; that is the model, not the mode.)
+    """
     config = settings(base_url, tmp_path)
     mode = LlmClient.from_config(config.llm).output_mode()
     assert mode != "native", "llama-cpp-python's server refuses json_schema"
-    navigator = build_navigator("hybrid", index, config)
-    used = sum(navigator.handle(query, START).usage.llm_used for query in QUERIES)
-    assert used >= 1, "no LLM answer was usable in the mode auto picked"
+    scored = build_navigator("ra-sgf-llm", index, config)
+    assert sum(scored.handle(query, START).usage.llm_used for query in QUERIES) >= 1
+    for query in QUERIES:
+        usage = build_navigator("hybrid", index, config).handle(query, START).usage
+        assert usage.calls >= 1 and usage.llm_used + usage.llm_fell_back == 1
 
 
 def test_llm_check_prints_the_modes_of_the_real_server(base_url: str, tmp_path: Path) -> None:
