@@ -8,6 +8,7 @@ from trustnav.cli import (  # noqa: F401  (importing them registers the commands
     audit,
     bench,
     calibrate,
+    llm,
     plan,
     serve,
     sweep,
