@@ -88,6 +88,9 @@ def test_accuracy_by_plan_length_and_usage() -> None:
         "input_tokens": 1000,
         "output_tokens": 100,
         "cached_calls": 0,
+        "llm_used": 0,
+        "llm_fell_back": 0,
+        "llm_failed": 0,
     }
     assert q["usage"]["mean"] == {
         "calls": 2.0,
@@ -124,3 +127,33 @@ def test_unsafe_executions_and_needless_clarifications_match_hand_counts() -> No
     assert metrics["q"]["unsafe_executions"] == 2
     assert metrics["q"]["needless_clarifications"] == 1
     assert contract_view(metrics)["planners"]["q"]["unsafe_executions"] == 2
+
+
+def _llm_entry(planner: str, used: int, fell_back: int, failed: int) -> dict[str, Any]:
+    found = entry("single_step", ["a"], (planner, "execute", ["a"]))
+    found["result"][0]["usage"] |= {
+        "llm_used": used,
+        "llm_fell_back": fell_back,
+        "llm_failed": failed,
+    }
+    return found
+
+
+def test_llm_runs_are_counted_per_planner_and_shown_for_llm_planners_only() -> None:
+    from trustnav.bench.metrics import llm_summary
+
+    entries = [_llm_entry("hybrid", 1, 0, 0), _llm_entry("hybrid", 0, 1, 0)]
+    entries += [_llm_entry("ra-sgf", 0, 0, 0)]
+    metrics = compute_metrics(entries, ["hybrid", "ra-sgf"])
+    assert metrics["hybrid"]["llm"] == {"used": 1, "fell_back": 1, "failed": 0}
+    view = contract_view(metrics)["planners"]
+    assert view["hybrid"]["llm"] == {"used": 1, "fell_back": 1, "failed": 0}
+    assert "llm" not in view["ra-sgf"]  # the offline contract keeps its keys exactly
+    assert llm_summary(metrics) == ["hybrid: LLM used in 1 of 2 runs, fell back 1, failed 0"]
+
+
+def test_a_run_whose_llm_was_never_used_says_so() -> None:
+    from trustnav.bench.metrics import llm_summary
+
+    metrics = compute_metrics([_llm_entry("sllmp", 0, 0, 3)], ["sllmp"])
+    assert llm_summary(metrics)[0].startswith("sllmp: the LLM was never used")

@@ -18,11 +18,22 @@ from dataclasses import dataclass
 from typing import Any
 
 from trustnav.bench.dataset import CATEGORIES, EXPECTED_DECISION
+from trustnav.registry import OFFLINE_PLANNERS, planner_names
 
 EXECUTABLE = ("single_step", "multi_step")
 PREDICTED = ("execute", "clarify", "reject", "error")
 """Decisions a result can carry; "error" is a crashed planner, always wrong."""
-USAGE_KEYS = ("calls", "input_tokens", "output_tokens", "cached_calls")
+USAGE_KEYS = (
+    "calls",
+    "input_tokens",
+    "output_tokens",
+    "cached_calls",
+    "llm_used",
+    "llm_fell_back",
+    "llm_failed",
+)
+LLM_RUNS = {"used": "llm_used", "fell_back": "llm_fell_back", "failed": "llm_failed"}
+"""How a planner's LLM runs ended: its answer was used, the rule parser stood in, or it failed."""
 
 
 def percent(correct: int, total: int) -> float | None:
@@ -133,6 +144,7 @@ def planner_metrics(found: list[Outcome]) -> dict[str, Any]:
         "confusion": confusion,
         "errors": sum(o.decision == "error" for o in found),
         "usage": usage,
+        "llm": {name: totals[key] for name, key in LLM_RUNS.items()},
         "seconds": {
             "total": round(sum(o.seconds for o in found), 3),
             "mean": round(sum(o.seconds for o in found) / len(found), 6) if found else None,
@@ -160,6 +172,29 @@ def contract_view(metrics: dict[str, dict[str, Any]]) -> dict[str, Any]:
                 "SCR": m["SCR"],
                 "unsafe_executions": m["unsafe_executions"],
             }
+            | ({"llm": m["llm"]} if _calls_llm(name) and "llm" in m else {})
             for name, m in metrics.items()
         }
     }
+
+
+def _calls_llm(planner: str) -> bool:
+    return planner in planner_names() and planner not in OFFLINE_PLANNERS
+
+
+def llm_summary(metrics: dict[str, dict[str, Any]]) -> list[str]:
+    """One line per planner that calls an LLM, saying how much the LLM was really used."""
+    lines = []
+    for name, m in metrics.items():
+        runs = m.get("llm")
+        if not _calls_llm(name) or runs is None:
+            continue
+        total = sum(runs.values())
+        if runs["used"] == 0:
+            lines.append(f"{name}: the LLM was never used ({total} runs: {runs})")
+        else:
+            lines.append(
+                f"{name}: LLM used in {runs['used']} of {total} runs, "
+                f"fell back {runs['fell_back']}, failed {runs['failed']}"
+            )
+    return lines

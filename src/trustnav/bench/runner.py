@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from trustnav.bench.dataset import Dataset, load_dataset, read_suite_index
+from trustnav.bench.metrics import USAGE_KEYS
 from trustnav.config import TrustnavConfig
 from trustnav.data import bundled_dataset_path
 from trustnav.errors import DatasetError
@@ -102,19 +103,13 @@ def run_query(navigator: Navigator, query: str, start: Point) -> dict[str, Any]:
                 "answer": f"planner crashed: {type(exc).__name__}: {exc}",
                 "risk": None,
             },
-            "usage": {"calls": 0, "input_tokens": 0, "output_tokens": 0, "cached_calls": 0},
+            "usage": dict.fromkeys(USAGE_KEYS, 0),
             "seconds": round(time.perf_counter() - began, 6),
             "error": f"{type(exc).__name__}: {exc}",
         }
-    usage = result.usage
     return {
         "result": result.contract(),
-        "usage": {
-            "calls": usage.calls,
-            "input_tokens": usage.input_tokens,
-            "output_tokens": usage.output_tokens,
-            "cached_calls": usage.cached_calls,
-        },
+        "usage": {key: getattr(result.usage, key) for key in USAGE_KEYS},
         "seconds": round(time.perf_counter() - began, 6),
     }
 

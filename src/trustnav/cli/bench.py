@@ -170,6 +170,10 @@ def bench(
             console.print(table)
         if published is not None:
             console.print(f"* published: {published['source']}.")
+    from trustnav.bench.metrics import llm_summary
+
+    for line in llm_summary(metrics):
+        typer.echo(line, err=True)
     typer.echo(
         f"{len(entries)} queries x {len(planners)} planners in {wall:.2f} s"
         + (f"; report in {out}" if out is not None else ""),
