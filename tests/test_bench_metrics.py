@@ -97,6 +97,9 @@ def test_accuracy_by_plan_length_and_usage() -> None:
         "input_tokens": 100.0,
         "output_tokens": 10.0,
         "cached_calls": 0.0,
+        "llm_used": 0.0,
+        "llm_fell_back": 0.0,
+        "llm_failed": 0.0,
     }
 
 
