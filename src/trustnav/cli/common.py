@@ -50,8 +50,16 @@ app = _Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
-map_app = _Typer(cls=FlagGroup, help="Inspect semantic maps.", no_args_is_help=True)
-app.add_typer(map_app, name="map")
+
+
+def command_group(name: str, help: str) -> typer.Typer:
+    """A sub-command group (``trustnav map ...``) whose flags show as the top level's do."""
+    group = _Typer(cls=FlagGroup, help=help, no_args_is_help=True)
+    app.add_typer(group, name=name)
+    return group
+
+
+map_app = command_group("map", "Inspect semantic maps.")
 
 
 def _print_version(wanted: bool) -> None:

@@ -6,11 +6,10 @@ from typing import Annotated
 
 import typer
 
-from trustnav.cli.common import ConfigOption, MapOption, app, fail, open_index
+from trustnav.cli.common import ConfigOption, MapOption, command_group, fail, open_index
 from trustnav.errors import TrustnavError
 
-llm_app = typer.Typer(help="Inspect the configured LLM endpoint.", no_args_is_help=True)
-app.add_typer(llm_app, name="llm")
+llm_app = command_group("llm", "Inspect the configured LLM endpoint.")
 
 _DETAIL_CHARS = 90
 

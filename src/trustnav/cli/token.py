@@ -9,13 +9,10 @@ from typing import Annotated
 
 import typer
 
-from trustnav.cli.common import app, fail
+from trustnav.cli.common import command_group, fail
 from trustnav.errors import TrustnavError
 
-token_app = typer.Typer(
-    help="Manage the API tokens of `trustnav serve --tokens`.", no_args_is_help=True
-)
-app.add_typer(token_app, name="token")
+token_app = command_group("token", "Manage the API tokens of `trustnav serve --tokens`.")
 
 
 @token_app.command("add")
