@@ -117,7 +117,7 @@ def ground(
 
 
 def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:
-    said = next((n.split('"')[1] for n in parsed.notes if "cancels" in n), "cancel")
+    said = parsed.cancelled_by or "cancel"
     finding = MentionGrounding(
         mention=Mention(text=said),
         status=Status.CANCELLED,

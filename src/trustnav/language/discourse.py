@@ -46,20 +46,25 @@ _AVOID_STARTING = _by_first_word(lexicon.AVOID_PHRASES)
 @dataclass
 class Discourse:
     tokens: list[Token]
-    cancelled: bool = False
-    """Everything asked was taken back and nothing new followed."""
+    taken_back: str | None = None
+    """The last cancellation as said ("never mind"): everything before it was taken back."""
     notes: list[str] = field(default_factory=list)
+
+    @property
+    def cancelled(self) -> bool:
+        """Everything asked was taken back and nothing new followed."""
+        return self.taken_back is not None and not _has_content(self.tokens)
 
 
 def read_discourse(tokens: list[Token]) -> Discourse:
     """Apply cancellations (the last one wins), then mark avoidance phrases."""
-    tokens, cancelled, notes = _cancel(tokens)
-    return Discourse(tokens=_mark_avoidance(tokens), cancelled=cancelled, notes=notes)
+    tokens, taken_back, notes = _cancel(tokens)
+    return Discourse(tokens=_mark_avoidance(tokens), taken_back=taken_back, notes=notes)
 
 
-def _cancel(tokens: list[Token]) -> tuple[list[Token], bool, list[str]]:
+def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
     notes: list[str] = []
-    cancelled = False
+    taken_back: str | None = None
     i = 0
     while i < len(tokens):
         match = _cancel_at(tokens, i)
@@ -80,11 +85,11 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], bool, list[str]]:
             tokens = tokens[:i] + [no] + tokens[end:]
             i += 1
             continue
-        notes.append(f'"{" ".join(t.text for t in tokens[i:end])}" cancels what came before it')
+        taken_back = " ".join(t.text for t in tokens[i:end])
+        notes.append(f'"{taken_back}" cancels what came before it')
         tokens = tokens[end:]
-        cancelled = not _has_content(tokens)
         i = 0
-    return tokens, cancelled, notes
+    return tokens, taken_back, notes
 
 
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:

@@ -541,6 +541,10 @@ VERBS_OF_DOING = frozenset(
 )
 """Navigation verbs that also do things: after "I want to" they say why, not where."""
 
+CHORE_PARTICLES = frozenset("in out off on away back down up".split())
+"""Particles of phrasal verbs ("push in the chair", "sweep out the fireplace", "iron out"): an
+unknown word at the head of a clause before one is a verb, and what follows is its object."""
+
 SUBORDINATORS = frozenset("if whether until unless while".split())
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
 

@@ -94,10 +94,16 @@ class ParsedInstruction(_Frozen):
     avoided: tuple[Mention, ...] = Field(
         default=(), description='"avoid the garage", "without going through the kitchen"'
     )
-    cancelled: bool = Field(False, description='"..., never mind": everything asked was taken back')
+    cancelled_by: str | None = Field(
+        None, description='"never mind": the words that took everything asked back'
+    )
     notes: tuple[str, ...] = Field(
         default=(), description="what the parser assumed, e.g. typo fixes"
     )
+
+    @property
+    def cancelled(self) -> bool:
+        return self.cancelled_by is not None
 
     @property
     def mentions(self) -> tuple[Mention, ...]:

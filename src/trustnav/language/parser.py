@@ -120,7 +120,6 @@ class _After:
 
 
 _PLACE_ADVERBS = frozenset("down up over out back".split())
-_PARTICLES_AFTER_VERBS = frozenset("in out off on away back down up".split())
 
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
@@ -250,13 +249,13 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     discourse = read_discourse(tokens)
     notes.extend(discourse.notes)
     if discourse.cancelled:
-        return ParsedInstruction(cancelled=True, notes=tuple(notes))
+        return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
     tokens, any_order = _drop_order_phrases(discourse.tokens)
     clauses = _split_clauses(tokens)
     read = _linearise(clauses, any_order)
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
-    if discourse.notes and not any(step.targets for step in steps):
-        return ParsedInstruction(cancelled=True, notes=tuple(notes))  # "Forget it, I'll do it"
+    if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
+        return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
     return ParsedInstruction(
         steps=tuple(step for step in steps if step.targets),
         excluded=tuple(read.excluded)
@@ -720,7 +719,7 @@ class _ClauseParser:
         if not head or any(t.cls is not T.UNKNOWN for t in head):
             return False
         back = start - 1
-        while back > 0 and self.tokens[back].text in _PARTICLES_AFTER_VERBS:
+        while back > 0 and self.tokens[back].text in lexicon.CHORE_PARTICLES:
             back -= 1  # "iron out your route": the verb before the particle
         before = self.tokens[back] if back >= 0 else None
         first = self.tokens[start]

@@ -455,7 +455,7 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         return True  # "nav: sofa, fridge": a label before the list
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
-        return after.text in _MOTION_PARTICLES or at_head and after.text in _CHORE_PARTICLES
+        return after.text in _MOTION_PARTICLES or at_head and after.text in lexicon.CHORE_PARTICLES
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -463,9 +463,6 @@ _VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT
 _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
-_CHORE_PARTICLES = frozenset("in out off on away back down up".split())
-""""push in the chair", "sweep out the fireplace": an unknown word at the head of a clause
-before these is a verb."""
 _PLACING = frozenset("in at inside".split())
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
 
