@@ -1,28 +1,107 @@
-"""Human-readable terminal output (rich) for plan results and map summaries."""
+"""Human-readable terminal output (rich) for plan results and map summaries.
+
+When standard output is not a terminal, rich would print the text unstyled; :class:`PlainConsole`
+prints the same characters without importing rich (a sixth of a cold ``trustnav plan``).
+"""
 
 from __future__ import annotations
 
+import os
+import re
+import sys
 from collections import Counter
-
-from rich.console import Console
+from typing import TYPE_CHECKING, Protocol
 
 from trustnav.config import DecisionConfig
 from trustnav.explain import explain
 from trustnav.map.index import MapIndex
 from trustnav.results import PlanResult
 
+if TYPE_CHECKING:
+    from rich.console import Console
+
 _DECISION_STYLE = {"execute": "bold green", "clarify": "bold yellow", "reject": "bold red"}
+
+_MARKUP = re.compile(r"\[/?[a-z ]*\]")
+"""The style tags this module writes (``[bold green]``, ``[/]``)."""
+_RICH_ONLY = re.compile(r"\t|:\S*:")
+"""Text rich changes beyond dropping control codes: tabs (expanded by cell width), emoji codes."""
+_CONTROL = dict.fromkeys((7, 8, 11, 12, 13))
+"""The control codes rich drops from printed text."""
+
+
+class Printer(Protocol):
+    """The part of rich's Console this module uses."""
+
+    def print(
+        self,
+        text: str,
+        *,
+        highlight: bool | None = None,
+        markup: bool | None = None,
+        soft_wrap: bool | None = None,
+    ) -> None: ...
+
+
+class PlainConsole:
+    """What rich prints to a file that is not a terminal, for the text this module writes.
+
+    Text rich would change further (tabs, emoji codes such as ``:fire:``) goes through rich."""
+
+    def __init__(self) -> None:
+        self._rich: Console | None = None
+
+    def print(
+        self,
+        text: str,
+        *,
+        highlight: bool | None = None,
+        markup: bool | None = None,
+        soft_wrap: bool | None = None,
+    ) -> None:
+        if _RICH_ONLY.search(text):
+            if self._rich is None:
+                from rich.console import Console
+
+                self._rich = Console()
+            self._rich.print(text, highlight=highlight, markup=markup, soft_wrap=soft_wrap)
+            return
+        if markup is not False:
+            text = _MARKUP.sub("", text)
+        sys.stdout.write(text.translate(_CONTROL) + "\n")
+
+
+def _is_terminal() -> bool:
+    """Rich's own test (console.is_terminal) for standard output, without importing rich."""
+    setting = os.environ.get("TTY_COMPATIBLE", "")
+    if setting in ("0", "1"):
+        return setting == "1"
+    if "FORCE_COLOR" in os.environ:
+        return os.environ["FORCE_COLOR"] != ""
+    try:
+        return sys.stdout.isatty()
+    except ValueError:  # closed
+        return False
+
+
+def default_console() -> Printer:
+    """Rich's console on a terminal (styles, width), else plain text with the same characters."""
+    if not _is_terminal():
+        return PlainConsole()
+    from rich.console import Console
+
+    return Console()
 
 
 def print_result(
     result: PlanResult,
     index: MapIndex,
     decision: DecisionConfig,
-    console: Console | None = None,
+    console: Printer | None = None,
     unmatched_answer: str | None = None,
 ) -> None:
     """Decision, plan, answer, scores, the rule that decided and the findings, one per line."""
-    console = console or Console()
+    console = console or default_console()
     why = explain(result, index, decision)
 
     def say(text: str) -> None:
@@ -53,9 +132,9 @@ def print_result(
             say(f"  {choice.id:<{width}}  {choice.label}")
 
 
-def print_map(index: MapIndex, console: Console | None = None) -> None:
+def print_map(index: MapIndex, console: Printer | None = None) -> None:
     """Rooms with their objects, one object per line: id, type, position, properties."""
-    console = console or Console()
+    console = console or default_console()
     types = Counter(entry.type for entry in index.objects.values())
     start = f", start ({index.start.x:g}, {index.start.y:g})" if index.start else ""
     lines = [f"{len(index.rooms)} rooms, {len(index.objects)} objects of {len(types)} types{start}"]

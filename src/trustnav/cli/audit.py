@@ -10,7 +10,7 @@ from typing import Annotated
 
 import typer
 
-from trustnav.cli.common import app, fail
+from trustnav.cli.common import fail, module_app
 from trustnav.errors import TrustnavError
 
 UNITS = {"s": 1, "m": 60, "h": 3600, "d": 86400}
@@ -28,6 +28,9 @@ def parse_since(text: str | None, now: float) -> float | None:
     except ValueError:
         fail(f"--since {text!r}: give a duration (30m, 2h, 7d) or an ISO 8601 time")
     return (moment if moment.tzinfo else moment.replace(tzinfo=UTC)).timestamp()
+
+
+app = module_app()
 
 
 @app.command()

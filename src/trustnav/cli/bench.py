@@ -13,13 +13,15 @@ from typing import Annotated, Any
 
 import typer
 
-from trustnav.cli.common import app, fail
+from trustnav.cli.common import fail, module_app
 from trustnav.errors import TrustnavError
 
 PlannerOption = Annotated[
     list[str] | None,
     typer.Option("--planner", help="Planner to run (repeatable; default: every offline planner)."),
 ]
+
+app = module_app()
 
 
 @app.command()

@@ -13,7 +13,7 @@ from typing import Annotated, Any
 
 import typer
 
-from trustnav.cli.common import app, fail
+from trustnav.cli.common import fail, module_app
 from trustnav.cli.options import (
     BenchMapOption,
     BenchStartOption,
@@ -22,6 +22,8 @@ from trustnav.cli.options import (
     SuiteOption,
 )
 from trustnav.errors import TrustnavError
+
+app = module_app()
 
 
 @app.command()

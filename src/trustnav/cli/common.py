@@ -1,15 +1,19 @@
 """What every ``trustnav`` command shares: the app, the common options and the one-line failure.
 
 Every user error ends in one line on stderr and exit code 2; heavy modules (plotting, LLM
-clients, the web server) are imported inside the commands that need them.
+clients, the web server) are imported inside the commands that need them. Each command module
+has its own ``app``; the top level imports and builds a module only when one of its commands is
+asked for (``COMMAND_MODULES``), so that ``trustnav plan`` pays for no other command.
 """
 
 from __future__ import annotations
 
+import importlib
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, NoReturn
 
 import typer
+import typer.main
 from typer.core import TyperCommand, TyperGroup
 
 if TYPE_CHECKING:
@@ -43,8 +47,50 @@ class _Typer(typer.Typer):
         return super().command(*args, cls=cls or FlagCommand, **kwargs)
 
 
+COMMAND_MODULES = {
+    "audit": "audit",
+    "bench": "bench",
+    "generate": "bench",
+    "calibrate": "calibrate",
+    "plan": "plan",
+    "planners": "plan",
+    "serve": "serve",
+    "sweep": "sweep",
+    "map": "plan",
+    "llm": "llm",
+    "token": "token",
+}
+"""Every top-level command (in the order ``--help`` lists them) and its module in this package."""
+
+
+class RootGroup(FlagGroup):
+    """The top level: a command's module is imported and built the first time it is asked for."""
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        return list(COMMAND_MODULES)
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        if cmd_name not in self.commands:
+            # An unknown name loads them all, so that the error can suggest the closest one.
+            wanted = [COMMAND_MODULES[cmd_name]] if cmd_name in COMMAND_MODULES else None
+            for module in dict.fromkeys(wanted or COMMAND_MODULES.values()):
+                self._load(module)
+        return super().get_command(ctx, cmd_name)
+
+    def _load(self, module: str) -> None:
+        built = typer.main.get_command(importlib.import_module(f"trustnav.cli.{module}").app)
+        commands = built.commands if isinstance(built, TyperGroup) else {built.name: built}
+        for name, command in commands.items():
+            self.add_command(command, name)
+
+
+def module_app() -> typer.Typer:
+    """The ``app`` a command module registers its commands on (see :class:`RootGroup`)."""
+    return _Typer(cls=FlagGroup, add_completion=False)
+
+
 app = _Typer(
-    cls=FlagGroup,
+    cls=RootGroup,
     help="Risk-aware semantic grounding for robot navigation: execute, clarify or reject.",
     no_args_is_help=True,
     add_completion=False,
@@ -52,14 +98,11 @@ app = _Typer(
 )
 
 
-def command_group(name: str, help: str) -> typer.Typer:
+def command_group(parent: typer.Typer, name: str, help: str) -> typer.Typer:
     """A sub-command group (``trustnav map ...``) whose flags show as the top level's do."""
     group = _Typer(cls=FlagGroup, help=help, no_args_is_help=True)
-    app.add_typer(group, name=name)
+    parent.add_typer(group, name=name)
     return group
-
-
-map_app = command_group("map", "Inspect semantic maps.")
 
 
 def _print_version(wanted: bool) -> None:

@@ -6,10 +6,18 @@ from typing import Annotated
 
 import typer
 
-from trustnav.cli.common import ConfigOption, MapOption, command_group, fail, open_index
+from trustnav.cli.common import (
+    ConfigOption,
+    MapOption,
+    command_group,
+    fail,
+    module_app,
+    open_index,
+)
 from trustnav.errors import TrustnavError
 
-llm_app = command_group("llm", "Inspect the configured LLM endpoint.")
+app = module_app()
+llm_app = command_group(app, "llm", "Inspect the configured LLM endpoint.")
 
 _DETAIL_CHARS = 90
 

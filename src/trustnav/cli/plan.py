@@ -12,14 +12,17 @@ from trustnav.cli.common import (
     ConfigOption,
     MapOption,
     StartOption,
-    app,
+    command_group,
     fail,
-    map_app,
+    module_app,
     open_index,
     parse_start,
 )
 from trustnav.errors import TrustnavError
 from trustnav.limits import MAX_ANSWER_CHARS, MAX_ANSWERS, MAX_INSTRUCTION_CHARS
+
+app = module_app()
+map_app = command_group(app, "map", "Inspect semantic maps.")
 
 EXIT_CODES = {"execute": 0, "clarify": 3, "reject": 4}
 """With ``--exit-code``: what a script branches on (2 stays "bad input", as for every command)."""

@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from trustnav.cli.common import app, fail
+from trustnav.cli.common import fail, module_app
 from trustnav.errors import TrustnavError
 
 STORE_HELP = (
@@ -24,6 +24,9 @@ class LogLevel(StrEnum):
     warning = "warning"
     info = "info"
     debug = "debug"
+
+
+app = module_app()
 
 
 @app.command()

@@ -9,10 +9,11 @@ from typing import Annotated
 
 import typer
 
-from trustnav.cli.common import command_group, fail
+from trustnav.cli.common import command_group, fail, module_app
 from trustnav.errors import TrustnavError
 
-token_app = command_group("token", "Manage the API tokens of `trustnav serve --tokens`.")
+app = module_app()
+token_app = command_group(app, "token", "Manage the API tokens of `trustnav serve --tokens`.")
 
 
 @token_app.command("add")
