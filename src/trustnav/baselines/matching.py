@@ -4,7 +4,8 @@ The baselines are deliberately naive and must also be cheap: a benchmark of thou
 queries, or a sweep, calls them per query, so everything that depends only on the map (type
 names, positions, property words, answer texts) is computed once in :class:`MapFacts` and a call
 costs little more than the string matching itself. The one pydantic object a call builds is the
-PlanResult it must return (about 3 µs; ``benchmarks/baselines.py`` measures a whole call).
+PlanResult it must return (about 3.5 µs, less than ``model_construct`` takes; whole calls are
+measured by ``benchmarks/latency.py``).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import math
 import re
 from collections import defaultdict
 from dataclasses import dataclass
+from functools import lru_cache
 
 from trustnav.geometry import Point
 from trustnav.map.index import MapIndex
@@ -21,6 +23,7 @@ from trustnav.results import Decision, PlanResult, RiskReport
 _WORD = re.compile(r"[a-z0-9]+")
 
 
+@lru_cache(maxsize=8192)
 def singular(token: str) -> str:
     """Strip a plural ending the way a simple stemmer would (chairs -> chair, shelves -> shelf)."""
     if len(token) > 4 and token.endswith("ies"):
@@ -56,8 +59,8 @@ class MapFacts:
     """Lower-case type name -> (id, x, y) of each instance."""
     needles: dict[str, tuple[tuple[tuple[str, ...], str], ...]]
     """First token -> (token sequence, type) of the types it starts, the longest first."""
-    property_words: dict[str, tuple[tuple[str, ...], ...]]
-    """Object id -> the tokens of each of its property values."""
+    valued: dict[str, dict[str, tuple[tuple[tuple[str, ...], frozenset[str]], ...]]]
+    """Type -> first token of a property value -> (the value's tokens, the ids holding it)."""
     descriptions: dict[str, str]
 
     @classmethod
@@ -77,14 +80,19 @@ class MapFacts:
             first: tuple(sorted(found, key=lambda item: -len(item[0])))
             for first, found in starting.items()
         }
-        property_words = {
-            object_id: tuple(
-                words for _, value in entry.properties if (words := tuple(tokens(str(value))))
-            )
-            for object_id, entry in index.objects.items()
-        }
+        holders: dict[str, dict[tuple[str, ...], set[str]]] = defaultdict(lambda: defaultdict(set))
+        for object_id, entry in index.objects.items():
+            for _, value in entry.properties:
+                if words := tuple(tokens(str(value))):
+                    holders[entry.type.lower()][words].add(object_id)
+        valued: dict[str, dict[str, tuple[tuple[tuple[str, ...], frozenset[str]], ...]]] = {}
+        for type_name, values in holders.items():
+            by_first: dict[str, list[tuple[tuple[str, ...], frozenset[str]]]] = defaultdict(list)
+            for words, ids in values.items():
+                by_first[words[0]].append((words, frozenset(ids)))
+            valued[type_name] = {first: tuple(found) for first, found in by_first.items()}
         descriptions = {object_id: index.describe(object_id) for object_id in index.objects}
-        return cls(index, instances, needles, property_words, descriptions)
+        return cls(index, instances, needles, valued, descriptions)
 
     def nearest(self, type_name: str, origin: Point, among: set[str] | None = None) -> str:
         """The instance of ``type_name`` closest to ``origin`` (Euclidean), ties by id."""
@@ -115,9 +123,15 @@ class MapFacts:
                     break  # the longest type starting here; shorter ones cannot win
         return best[2] if best else None
 
-    def names_property_of(self, object_id: str, words: list[str]) -> bool:
-        """Whether ``words`` contains one of the object's property values."""
-        return any(find_spans(value, words) for value in self.property_words[object_id])
+    def named_by(self, type_name: str, words: list[str]) -> set[str]:
+        """The instances of ``type_name`` one of whose property values ``words`` contains."""
+        starts = self.valued.get(type_name, {})
+        named: set[str] = set()
+        for word in set(words):
+            for value, ids in starts.get(word, ()):
+                if len(value) == 1 or find_spans(value, words):
+                    named |= ids
+        return named
 
     def executed(self, planner: str, plan: list[str]) -> PlanResult:
         names = ", ".join(self.descriptions[i] for i in plan)

@@ -55,11 +55,7 @@ class RuleBasedSequentialPlanner:
         type_name = self.facts.best_type(words)
         if type_name is None:
             return None
-        named = {
-            object_id
-            for object_id, _, _ in self.facts.instances[type_name]
-            if self.facts.names_property_of(object_id, words)
-        }
+        named = self.facts.named_by(type_name, words)
         return self.facts.nearest(type_name, position, named or None)
 
 
