@@ -62,13 +62,14 @@ def plan(
     answers = tuple(answer or ())
     check_text(instruction, answers)
     from trustnav.config import load_config
-    from trustnav.llm.cache import without_cache
     from trustnav.registry import build_navigator, check_planner_name
 
     try:
         check_planner_name(planner)
         settings = load_config(config)
         if no_cache:
+            from trustnav.llm.cache import without_cache
+
             settings = without_cache(settings)
         index = open_index(map_path)
         origin = parse_start(start)

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import gc
 import json
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -29,3 +32,23 @@ def load_map(path: str | Path) -> SemanticMap:
 
 def map_to_json(semantic_map: SemanticMap) -> str:
     return json.dumps(semantic_map.model_dump(mode="json", exclude_none=True), indent=2)
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while maps are built (restored after, if it was on).
+
+    Building a large map allocates objects that all survive, and each full collection during the
+    build scans everything built so far: about half the time of loading 100,000 objects. A
+    process that keeps what it loaded (a server, a benchmark run) should also call
+    ``gc.freeze()`` after the block, so that later full collections skip it: at 100,000 objects
+    each one otherwise pauses whichever instruction triggers it for about half a second.
+    ``benchmarks/latency.py`` measures both.
+    """
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
