@@ -13,13 +13,16 @@ One run prints three Markdown tables; nothing is asserted (speed is measured, no
 2. cold start: the median of ``--cold-runs`` runs each, taken in turn, of
    ``trustnav plan "Go to the chair"`` and of ``python -c "import pydantic, typer"``.
 3. maps of N synthetic objects (N/15 rooms, 40 kinds, a few properties each): load time (JSON
-   parse + validation + index + grounding vocabulary), memory the loaded map holds (tracemalloc),
-   and per-instruction median and p99 of ra-sgf.
+   parse + validation + index + grounding vocabulary), as called and with the garbage collector
+   paused (``trustnav.map.loader.collector_paused``), memory the loaded map holds (tracemalloc),
+   per-instruction median and p99 of ra-sgf, and the p99 once the loaded map is frozen
+   (``gc.freeze()``, as a long-lived process that keeps its map would do).
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import math
 import os
@@ -41,6 +44,7 @@ from trustnav.bench.generator import write_suite
 from trustnav.data import bundled_dataset_path, bundled_map_path
 from trustnav.language.typos import preload
 from trustnav.map import MapIndex
+from trustnav.map.loader import collector_paused
 
 PLANNERS = ("ra-sgf", "rbsgp", "nsop")
 
@@ -212,31 +216,51 @@ def cold_start(runs: int) -> tuple[float, float]:
     return statistics.median(times[0]) * 1000, statistics.median(times[1]) * 1000
 
 
-def measure_map(path: Path, repeats: int) -> dict[str, float]:
-    started = time.perf_counter()
-    index = MapIndex.build(load_map(path))
-    navigator = build_navigator("ra-sgf", index)
-    load_seconds = time.perf_counter() - started
-    del index, navigator
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    index = MapIndex.build(load_map(path))
-    navigator = build_navigator("ra-sgf", index)
-    held = tracemalloc.get_traced_memory()[0] - before
-    tracemalloc.stop()
+def time_instructions(navigator: Any, repeats: int) -> list[float]:
     timings = []
     for _ in range(repeats):
         for instruction in INSTRUCTIONS:
             t0 = time.perf_counter()
             navigator.handle(instruction, Point(0.0, 0.0))
             timings.append(time.perf_counter() - t0)
-    timings.sort()
+    return sorted(timings)
+
+
+def build(path: Path) -> tuple[MapIndex, Any]:
+    index = MapIndex.build(load_map(path))
+    return index, build_navigator("ra-sgf", index)
+
+
+def measure_map(path: Path, repeats: int) -> dict[str, float]:
+    """Load time and per-instruction latency as the library is called, then as a long-lived
+    process would load a map it keeps: collector paused while building, gc.freeze() after."""
+    started = time.perf_counter()
+    index, navigator = build(path)
+    load_seconds = time.perf_counter() - started
+    del index, navigator
+    tracemalloc.start()
+    before = tracemalloc.get_traced_memory()[0]
+    index, navigator = build(path)
+    held = tracemalloc.get_traced_memory()[0] - before
+    tracemalloc.stop()
+    timings = time_instructions(navigator, repeats)
+    del index, navigator
+    gc.collect()
+    started = time.perf_counter()
+    with collector_paused():
+        index, navigator = build(path)
+    paused_seconds = time.perf_counter() - started
+    gc.freeze()
+    frozen = time_instructions(navigator, repeats)
+    gc.unfreeze()
     return {
         "objects": len(index.objects),
         "load_ms": load_seconds * 1000,
+        "paused_load_ms": paused_seconds * 1000,
         "memory_mb": held / 1e6,
         "median_ms": statistics.median(timings) * 1000,
         "p99_ms": percentile(timings, 0.99) * 1000,
+        "frozen_p99_ms": percentile(frozen, 0.99) * 1000,
     }
 
 
@@ -277,12 +301,16 @@ def main() -> None:
             path = Path(tmp) / f"map_{size}.json"
             path.write_text(json.dumps(synthetic_map(size)))
             rows.append(dict(measure_map(path, args.repeats), map=f"synthetic {size:,}"))
-    print("\n| map | objects | load (ms) | memory (MB) | ra-sgf median (ms) | p99 (ms) |")
-    print("|---|---:|---:|---:|---:|---:|")
+    print(
+        "\n| map | objects | load (ms) | load, collector paused (ms) | memory (MB) "
+        "| ra-sgf median (ms) | p99 (ms) | p99 after gc.freeze() (ms) |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for row in rows:
         print(
             f"| {row['map']} | {row['objects']:,} | {row['load_ms']:.1f} | "
-            f"{row['memory_mb']:.1f} | {row['median_ms']:.2f} | {row['p99_ms']:.2f} |"
+            f"{row['paused_load_ms']:.1f} | {row['memory_mb']:.1f} | {row['median_ms']:.2f} | "
+            f"{row['p99_ms']:.2f} | {row['frozen_p99_ms']:.2f} |"
         )
 
 

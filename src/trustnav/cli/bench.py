@@ -6,6 +6,7 @@ on stderr and exit 2, as for every other command.
 
 from __future__ import annotations
 
+import gc
 import json
 import time
 from pathlib import Path
@@ -90,6 +91,7 @@ def bench(
     )
     from trustnav.cli import parse_start
     from trustnav.config import load_config
+    from trustnav.map.loader import collector_paused
     from trustnav.registry import OFFLINE_PLANNERS, check_planner_name
 
     if suite is not None and (map_path is not None or dataset_path is not None):
@@ -117,7 +119,9 @@ def bench(
             from trustnav.llm.cache import without_cache
 
             settings = without_cache(settings)
-        homes = load_homes(map_path, dataset_path, suite, origin)
+        with collector_paused():
+            homes = load_homes(map_path, dataset_path, suite, origin)
+        gc.freeze()  # the homes live as long as the run: later full collections skip them
         if merge:
             records = merge_journals(merge, homes, planners)
         else:
