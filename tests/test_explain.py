@@ -12,7 +12,7 @@ from trustnav.config import DecisionConfig
 from trustnav.decision import RiskScores, decide
 from trustnav.explain import answer_matched, apply_rules, explain, nearest_kind
 from trustnav.map.index import MapIndex
-from trustnav.pipeline import Pipeline
+from trustnav.pipeline import Pipeline, plan_refused
 from trustnav.results import PlanResult, RiskReport
 
 DEFAULTS = DecisionConfig()
@@ -106,9 +106,13 @@ def test_numbers_that_differ_never_print_equal() -> None:
 
 
 def test_a_refused_plan_says_what_overrode_the_rules(index: MapIndex) -> None:
-    flags = ["plan refused: sofa_9 is not in this map"]
-    why = explain(result_with(0.0, 0.0, 0.0, "reject", flags=flags), index, DEFAULTS)
-    assert why.overridden == flags[0]
+    refused = result_with(0.0, 0.0, 0.0, "reject").with_flag(
+        plan_refused("sofa_9 is not in this map")
+    )
+    why = explain(refused, index, DEFAULTS)
+    assert why.overridden == "plan refused: sofa_9 is not in this map"
+    assert refused.risk.flags == ["plan refused: sofa_9 is not in this map"]
+    assert [f.kind for f in why.findings] == ["refused"]
     assert why.rule.endswith("then plan refused: sofa_9 is not in this map: reject")
     assert why.findings[0].kind == "refused"
 
@@ -144,10 +148,10 @@ def test_an_answer_that_matches_nothing_is_noticed(gate: Pipeline) -> None:
         ("go to the metal desk", "semantic_conflict", "desk"),
     ],
 )
-def test_the_engines_flag_texts_are_read_as_findings(
+def test_the_engines_typed_findings_name_the_mention_and_its_objects(
     index: MapIndex, gate: Pipeline, instruction: str, kind: str, mention: str
 ) -> None:
-    """The flag texts as the engine writes them today; when they change, this says where."""
+    """What each finding is about comes from its code and data, not from its words."""
     first = explain(gate.handle(instruction), index, DEFAULTS).findings[0]
     assert (first.kind, first.mention) == (kind, mention)
     if kind == "semantic_conflict":

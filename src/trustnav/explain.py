@@ -9,13 +9,11 @@ layer's configuration alone (no re-grounding):
   map lacks, the nearest name it has ("no "stove"; there is an oven");
 - what tells clarification candidates apart (only the room, properties and distance that differ).
 
-The engine's findings are still plain strings in ``risk.flags``; :func:`read_findings` is the one
-place that reads them, so typed findings can replace it without touching anything else.
+Findings are read from the result's typed findings (codes and data, never the English).
 """
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -24,6 +22,7 @@ from pydantic import BaseModel, Field
 
 from trustnav.config import DecisionConfig
 from trustnav.decision import RiskScores, overall_risk
+from trustnav.findings import Code, Flag
 from trustnav.map.index import MapIndex
 from trustnav.results import Candidate, Decision, PlanResult
 
@@ -130,7 +129,7 @@ def explain(result: PlanResult, index: MapIndex, config: DecisionConfig) -> Expl
     overridden = None
     rule = decided.text
     if decided.decision != result.decision:
-        refused = [f for f in result.risk.flags if f.startswith("plan refused: ")]
+        refused = [f.text for f in result_flags(result) if f.finding.code is Code.PLAN_REFUSED]
         overridden = refused[0] if refused else f"the planner answered {result.decision}"
         rule = f"{decided.text}, then {overridden}: {result.decision}"
     return Explanation(
@@ -210,36 +209,31 @@ def threshold_marks(config: DecisionConfig) -> dict[Score, list[Mark]]:
 
 # --- findings ---------------------------------------------------------------------------
 
-FLAG_PATTERNS: tuple[tuple[re.Pattern[str], FindingKind], ...] = (
-    (re.compile(r"^plan refused: "), "refused"),
-    (re.compile(r'^no room "(?P<words>[^"]+)"'), "hallucination"),
-    (re.compile(r'^no "(?P<words>[^"]+)" in this home'), "hallucination"),
-    (re.compile(r'^"(?P<words>[^"]+)" exists, but '), "semantic_conflict"),
-    (re.compile(r'^nothing is left of "(?P<words>[^"]+)"'), "semantic_conflict"),
-    (re.compile(r"^no (?P<words>[^\"]+?) is "), "semantic_conflict"),
-    (re.compile(r"^no (?P<words>[^\"]+?) in this home"), "hallucination"),
-    (re.compile(r'^"(?P<words>[^"]+)": which one\?'), "ambiguity"),
-    (re.compile(r'objects match "(?P<words>[^"]+)"'), "ambiguity"),
-)
-"""How the engine's flag texts read today; the first pattern that matches classifies a flag."""
-
-_QUOTED = re.compile(r'"([^"]+)"')
-_TOKEN = re.compile(r"[\w\-.]+")
 SUGGESTION_CUTOFF = 65.0
 """rapidfuzz ratio (0-100) below which no existing name is offered: "stove" / "oven" is 67,
 "piano" / "plant" is 60 (a spelling neighbour, not a stand-in)."""
+_ABSENT_OBJECTS = (Code.ABSENT_KIND, Code.ABSENT_VARIANT)
+
+
+def result_flags(result: PlanResult) -> tuple[Flag, ...]:
+    """The result's typed findings; a planner that reports words only gets them as notes."""
+    if result.findings:
+        return result.findings
+    return tuple(Flag.reported("note", text) for text in result.risk.flags)
 
 
 def read_findings(result: PlanResult, index: MapIndex) -> list[Finding]:
     """The result's findings, one per flag, with the objects each one is about."""
     findings = []
-    for text in result.risk.flags:
-        kind, words = _classify(text)
-        objects = [t for t in dict.fromkeys(_TOKEN.findall(text)) if t in index.objects]
-        finding = Finding(kind=kind, mention=words, text=text, objects=objects, suggestion=None)
+    for flag in result_flags(result):
+        found = flag.finding
+        kind: FindingKind = "refused" if found.code is Code.PLAN_REFUSED else flag.kind
+        words = found.mention or found.data.get("words") or found.data.get("kind")
+        objects = [i for i in dict.fromkeys(found.objects) if i in index.objects]
+        finding = Finding(kind=kind, mention=words, text=flag.text, objects=objects)
         if kind == "semantic_conflict" and words:
-            finding.objects = objects_named(words, index) or objects
-        if kind == "hallucination" and words and not text.startswith("no room"):
+            finding.objects = objects_named(found.data.get("kind") or words, index) or objects
+        if found.code in _ABSENT_OBJECTS and words:
             nearest = nearest_kind(words, index)
             if nearest is not None:
                 finding.suggestion = f"there is {_article(nearest)} {nearest}"
@@ -248,15 +242,6 @@ def read_findings(result: PlanResult, index: MapIndex) -> list[Finding]:
             finding.objects = [c.id for c in result.candidates]
         findings.append(finding)
     return findings
-
-
-def _classify(text: str) -> tuple[FindingKind, str | None]:
-    for pattern, kind in FLAG_PATTERNS:
-        match = pattern.search(text)
-        if match:
-            return kind, match.groupdict().get("words")
-    quoted = _QUOTED.search(text)
-    return "note", quoted.group(1) if quoted else None
 
 
 def _kind_name(object_type: str) -> str:

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 from trustnav.config import DecisionConfig
 from trustnav.decision import RiskScores, decide
+from trustnav.findings import Code, Finding, Status
 from trustnav.geometry import ORIGIN, Point
 from trustnav.map.index import MapIndex
 from trustnav.planning.base import Planner, PlannerOutput
@@ -54,10 +55,15 @@ class Pipeline:
                 risk=risk,
                 candidates=candidates(assessment.candidates, self.index, start),
                 usage=usage,
+                findings=assessment.flags,
             )
         if decision == "reject":
             return PlanResult(
-                decision="reject", answer=rejection_message(assessment), risk=risk, usage=usage
+                decision="reject",
+                answer=rejection_message(assessment),
+                risk=risk,
+                usage=usage,
+                findings=assessment.flags,
             )
         try:
             told = f"{instruction} (asked to clarify, the person answered: {'; '.join(answers)})"
@@ -70,21 +76,31 @@ class Pipeline:
         usage = usage + output.usage
         if output.decision != "execute":
             return PlanResult(
-                decision=output.decision, answer=output.answer, risk=risk, usage=usage
+                decision=output.decision,
+                answer=output.answer,
+                risk=risk,
+                usage=usage,
+                findings=assessment.flags,
             )
         allowed = assessment.grounding.allowed_ids() if assessment.grounding else None
         problem = plan_problem(output.plan, self.index, allowed)
         if problem:
             log.warning("plan refused for %r: %s", instruction, problem)
-            risk.flags.append(f"plan refused: {problem}")
-            return PlanResult(
+            refused = PlanResult(
                 decision="reject",
                 answer=f"I will not execute this: {problem}.",
                 risk=risk,
                 usage=usage,
+                findings=assessment.flags,
             )
+            return refused.with_flag(plan_refused(problem))
         return PlanResult(
-            decision="execute", plan=list(output.plan), answer=output.answer, risk=risk, usage=usage
+            decision="execute",
+            plan=list(output.plan),
+            answer=output.answer,
+            risk=risk,
+            usage=usage,
+            findings=assessment.flags,
         )
 
 
@@ -121,9 +137,19 @@ def rejection_message(assessment: RiskAssessment) -> str:
     return f"I cannot do this: {text}."
 
 
+def plan_refused(problem: str) -> Flag:
+    """The plan check turned an execute into a reject: the finding that says why."""
+    return Flag("note", Finding(Code.PLAN_REFUSED, Status.CONFLICT, {"problem": problem}))
+
+
 def fail_safe(cause: str) -> RiskAssessment:
     """The paper's fail-safe: every score 1.0, so the instruction is rejected, with the cause."""
     return RiskAssessment(
         scores=RiskScores(ambiguity=1.0, hallucination=1.0, semantic_conflict=1.0),
-        flags=(Flag("hallucination", f"risk assessment failed ({cause}); not executed"),),
+        flags=(
+            Flag(
+                "hallucination",
+                Finding(Code.ASSESSMENT_FAILED, Status.HALLUCINATION, {"cause": cause}),
+            ),
+        ),
     )

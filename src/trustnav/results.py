@@ -8,7 +8,9 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, SkipValidation
+
+from trustnav.findings import Flag
 
 Decision = Literal["execute", "clarify", "reject"]
 DECISIONS: tuple[Decision, ...] = ("execute", "clarify", "reject")
@@ -66,6 +68,14 @@ class PlanResult(BaseModel):
     risk: RiskReport
     candidates: list[Candidate] = Field(default_factory=list)
     usage: Usage = Field(default_factory=Usage)
+    findings: SkipValidation[tuple[Flag, ...]] = Field(default=(), exclude=True)
+    """The typed findings behind ``risk.flags``, in the same order (not part of the JSON): what
+    an explanation reads its ids and words from."""
+
+    def with_flag(self, flag: Flag) -> PlanResult:
+        """The same result with one more finding, in ``risk.flags`` and in ``findings``."""
+        risk = self.risk.model_copy(update={"flags": [*self.risk.flags, flag.text]})
+        return self.model_copy(update={"risk": risk, "findings": (*self.findings, flag)})
 
     def contract(self) -> dict[str, Any]:
         """The CLI contract's keys only: decision, plan, answer, risk."""

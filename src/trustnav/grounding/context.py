@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from trustnav.findings import Finding
 from trustnav.geometry import Point
 from trustnav.language.model import Mention
 
@@ -38,7 +39,7 @@ class Context:
     """Mentions still to come: the next target's room is context too."""
     answers: list[str] = field(default_factory=list)
     """The person's clarification answers, one per ambiguity, in the order they are met."""
-    notes: list[str] = field(default_factory=list)
+    notes: list[Finding] = field(default_factory=list)
     looks_ahead: bool = True
     """False while trying an upcoming mention, so that the look-ahead does not recurse."""
 

@@ -9,16 +9,13 @@ nothing is, becomes a :class:`MentionGrounding`. Steps are grounded in visiting 
 from __future__ import annotations
 
 import heapq
+import re
 from collections.abc import Sequence
 
+from trustnav.findings import Code, Finding, Status
 from trustnav.geometry import Point
 from trustnav.grounding.context import Context, Scope
-from trustnav.grounding.model import (
-    GroundedInstruction,
-    MentionGrounding,
-    Status,
-    unchecked_note,
-)
+from trustnav.grounding.model import GroundedInstruction, MentionGrounding
 from trustnav.language import lexicon
 from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step
 from trustnav.language.vocabulary import Phrase, Vocabulary, phrase_of
@@ -29,22 +26,40 @@ TIE_METRES = 0.01
 NEAR_METRES = 3.0
 """"Next to X" / "near X": within 3 m of X (room scale); farther is not near."""
 NEAR_CLEAR_RATIO = 1.3
+"""For "next to X" the nearest candidate must be clearly nearer than the second one."""
 OFFERED = 10
 """A clarification lists at most this many candidates, the nearest first."""
-"""For "next to X" the nearest candidate must be clearly nearer than the second one."""
+ROOMS_NAMED = 5
+"""A room conflict names this many rooms where the kind is (more are "...")."""
+
+_FAILURE_RANK: dict[Status, int] = {
+    Status.GROUNDED: 0,
+    Status.AMBIGUOUS: 1,
+    Status.UNRESOLVED: 2,
+    Status.CONFLICT: 3,
+    Status.HALLUCINATION: 4,
+    Status.CANCELLED: 5,
+}
+"""Which failure of "A or B" speaks for the choice: a missing or impossible thing before a
+question (a choice with a piano in it is refused, not asked about)."""
 
 
 class _Failure(Exception):
-    """A mention cannot be grounded; carries the finding."""
+    """A mention cannot be grounded; carries the finding and the candidates to offer."""
 
-    def __init__(
-        self, status: Status, reason: str, severity: float, candidates: Sequence[str] = ()
-    ):
-        super().__init__(reason)
-        self.status = status
-        self.reason = reason
-        self.severity = severity
+    def __init__(self, finding: Finding, candidates: Sequence[str] = ()):
+        super().__init__(finding.code)
+        self.finding = finding
+        self.status = finding.status
         self.candidates = tuple(candidates)
+
+
+def _fail(code: Code, status: Status, candidates: Sequence[str] = (), **data: object) -> _Failure:
+    return _Failure(Finding(code, status, data), candidates)
+
+
+def _note(code: Code, **data: object) -> Finding:
+    return Finding(code, Status.GROUNDED, data)
 
 
 def ground(
@@ -90,7 +105,7 @@ def ground(
                         )
                         continue
                 if grounder.is_bare_building_part(mention) and len(mentions) > 1:
-                    context.notes.append(f'"{mention.text}" is not on the map; left out')
+                    context.notes.append(_note(Code.PART_LEFT_OUT, mention=mention.text))
                     continue  # "the high chair in the corner"
                 context.position = step_start
                 result = grounder.resolve(mention, context)
@@ -110,7 +125,7 @@ def ground(
             ordered = ordered[1:]
         plan.extend(ordered)
         context.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
-    notes = tuple(parsed.notes) + tuple(context.notes) + grounder.route_notes(plan)
+    notes = _parser_notes(parsed) + tuple(context.notes) + grounder.route_notes(plan)
     return GroundedInstruction(
         parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
     )
@@ -118,22 +133,37 @@ def ground(
 
 def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:
     said = parsed.cancelled_by or "cancel"
-    finding = MentionGrounding(
+    grounding = MentionGrounding(
         mention=Mention(text=said),
         status=Status.CANCELLED,
-        reason=f'the instruction was cancelled ("{said}"); nothing will be done',
-        severity=1.0,
+        finding=Finding(Code.CANCELLED, Status.CANCELLED, {"said": said}),
     )
-    return GroundedInstruction(parsed=parsed, groundings=(finding,), plan=(), notes=parsed.notes)
+    return GroundedInstruction(
+        parsed=parsed, groundings=(grounding,), plan=(), notes=_parser_notes(parsed)
+    )
 
 
-def _unmatched(answer: str, narrowed: list[str], candidates: list[str]) -> str:
-    """What to tell a person whose answer did not pick one: so the question never just repeats."""
+_READ_AS = re.compile(r'^read "(?P<heard>[^"]*)" as "(?P<meant>[^"]*)"$')
+
+
+def _parser_notes(parsed: ParsedInstruction) -> tuple[Finding, ...]:
+    """The parser's notes as findings (a word read as a map word counts as an assumption)."""
+    found = []
+    for text in parsed.notes:
+        read = _READ_AS.match(text)
+        found.append(
+            _note(Code.READ_AS, **read.groupdict()) if read else _note(Code.PARSER_NOTE, text=text)
+        )
+    return tuple(found)
+
+
+def _answer_outcome(narrowed: list[str], candidates: list[str]) -> str | None:
+    """How a person's answer that did not pick one failed, so the question never just repeats."""
     if not narrowed:
-        return f'your answer "{answer}" matches none of them; '
+        return "none"
     if len(narrowed) == len(candidates):
-        return f'your answer "{answer}" does not tell them apart; '
-    return ""
+        return "same"
+    return None
 
 
 def _first(favoured: list[str], candidates: list[str]) -> list[str]:
@@ -146,11 +176,7 @@ def _check_values(mention: Mention) -> None:
     for group in lexicon.EXCLUSIVE_VALUES:
         clash = sorted({w for w in words if w in group})
         if len(clash) > 1:
-            raise _Failure(
-                Status.CONFLICT,
-                f'"{mention.text}": {" and ".join(clash)} cannot both describe one object',
-                1.0,
-            )
+            raise _fail(Code.VALUES_CLASH, Status.CONFLICT, mention=mention.text, values=clash)
 
 
 def _inside(result: MentionGrounding, scope: Scope | None, vocabulary: Vocabulary) -> bool:
@@ -171,7 +197,7 @@ class _Grounder:
 
     # --- context -------------------------------------------------------------------------
     def in_context(
-        self, mention: Mention, candidates: list[str], context: Context, notes: list[str]
+        self, mention: Mention, candidates: list[str], context: Context, notes: list[Finding]
     ) -> list[str]:
         """Narrow several candidates by the routine's room, or the next target's room.
 
@@ -193,7 +219,7 @@ class _Grounder:
             if not scoped or mention.quantity != "one":
                 return candidates
             # "In the cellar, ... the cooler": the cellar's wine cooler, not the garage's cooler
-            return self.favour(mention, _first(scoped, candidates), scoped, "the room named", notes)
+            return self.favour(mention, _first(scoped, candidates), scoped, "room_named", notes)
         if mention.quantity == "all":  # "In the den, check all the lamps"
             if scope is not None and scope.routine:
                 inside = self.in_rooms_of(candidates, set(scope.rooms))
@@ -203,27 +229,37 @@ class _Grounder:
         before = self.in_rooms_of(others, set(scope.rooms)) if scope else []
         before = before or (self.sub_kinds_in(mention, scope.rooms) if scope else [])
         if scope is not None and scope.named and before:
-            return self.favour(mention, candidates, before, "the room named before", notes)
+            return self.favour(mention, candidates, before, "room_named_before", notes)
         after_rooms = self.next_rooms(context)
         after = self.in_rooms_of(others, set(after_rooms)) if after_rooms else []
         after = after or (self.sub_kinds_in(mention, after_rooms) if after_rooms else [])
         if len(before) == 1 and len(after) == 1 and before != after:
             return _first(before + after, candidates)  # the neighbours disagree: ask
         if before:
-            return self.favour(
-                mention, candidates, before, "the room of the previous target", notes
-            )
+            return self.favour(mention, candidates, before, "previous_target", notes)
         if after:
-            return self.favour(mention, candidates, after, "the room of the next target", notes)
+            return self.favour(mention, candidates, after, "next_target", notes)
         return candidates
 
     def favour(
-        self, mention: Mention, candidates: list[str], chosen: list[str], why: str, notes: list[str]
+        self,
+        mention: Mention,
+        candidates: list[str],
+        chosen: list[str],
+        by: str,
+        notes: list[Finding],
     ) -> list[str]:
         if len(chosen) == 1:
+            room = self.index.room_name_of(chosen[0])
             notes.append(
-                f'"{mention.text}": {chosen[0]}, the one in {self.index.room_name_of(chosen[0])} '
-                f"({why})"
+                _note(
+                    Code.CONTEXT_CHOSE,
+                    mention=mention.text,
+                    object=chosen[0],
+                    objects=(chosen[0],),
+                    room=room,
+                    by=by,
+                )
             )
             return chosen
         return _first(chosen, candidates)
@@ -301,23 +337,21 @@ class _Grounder:
             self.avoided_ids.get(c) or self.avoided_rooms.get(self.index.objects[c].room_id or "")
             for c in candidates
         }
-        where = ", ".join(sorted({self.index.room_name_of(c) for c in candidates}))
-        raise _Failure(
+        raise _fail(
+            Code.IN_AVOIDED_ROOM,
             Status.CONFLICT,
-            f'"{mention.text}" is in {where}, which you asked to avoid '
-            f"({', '.join(sorted(w for w in said if w))})",
-            1.0,
+            mention=mention.text,
+            objects=tuple(candidates),
+            rooms=sorted({self.index.room_name_of(c) for c in candidates}),
+            said=sorted(w for w in said if w),
         )
 
-    def route_notes(self, plan: list[str]) -> tuple[str, ...]:
+    def route_notes(self, plan: list[str]) -> tuple[Finding, ...]:
         """Avoidance is honoured for targets; the route between them is the robot's to plan."""
         if not plan or not (self.avoided_rooms or self.avoided_ids):
             return ()
-        said = ", ".join(sorted(set(self.avoided_rooms.values()) | set(self.avoided_ids.values())))
-        return (
-            f'the route is not checked against "avoid {said}": no target is there, '
-            "but the navigation stack must keep the path clear of it",
-        )
+        said = sorted(set(self.avoided_rooms.values()) | set(self.avoided_ids.values()))
+        return (_note(Code.ROUTE_NOT_CHECKED, said=said),)
 
     # --- whole mentions ----------------------------------------------------------------
     def resolve(self, mention: Mention, context: Context) -> MentionGrounding:
@@ -327,20 +361,16 @@ class _Grounder:
             mention = reference.model_copy(update={"room": reference.room or mention.room})
         elif reference is not None and reference.head and self.is_building_part(reference.head):
             # "the lamp by the wall in the office": the wall cannot narrow, its room can
-            context.notes.append(f'"{reference.text}" is not on the map; it does not narrow')
+            context.notes.append(_note(Code.PART_DOES_NOT_NARROW, mention=reference.text))
             mention = mention.model_copy(
                 update={"relation": None, "room": mention.room or reference.room}
             )
-        notes: list[str] = []
+        notes: list[Finding] = []
         try:
             candidates = self.candidates(mention, context, notes)
             candidates = [c for c in candidates if c not in self.excluded]
             if not candidates:
-                raise _Failure(
-                    Status.CONFLICT,
-                    f'nothing is left of "{mention.text}" after the exclusions',
-                    0.9,
-                )
+                raise _fail(Code.NOTHING_LEFT, Status.CONFLICT, mention=mention.text)
             candidates = self.keep_clear(mention, candidates)
             candidates = self.in_context(mention, candidates, context, notes)
             chosen = self.choose(mention, candidates, context, notes)
@@ -349,8 +379,7 @@ class _Grounder:
                 mention=mention,
                 status=failure.status,
                 candidates=failure.candidates,
-                reason=failure.reason,
-                severity=failure.severity,
+                finding=failure.finding,
                 notes=tuple(notes),
             )
         return MentionGrounding(
@@ -370,13 +399,15 @@ class _Grounder:
         choice = Mention(text=text, head=("choice",))
         found = [r for r in results if r.status is Status.GROUNDED]
         if not found:
-            worst = max(results, key=lambda r: (r.status is not Status.AMBIGUOUS, r.severity))
+            worst = max(results, key=lambda r: _FAILURE_RANK[r.status])
+            parts = tuple(r.finding for r in results if r.finding is not None)
             return MentionGrounding(
                 mention=choice,
                 status=worst.status,
                 candidates=worst.candidates,
-                reason=f'"{text}": ' + "; ".join(r.reason for r in results),
-                severity=worst.severity,
+                finding=Finding(
+                    Code.CHOICE_FAILED, worst.status, {"mention": text, "parts": parts}
+                ),
             )
         options = self.by_distance(list(dict.fromkeys(r.chosen[0] for r in found)), start)
         if context.answers and len(options) > 1:
@@ -388,15 +419,19 @@ class _Grounder:
             and len(found) == len(results)
         ):
             return MentionGrounding(mention=choice, status=Status.GROUNDED, chosen=(options[0],))
-        missing = [r.reason for r in results if r.status is not Status.GROUNDED]
-        listing = ", ".join(self.label(i) for i in options)
-        reason = f'"{text}": which one? {listing}' + (f" ({'; '.join(missing)})" if missing else "")
+        missing = tuple(r.finding for r in results if r.finding is not None)
+        question = Finding(
+            Code.WHICH_OF_CHOICE,
+            Status.AMBIGUOUS,
+            {
+                "mention": text,
+                "objects": tuple(options),
+                "labels": tuple(self.label(i) for i in options),
+                "missing": missing,
+            },
+        )
         return MentionGrounding(
-            mention=choice,
-            status=Status.AMBIGUOUS,
-            candidates=tuple(options),
-            reason=reason,
-            severity=max(0.5, 1.0 - 1.0 / max(len(options), 2)),
+            mention=choice, status=Status.AMBIGUOUS, candidates=tuple(options), finding=question
         )
 
     def excluded_ids(self, mentions: Sequence[Mention], context: Context) -> frozenset[str]:
@@ -408,13 +443,11 @@ class _Grounder:
                 continue
         return frozenset(found)
 
-    def candidates(self, mention: Mention, context: Context, notes: list[str]) -> list[str]:
+    def candidates(self, mention: Mention, context: Context, notes: list[Finding]) -> list[str]:
         """Objects that meet the mention's kind, room, properties and relation (not quantity)."""
         if mention.anaphoric:
             if context.previous is None:
-                raise _Failure(
-                    Status.UNRESOLVED, f'"{mention.text}" does not refer to anything before it', 1.0
-                )
+                raise _fail(Code.NO_REFERENT, Status.UNRESOLVED, mention=mention.text)
             return [context.previous]
         object_id = (
             self.vocabulary.object_id_by_lower("_".join(mention.head))
@@ -426,24 +459,19 @@ class _Grounder:
         if mention.names_room_only:
             rooms = self.rooms(mention.room, context, mention)  # type: ignore[arg-type]
             inside = [i for r in rooms for i in self.index.rooms[r].object_ids]
-            names = ", ".join(self.index.rooms[r].name for r in rooms)
             if len(inside) == 1:
                 return inside
-            raise _Failure(
+            raise _fail(
+                Code.ROOM_ONLY,
                 Status.UNRESOLVED,
-                f'"{mention.text}" names a room ({names}), not an object: which object there?',
-                1.0,
                 self.by_distance(inside, context.position),
+                mention=mention.text,
+                rooms=[self.index.rooms[r].name for r in rooms],
             )
         if not mention.head:
-            raise _Failure(Status.UNRESOLVED, f'"{mention.text}" does not say what to go to', 1.0)
+            raise _fail(Code.NO_KIND, Status.UNRESOLVED, mention=mention.text)
         if self.is_building_part(mention.head):
-            raise _Failure(
-                Status.UNRESOLVED,
-                f'"{mention.text}" is part of the building, not an object on the map: '
-                "which object there?",
-                1.0,
-            )
+            raise _fail(Code.BUILDING_PART, Status.UNRESOLVED, mention=mention.text)
         _check_values(mention)
         try:
             return self.candidates_of_kind(mention, context, notes, sub_kinds=False)
@@ -458,11 +486,11 @@ class _Grounder:
             if not found:
                 raise
             kinds = sorted({self.kind_name(c) for c in found})
-            notes.append(f'"{mention.text}": read as {" or ".join(kinds)}')
+            notes.append(_note(Code.READ_AS_SUB_KIND, mention=mention.text, kinds=kinds))
             return found
 
     def candidates_of_kind(
-        self, mention: Mention, context: Context, notes: list[str], sub_kinds: bool
+        self, mention: Mention, context: Context, notes: list[Finding], sub_kinds: bool
     ) -> list[str]:
         """Candidates of the mention's own kind, or (``sub_kinds``) of the kinds it is the head of."""
         listed: list[str] | None = None  # candidates already narrowed to a list
@@ -499,15 +527,16 @@ class _Grounder:
                 self.in_rooms(keys, rooms) if listed is None else self.in_rooms_of(listed, rooms)
             )
             if not candidates:
-                raise _Failure(
-                    Status.CONFLICT, self.room_conflict(kind_name, everywhere(), rooms), 1.0
-                )
+                raise self.room_conflict(kind_name, everywhere(), rooms)
         for ref in mention.not_rooms:  # "the armchair that is not in the den"
             unwanted = set(self.rooms(ref, context, mention))
             candidates = [c for c in candidates if self.index.objects[c].room_id not in unwanted]
             if not candidates:
-                raise _Failure(
-                    Status.CONFLICT, f"every {kind_name} is in {' '.join(ref.words)}", 0.9
+                raise _fail(
+                    Code.ALL_IN_UNWANTED_ROOM,
+                    Status.CONFLICT,
+                    kind=kind_name,
+                    room=" ".join(ref.words),
                 )
         where = kind_name
         if rooms is not None and mention.room is not None:  # "no lamp in Living Room is green"
@@ -558,7 +587,7 @@ class _Grounder:
         return self.vocabulary.kind_names[self.vocabulary.object_kind[object_id]]
 
     def choose(
-        self, mention: Mention, candidates: list[str], context: Context, notes: list[str]
+        self, mention: Mention, candidates: list[str], context: Context, notes: list[Finding]
     ) -> list[str]:
         """Apply the relation and the quantity: which of the candidates to visit."""
         relation = mention.relation
@@ -567,10 +596,13 @@ class _Grounder:
         if mention.quantity == "all":
             if mention.count is not None and mention.count != len(candidates):
                 if mention.count > len(candidates):
-                    raise _Failure(
+                    raise _fail(
+                        Code.TOO_FEW,
                         Status.CONFLICT,
-                        f'"{mention.text}" asks for {mention.count}, but only {len(candidates)} match',
-                        0.9,
+                        mention=mention.text,
+                        count=mention.count,
+                        found=len(candidates),
+                        objects=tuple(candidates),
                     )
                 return self.disambiguate(mention, candidates, context)
             return candidates
@@ -578,7 +610,9 @@ class _Grounder:
             return candidates
         if mention.quantity == "any":
             nearest = min(candidates, key=lambda i: (self.distance(i, context.position), i))
-            notes.append(f'"{mention.text}": chose the nearest, {nearest}')
+            notes.append(
+                _note(Code.CHOSE_NEAREST, mention=mention.text, object=nearest, objects=(nearest,))
+            )
             return [nearest]
         return self.disambiguate(mention, candidates, context)
 
@@ -604,14 +638,15 @@ class _Grounder:
 
         Without an answer only the nearest few are ordered: they are all a person is offered.
         """
-        unmatched = ""
+        answer: str | None = None
+        outcome: str | None = None
         if context.answers:
             ordered = self.by_distance(candidates, context.position)
             answer = context.answers.pop(0)
             narrowed = self.apply_answer(answer, ordered, context)
             if len(narrowed) == 1:
                 return narrowed
-            unmatched = _unmatched(answer, narrowed, ordered)
+            outcome = _answer_outcome(narrowed, ordered)
             ordered = narrowed or ordered
             count = len(ordered)
         else:
@@ -619,12 +654,16 @@ class _Grounder:
                 OFFERED, candidates, key=lambda i: (self.distance(i, context.position), i)
             )
             count = len(candidates)
-        listing = ", ".join(self.label(i) for i in ordered[:6]) + (", ..." if count > 6 else "")
-        raise _Failure(
+        raise _fail(
+            Code.SEVERAL,
             Status.AMBIGUOUS,
-            f'{unmatched}{count} objects match "{mention.text}": {listing}',
-            1.0 - 1.0 / count,
             ordered,
+            mention=mention.text,
+            count=count,
+            objects=tuple(ordered),
+            labels=tuple(self.label(i) for i in ordered[:OFFERED]),
+            answer=answer,
+            answer_outcome=outcome,
         )
 
     def apply_answer(self, answer: str, candidates: list[str], context: Context) -> list[str]:
@@ -679,7 +718,7 @@ class _Grounder:
         last = head[-1]
         if last in self.vocabulary.head_words:
             return self.vocabulary.head_words[last], head[:-1]
-        raise _Failure(Status.HALLUCINATION, f'no "{" ".join(head)}" in this home', 1.0)
+        raise _fail(Code.ABSENT_KIND, Status.HALLUCINATION, words=" ".join(head))
 
     def objects_called(self, head: Phrase) -> list[str]:
         """Objects a property value names: "the fern" for a plant recorded as kind: fern.
@@ -700,7 +739,7 @@ class _Grounder:
         word: str,
         candidates: list[str],
         kind_name: str,
-        notes: list[str],
+        notes: list[Finding],
         compound: bool,
         known_compound: bool = False,
     ) -> list[str]:
@@ -721,40 +760,56 @@ class _Grounder:
         if room_ids:
             inside = [c for c in candidates if self.index.objects[c].room_id in room_ids]
             if not inside:
-                raise _Failure(
-                    Status.CONFLICT, self.room_conflict(kind_name, candidates, room_ids), 1.0
-                )
+                raise self.room_conflict(kind_name, candidates, room_ids)
             return inside
         attribute = lexicon.adjective_class(word)
         if compound and known_compound:  # "high chair" is a kind of its own, not a tall chair
-            raise _Failure(Status.HALLUCINATION, f'no "{word} {kind_name}" in this home', 1.0)
+            raise _fail(Code.ABSENT_KIND, Status.HALLUCINATION, words=f"{word} {kind_name}")
         if attribute is not None:
             recorded = [
                 c for c in candidates if attribute in vocabulary.object_value_words.get(c, {})
             ]
             if recorded and len(recorded) == len(candidates):
-                values = "; ".join(
-                    f"{c}: {', '.join(sorted(vocabulary.object_value_words[c][attribute]))}"
+                values = tuple(
+                    (c, ", ".join(sorted(vocabulary.object_value_words[c][attribute])))
                     for c in recorded[:4]
                 )
-                raise _Failure(Status.CONFLICT, f"no {kind_name} is {word} ({values})", 0.95)
+                raise _fail(
+                    Code.VALUE_DIFFERS,
+                    Status.CONFLICT,
+                    kind=kind_name,
+                    word=word,
+                    recorded=values,
+                    objects=tuple(candidates),
+                )
             if recorded or self.kind_records(candidates, attribute):
-                raise _Failure(Status.CONFLICT, f"no {kind_name} is known to be {word}", 0.9)
+                raise _fail(
+                    Code.VALUE_NOT_KNOWN,
+                    Status.CONFLICT,
+                    kind=kind_name,
+                    word=word,
+                    objects=tuple(candidates),
+                )
             # unknown is not false: no object of this kind records it, so it cannot decide
-            notes.append(unchecked_note(word, kind_name))
+            notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
             return candidates
         if word in vocabulary.value_objects or word.isdigit():  # a known value, or a measure
-            raise _Failure(Status.CONFLICT, f'no {kind_name} is "{word}"', 0.9)
+            raise _fail(
+                Code.VALUE_NOT_FOUND,
+                Status.CONFLICT,
+                kind=kind_name,
+                word=word,
+                objects=tuple(candidates),
+            )
         if compound and word not in lexicon.OTHER_ADJECTIVES:
-            similar = ", ".join(
-                sorted({vocabulary.kind_names[vocabulary.object_kind[c]] for c in candidates})
-            )
-            raise _Failure(
+            similar = sorted({vocabulary.kind_names[vocabulary.object_kind[c]] for c in candidates})
+            raise _fail(
+                Code.ABSENT_VARIANT,
                 Status.HALLUCINATION,
-                f'no "{word} {kind_name}" in this home (there is: {similar})',
-                0.9,
+                words=f"{word} {kind_name}",
+                similar=similar,
             )
-        notes.append(unchecked_note(word, kind_name))
+        notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
         return candidates
 
     def kind_records(self, candidates: list[str], attribute: str) -> bool:
@@ -776,12 +831,15 @@ class _Grounder:
         for other in mention.other_rooms:  # "the garage freezer in the kitchen"
             also = set(self.rooms(other, context, mention))
             if not rooms & also:
-                names = " and ".join(
-                    ", ".join(sorted(self.index.rooms[r].name for r in group))
-                    for group in (rooms, also)
+                first, second = (
+                    sorted(self.index.rooms[r].name for r in group) for group in (rooms, also)
                 )
-                raise _Failure(
-                    Status.CONFLICT, f'"{mention.text}" names two different rooms: {names}', 1.0
+                raise _fail(
+                    Code.TWO_ROOMS,
+                    Status.CONFLICT,
+                    mention=mention.text,
+                    first=first,
+                    second=second,
                 )
             rooms &= also
         return rooms
@@ -798,23 +856,26 @@ class _Grounder:
             inside = self.candidates(ref.containing, context, [])
             rooms = tuple(dict.fromkeys(r for i in inside if (r := self.index.objects[i].room_id)))
             if not rooms:
-                raise _Failure(Status.UNRESOLVED, f'"{ref.containing.text}" is in no room', 1.0)
+                raise _fail(Code.IN_NO_ROOM, Status.UNRESOLVED, mention=ref.containing.text)
             return rooms
         if ref.anaphoric:
             if context.previous is None:
-                raise _Failure(
-                    Status.UNRESOLVED, f'"{mention.text}": which room is "that room"?', 1.0
-                )
+                raise _fail(Code.WHICH_ROOM, Status.UNRESOLVED, mention=mention.text)
             room_id = self.index.objects[context.previous].room_id
             if room_id is None:
-                raise _Failure(Status.UNRESOLVED, f"{context.previous} is in no room", 1.0)
+                raise _fail(
+                    Code.PREVIOUS_IN_NO_ROOM,
+                    Status.UNRESOLVED,
+                    object=context.previous,
+                    objects=(context.previous,),
+                )
             return (room_id,)
         words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC) or ref.words
         wanted = set(phrase_of(" ".join(words))) or set(words)
         matching = self.vocabulary.rooms_named(wanted)
         spoken = " ".join(ref.words)
         if not matching:
-            raise _Failure(Status.HALLUCINATION, f'no room "{spoken}" in this home', 0.9)
+            raise _fail(Code.ABSENT_ROOM, Status.HALLUCINATION, words=spoken)
         if ref.number is not None:
             numbered = [
                 r for r in matching if r.number == ref.number or str(ref.number) in r.identifiers
@@ -823,25 +884,29 @@ class _Grounder:
             if not numbered and not counts_own_kind and ref.number <= len(matching):
                 numbered = [matching[ref.number - 1]]  # "the second bedroom" of room_3, room_4
             if not numbered:
-                names = ", ".join(self.index.rooms[r.id].name for r in matching)
-                raise _Failure(
+                raise _fail(
+                    Code.ABSENT_ROOM_NUMBER,
                     Status.HALLUCINATION,
-                    f"no {spoken} {ref.number} in this home (there is: {names})",
-                    0.9,
+                    words=f"{spoken} {ref.number}",
+                    rooms=[self.index.rooms[r.id].name for r in matching],
                 )
             matching = numbered
         return tuple(r.id for r in matching)
 
-    def room_conflict(self, kind_name: str, candidates: list[str], rooms: set[str]) -> str:
+    def room_conflict(self, kind_name: str, candidates: list[str], rooms: set[str]) -> _Failure:
         where: set[str] = set()
         for object_id in candidates:  # name a few rooms, not all of a huge map
             where.add(self.index.room_name_of(object_id))
-            if len(where) > 5:
+            if len(where) > ROOMS_NAMED:
                 break
-        listed = ", ".join(sorted(where)[:5]) + (", ..." if len(where) > 5 else "")
-        wanted = sorted(self.index.rooms[r].name for r in rooms)
-        asked = ", ".join(wanted[:5]) + (", ..." if len(wanted) > 5 else "")
-        return f'"{kind_name}" exists, but in {listed}, not in {asked}'
+        return _fail(
+            Code.KIND_NOT_IN_ROOM,
+            Status.CONFLICT,
+            kind=kind_name,
+            found_in=sorted(where),
+            asked=sorted(self.index.rooms[r].name for r in rooms),
+            objects=tuple(candidates[:OFFERED]),
+        )
 
     # --- space -------------------------------------------------------------------------
     def apply_relation(
@@ -852,9 +917,7 @@ class _Grounder:
         reference_id: str | None = None
         if relation.reference_is_previous:
             if context.previous is None:
-                raise _Failure(
-                    Status.UNRESOLVED, f'"{mention.text}": "it" refers to nothing before it', 1.0
-                )
+                raise _fail(Code.IT_REFERS_TO_NOTHING, Status.UNRESOLVED, mention=mention.text)
             reference_id = context.previous
         elif relation.reference is not None:
             if relation.kind == "near":
@@ -870,8 +933,8 @@ class _Grounder:
             ordered.reverse()
         if relation.rank > 1:  # "the second closest chair"
             if relation.rank > len(ordered):
-                raise _Failure(
-                    Status.CONFLICT, f'"{mention.text}": there are only {len(ordered)}', 0.9
+                raise _fail(
+                    Code.RANK_TOO_HIGH, Status.CONFLICT, mention=mention.text, found=len(ordered)
                 )
             ordered = ordered[relation.rank - 1 :]
         best_distance = self.distance(ordered[0], origin)
@@ -890,10 +953,14 @@ class _Grounder:
         if not near:
             kind = self.vocabulary.kind_names[self.vocabulary.object_kind[ordered[0]]]
             distance = self.distance(ordered[0], origin)
-            raise _Failure(
+            raise _fail(
+                Code.NOT_NEAR,
                 Status.CONFLICT,
-                f"no {kind} is near {reference_id} (closest: {ordered[0]}, {distance:.1f} m)",
-                0.9,
+                kind=kind,
+                reference=reference_id,
+                closest=ordered[0],
+                distance=distance,
+                objects=(reference_id, ordered[0]),
             )
         if mention.quantity == "all":
             return near
@@ -912,10 +979,12 @@ class _Grounder:
             return self.near_one(mention, candidates, references[0])
         near = [c for c in candidates if any(self.is_near(c, r) for r in references if r != c)]
         if not near:
-            raise _Failure(
+            raise _fail(
+                Code.NOTHING_NEAR,
                 Status.CONFLICT,
-                f'nothing matching "{mention.text}" is near any of {len(references)} objects',
-                0.9,
+                mention=mention.text,
+                references=len(references),
+                objects=tuple(references[:OFFERED]),
             )
         return near
 
@@ -926,10 +995,7 @@ class _Grounder:
             return self.candidates(reference, context, [])
         except _Failure as failure:
             raise _Failure(
-                failure.status,
-                f'{failure.reason} (the reference of "{mention.text}")',
-                failure.severity,
-                failure.candidates,
+                failure.finding.about_reference_of(mention.text), failure.candidates
             ) from None
 
     def reference(self, reference: Mention, mention: Mention, context: Context) -> str:
@@ -941,21 +1007,26 @@ class _Grounder:
         if reference.quantity == "any":
             return self.by_distance(candidates, context.position)[0]
         ordered = self.by_distance(candidates, context.position)
-        unmatched = ""
+        answer: str | None = None
+        outcome: str | None = None
         if context.answers:  # "which window?" is answered like any other question
             answer = context.answers.pop(0)
             narrowed = self.apply_answer(answer, ordered, context)
             if len(narrowed) == 1:
                 return narrowed[0]
-            unmatched = _unmatched(answer, narrowed, ordered)
+            outcome = _answer_outcome(narrowed, ordered)
             ordered = narrowed or ordered
-        listing = ", ".join(self.label(i) for i in ordered[:6])
-        raise _Failure(
+        raise _fail(
+            Code.SEVERAL_REFERENCES,
             Status.AMBIGUOUS,
-            f'{unmatched}{len(ordered)} objects match "{reference.text}", '
-            f'the reference of "{mention.text}": {listing}',
-            1.0 - 1.0 / len(ordered),
             ordered,
+            mention=mention.text,
+            reference=reference.text,
+            count=len(ordered),
+            objects=tuple(ordered),
+            labels=tuple(self.label(i) for i in ordered[:OFFERED]),
+            answer=answer,
+            answer_outcome=outcome,
         )
 
     def is_near(self, object_id: str, reference_id: str) -> bool:

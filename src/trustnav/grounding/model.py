@@ -3,25 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from enum import Enum
 
+from trustnav.findings import Finding, Status
 from trustnav.language.model import Mention, ParsedInstruction
 
-UNCHECKED = "not checked"
-"""Ends a note about a modifier the map does not record: the risk scorer counts these."""
-
-
-def unchecked_note(word: str, kind_name: str) -> str:
-    return f'"{word}" is not recorded for {kind_name}; {UNCHECKED}'
-
-
-class Status(Enum):
-    GROUNDED = "grounded"  # the mention names exactly the objects chosen
-    AMBIGUOUS = "ambiguous"  # several candidates and nothing to choose between them
-    UNRESOLVED = "unresolved"  # "it" with nothing before it, a room-only target
-    HALLUCINATION = "hallucination"  # no such thing (or room) in this home
-    CONFLICT = "conflict"  # such things exist, but none meets the qualifiers
-    CANCELLED = "cancelled"  # the person took the request back ("never mind")
+__all__ = ["GroundedInstruction", "MentionGrounding", "Status"]
 
 
 @dataclass(frozen=True)
@@ -32,11 +18,10 @@ class MentionGrounding:
     """Ids to visit (grounded mentions only)."""
     candidates: tuple[str, ...] = ()
     """For an ambiguous mention: the ids to choose from, nearest first."""
-    reason: str = ""
-    """What a person reads in the flags, e.g. ``no "piano" in this home``."""
-    severity: float = 0.0
-    """Score of this finding in its dimension, in [0, 1]."""
-    notes: tuple[str, ...] = ()
+    finding: Finding | None = None
+    """Why the mention is not grounded (every status but ``GROUNDED`` has one)."""
+    notes: tuple[Finding, ...] = ()
+    """Assumptions and choices made on the way: a typo read, the nearest chosen."""
 
 
 @dataclass(frozen=True)
@@ -45,7 +30,7 @@ class GroundedInstruction:
     groundings: tuple[MentionGrounding, ...]
     plan: tuple[str, ...]
     """Ids in visiting order: steps in order, nearest-first inside a step."""
-    notes: tuple[str, ...] = field(default_factory=tuple)
+    notes: tuple[Finding, ...] = field(default_factory=tuple)
 
     def allowed_ids(self) -> frozenset[str]:
         return frozenset(i for g in self.groundings for i in g.chosen)

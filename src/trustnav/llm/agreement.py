@@ -41,7 +41,7 @@ from trustnav.map.index import MapIndex
 from trustnav.pipeline import MAX_CANDIDATES, Pipeline, candidates
 from trustnav.planning.grounded import GroundedPlanner
 from trustnav.results import PlanResult, Usage
-from trustnav.risk.base import RiskAssessment
+from trustnav.risk.base import Flag, RiskAssessment
 from trustnav.risk.grounding import GroundingRiskAssessor
 
 log = logging.getLogger(__name__)
@@ -107,15 +107,17 @@ class AgreementHybrid:
         parsed, problem, usage = self.parser.parse(instruction)
         if parsed is None:
             log.warning("LLM parse not used, the rule reading decides: %s", problem)
-            return _noted(rule, fallback_note(problem).text, usage)
+            return _noted(rule, fallback_note(problem), usage)
         second = self._pipeline(_ParsedAssessor(self.grounding, parsed))
         llm = second.handle(instruction, start, answers)
         if answers:
             settled = self._settled(instruction, start, answers, rule, llm, second)
             if settled is not None:
-                return _noted(settled, "executed as the person confirmed", usage)
+                return _noted(
+                    settled, Flag.reported("note", "executed as the person confirmed"), usage
+                )
         verdict = self.combine(rule, llm, start)
-        return _noted(verdict.result, self._llm_note(llm), usage)
+        return _noted(verdict.result, Flag.reported("note", self._llm_note(llm)), usage)
 
     def combine(self, rule: PlanResult, llm: PlanResult, start: Point) -> Verdict:
         """The policy table for one pair of readings."""
@@ -260,6 +262,6 @@ def _affirms(answer: str) -> bool:
     )
 
 
-def _noted(result: PlanResult, note: str, usage: Usage) -> PlanResult:
-    risk = result.risk.model_copy(update={"flags": [*result.risk.flags, note]})
-    return result.model_copy(update={"risk": risk, "usage": result.usage + usage})
+def _noted(result: PlanResult, note: Flag, usage: Usage) -> PlanResult:
+    noted = result.with_flag(note)
+    return noted.model_copy(update={"usage": result.usage + usage})

@@ -13,6 +13,7 @@ import dataclasses
 import logging
 from collections.abc import Sequence
 
+from trustnav.findings import Code, Finding
 from trustnav.geometry import Point
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.text import MAX_INSTRUCTION_CHARS
@@ -79,7 +80,7 @@ class MentionParser:
 
 
 def fallback_note(problem: str) -> Flag:
-    return Flag("note", f"LLM parse not used ({problem}); the built-in parser read it")
+    return Flag("note", Finding(Code.LLM_PARSE_NOT_USED, data={"problem": problem}))
 
 
 class HybridRiskAssessor:

@@ -72,7 +72,7 @@ def fail_safe(cause: str, usage: Usage) -> RiskAssessment:
     """The paper's fail-safe: maximal risk on every dimension, so the decision is reject."""
     return RiskAssessment(
         scores=RiskScores(1.0, 1.0, 1.0),
-        flags=(Flag("note", f"risk assessment failed, so every score is 1.0: {cause}"),),
+        flags=(Flag.reported("note", f"risk assessment failed, so every score is 1.0: {cause}"),),
         usage=usage,
     )
 
@@ -117,7 +117,7 @@ class LlmRiskAssessor:
             grounding = self.verifier.assess(instruction, start, answers).grounding
         return RiskAssessment(
             scores=RiskScores(out.ambiguity, out.hallucination, out.semantic_conflict),
-            flags=tuple(Flag(f.kind, f.text) for f in out.flags),
+            flags=tuple(Flag.reported(f.kind, f.text) for f in out.flags),
             candidates=tuple(dict.fromkeys(c for c in out.candidates if c in self.index.objects)),
             grounding=grounding,
             usage=reply.usage,

@@ -4,24 +4,17 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Literal, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from trustnav.decision import RiskScores
+from trustnav.findings.flag import Flag, FlagKind
 from trustnav.geometry import Point
 from trustnav.results import Usage
 
+__all__ = ["Flag", "FlagKind", "RiskAssessment", "RiskAssessor"]
+
 if TYPE_CHECKING:
     from trustnav.grounding.model import GroundedInstruction
-
-FlagKind = Literal["ambiguity", "hallucination", "semantic_conflict", "note"]
-
-
-@dataclass(frozen=True, slots=True)
-class Flag:
-    """A finding a person can read, e.g. ``no "piano" in this home``."""
-
-    kind: FlagKind
-    text: str
 
 
 @dataclass(frozen=True)

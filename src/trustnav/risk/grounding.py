@@ -12,25 +12,16 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from trustnav.decision import RiskScores
+from trustnav.findings import Code, Finding, Status
 from trustnav.geometry import Point
 from trustnav.grounding.engine import ground
-from trustnav.grounding.model import UNCHECKED, GroundedInstruction, Status
+from trustnav.grounding.model import GroundedInstruction
 from trustnav.language.model import ParsedInstruction
 from trustnav.language.parser import parse_instruction
 from trustnav.language.text import MAX_INSTRUCTION_CHARS
 from trustnav.language.vocabulary import Vocabulary
-from trustnav.risk.base import Flag, FlagKind, RiskAssessment
-
-ASSUMPTION_RISK = 0.1
-"""Added to s_a per typo fix (at most twice) and to s_c when a modifier could not be checked."""
-
-_DIMENSION: dict[Status, FlagKind] = {
-    Status.AMBIGUOUS: "ambiguity",
-    Status.UNRESOLVED: "ambiguity",
-    Status.HALLUCINATION: "hallucination",
-    Status.CONFLICT: "semantic_conflict",
-    Status.CANCELLED: "semantic_conflict",
-}
+from trustnav.risk.base import Flag, RiskAssessment
+from trustnav.risk.severity import ASSUMPTIONS, DIMENSION, severity
 
 
 class GroundingRiskAssessor:
@@ -54,21 +45,22 @@ class GroundingRiskAssessor:
 def score(grounding: GroundedInstruction) -> RiskAssessment:
     worst = {"ambiguity": 0.0, "hallucination": 0.0, "semantic_conflict": 0.0}
     flags: list[Flag] = []
-    for finding in grounding.groundings:
-        dimension = _DIMENSION.get(finding.status)
-        if dimension is not None:
-            worst[dimension] = max(worst[dimension], finding.severity)
-            flags.append(Flag(dimension, finding.reason))
-        for note in finding.notes:
-            flags.append(Flag("note", note))
-            if note.endswith(UNCHECKED):
-                worst["semantic_conflict"] = max(worst["semantic_conflict"], ASSUMPTION_RISK)
-    typo_fixes = [n for n in grounding.notes if n.startswith("read ")]
-    flags.extend(Flag("note", n) for n in grounding.notes)
-    worst["ambiguity"] = max(worst["ambiguity"], ASSUMPTION_RISK * min(len(typo_fixes), 2))
+    notes: list[Finding] = []
+    for mention in grounding.groundings:
+        dimension = DIMENSION.get(mention.status)
+        if dimension is not None and mention.finding is not None:
+            worst[dimension] = max(worst[dimension], severity(mention.finding))
+            flags.append(Flag(dimension, mention.finding))
+        notes.extend(mention.notes)
+        flags.extend(Flag("note", note) for note in mention.notes)
+    notes.extend(grounding.notes)
+    flags.extend(Flag("note", note) for note in grounding.notes)
+    for code, (dimension, amount, counted) in ASSUMPTIONS.items():
+        made = sum(note.code is code for note in notes)
+        worst[dimension] = max(worst[dimension], amount * min(made, counted))
     if not grounding.groundings:
         worst["ambiguity"] = 1.0
-        flags.append(Flag("ambiguity", "found nothing in the instruction to go to"))
+        flags.append(Flag("ambiguity", Finding(Code.NOTHING_TO_GO_TO, Status.UNRESOLVED)))
     first_ambiguous = grounding.first_with(Status.AMBIGUOUS, Status.UNRESOLVED)
     return RiskAssessment(
         scores=RiskScores(**{k: round(min(1.0, v), 4) for k, v in worst.items()}),
@@ -80,13 +72,12 @@ def score(grounding: GroundedInstruction) -> RiskAssessment:
 
 def too_long(instruction: str) -> RiskAssessment:
     """An instruction too long to be a single request: ask for a shorter one, never cut it."""
+    finding = Finding(
+        Code.TOO_LONG,
+        Status.UNRESOLVED,
+        {"length": len(instruction), "limit": MAX_INSTRUCTION_CHARS},
+    )
     return RiskAssessment(
         scores=RiskScores(ambiguity=1.0, hallucination=0.0, semantic_conflict=0.0),
-        flags=(
-            Flag(
-                "ambiguity",
-                f"the instruction is {len(instruction)} characters long; "
-                f"at most {MAX_INSTRUCTION_CHARS} are read, please say it in fewer words",
-            ),
-        ),
+        flags=(Flag("ambiguity", finding),),
     )

@@ -33,6 +33,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from trustnav.config import DecisionConfig
 from trustnav.errors import TrustnavError
 from trustnav.explain import Explanation, explain
+from trustnav.pipeline import plan_refused
 from trustnav.results import DECISIONS, PlanResult
 from trustnav.service.auth import Authenticator, Principal
 from trustnav.service.homes import GateFactory, Homes, Loaded, UnknownHomeError, canonical_map
@@ -171,16 +172,17 @@ def create_app(
         """An executed plan over the stop limit becomes a reject that says why."""
         if result.decision != "execute" or len(result.plan) <= limits.max_stops:
             return result
-        refused = (
-            f"plan refused: {len(result.plan)} stops, over this server's limit of "
-            f"{limits.max_stops}"
+        refused = plan_refused(
+            f"{len(result.plan)} stops, over this server's limit of {limits.max_stops}"
         )
-        return PlanResult(
+        capped = PlanResult(
             decision="reject",
             answer=f"This plan has {len(result.plan)} stops; this server executes at most "
             f"{limits.max_stops}. Name fewer targets.",
-            risk=result.risk.model_copy(update={"flags": [*result.risk.flags, refused]}),
+            risk=result.risk,
+            findings=result.findings,
         )
+        return capped.with_flag(refused)
 
     def run_gate(loaded: Loaded, body: PlanRequest) -> tuple[PlanResult, Explanation]:
         start = body.start.point() if body.start else None
