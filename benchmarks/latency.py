@@ -11,7 +11,8 @@ One run prints three Markdown tables; nothing is asserted (speed is measured, no
    map's JSON dicts (split on "then"/"next"/"after"/punctuation, match a type name, take a named
    property's instance or the nearest): the cost of string matching, the yardstick.
 2. cold start: the median of ``--cold-runs`` runs each, taken in turn, of
-   ``trustnav plan "Go to the chair"`` and of ``python -c "import pydantic, typer"``.
+   ``trustnav plan "Go to the chair"`` and of ``python -c "import pydantic, typer"``, in wall
+   time and in the child's CPU time.
 3. maps of N synthetic objects (N/15 rooms, 40 kinds, a few properties each): load time (JSON
    parse + validation + index + grounding vocabulary), as called and with the garbage collector
    paused (``trustnav.map.loader.collector_paused``), memory the loaded map holds (tracemalloc),
@@ -28,6 +29,7 @@ import math
 import os
 import random
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -191,8 +193,10 @@ def compare(homes: list[tuple[Path, Path]], repeats: int) -> dict[str, tuple[flo
     return out
 
 
-def cold_start(runs: int) -> tuple[float, float]:
-    """Median wall time (ms) of `trustnav plan "Go to the chair"` and of importing pydantic+typer.
+def cold_start(runs: int) -> list[tuple[float, float]]:
+    """Median wall and CPU time (ms) of `trustnav plan "Go to the chair"` and of importing
+    pydantic+typer. CPU time (user + system, of the child) is what a busy machine disturbs
+    least: a preempted process waits without using CPU.
 
     Both run with bytecode cached (in a temporary PYTHONPYCACHEPREFIX, after one run each), as an
     installed package runs: with PYTHONDONTWRITEBYTECODE set, trustnav's own modules would be
@@ -202,7 +206,8 @@ def cold_start(runs: int) -> tuple[float, float]:
         [trustnav, "plan", "Go to the chair"],
         [sys.executable, "-c", "import pydantic, typer"],
     )
-    times: list[list[float]] = [[], []]
+    wall: list[list[float]] = [[], []]
+    cpu: list[list[float]] = [[], []]
     with tempfile.TemporaryDirectory() as cache:
         env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
         env["PYTHONPYCACHEPREFIX"] = cache
@@ -210,10 +215,16 @@ def cold_start(runs: int) -> tuple[float, float]:
             subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=env)
         for _ in range(runs):
             for slot, command in enumerate(commands):
+                used = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t0 = time.perf_counter()
                 subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=env)
-                times[slot].append(time.perf_counter() - t0)
-    return statistics.median(times[0]) * 1000, statistics.median(times[1]) * 1000
+                wall[slot].append(time.perf_counter() - t0)
+                done = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpu[slot].append(done.ru_utime + done.ru_stime - used.ru_utime - used.ru_stime)
+    return [
+        (statistics.median(wall[slot]) * 1000, statistics.median(cpu[slot]) * 1000)
+        for slot in (0, 1)
+    ]
 
 
 def time_instructions(navigator: Any, repeats: int) -> list[float]:
@@ -291,11 +302,12 @@ def main() -> None:
                     f"{median / reference:.1f}x |"
                 )
         if args.cold_runs:
-            plan_ms, import_ms = cold_start(args.cold_runs)
-            print(f"\n| cold start, median of {args.cold_runs} | ms |\n|---|---:|")
-            print(f'| trustnav plan "Go to the chair" | {plan_ms:.0f} |')
-            print(f'| python -c "import pydantic, typer" | {import_ms:.0f} |')
-            print(f"| ratio | {plan_ms / import_ms:.2f}x |")
+            (plan_wall, plan_cpu), (import_wall, import_cpu) = cold_start(args.cold_runs)
+            print(f"\n| cold start, median of {args.cold_runs} | wall (ms) | CPU (ms) |")
+            print("|---|---:|---:|")
+            print(f'| trustnav plan "Go to the chair" | {plan_wall:.0f} | {plan_cpu:.0f} |')
+            print(f'| python -c "import pydantic, typer" | {import_wall:.0f} | {import_cpu:.0f} |')
+            print(f"| ratio | {plan_wall / import_wall:.2f}x | {plan_cpu / import_cpu:.2f}x |")
         rows = [dict(measure_map(bundled_map_path(), args.repeats), map="bundled smart home")]
         for size in args.sizes:
             path = Path(tmp) / f"map_{size}.json"
