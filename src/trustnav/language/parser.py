@@ -25,6 +25,7 @@ from trustnav.language.model import (
     RoomRef,
     Step,
 )
+from trustnav.language.patterns import Action, Matcher, Rule, Tok, of, words
 from trustnav.language.text import ARROWS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
@@ -317,131 +318,211 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
     return kept, any_order
 
 
-def _split_clauses(tokens: list[Token]) -> list[Clause]:
-    clauses: list[Clause] = []
-    sentence = 0
-    current = Clause(Cue.NONE, sentence)
-
-    def has_content(clause: Clause) -> bool:
-        return any(t.cls in _NP_START or t.cls is T.ANAPHOR for t in clause.tokens)
-
-    def close(next_cue: Cue) -> None:
-        nonlocal current
-        if current.tokens or current.first:
-            clauses.append(current)
-            current = Clause(next_cue, sentence)
-        elif next_cue is not Cue.NONE and (
-            current.cue in {Cue.NONE, Cue.CONTRAST} or current.cue is Cue.SEQUENCE
-        ):
-            current.cue = next_cue  # ". But before that, ...": the specific cue wins
-
+def _split_clauses(tokens: list[Token], fired: list[str] | None = None) -> list[Clause]:
+    """Cut the tokens into clauses by the phrasing rules of ``_CLAUSE_RULES``, in one pass;
+    ``fired`` collects the names of the rules that applied (to explain or test a reading)."""
+    splitter = _Splitter(tokens)
     i = 0
-    purpose = False  # inside "so that you can check the cushions": skipped to the next break
     while i < len(tokens):
-        token = tokens[i]
-        following = tokens[i + 1] if i + 1 < len(tokens) else None
-        cls = token.cls
-        if cls is T.PURPOSE:
-            purpose = True
-        if purpose:
-            if not (cls is T.PUNCT and token.text not in "()" or cls in _PURPOSE_ENDS):
-                i += 1
-                continue
-            purpose = False
-        if _corrects(token, following) and (clauses or current.tokens):
-            if has_content(current):
-                close(Cue.NONE)  # "the chair no the sofa": no comma needed
-            current.correction = True  # "the chair, no sorry, the recliner"
+        if splitter.in_purpose(tokens[i]):
             i += 1
-            if (
-                i + 1 < len(tokens)
-                and tokens[i].text == "make"
-                and tokens[i + 1].text in {"it", "that"}
-            ):
-                i += 2  # "actually make it the microwave"
             continue
-        if cls is T.PUNCT:
-            if token.text in ".!?;":
-                sentence += 1
-                close(Cue.SEQUENCE)
-                current.sentence = sentence
-            elif token.text in ",:":
-                close(Cue.NONE)
-                current.opens_main = True
-                current.after_colon = token.text == ":"
-            elif token.text in ARROWS:
-                close(Cue.SEQUENCE)
-        elif cls is T.CONJUNCTION:
-            close(Cue.ALTERNATIVE if token.text == "or" else Cue.NONE)
-        elif token.text == "either":
-            current.either = True
-        elif token.text == "last" and (
-            following is None
-            or following.cls
-            in {T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER}
-        ):
-            current.last = True  # "go to the bathtub last"
-        elif cls is T.SEQUENCE:
-            close(Cue.SEQUENCE)
-        elif cls is T.FIRST:
-            current.first = True
-            if has_content(current):
-                current.first_after_content = True
-                close(Cue.NONE)
-        elif cls is T.BUT:
-            close(Cue.CONTRAST)
-        elif cls is T.BEFORE:
-            j = i + 1  # "before that", "before doing that", "before you do that"
-            while j < len(tokens) and tokens[j].cls in {T.FILLER, T.VERB, T.PRONOUN}:
-                j += 1
-            if (
-                j < len(tokens)
-                and tokens[j].text in {"that", "this", "then", "it", "so"}
-                and (
-                    j + 1 == len(tokens)
-                    or tokens[j + 1].cls not in _NAMING  # "go to X before that chair" names a chair
-                    or not has_content(current)  # "..., but before that coffee table"
-                )
-            ):
-                i = j
-                close(Cue.BEFORE_PREVIOUS)
-            elif has_content(current):
-                close(Cue.SEQUENCE)
-            else:
-                close(Cue.SUBORDINATE_BEFORE)
-        elif cls in {T.AFTER, T.ONCE}:
-            if following is not None and following.text in {"that", "this", "which", "it", "then"}:
-                i += 1
-                close(Cue.SEQUENCE)
-            elif has_content(current):
-                close(Cue.AFTER_PREVIOUS)
-            elif any(c.sentence == sentence for c in clauses):
-                close(Cue.AFTER_SENTENCE)  # "X, but only after Y": Y before all of X
-            else:
-                close(Cue.SUBORDINATE_AFTER)
-        elif token.text in _END_VERBS and following is not None and following.text in _END_LINKS:
-            close(Cue.SEQUENCE)  # "and finish at the toilet": the last step
+        found = _CLAUSE_MATCHER.first_match(splitter, tokens, i)
+        if found is None:
+            splitter.current.tokens.append(tokens[i])
             i += 1
-        elif token.text in _START_VERBS and following is not None and following.text in _END_LINKS:
-            close(Cue.NONE)
-            current.first = True  # "start with the sofa"
-            i += 1
-        elif cls in {T.VERB, T.PURPOSE_VERB} and has_content(current) and not _after_to(current):
-            close(Cue.NONE)
-            current.opens_main = True
-            current.tokens.append(token)
-        else:
-            current.tokens.append(token)
-        i += 1
-    close(Cue.NONE)
-    return clauses
+            continue
+        rule, end = found
+        if fired is not None:
+            fired.append(rule.name)
+        rule.action(splitter, i, end)
+        i = end
+    splitter.close(Cue.NONE)
+    return splitter.clauses
 
 
-def _corrects(token: Token, following: Token | None) -> bool:
-    """ "no", "sorry", "I mean": the person takes back the target just named ("no red chair" aside)."""
-    if token.text not in _CORRECTIONS:
+class _Splitter:
+    """The clauses cut so far and the one being filled: the state the clause rules act on."""
+
+    def __init__(self, tokens: list[Token]) -> None:
+        self.tokens = tokens
+        self.clauses: list[Clause] = []
+        self.sentence = 0
+        self.current = Clause(Cue.NONE, 0)
+        self.purpose = False
+        """Inside "so that you can check the cushions": skipped to the next break."""
+
+    def in_purpose(self, token: Token) -> bool:
+        """Whether ``token`` belongs to a purpose clause (skipped); a break or a cue ends it.
+
+        A mode, not a pattern: it spans any number of tokens up to whatever ends it."""
+        if token.cls is T.PURPOSE:
+            self.purpose = True
+        if self.purpose:
+            if not (token.cls is T.PUNCT and token.text not in "()" or token.cls in _PURPOSE_ENDS):
+                return True
+            self.purpose = False
         return False
-    return not (token.text == "no" and following is not None and following.cls is T.ADJECTIVE)
+
+    def has_content(self) -> bool:
+        return any(t.cls in _NP_START or t.cls is T.ANAPHOR for t in self.current.tokens)
+
+    def started(self) -> bool:
+        return bool(self.clauses or self.current.tokens)
+
+    def close(self, next_cue: Cue) -> None:
+        if self.current.tokens or self.current.first:
+            self.clauses.append(self.current)
+            self.current = Clause(next_cue, self.sentence)
+        elif next_cue is not Cue.NONE and (
+            self.current.cue in {Cue.NONE, Cue.CONTRAST} or self.current.cue is Cue.SEQUENCE
+        ):
+            self.current.cue = next_cue  # ". But before that, ...": the specific cue wins
+
+    def verb_opens_main(self) -> bool:
+        """A verb after the clause named something, unless it follows "to" ("go to find")."""
+        return self.has_content() and not _after_to(self.current)
+
+    def same_sentence(self) -> bool:
+        return any(c.sentence == self.sentence for c in self.clauses)
+
+
+# --- actions of the clause rules: (state, start, end) ------------------------------------
+
+
+def _keep(s: _Splitter, i: int, end: int) -> None:
+    s.current.tokens.extend(s.tokens[i:end])
+
+
+def _drop(s: _Splitter, i: int, end: int) -> None:
+    pass
+
+
+def _correct(s: _Splitter, i: int, end: int) -> None:
+    if s.has_content():
+        s.close(Cue.NONE)  # "the chair no the sofa": no comma needed
+    s.current.correction = True  # "the chair, no sorry, the recliner"
+
+
+def _end_sentence(s: _Splitter, i: int, end: int) -> None:
+    s.sentence += 1
+    s.close(Cue.SEQUENCE)
+    s.current.sentence = s.sentence
+
+
+def _comma(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.opens_main = True
+    s.current.after_colon = s.tokens[i].text == ":"
+
+
+def _either(s: _Splitter, i: int, end: int) -> None:
+    s.current.either = True
+
+
+def _last(s: _Splitter, i: int, end: int) -> None:
+    s.current.last = True
+
+
+def _first(s: _Splitter, i: int, end: int) -> None:
+    s.current.first = True
+    if s.has_content():
+        s.current.first_after_content = True
+        s.close(Cue.NONE)
+
+
+def _start_with(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.first = True
+
+
+def _verb_opens(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.opens_main = True
+    s.current.tokens.append(s.tokens[i])
+
+
+def _closes(cue: Cue) -> Action[_Splitter]:
+    def close(s: _Splitter, i: int, end: int) -> None:
+        s.close(cue)
+
+    return close
+
+
+_BACK_REFERENCES = "that this then it so"
+_LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
+_ON_THE_WAY = of(T.FILLER, T.VERB, T.PRONOUN, star=True)
+"""Between "before" and "that": "before doing that", "before you do that"."""
+
+_CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
+    # corrections: the person takes back the target just named
+    Rule("no + adjective is a description", (words("no"),), _keep, ahead=(of(T.ADJECTIVE),)),
+    Rule(
+        "correction: make it",  # "actually make it the microwave"
+        (Tok(texts=_CORRECTIONS), words("make"), words("it that")),
+        _correct,
+        when=_Splitter.started,
+    ),
+    Rule("correction", (Tok(texts=_CORRECTIONS),), _correct, when=_Splitter.started),
+    # punctuation
+    Rule("sentence end", (words(". ! ? ;", T.PUNCT),), _end_sentence),
+    Rule("comma or colon", (words(", :", T.PUNCT),), _comma),
+    Rule("arrow", (Tok(texts=ARROWS, classes=frozenset({T.PUNCT})),), _closes(Cue.SEQUENCE)),
+    Rule("bracket", (of(T.PUNCT),), _drop),
+    # lists and alternatives
+    Rule("or", (words("or", T.CONJUNCTION),), _closes(Cue.ALTERNATIVE)),
+    Rule("and", (of(T.CONJUNCTION),), _closes(Cue.NONE)),
+    Rule("either", (words("either"),), _either),
+    # ordering cues
+    Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
+    Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),
+    Rule("first", (of(T.FIRST),), _first),
+    Rule("but", (of(T.BUT),), _closes(Cue.CONTRAST)),
+    Rule(
+        "before that",  # "go to X before that chair" names a chair: not this rule
+        (of(T.BEFORE), _ON_THE_WAY, words(_BACK_REFERENCES)),
+        _closes(Cue.BEFORE_PREVIOUS),
+        ahead=(Tok(not_classes=_NAMING, end_ok=True),),
+    ),
+    Rule(
+        "before that, opening",  # "..., but before that coffee table"
+        (of(T.BEFORE), _ON_THE_WAY, words(_BACK_REFERENCES)),
+        _closes(Cue.BEFORE_PREVIOUS),
+        when=lambda s: not s.has_content(),
+    ),
+    Rule("X before Y", (of(T.BEFORE),), _closes(Cue.SEQUENCE), when=_Splitter.has_content),
+    Rule("before Y, X", (of(T.BEFORE),), _closes(Cue.SUBORDINATE_BEFORE)),
+    Rule(
+        "after that",
+        (of(T.AFTER, T.ONCE), words("that this which it then")),
+        _closes(Cue.SEQUENCE),
+    ),
+    Rule(
+        "X after Y", (of(T.AFTER, T.ONCE),), _closes(Cue.AFTER_PREVIOUS), when=_Splitter.has_content
+    ),
+    Rule(
+        "X, but only after Y",  # Y before all of X
+        (of(T.AFTER, T.ONCE),),
+        _closes(Cue.AFTER_SENTENCE),
+        when=_Splitter.same_sentence,
+    ),
+    Rule("after Y, X", (of(T.AFTER, T.ONCE),), _closes(Cue.SUBORDINATE_AFTER)),
+    Rule(
+        "finish at",  # "and finish at the toilet": the last step
+        (Tok(texts=_END_VERBS), Tok(texts=_END_LINKS)),
+        _closes(Cue.SEQUENCE),
+    ),
+    Rule("start with", (Tok(texts=_START_VERBS), Tok(texts=_END_LINKS)), _start_with),
+    Rule(
+        "a verb opens the main clause",  # "Before A check B"
+        (of(T.VERB, T.PURPOSE_VERB),),
+        _verb_opens,
+        when=_Splitter.verb_opens_main,
+    ),
+)
+"""Clause breaks and cues, in the order they are tried; a token no rule matches is kept."""
+
+_CLAUSE_MATCHER = Matcher(_CLAUSE_RULES)
 
 
 def _after_to(clause: Clause) -> bool:
