@@ -7,10 +7,13 @@ clause opened by a comma or a verb, colon); the rows of the matcher itself are t
 
 from __future__ import annotations
 
+from typing import Any
+
 import pytest
 
 from trustnav import load_map
 from trustnav.data import bundled_map_path
+from trustnav.language import parser
 from trustnav.language.parser import _CLAUSE_RULES, Clause, _split_clauses
 from trustnav.language.patterns import Matcher, Rule, of, words
 from trustnav.language.tokens import T, Token, tokenize
@@ -21,6 +24,22 @@ from trustnav.map import MapIndex
 @pytest.fixture(scope="module")
 def vocabulary() -> Vocabulary:
     return Vocabulary.build(MapIndex.build(load_map(bundled_map_path())))
+
+
+@pytest.fixture
+def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
+    """The names of the clause rules that match, in the order they do."""
+    names: list[str] = []
+    first_match = parser._CLAUSE_MATCHER.first_match
+
+    def recording(state: Any, tokens: Any, i: int) -> Any:
+        found = first_match(state, tokens, i)
+        if found is not None:
+            names.append(found[0].name)
+        return found
+
+    monkeypatch.setattr(parser._CLAUSE_MATCHER, "first_match", recording)
+    return names
 
 
 FLAGS = {
@@ -129,10 +148,9 @@ CASES: list[tuple[str, str, list[str]]] = [
 
 @pytest.mark.parametrize(("rule", "text", "clauses"), CASES, ids=[c[0] for c in CASES])
 def test_each_clause_rule_fires_and_cuts_its_clauses(
-    vocabulary: Vocabulary, rule: str, text: str, clauses: list[str]
+    vocabulary: Vocabulary, fired: list[str], rule: str, text: str, clauses: list[str]
 ) -> None:
-    fired: list[str] = []
-    found = _split_clauses(tokenize(text, vocabulary)[0], fired)
+    found = _split_clauses(tokenize(text, vocabulary)[0])
     assert rule in fired
     assert [_shape(c) for c in found] == clauses
 
@@ -148,19 +166,15 @@ def test_a_purpose_clause_is_skipped_up_to_the_next_break(vocabulary: Vocabulary
 
 
 def test_a_named_thing_after_before_that_is_a_target_not_a_back_reference(
-    vocabulary: Vocabulary,
+    vocabulary: Vocabulary, fired: list[str]
 ) -> None:
-    fired: list[str] = []
-    found = _split_clauses(
-        tokenize("go to the sofa before that coffee table", vocabulary)[0], fired
-    )
+    found = _split_clauses(tokenize("go to the sofa before that coffee table", vocabulary)[0])
     assert "before that" not in fired
     assert [_shape(c) for c in found][1] == "sequence|that coffee table|"
 
 
-def test_correction_needs_something_to_correct(vocabulary: Vocabulary) -> None:
-    fired: list[str] = []
-    _split_clauses(tokenize("wait by the sofa", vocabulary)[0], fired)
+def test_correction_needs_something_to_correct(vocabulary: Vocabulary, fired: list[str]) -> None:
+    _split_clauses(tokenize("wait by the sofa", vocabulary)[0])
     assert not any(name.startswith("correction") for name in fired)
 
 
@@ -173,7 +187,7 @@ def _tokens(*spec: tuple[str, T]) -> list[Token]:
 
 def test_the_first_rule_in_table_order_wins() -> None:
     noted: list[str] = []
-    rules = [
+    rules: list[Rule[list[str]]] = [
         Rule("specific", (words("then"),), lambda s, i, e: s.append("specific")),
         Rule("general", (of(T.SEQUENCE),), lambda s, i, e: s.append("general")),
     ]

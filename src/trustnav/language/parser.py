@@ -318,9 +318,8 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
     return kept, any_order
 
 
-def _split_clauses(tokens: list[Token], fired: list[str] | None = None) -> list[Clause]:
-    """Cut the tokens into clauses by the phrasing rules of ``_CLAUSE_RULES``, in one pass;
-    ``fired`` collects the names of the rules that applied (to explain or test a reading)."""
+def _split_clauses(tokens: list[Token]) -> list[Clause]:
+    """Cut the tokens into clauses by the phrasing rules of ``_CLAUSE_RULES``, in one pass."""
     splitter = _Splitter(tokens)
     i = 0
     while i < len(tokens):
@@ -333,8 +332,6 @@ def _split_clauses(tokens: list[Token], fired: list[str] | None = None) -> list[
             i += 1
             continue
         rule, end = found
-        if fired is not None:
-            fired.append(rule.name)
         rule.action(splitter, i, end)
         i = end
     splitter.close(Cue.NONE)
@@ -834,113 +831,50 @@ class _ClauseParser:
 
     def noun_phrase(self, with_relations: bool = True) -> Mention | None:
         start = self.i
-        quantity: Quantity = "one"
-        count: int | None = None
-        modifiers: list[str] = []
-        room_words: list[str] = []
-        room_number: int | None = None
-        ordinal: int | None = None
-        superlative: str | None = None
-        rank = 1
-        head: list[str] = []
-        plural = False
-        pronoun = False
-        determined = False
-        while (token := self.peek()) is not None:
-            cls = token.cls
-            if cls is T.DEFINITE:
-                if head or room_words:
-                    break
-                determined = True
-            elif cls is T.INDEFINITE:
-                quantity = "any"
-                determined = True
-            elif cls is T.ALL:
-                quantity = "all"
-                if token.text == "both":
-                    count = 2
-            elif cls is T.NUMBER:
-                nxt = self.peek(1)
-                if head:
-                    break  # "1) kettle 2) microwave": the next item's number
-                if token.text == "one" and nxt is not None and nxt.text == "of":
-                    quantity = "any"
-                    self.i += 1
-                elif room_words and not head:
-                    room_number = token.number
-                elif nxt is not None and nxt.cls in NOUNISH | {T.ADJECTIVE, T.ROOM}:
-                    count = token.number
-                elif token.text == "one":  # "the one in the kitchen": a pronoun
-                    pronoun = True
-                else:
-                    break
-            elif cls is T.ORDINAL:
-                ordinal = token.number
-            elif cls in {T.NEAREST, T.FARTHEST}:
-                if head:
-                    break
-                superlative = "nearest" if cls is T.NEAREST else "farthest"
-                rank, ordinal = ordinal or 1, None  # "the second closest chair"
-            elif cls is T.ADJECTIVE:
-                if head:
-                    break
-                modifiers.append(token.word)
-            elif cls in {T.ROOM, T.ROOM_GENERIC}:
-                if head:
-                    break
-                while modifiers and lexicon.adjective_class(modifiers[-1]) is None:
-                    room_words.insert(0, modifiers.pop())  # "the kids room desk", "guest room"
-                room_words.append(token.word)
-            elif cls in {T.KIND, T.UNKNOWN}:
-                head.extend(token.phrase or (token.word,))
-                plural = token.plural
-            elif cls is T.OBJECT_ID:
-                if head or room_words:
-                    break
-                head = [token.text]
-                self.i += 1
+        w = _PhraseWords(self.tokens)
+        while self.i < len(self.tokens):
+            found = _PHRASE_MATCHER.first_match(w, self.tokens, self.i)
+            if found is None:
                 break
-            elif cls is T.UNIT:
-                if head:
-                    break  # a unit comes before its noun: "the 42 inch TV"
-            elif cls is T.PRONOUN and token.text in {"one", "ones"}:
-                plural = token.text == "ones"
-                pronoun = True
-            else:
+            rule, end = found
+            rule.action(w, self.i, end)
+            self.i = end
+            if rule.ends:
                 break
-            self.i += 1
         if self.i == start:
             self.i += 1
             return None
-        if not head and not room_words and modifiers and determined and not pronoun:
+        head, modifiers, quantity = w.head, w.modifiers, w.quantity
+        if not head and not w.room_words and modifiers and w.determined and not w.pronoun:
             head = [modifiers.pop()]  # "the second floor": the last word is used as a noun
-        room = _room_ref(room_words, room_number if room_number is not None else ordinal)
-        if ordinal is not None and not room_words and not head:
+        number = w.room_number if w.room_number is not None else w.ordinal
+        room = _room_ref(w.room_words, number)
+        if w.ordinal is not None and not w.room_words and not head:
             return None
         relation: Relation | None = None
         other_rooms: list[RoomRef] = []
         not_rooms: list[RoomRef] = []
         not_modifiers: list[str] = []
         if with_relations:
-            after = self.post_modifiers(room, superlative)
+            after = self.post_modifiers(room, w.superlative)
             rooms, relation = after.rooms, after.relation
             modifiers.extend(after.modifiers)
             not_rooms, not_modifiers = after.not_rooms, after.not_modifiers
             if not head and room is not None and len(rooms) > 1:
                 # "the sauna in the kitchen": a room word used for a thing inside a room
-                head = [w for w in room.words if w not in lexicon.ROOM_GENERIC]
+                head = [word for word in room.words if word not in lexicon.ROOM_GENERIC]
                 rooms = rooms[1:]
             room = rooms[0] if rooms else None
             other_rooms = rooms[1:]  # "the garage freezer in the kitchen": both must hold
-        elif superlative:
-            relation = Relation(kind=superlative)
-        if relation is not None and rank > 1 and relation.kind != "near":
-            relation = relation.model_copy(update={"rank": rank})
-        if plural and quantity == "one":
+        elif w.superlative:
+            relation = Relation(kind=w.superlative)
+        if relation is not None and w.rank > 1 and relation.kind != "near":
+            relation = relation.model_copy(update={"rank": w.rank})
+        if w.plural and quantity == "one":
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
         return Mention(
-            refines=pronoun and not head,
+            refines=w.pronoun and not head,
             text=text,
             head=tuple(head),
             modifiers=tuple(modifiers),
@@ -950,7 +884,7 @@ class _ClauseParser:
             not_modifiers=tuple(not_modifiers),
             relation=relation,
             quantity=quantity,
-            count=count,
+            count=w.count,
         )
 
     def post_modifiers(self, room: RoomRef | None, superlative: str | None) -> _After:
@@ -1183,6 +1117,152 @@ class _ClauseParser:
             self.i += 1
         end, self.i = self.i, saved
         return (mention, end) if mention is not None and mention.head else None
+
+
+@dataclass(slots=True)
+class _PhraseWords:
+    """What the words before a noun phrase's qualifiers say: the state the phrase rules act on."""
+
+    tokens: list[Token]
+    quantity: Quantity = "one"
+    count: int | None = None
+    modifiers: list[str] = field(default_factory=list)
+    room_words: list[str] = field(default_factory=list)
+    room_number: int | None = None
+    ordinal: int | None = None
+    superlative: str | None = None
+    rank: int = 1
+    head: list[str] = field(default_factory=list)
+    plural: bool = False
+    pronoun: bool = False
+    determined: bool = False
+
+    def has_head(self) -> bool:
+        return bool(self.head)
+
+    def named(self) -> bool:
+        return bool(self.head or self.room_words)
+
+    def room_without_head(self) -> bool:
+        return bool(self.room_words) and not self.head
+
+
+def _definite(w: _PhraseWords, i: int, end: int) -> None:
+    w.determined = True
+
+
+def _indefinite(w: _PhraseWords, i: int, end: int) -> None:
+    w.quantity, w.determined = "any", True
+
+
+def _every(w: _PhraseWords, i: int, end: int) -> None:
+    w.quantity = "all"
+    if w.tokens[i].text == "both":
+        w.count = 2
+
+
+def _one_of(w: _PhraseWords, i: int, end: int) -> None:
+    w.quantity = "any"
+
+
+def _room_number(w: _PhraseWords, i: int, end: int) -> None:
+    w.room_number = w.tokens[i].number
+
+
+def _count(w: _PhraseWords, i: int, end: int) -> None:
+    w.count = w.tokens[i].number
+
+
+def _one(w: _PhraseWords, i: int, end: int) -> None:
+    w.pronoun = True
+
+
+def _ones(w: _PhraseWords, i: int, end: int) -> None:
+    w.pronoun, w.plural = True, w.tokens[i].text == "ones"
+
+
+def _ordinal(w: _PhraseWords, i: int, end: int) -> None:
+    w.ordinal = w.tokens[i].number
+
+
+def _superlative(w: _PhraseWords, i: int, end: int) -> None:
+    w.superlative = "nearest" if w.tokens[i].cls is T.NEAREST else "farthest"
+    w.rank, w.ordinal = w.ordinal or 1, None  # "the second closest chair"
+
+
+def _modifier(w: _PhraseWords, i: int, end: int) -> None:
+    w.modifiers.append(w.tokens[i].word)
+
+
+def _room_word(w: _PhraseWords, i: int, end: int) -> None:
+    while w.modifiers and lexicon.adjective_class(w.modifiers[-1]) is None:
+        w.room_words.insert(0, w.modifiers.pop())  # "the kids room desk", "guest room"
+    w.room_words.append(w.tokens[i].word)
+
+
+def _head(w: _PhraseWords, i: int, end: int) -> None:
+    token = w.tokens[i]
+    w.head.extend(token.phrase or (token.word,))
+    w.plural = token.plural
+
+
+def _object_id(w: _PhraseWords, i: int, end: int) -> None:
+    w.head = [w.tokens[i].text]
+
+
+def _nothing(w: _PhraseWords, i: int, end: int) -> None:
+    pass
+
+
+_QUALIFIERS = (T.DEFINITE, T.NUMBER, T.NEAREST, T.FARTHEST, T.ADJECTIVE, T.ROOM, T.ROOM_GENERIC)
+
+_PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
+    # where a phrase ends: after its head, what would qualify a noun starts the next phrase
+    Rule(
+        "after the head, a qualifier starts the next phrase",  # "1) kettle 2) microwave"
+        (),
+        _nothing,
+        ahead=(of(*_QUALIFIERS, T.UNIT, T.OBJECT_ID),),
+        when=_PhraseWords.has_head,
+        ends=True,
+    ),
+    Rule(
+        "after a room word, a determiner or an id starts the next phrase",
+        (),
+        _nothing,
+        ahead=(of(T.DEFINITE, T.OBJECT_ID),),
+        when=_PhraseWords.named,
+        ends=True,
+    ),
+    # determiners and quantities
+    Rule("definite", (of(T.DEFINITE),), _definite),
+    Rule("indefinite", (of(T.INDEFINITE),), _indefinite),
+    Rule("all, every, both", (of(T.ALL),), _every),
+    Rule("one of", (words("one", T.NUMBER), words("of")), _one_of),
+    Rule("a room's number", (of(T.NUMBER),), _room_number, when=_PhraseWords.room_without_head),
+    Rule(
+        "a count",  # "two chairs", "3 red chairs"
+        (of(T.NUMBER),),
+        _count,
+        ahead=(of(*NOUNISH, T.ADJECTIVE, T.ROOM),),
+    ),
+    Rule("one, a pronoun", (words("one", T.NUMBER),), _one),  # "the one in the kitchen"
+    Rule("a number that counts nothing", (), _nothing, ahead=(of(T.NUMBER),), ends=True),
+    Rule("one, ones", (words("one ones", T.PRONOUN),), _ones),
+    # qualifiers before the head
+    Rule("ordinal", (of(T.ORDINAL),), _ordinal),
+    Rule("superlative", (of(T.NEAREST, T.FARTHEST),), _superlative),
+    Rule("adjective", (of(T.ADJECTIVE),), _modifier),
+    Rule("room word", (of(T.ROOM, T.ROOM_GENERIC),), _room_word),  # "the kitchen sink"
+    Rule("unit", (of(T.UNIT),), _nothing),  # "the 42 inch TV": the unit comes before its noun
+    # the head
+    Rule("kind", (of(T.KIND, T.UNKNOWN),), _head),
+    Rule("object id", (of(T.OBJECT_ID),), _object_id, ends=True),
+)
+"""The words of a noun phrase up to its head, in the order they are tried; a token no rule
+matches ends the phrase."""
+
+_PHRASE_MATCHER = Matcher(_PHRASE_RULES)
 
 
 def _forget(runs: list[Run], mention: Mention) -> None:

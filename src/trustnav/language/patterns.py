@@ -73,6 +73,8 @@ class Rule(Generic[State]):
     ahead: tuple[Tok, ...] = ()
     when: Guard[State] | None = None
     """An extra condition on the parser state; when it fails, the next rule is tried."""
+    ends: bool = False
+    """The phrase being read ends after this rule (with an empty pattern: before ``ahead``)."""
 
     def end(self, tokens: Sequence[Token], i: int) -> int | None:
         """Where the consumed part ends if the rule's tokens match at ``i``, else None."""
@@ -129,9 +131,14 @@ class Matcher(Generic[State]):
 
 
 def _first(rule: Rule[State]) -> Tok:
-    if not rule.pattern or rule.pattern[0].star:
+    """The element a rule's match starts with; a rule that consumes nothing must end the phrase
+    (or a loop over the tokens would never move)."""
+    elements = rule.pattern + rule.ahead
+    if not elements or elements[0].star:
         raise ValueError(f"rule {rule.name!r} must start with one plain token")
-    return rule.pattern[0]
+    if not rule.pattern and not rule.ends:
+        raise ValueError(f"rule {rule.name!r} consumes nothing, so it must end the phrase")
+    return elements[0]
 
 
 def _may_start(element: Tok, text: str | None, cls: T) -> bool:

@@ -1,0 +1,128 @@
+"""Each row of the noun-phrase table (``parser._PHRASE_RULES``) has a phrase that makes it fire
+and the mention it reads; a new way of saying a thing is a row plus a case here."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from trustnav import load_map
+from trustnav.data import bundled_map_path
+from trustnav.language import parser
+from trustnav.language.tokens import tokenize
+from trustnav.language.vocabulary import Vocabulary
+from trustnav.map import MapIndex
+
+
+@pytest.fixture(scope="module")
+def vocabulary() -> Vocabulary:
+    return Vocabulary.build(MapIndex.build(load_map(bundled_map_path())))
+
+
+@pytest.fixture
+def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
+    """The names of the phrase rules that match, in the order they do."""
+    names: list[str] = []
+    first_match = parser._PHRASE_MATCHER.first_match
+
+    def recording(state: Any, tokens: Any, i: int) -> Any:
+        found = first_match(state, tokens, i)
+        if found is not None:
+            names.append(found[0].name)
+        return found
+
+    monkeypatch.setattr(parser._PHRASE_MATCHER, "first_match", recording)
+    return names
+
+
+CASES: list[tuple[str, str, dict[str, Any]]] = [
+    (
+        "after the head, a qualifier starts the next phrase",
+        "kettle 2",
+        {"text": "kettle", "head": ("kettle",)},
+    ),
+    (
+        "after a room word, a determiner or an id starts the next phrase",
+        "the kitchen the sofa",
+        {"text": "the kitchen", "room": {"words": ("kitchen",)}},
+    ),
+    ("definite", "the sofa", {"text": "the sofa", "head": ("sofa",)}),
+    ("indefinite", "a chair", {"text": "a chair", "head": ("chair",), "quantity": "any"}),
+    (
+        "all, every, both",
+        "both chairs",
+        {"text": "both chairs", "head": ("chair",), "quantity": "all", "count": 2},
+    ),
+    (
+        "one of",
+        "one of the chairs",
+        {"text": "one of the chairs", "head": ("chair",), "quantity": "any"},
+    ),
+    (
+        "a room's number",
+        "bedroom 2",
+        {"text": "bedroom 2", "room": {"words": ("bedroom",), "number": 2}},
+    ),
+    (
+        "a count",
+        "two chairs",
+        {"text": "two chairs", "head": ("chair",), "quantity": "all", "count": 2},
+    ),
+    (
+        "one, a pronoun",
+        "the one in the kitchen",
+        {"text": "the one in the kitchen", "room": {"words": ("kitchen",)}, "refines": True},
+    ),
+    ("a number that counts nothing", "the 3", {"text": "the"}),
+    (
+        "one, ones",
+        "the red ones",
+        {"text": "the red ones", "modifiers": ("red",), "quantity": "all", "refines": True},
+    ),
+    (
+        "ordinal",
+        "the second bedroom",
+        {"text": "the second bedroom", "room": {"words": ("bedroom",), "number": 2}},
+    ),
+    (
+        "superlative",
+        "the second closest chair",
+        {
+            "text": "the second closest chair",
+            "head": ("chair",),
+            "relation": {"kind": "nearest", "rank": 2},
+        },
+    ),
+    (
+        "adjective",
+        "the red chair",
+        {"text": "the red chair", "head": ("chair",), "modifiers": ("red",)},
+    ),
+    (
+        "room word",
+        "the kids room desk",
+        {"text": "the kids room desk", "head": ("desk",), "room": {"words": ("kid", "room")}},
+    ),
+    ("unit", "the 42 inch tv", {"text": "the 42 inch tv", "head": ("tv",), "modifiers": ("42",)}),
+    ("kind", "the coffee table", {"text": "the coffee table", "head": ("coffee", "table")}),
+    ("object id", "mirror_eh_1 please", {"text": "mirror_eh_1", "head": ("mirror_eh_1",)}),
+]
+
+
+@pytest.mark.parametrize(("rule", "text", "mention"), CASES, ids=[c[0] for c in CASES])
+def test_each_phrase_rule_fires_and_reads_its_mention(
+    vocabulary: Vocabulary, fired: list[str], rule: str, text: str, mention: dict[str, Any]
+) -> None:
+    found = parser._ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
+    assert rule in fired
+    assert found is not None and found.model_dump(exclude_defaults=True) == mention
+
+
+def test_every_phrase_rule_has_a_case() -> None:
+    assert sorted(r.name for r in parser._PHRASE_RULES) == sorted(c[0] for c in CASES)
+
+
+def test_a_word_no_rule_takes_ends_the_phrase(vocabulary: Vocabulary) -> None:
+    found = parser._ClauseParser(tokenize("the sofa please", vocabulary)[0]).noun_phrase()
+    assert found is not None and found.text == "the sofa"
