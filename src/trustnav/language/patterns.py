@@ -98,6 +98,10 @@ def _match(elements: tuple[Tok, ...], tokens: Sequence[Token], i: int) -> int | 
     return i
 
 
+_Candidate = tuple["Rule[State]", tuple[Tok, ...], int]
+"""A rule that may match at a token, what is left of its pattern to test, and from where."""
+
+
 class Matcher(Generic[State]):
     """The rules of one table, indexed by their first element; the first that matches wins."""
 
@@ -108,14 +112,23 @@ class Matcher(Generic[State]):
         self._texts = frozenset(
             w for rule in self.rules if (first := _first(rule)).texts for w in first.texts
         )
-        self._candidates: dict[tuple[str | None, T], tuple[Rule[State], ...]] = {}
+        self._candidates: dict[tuple[str | None, T], tuple[_Candidate[State], ...]] = {}
 
-    def candidates(self, token: Token) -> tuple[Rule[State], ...]:
-        """The rules that may match at ``token``, in table order (cached per word and class)."""
+    def candidates(self, token: Token) -> tuple[_Candidate[State], ...]:
+        """The rules that may match at ``token``, in table order (cached per word and class).
+
+        The index decides a first element exactly unless it excludes words, so for the others
+        only the rest of the pattern is left to test."""
         key = (token.text if token.text in self._texts else None, token.cls)
         found = self._candidates.get(key)
         if found is None:
-            found = tuple(r for r in self.rules if _may_start(_first(r), *key))
+            found = tuple(
+                (r, r.pattern[1:], 1)
+                if r.pattern and not r.pattern[0].not_texts
+                else (r, r.pattern, 0)
+                for r in self.rules
+                if _may_start(_first(r), *key)
+            )
             self._candidates[key] = found
         return found
 
@@ -123,9 +136,11 @@ class Matcher(Generic[State]):
         self, state: State, tokens: Sequence[Token], i: int
     ) -> tuple[Rule[State], int] | None:
         """The first rule whose tokens and guard hold at ``i``, and where its match ends."""
-        for rule in self.candidates(tokens[i]):
-            end = rule.end(tokens, i)
-            if end is not None and (rule.when is None or rule.when(state)):
+        for rule, rest, skip in self.candidates(tokens[i]):
+            end = _match(rest, tokens, i + skip) if rest else i + skip
+            if end is None or rule.ahead and _match(rule.ahead, tokens, end) is None:
+                continue
+            if rule.when is None or rule.when(state):
                 return rule, end
         return None
 
