@@ -13,7 +13,7 @@ from typing import Any
 import pytest
 
 from trustnav import PlanResult, Point, build_navigator
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.language.parser import parse_instruction
 from trustnav.language.vocabulary import Vocabulary
 from trustnav.map import MapIndex, parse_map
@@ -119,14 +119,14 @@ def outcome(instruction: str) -> tuple[str, list[str]]:
 
 
 # --- cancellations ------------------------------------------------------------------------
-@pytest.mark.parametrize("phrase", [" ".join(p) for p in lexicon.CANCEL_PHRASES])
+@pytest.mark.parametrize("phrase", [" ".join(p) for p in ENGLISH.cancel_phrases])
 def test_every_cancellation_phrase_takes_the_request_back(phrase: str) -> None:
     result = run(f"Go to the freezer. Actually, {phrase}.")
     assert (result.decision, result.plan) == ("reject", [])
     assert "cancelled" in result.answer
 
 
-@pytest.mark.parametrize("phrase", [" ".join(p) for p in lexicon.CANCEL_AT_END])
+@pytest.mark.parametrize("phrase", [" ".join(p) for p in ENGLISH.cancel_at_end])
 def test_cancellations_at_the_end(phrase: str) -> None:
     assert outcome(f"go to the freezer, {phrase}") == ("reject", [])
 
@@ -148,7 +148,7 @@ def test_never_mind_a_named_thing_skips_only_that() -> None:
     assert outcome("never mind the freezer, go to the sofa") == ("execute", ["sofa_d"])
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.SKIP_WORDS))
+@pytest.mark.parametrize("word", sorted(ENGLISH.skip_words))
 def test_skip_drops_that_target(word: str) -> None:
     assert outcome(f"go to the freezer, the workbench and the sofa, {word} the workbench") == (
         "execute",
@@ -162,7 +162,7 @@ def test_a_cancelled_instruction_is_marked_in_the_parsed_form() -> None:
 
 
 # --- avoidance ----------------------------------------------------------------------------
-@pytest.mark.parametrize("phrase", [" ".join(p) for p in lexicon.AVOID_PHRASES])
+@pytest.mark.parametrize("phrase", [" ".join(p) for p in ENGLISH.avoid_phrases])
 def test_a_target_in_a_room_to_avoid_is_a_conflict(phrase: str) -> None:
     result = run(f"go to the freezer, {phrase} the garage")
     assert (result.decision, result.plan) == ("reject", [])
@@ -193,7 +193,7 @@ def test_statements_name_no_target(statement: str) -> None:
     assert outcome(f"{statement}; for now go to the workbench") == ("execute", ["workbench_g"])
 
 
-@pytest.mark.parametrize("hedge", sorted(lexicon.HEDGES))
+@pytest.mark.parametrize("hedge", sorted(ENGLISH.hedges))
 def test_a_hedge_before_a_target_is_not_a_statement(hedge: str) -> None:
     assert outcome(f"go to the freezer and then I {hedge} the sofa") == (
         "execute",
@@ -212,7 +212,7 @@ def test_it_may_refer_to_what_a_statement_named() -> None:
     )
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.SUBORDINATORS))
+@pytest.mark.parametrize("word", sorted(ENGLISH.subordinators))
 def test_a_condition_names_no_target(word: str) -> None:
     assert outcome(f"go to the sofa {word} the piano is quiet") == ("execute", ["sofa_d"])
 
@@ -234,7 +234,7 @@ def test_a_word_in_a_verbs_place_is_never_an_object(instruction: str, plan: list
 
 
 def test_every_verb_noun_row_is_an_english_word_the_lexicon_knows() -> None:
-    assert all(w.isalpha() and w.islower() for w in lexicon.VERB_NOUNS)
+    assert all(w.isalpha() and w.islower() for w in ENGLISH.verb_nouns)
 
 
 # --- contradictions, negation, unknown properties, building parts --------------------------
@@ -247,7 +247,7 @@ def test_two_explicit_rooms_contradict() -> None:
     assert outcome("go to the sofa in the den in the living room")[0] == "reject"
 
 
-@pytest.mark.parametrize("group", lexicon.EXCLUSIVE_VALUES, ids=lambda g: "-".join(sorted(g)))
+@pytest.mark.parametrize("group", ENGLISH.exclusive_values, ids=lambda g: "-".join(sorted(g)))
 def test_two_values_of_one_attribute_contradict(group: frozenset[str]) -> None:
     first, second = sorted(group)[:2]
     result = run(f"go to the {first} {second} chair")
@@ -299,7 +299,7 @@ def test_a_dog_bed_is_not_a_bed() -> None:
     assert outcome("go to the bed in the den")[0] == "reject"
 
 
-@pytest.mark.parametrize(("sub", "general"), sorted(lexicon.SUB_KINDS.items()))
+@pytest.mark.parametrize(("sub", "general"), sorted(ENGLISH.sub_kinds.items()))
 def test_sub_kind_rows_name_a_kind_of_their_general_word(sub: str, general: str) -> None:
     assert sub != general and sub.isalpha() and general.isalpha()
 

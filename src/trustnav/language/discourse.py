@@ -10,18 +10,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.language.tokens import NOUNISH, T, Token
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
 _KEPT = (
-    lexicon.REQUEST_MARKERS
-    | lexicon.COPULAS
-    | lexicon.HEDGES
-    | lexicon.WISHES
-    | lexicon.PREDICATE_STARTS
-    | lexicon.PARTICIPLES_OF_GOING
+    ENGLISH.request_markers
+    | ENGLISH.copulas
+    | ENGLISH.hedges
+    | ENGLISH.wishes
+    | ENGLISH.predicate_starts
+    | ENGLISH.participles_of_going
     | {"know"}
 )
 _LINKS = frozenset("that which who".split())
@@ -29,18 +29,7 @@ _NOUN_OPENERS = frozenset({T.DEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONO
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
-def _by_first_word(phrases: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
-    """First word -> the phrases it starts, in table order: one look-up per token, not a scan."""
-    found: dict[str, list[tuple[str, ...]]] = {}
-    for phrase in phrases:
-        found.setdefault(phrase[0], []).append(phrase)
-    return {word: tuple(starting) for word, starting in found.items()}
-
-
-_STATEMENT_SUBJECTS_OR_YOU = lexicon.STATEMENT_SUBJECTS | {"you"}
-_CANCEL_STARTING = _by_first_word(lexicon.CANCEL_PHRASES)
-_CANCEL_AT_END_STARTING = _by_first_word(lexicon.CANCEL_AT_END)
-_AVOID_STARTING = _by_first_word(lexicon.AVOID_PHRASES)
+_STATEMENT_SUBJECTS_OR_YOU = ENGLISH.statement_subjects | {"you"}
 
 
 @dataclass
@@ -72,7 +61,7 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
             i += 1
             continue
         end, phrase = match
-        named = _named_object(tokens, end) if phrase in lexicon.CANCEL_TAKES_OBJECT else None
+        named = _named_object(tokens, end) if phrase in ENGLISH.cancel_takes_object else None
         if named is not None:  # "never mind the sofa": skip the sofa, keep the rest
             skip = Token(text="skip", word="skip", cls=T.SKIP)
             tokens = tokens[:i] + [skip] + tokens[named:]
@@ -95,10 +84,10 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
     """The end of a cancellation phrase starting at ``i``, and the phrase."""
     first = tokens[i].text
-    for phrase in _CANCEL_STARTING.get(first, ()):
+    for phrase in ENGLISH.cancel_by_first.get(first, ()):
         if _matches(tokens, i, phrase):
             return i + len(phrase), phrase
-    at_end = _CANCEL_AT_END_STARTING.get(first, ())
+    at_end = ENGLISH.cancel_at_end_by_first.get(first, ())
     if not at_end or (i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU):
         return None  # "if you don't mind"
     for phrase in at_end:
@@ -138,7 +127,7 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     marked: list[Token] = []
     i = 0
     while i < len(tokens):
-        starting = _AVOID_STARTING.get(tokens[i].text, ())
+        starting = ENGLISH.avoid_by_first.get(tokens[i].text, ())
         phrase = next((p for p in starting if _matches(tokens, i, p)), None)
         if phrase is None:
             marked.append(tokens[i])
@@ -156,16 +145,16 @@ def is_statement(tokens: list[Token]) -> bool:
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
-    if any(tuple(words[: len(p)]) == p for p in lexicon.STATEMENT_OPENERS):
+    if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers):
         return True
     if not words or opens_with_request_verb(tokens):
         return False
-    if words[0] not in lexicon.STATEMENT_SUBJECTS:
+    if words[0] not in ENGLISH.statement_subjects:
         return _describes(kept)
-    if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
+    if any(w in ENGLISH.request_markers for w in words) or _wishes_to_go(kept):
         return False
-    if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
-        return any(w in lexicon.COPULAS for w in words[2:])
+    if len(words) > 1 and words[1] in ENGLISH.hedges:  # "I guess the sofa" names a target
+        return any(w in ENGLISH.copulas for w in words[2:])
     return True
 
 
@@ -177,10 +166,10 @@ def _describes(tokens: list[Token]) -> bool:
     for i in range(1, len(tokens)):
         token, before = tokens[i], tokens[i - 1]
         after = tokens[i + 1] if i + 1 < len(tokens) else None
-        if token.text in lexicon.PREDICATE_STARTS and seen_noun and before.text not in _LINKS:
-            if token.text in lexicon.WISHES:
+        if token.text in ENGLISH.predicate_starts and seen_noun and before.text not in _LINKS:
+            if token.text in ENGLISH.wishes:
                 return False  # "both bikes in the garage need a look": asks for a visit
-            return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
+            return after is None or after.text not in ENGLISH.participles_of_going
         if token.cls in {T.VERB, T.PUNCT}:
             return False
         seen_noun = seen_noun or token.cls in NOUNISH or token.cls is T.ROOM
@@ -190,9 +179,9 @@ def _describes(tokens: list[Token]) -> bool:
 def _wishes_to_go(tokens: list[Token]) -> bool:
     """ "I need to check the printer": a wish followed by a verb of going is a request."""
     for i, token in enumerate(tokens):
-        if token.text in lexicon.WISHES:
+        if token.text in ENGLISH.wishes:
             return any(
-                t.cls is T.VERB and t.text not in lexicon.VERBS_OF_DOING
+                t.cls is T.VERB and t.text not in ENGLISH.verbs_of_doing
                 for t in tokens[i + 1 : i + 4]
             )
     return False
@@ -201,9 +190,9 @@ def _wishes_to_go(tokens: list[Token]) -> bool:
 def opens_with_request_verb(tokens: list[Token]) -> bool:
     """A request: "you" / "please", or a first word that is a verb of going ("go to the oven");
     "knocking all night" after "it's been" goes on with the statement."""
-    if any(t.text in lexicon.REQUEST_MARKERS for t in tokens):
+    if any(t.text in ENGLISH.request_markers for t in tokens):
         return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
     if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB}:
         return False
-    return first.text in lexicon.NAVIGATION_VERBS or first.text in lexicon.VERB_NOUNS
+    return first.text in ENGLISH.navigation_verbs or first.text in ENGLISH.verb_nouns

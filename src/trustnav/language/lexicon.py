@@ -1,614 +1,240 @@
-"""English words the parser needs to know, independent of any map.
+"""The words of one language, loaded once into a :class:`Lexicon` of look-up tables.
 
-Map vocabulary (object kinds, room names, property values) is learned from the map itself; this
-module only holds what no map says: function words, verbs, ordering cues, synonyms, adjectives
-and the common household nouns that let the parser recognise a thing that is *absent*.
+The word lists are data (:mod:`trustnav.language.english`); this module turns them into sets
+and dicts built once, so that classifying a word is a look-up, never a scan of a list. Rules
+that decide what a word does live with the parser; only the words live here.
 """
 
 from __future__ import annotations
 
-DETERMINERS_DEFINITE = frozenset("the this that these those my our your his her their its".split())
-DETERMINERS_INDEFINITE = frozenset("a an any some another".split())
-QUANTIFIERS_ALL = frozenset("all every each both".split())
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from types import ModuleType
 
-NUMBER_WORDS = {
-    "one": 1,
-    "two": 2,
-    "three": 3,
-    "four": 4,
-    "five": 5,
-    "six": 6,
-    "seven": 7,
-    "eight": 8,
-    "nine": 9,
-    "ten": 10,
-}
-ORDINAL_WORDS = {
-    "first": 1,
-    "second": 2,
-    "third": 3,
-    "fourth": 4,
-    "fifth": 5,
-    "sixth": 6,
-    "seventh": 7,
-    "eighth": 8,
-    "ninth": 9,
-    "tenth": 10,
-    "1st": 1,
-    "2nd": 2,
-    "3rd": 3,
-    "4th": 4,
-    "5th": 5,
-    "6th": 6,
-}
+from trustnav.language import english
 
-UNITS = frozenset(
-    """inch inches cm centimeter centimeters centimetre centimetres mm meter meters metre metres
-    ft foot feet seat seats seater seaters kg kilo kilos kilogram kilograms liter liters litre
-    litres watt watts burner burners drawer drawers door doors person people shelf shelves""".split()
-)
-"""Units after a number ("42 inch TV", "3-seater sofa"): the number is a property value."""
-
-PREPOSITIONS = frozenset(
-    "to in into inside within at on of from by near beside behind under over above below "
-    "toward towards for with without across through around past via onto upon against "
-    "between along off out up down opposite".split()
-)
-ROOM_PREPOSITIONS = frozenset("in into inside within".split())
-CONJUNCTIONS = frozenset("and or plus also as well".split())
-PRONOUNS_ANAPHORIC = frozenset("it there them".split())
-PRONOUNS_OTHER = frozenset(
-    "i me you we us he she they one ones yourself itself myself here somewhere something "
-    "thing things what which who whose whatever whichever where when how why".split()
-)
-ROBOT_WORDS = frozenset("me you robot yourself here".split())
-
-NEGATIONS = frozenset("not never except excluding dont don't nor instead".split())
-
-FILLER = frozenset(
-    """please kindly could can would will shall should may might must need want like let lets let's
-    hey hi hello ok okay now just quickly slowly carefully away immediately too again thanks
-    thank sure way quick glance peek trip is are be been being was were am do does did done have
-    has had having get got gone so very really yes no maybe perhaps actually about ever soon
-    once more time moment minute while robot buddy mate checked visited inspected cleaned seen
-    reached covered handled examined looked verified made taken finished completed prefer said
-    mentioned listed given wish wanted located situated placed positioned standing sitting found
-    lying kept sits stands if whether facing overlooking pointing mind favor favour chance
-    possible able help assist asap today tonight house home apartment flat building everywhere
-    anywhere fine good great alright dear darling honey love sweetie sweetheart cheers pal erm
-    um umm uh uhm hmm hm ah oh er eh think guess believe suppose reckon probably possibly place
-    places spot spots location locations following however moreover furthermore kind""".split()
-)
-
-NAVIGATION_VERBS = frozenset(
-    """go goes going went head heading navigate navigating move moving walk walking drive driving
-    proceed travel come return returning visit visiting inspect inspecting check checking find
-    finding approach approaching reach reaching locate locating examine examining see seeing
-    look looking stop stopping pass passing swing pop take taking bring lead guide drop patrol
-    explore investigate scan verify visit make show roll run hurry rush wander pay continue
-    start starting begin beginning end ending finish finishing stay wait clean tidy open close
-    turn switch survey observe review monitor audit confirm ensure""".split()
-)
-
-PURPOSE_VERBS = frozenset(
-    """watch grab fetch pick put sit lie read cook eat drink use wash charge sleep work
-    play store keep leave hang feed water dust vacuum mop collect deliver retrieve""".split()
-)
-"""Verbs of a purpose clause ("to watch TV"): what follows them is not a navigation target."""
-
-# --- ordering cues -----------------------------------------------------------------------
-SEQUENCE_CUES = frozenset(
-    "then next afterwards afterward later subsequently finally lastly eventually thereafter".split()
-)
-SEQUENCE_ORDINAL_ADVERBS = frozenset("secondly thirdly fourthly fifthly".split())
-FIRST_CUES = frozenset("first firstly initially".split())
-ANY_ORDER_WORDS = frozenset("order sequence".split())
-
-# --- spatial relations -------------------------------------------------------------------
-NEAREST_WORDS = frozenset("nearest closest".split())
-FARTHEST_WORDS = frozenset("farthest furthest".split())
-NEAR_WORDS = frozenset(
-    "near beside by next close adjacent alongside at behind under beneath on opposite".split()
-)
-
-# --- synonyms: the first phrase of each group is its canonical name ------------------------
-KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
-    ("tv", "television", "telly", "tv set", "television set", "smart tv"),
-    ("sofa", "couch", "settee"),
-    ("refrigerator", "fridge", "icebox", "fridge freezer"),
-    ("wardrobe", "closet", "armoire", "clothes closet"),
-    ("sink", "wash basin", "washbasin", "basin", "hand basin"),
-    ("bookshelf", "bookcase", "book shelf", "book case", "bookshelves"),
-    ("toilet", "wc", "loo", "lavatory", "water closet"),
-    ("bathtub", "bath tub", "tub", "bath"),
-    ("nightstand", "night stand", "bedside table", "night table", "bedside cabinet"),
-    (
-        "trash can",
-        "trash bin",
-        "garbage can",
-        "garbage bin",
-        "rubbish bin",
-        "waste bin",
-        "dustbin",
-        "bin",
-        "wastebasket",
-    ),
-    ("armchair", "arm chair"),
-    ("microwave", "microwave oven"),
-    ("washing machine", "washer", "laundry machine", "clothes washer"),
-    ("dryer", "tumble dryer", "clothes dryer"),
-    ("dresser", "chest of drawers", "chest of drawer"),
-    ("plant", "houseplant", "house plant", "potted plant", "pot plant"),
-    ("painting", "picture", "artwork"),
-    ("rug", "carpet"),
-    ("stove", "cooktop", "hob", "range", "cooker"),
-    ("computer", "pc", "desktop computer"),
-    ("laptop", "notebook computer"),
-    ("charging station", "charging dock", "charger", "dock", "docking station", "charging base"),
-    ("coffee machine", "coffee maker", "espresso machine", "coffeemaker"),
-    ("shower", "shower cabin", "shower stall"),
-    ("cupboard", "cabinet"),
-    ("curtain", "drape"),
-    ("door", "doorway"),
-    ("desk", "writing desk"),
-    ("lamp", "light"),
-    ("shoe rack", "shoe shelf"),
-    ("coat rack", "coat hanger", "coat stand"),
-    ("tv stand", "tv unit", "tv cabinet", "media console"),
-    ("radiator", "heater"),
-    ("air conditioner", "ac", "air conditioning", "aircon"),
-    ("fan", "ceiling fan"),
-    ("staircase", "stairs", "stair", "stairway", "steps"),
-    ("crib", "cot"),
-    ("laundry basket", "hamper", "clothes hamper"),
-    ("bicycle", "bike", "cycle"),
-    ("television stand",),
-)
-
-ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
-    ("living room", "lounge", "sitting room", "family room", "livingroom"),
-    ("bathroom", "restroom", "washroom", "ensuite", "en suite"),
-    ("master bedroom", "main bedroom", "primary bedroom"),
-    ("bedroom", "sleeping room"),
-    ("office", "study", "workroom"),
-    ("corridor", "hallway", "passage", "passageway", "hall"),
-    ("entrance hall", "entrance", "entry", "entryway", "foyer", "vestibule", "lobby"),
-    ("kitchen", "kitchenette"),
-    ("dining room", "dining area"),
-    ("laundry room", "laundry", "utility room"),
-    ("kids room", "children room", "childrens room"),
-    ("attic", "loft"),
-)
-
-ROOM_NOUNS = frozenset(
-    """kitchen bedroom bathroom office corridor hall hallway entrance foyer lobby garage basement
-    attic balcony patio terrace garden yard backyard porch pantry laundry nursery study library
-    gym cellar loft dining lounge den conservatory sunroom veranda deck staircase stairway
-    landing workshop storeroom mudroom playroom washroom restroom kitchenette vestibule entryway
-    livingroom shed greenhouse sauna""".split()
-)
-"""Nouns that name rooms; with the generic word "room" they let the parser see absent rooms."""
-
-ROOM_GENERIC = frozenset("room area space zone".split())
-
-HOUSEHOLD_NOUNS = frozenset(
-    """piano fireplace treadmill aquarium fish tank pool jacuzzi hot tub sauna  counter island
-    chandelier clock vase statue sculpture guitar drum drums harp violin trampoline crib cradle
-    stroller pram bicycle bike motorcycle car boat grill barbecue bbq hammock
-    ladder stairs staircase elevator  escalator fountain pond  vault printer scanner
-    projector  stereo radio console xbox playstation router modem server rack
-    microwave toaster kettle blender  freezer dishwasher oven stove sink fridge table chair
-    stool bench sofa couch bed bunk crib desk shelf cabinet cupboard drawer dresser wardrobe
-    mirror lamp light window door curtain blind rug carpet mat cushion pillow blanket towel
-    toilet bidet shower bathtub tub basin tap faucet plant tree flower painting picture poster
-     photo tv television monitor computer laptop tablet phone telephone camera alarm
-    detector sensor thermostat heater radiator fan conditioner vent boiler washer dryer
-    ironing  vacuum cleaner broom mop bucket bin  basket box crate chest trunk suitcase
-    bag umbrella coat hat shoe shoes boot rack hanger hook   wallet bowl plate cup mug
-     bottle jar pan pot knife fork spoon trophy globe  book books magazine newspaper
-    candle candles ornament plushie toy toys doll puzzle   whiteboard blackboard
-    easel sewing machine typewriter pinball jukebox billiard pool snooker dartboard telescope
-    microscope workbench anvil generator pump tank heater charger dock socket outlet
-    doorbell intercom mailbox letterbox wine cellar cooler minibar cot playpen highchair
-    wheelchair  treadmill rowing weights dumbbell barbell punching bag yoga mat
-    sculpture mannequin gramophone  keyboard cello saxophone trumpet flute accordion
-    armchair recliner ottoman footstool beanbag futon loveseat sideboard buffet credenza
-    hutch bookshelf bookcase nightstand vanity hamper""".split()
-)
-"""Household nouns: known words, so that a typo fixer never turns an absent thing into a present one."""
-
-KNOWN_COMPOUNDS: tuple[str, ...] = (
-    "fish tank",
-    "hot tub",
-    "swimming pool",
-    "pool table",
-    "server rack",
-    "wine rack",
-    "wine cellar",
-    "coffee table",
-    "coffee machine",
-    "dining table",
-    "kitchen island",
-    "ironing board",
-    "vacuum cleaner",
-    "sewing machine",
-    "punching bag",
-    "yoga mat",
-    "smoke detector",
-    "alarm clock",
-    "grandfather clock",
-    "rocking chair",
-    "office chair",
-    "bunk bed",
-    "sofa bed",
-    "water heater",
-    "washing machine",
-    "fire extinguisher",
-    "fire alarm",
-    "trash can",
-    "shoe rack",
-    "coat rack",
-    "towel rack",
-    "spice rack",
-    "bar stool",
-    "high chair",
-    "filing cabinet",
-    "file cabinet",
-    "medicine cabinet",
-    "gaming console",
-    "game console",
-    "ceiling fan",
-    "floor lamp",
-    "desk lamp",
-    "reading lamp",
-    "bedside lamp",
-    "wall clock",
-    "dish rack",
-    "laundry basket",
-    "toy box",
-    "litter box",
-    "dog bed",
-    "cat tree",
-    "bird cage",
-    "bookshelf",
-    "power outlet",
-    "light switch",
-    "air purifier",
-    "air conditioner",
-    "tv stand",
-    "side table",
-    "end table",
-    "console table",
-    "changing table",
-    "picnic table",
-    "study desk",
-    "standing desk",
-    "computer desk",
-)
-
-# --- adjectives, by the attribute they describe --------------------------------------------
-ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
-    "color": frozenset(
-        """red blue green yellow white black grey gray brown orange purple pink beige silver gold
-        golden cream navy teal turquoise violet maroon olive tan ivory charcoal cyan magenta
-        lilac lavender mint crimson burgundy khaki copper bronze transparent multicolored
-        colorful colourful dark""".split()
-    ),
-    "material": frozenset(
-        """wood wooden oak pine walnut birch teak mahogany bamboo metal metallic steel stainless
-        iron aluminium aluminum chrome brass plastic glass ceramic porcelain leather fabric
-        velvet cotton wool linen marble stone granite concrete wicker rattan mesh rubber
-        cardboard paper vinyl suede brick tile tiled clay terracotta cast""".split()
-    ),
-    "size": frozenset(
-        """big large small little tiny huge giant tall short long wide narrow medium double
-        single king queen twin mini compact massive enormous high low""".split()
-    ),
-    "shape": frozenset("round square rectangular oval circular triangular curved straight".split()),
-    "position": frozenset(
-        "front back rear left right main side upper lower top bottom middle central corner inner outer".split()
-    ),
-    "age": frozenset("old new modern vintage antique".split()),
-    "power": frozenset("electric gas induction manual battery solar".split()),
-}
-
-ADJECTIVE_CANONICAL = {
-    "biggest": "large",
-    "largest": "large",
-    "bigger": "large",
-    "larger": "large",
-    "smallest": "small",
-    "smaller": "small",
-    "tiniest": "small",
-    "tallest": "tall",
-    "shortest": "short",
-    "wooden": "wood",
-    "metallic": "metal",
-    "golden": "gold",
-    "gray": "grey",
-    "big": "large",
-    "huge": "large",
-    "giant": "large",
-    "massive": "large",
-    "enormous": "large",
-    "little": "small",
-    "tiny": "small",
-    "mini": "small",
-    "compact": "small",
-    "circular": "round",
-    "aluminum": "aluminium",
-    "colourful": "colorful",
-    "stainless": "steel",
-    "timber": "wood",
-    "metalic": "metal",
-}
-
-VALUE_FAMILIES = {
-    "wood": frozenset(
-        "oak pine walnut birch teak mahogany beech cherry maple ash bamboo plywood".split()
-    ),
-    "metal": frozenset("steel iron aluminium chrome brass copper bronze tin zinc".split()),
-    "stone": frozenset("marble granite slate".split()),
-    "fabric": frozenset("cotton wool linen velvet suede".split()),
-}
-"""A material word also matches its kinds: a "wooden" table may be recorded as oak."""
-
-FACTUAL_ATTRIBUTES = frozenset({"color", "material", "shape", "size"})
-"""A colour, material, shape or size must be confirmed by the map: unrecorded is not a match.
-Other attributes (position, age, power) only fail when the map records a different value."""
-
-COMMON_TYPOS = {
-    "teh": "the",
-    "hte": "the",
-    "th": "the",
-    "tge": "the",
-    "ot": "to",
-    "tot": "to",
-    "adn": "and",
-    "nad": "and",
-    "thn": "then",
-    "thne": "then",
-    "tehn": "then",
-    "frist": "first",
-    "fisrt": "first",
-    "nexr": "next",
-    "aftre": "after",
-    "befor": "before",
-    "plese": "please",
-    "pls": "please",
-    "plz": "please",
-    "goto": "go to",
-    "closet's": "closet",
-}
-"""Misspelt function words: too short or too common for the typo fixer, which only knows map words."""
-
-OTHER_ADJECTIVES = frozenset(
-    """broken open closed empty full clean dirty soft hard smart digital portable folding
-    spare guest master kids kid children childrens baby
-    shared private extra favorite favourite usual same other different nice beautiful ugly
-    comfortable cosy cozy fancy plain simple""".split()
-)
+Phrase = tuple[str, ...]
 
 
-def canonical_adjective(word: str) -> str:
-    return ADJECTIVE_CANONICAL.get(word, word)
+class LexiconError(ValueError):
+    """A language module lacks a table the parser needs."""
 
 
-def _adjective_class_table() -> dict[str, str]:
-    """A word and its canonical form -> the first class listing either (one look-up per word)."""
-    table: dict[str, str] = {}
-    for name, words in ADJECTIVE_CLASSES.items():
-        for word in words:
-            table.setdefault(word, name)
-            table.setdefault(canonical_adjective(word), name)
-    return table
+@dataclass(frozen=True, slots=True)
+class Lexicon:
+    """Every word list of one language (the upper-case names of its data module, lower-cased),
+    and the look-ups derived from them."""
+
+    determiners_definite: frozenset[str]
+    determiners_indefinite: frozenset[str]
+    quantifiers_all: frozenset[str]
+    number_words: Mapping[str, int]
+    ordinal_words: Mapping[str, int]
+    units: frozenset[str]
+    prepositions: frozenset[str]
+    room_prepositions: frozenset[str]
+    conjunctions: frozenset[str]
+    pronouns_anaphoric: frozenset[str]
+    pronouns_other: frozenset[str]
+    robot_words: frozenset[str]
+    negations: frozenset[str]
+    filler: frozenset[str]
+    navigation_verbs: frozenset[str]
+    purpose_verbs: frozenset[str]
+    sequence_cues: frozenset[str]
+    sequence_ordinal_adverbs: frozenset[str]
+    first_cues: frozenset[str]
+    any_order_words: frozenset[str]
+    nearest_words: frozenset[str]
+    farthest_words: frozenset[str]
+    near_words: frozenset[str]
+    kind_synonyms: tuple[tuple[str, ...], ...]
+    room_synonyms: tuple[tuple[str, ...], ...]
+    room_nouns: frozenset[str]
+    room_generic: frozenset[str]
+    household_nouns: frozenset[str]
+    known_compounds: tuple[str, ...]
+    adjective_classes: Mapping[str, frozenset[str]]
+    adjective_canonical: Mapping[str, str]
+    value_families: Mapping[str, frozenset[str]]
+    factual_attributes: frozenset[str]
+    common_typos: Mapping[str, str]
+    other_adjectives: frozenset[str]
+    property_name_classes: Mapping[str, str]
+    positional_nouns: frozenset[str]
+    cancel_phrases: tuple[tuple[str, ...], ...]
+    cancel_takes_object: frozenset[tuple[str, ...]]
+    cancel_at_end: tuple[tuple[str, ...], ...]
+    skip_words: frozenset[str]
+    avoid_phrases: tuple[tuple[str, ...], ...]
+    statement_subjects: frozenset[str]
+    hedges: frozenset[str]
+    copulas: frozenset[str]
+    statement_openers: tuple[tuple[str, ...], ...]
+    request_markers: frozenset[str]
+    wishes: frozenset[str]
+    participles_of_going: frozenset[str]
+    verbs_of_doing: frozenset[str]
+    chore_particles: frozenset[str]
+    subordinators: frozenset[str]
+    predicate_starts: frozenset[str]
+    verb_nouns: frozenset[str]
+    building_parts: frozenset[str]
+    exclusive_values: tuple[frozenset[str], ...]
+    homophones: Mapping[str, str]
+    not_sub_kind_modifiers: frozenset[str]
+    sub_kinds: Mapping[str, str]
+    other_known_words: frozenset[str]
+
+    adjective_class_of: Mapping[str, str] = field(init=False)
+    """A word and its canonical form -> the first attribute class listing either."""
+    synonyms_of: Mapping[str, frozenset[str]] = field(init=False)
+    """A one-word kind -> its other one-word synonyms."""
+    known_words: frozenset[str] = field(init=False)
+    """Every word some table gives a job: never read as a typo or a mishearing of another."""
+    noun_parts: frozenset[str] = field(init=False)
+    """Words of household compounds ("espresso" machine): nouns, even where a map lacks them."""
+    cancel_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    cancel_at_end_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    avoid_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    """First word -> the phrases it starts, in table order: one look-up per token."""
+
+    @classmethod
+    def from_module(cls, data: ModuleType) -> Lexicon:
+        """The lexicon of a data module such as :mod:`trustnav.language.english`."""
+        tables = {}
+        for f in fields(cls):
+            if f.init:
+                name = f.name.upper()
+                if not hasattr(data, name):
+                    raise LexiconError(f"{data.__name__} lacks the table {name}: add it")
+                tables[f.name] = getattr(data, name)
+        return cls(**tables)
+
+    def __post_init__(self) -> None:
+        derived = {
+            "adjective_class_of": self._adjective_class_table(),
+            "synonyms_of": self._synonym_table(),
+            "noun_parts": frozenset().union(
+                {w for p in self.known_compounds for w in p.split()},
+                {w for g in self.kind_synonyms for p in g for w in p.split()},
+                self.household_nouns,
+            ),
+            "cancel_by_first": _by_first_word(self.cancel_phrases),
+            "cancel_at_end_by_first": _by_first_word(self.cancel_at_end),
+            "avoid_by_first": _by_first_word(self.avoid_phrases),
+        }
+        for name, value in derived.items():
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "known_words", self._known_words())
+
+    def canonical_adjective(self, word: str) -> str:
+        return self.adjective_canonical.get(word, word)
+
+    def adjective_class(self, word: str) -> str | None:
+        """The attribute ("color", "material", "size", "shape") an adjective describes, if known."""
+        return self.adjective_class_of.get(self.adjective_canonical.get(word, word))
+
+    def is_postmodifier(self, word: str) -> bool:
+        """Words that qualify a noun placed before them in a type name: "bed_double", "lamp_floor"."""
+        return (
+            self.adjective_class(word) is not None
+            or word in self.other_adjectives
+            or word in self.room_nouns
+            or word in self.positional_nouns
+        )
+
+    def synonym_words(self, word: str) -> frozenset[str]:
+        """One-word synonyms of ``word`` ("television" -> "tv", "telly")."""
+        return self.synonyms_of.get(word, frozenset())
+
+    def _adjective_class_table(self) -> dict[str, str]:
+        table: dict[str, str] = {}
+        for name, words in self.adjective_classes.items():
+            for word in words:
+                table.setdefault(word, name)
+                table.setdefault(self.canonical_adjective(word), name)
+        return table
+
+    def _synonym_table(self) -> dict[str, frozenset[str]]:
+        found: dict[str, set[str]] = {}
+        for group in self.kind_synonyms:
+            single = {p for p in group if " " not in p}
+            for word in single:
+                found.setdefault(word, set()).update(single)
+        return {word: frozenset(words - {word}) for word, words in found.items()}
+
+    def _known_words(self) -> frozenset[str]:
+        return frozenset().union(
+            self.determiners_definite,
+            self.determiners_indefinite,
+            self.quantifiers_all,
+            self.number_words,
+            self.ordinal_words,
+            self.prepositions,
+            self.conjunctions,
+            self.pronouns_anaphoric,
+            self.pronouns_other,
+            self.negations,
+            self.filler,
+            self.navigation_verbs,
+            self.purpose_verbs,
+            self.sequence_cues,
+            self.sequence_ordinal_adverbs,
+            self.first_cues,
+            self.any_order_words,
+            self.nearest_words,
+            self.farthest_words,
+            self.near_words,
+            self.room_nouns,
+            self.room_generic,
+            self.household_nouns,
+            self.other_adjectives,
+            *self.adjective_classes.values(),
+            self.adjective_canonical,
+            {w for p in self.known_compounds for w in p.split()},
+            {w for g in self.kind_synonyms for p in g for w in p.split()},
+            {w for g in self.room_synonyms for p in g for w in p.split()},
+            {w for table in (self.cancel_phrases, self.cancel_at_end) for p in table for w in p},
+            {w for p in self.avoid_phrases for w in p},
+            self.skip_words,
+            self.statement_subjects,
+            self.request_markers,
+            self.wishes,
+            self.hedges,
+            self.subordinators,
+            self.predicate_starts,
+            self.other_known_words,
+        )
 
 
-_ADJECTIVE_CLASS_OF = _adjective_class_table()
+def _by_first_word(phrases: tuple[Phrase, ...]) -> dict[str, tuple[Phrase, ...]]:
+    found: dict[str, list[Phrase]] = {}
+    for phrase in phrases:
+        found.setdefault(phrase[0], []).append(phrase)
+    return {word: tuple(starting) for word, starting in found.items()}
 
 
-def adjective_class(word: str) -> str | None:
-    """The attribute ("color", "material", "size", "shape") an adjective describes, if known."""
-    return _ADJECTIVE_CLASS_OF.get(canonical_adjective(word))
+ENGLISH = Lexicon.from_module(english)
+"""The lexicon the parser reads English with."""
 
+canonical_adjective = ENGLISH.canonical_adjective
+adjective_class = ENGLISH.adjective_class
+is_postmodifier = ENGLISH.is_postmodifier
+synonym_words = ENGLISH.synonym_words
 
-PROPERTY_NAME_CLASSES = {
-    "color": "color",
-    "colour": "color",
-    "material": "material",
-    "fabric": "material",
-    "finish": "material",
-    "size": "size",
-    "shape": "shape",
-    "fuel": "power",
-    "power": "power",
-    "energy": "power",
-    "position": "position",
-    "location": "position",
-    "side": "position",
-    "placement": "position",
-    "age": "age",
-}
-
-
-POSITIONAL_NOUNS = frozenset("floor wall ceiling desk table bedside reading dining corner".split())
-
-
-def is_postmodifier(word: str) -> bool:
-    """Words that qualify a noun placed before them in a type name: "bed_double", "lamp_floor"."""
-    return (
-        adjective_class(word) is not None
-        or word in OTHER_ADJECTIVES
-        or word in ROOM_NOUNS
-        or word in POSITIONAL_NOUNS
-    )
-
-
-def _synonym_word_table() -> dict[str, frozenset[str]]:
-    found: dict[str, set[str]] = {}
-    for group in KIND_SYNONYMS:
-        single = {p for p in group if " " not in p}
-        for word in single:
-            found.setdefault(word, set()).update(single)
-    return {word: frozenset(words - {word}) for word, words in found.items()}
-
-
-_SYNONYM_WORDS = _synonym_word_table()
-
-
-def synonym_words(word: str) -> frozenset[str]:
-    """One-word synonyms of ``word`` ("television" -> "tv", "telly")."""
-    return _SYNONYM_WORDS.get(word, frozenset())
-
-
-# --- what a person takes back, only says, or wants kept clear ------------------------------
-CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
-    ("never", "mind"),
-    ("nevermind",),
-    ("cancel",),
-    ("forget",),
-    ("scratch", "that"),
-    ("scratch", "this"),
-    ("disregard", "that"),
-    ("ignore", "that"),
-    ("abort",),
-    ("belay", "that"),
-    ("don't", "bother"),
-)
-"""Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
-
-CANCEL_TAKES_OBJECT = frozenset({("never", "mind"), ("nevermind",), ("cancel",), ("forget",)})
-"""Of those, the ones that may name what they take back: "never mind the sofa" skips the sofa."""
-
-CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
-    ("stop",),
-    ("actually", "don't"),
-    ("or", "not"),
-    ("don't",),
-    ("do", "not"),
-    ("no", "don't"),
-)
-"""Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
-
-SKIP_WORDS = frozenset("skip omit".split())
-"""\"skip the X\": X is dropped from the targets, the rest is done."""
-
-AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
-    ("avoid",),
-    ("avoiding",),
-    ("without", "going", "through"),
-    ("without", "going", "into"),
-    ("without", "going", "in"),
-    ("without", "passing", "through"),
-    ("without", "entering"),
-    ("without", "crossing"),
-    ("stay", "out", "of"),
-    ("keep", "out", "of"),
-    ("stay", "away", "from"),
-    ("keep", "away", "from"),
-    ("steer", "clear", "of"),
-    ("don't", "go", "through"),
-    ("don't", "go", "into"),
-    ("don't", "go", "in"),
-    ("don't", "enter"),
-    ("not", "through"),
-    ("bypass",),
-)
-"""Phrases after which a room (or object) is to be kept clear of, not visited."""
-
-STATEMENT_SUBJECTS = frozenset("i we it he she they".split())
-HEDGES = frozenset("guess think suppose reckon believe".split())
-""""and then I guess the sofa": a hedge before a target, not a statement, unless a verb of
-being follows ("I think the kettle is in the kitchen")."""
-COPULAS = frozenset("is are was were".split())
-STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"), ("i", "know"))
-"""Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
-"""A clause opened by one of these is about the speaker or the world, unless it asks for something."""
-
-REQUEST_MARKERS = frozenset("you your yourself robot please let lets should must gotta".split())
-"""Words that make a first-person clause a request ("I'd like you to go", "please")."""
-WISHES = frozenset("need needs want wants like".split())
-""""I need to check the printer" asks; "I want to make tea" only says why: a wish is a
-request when a verb of going follows it."""
-
-PARTICIPLES_OF_GOING = frozenset(
-    "checked visited inspected cleaned seen reached covered handled examined looked verified done".split()
-)
-""""make sure the sofa and the fridge are checked first" asks for a visit: not a statement."""
-
-VERBS_OF_DOING = frozenset(
-    "make take bring drop open close turn switch clean tidy start begin end finish stay wait".split()
-)
-"""Navigation verbs that also do things: after "I want to" they say why, not where."""
-
-CHORE_PARTICLES = frozenset("in out off on away back down up".split())
-"""Particles of phrasal verbs ("push in the chair", "sweep out the fireplace", "iron out"): an
-unknown word at the head of a clause before one is a verb, and what follows is its object."""
-
-SUBORDINATORS = frozenset("if whether until unless while".split())
-""""... I want to see if the tap is dripping": what follows is a condition, not a target."""
-
-PREDICATE_STARTS = frozenset(
-    "is are was were will would needs need keeps keep has have had been seems looks".split()
-)
-"""After a target, a verb of being or a modal starts what is said about it ("check the window
-is shut"), not another target; at the head of a clause they make a statement ("the match is on")."""
-
-VERB_NOUNS = frozenset(
-    """stand light iron file press plant step park dress water store shower fan dock sink table
-    mop vacuum dust brush hoover sit rest wait""".split()
-)
-"""English verbs that are also names of things: at the head of a clause, before a preposition,
-a determiner or a particle, they are the verb ("stand next to the dresser", "light up the hall")."""
-
-BUILDING_PARTS = frozenset("wall walls floor ceiling corner middle centre center".split())
-"""Parts of every building that maps do not list: never a hallucination, they cannot narrow."""
-
-EXCLUSIVE_VALUES: tuple[frozenset[str], ...] = (
-    frozenset(
-        "red blue green yellow white black grey brown orange purple pink beige silver gold".split()
-    ),
-    frozenset({"large", "small"}),
-    frozenset({"tall", "short"}),
-    frozenset({"long", "short"}),
-    frozenset({"wide", "narrow"}),
-    frozenset({"high", "low"}),
-    frozenset({"round", "square", "rectangular", "oval", "triangular"}),
-    frozenset({"old", "new"}),
-    frozenset({"single", "double"}),
-)
-"""Values that cannot describe one object together: "the red blue chair" is a contradiction."""
-
-HOMOPHONES = {
-    "flour": "floor",
-    "sync": "sink",
-    "dinning": "dining",
-    "for": "four",
-    "too": "two",
-    "to": "two",
-    "won": "one",
-    "ate": "eight",
-    "bred": "bed",
-    "sweet": "suite",
-    "hole": "hall",
-    "haul": "hall",
-    "draw": "drawer",
-    "drier": "dryer",
-}
-"""Words a speech recogniser confuses: read as the right-hand word only where the map has it
-and not the left-hand one (numbers only right after a room word: "bedroom for")."""
-
-NOT_SUB_KIND_MODIFIERS = frozenset("dog cat pet bird puppy kitten doll hamster rabbit".split())
-"""A "dog bed" is a bed for a dog: compounds led by these words are not sub-kinds of their head."""
-
-SUB_KINDS = {
-    "armchair": "chair",
-    "recliner": "chair",
-    "highchair": "chair",
-    "bookshelf": "shelf",
-    "bookcase": "shelf",
-    "nightstand": "table",
-    "loveseat": "sofa",
-}
-"""One-word kinds that are a kind of another ("an armchair is a chair"); compounds such as
-"floor lamp" need no row, their last word says it."""
+# Names that grounding/, bench/ and the ordering code still import; they move to ENGLISH with them.
+BUILDING_PARTS = ENGLISH.building_parts
+CHORE_PARTICLES = ENGLISH.chore_particles
+EXCLUSIVE_VALUES = ENGLISH.exclusive_values
+FACTUAL_ATTRIBUTES = ENGLISH.factual_attributes
+NAVIGATION_VERBS = ENGLISH.navigation_verbs
+NOT_SUB_KIND_MODIFIERS = ENGLISH.not_sub_kind_modifiers
+OTHER_ADJECTIVES = ENGLISH.other_adjectives
+PARTICIPLES_OF_GOING = ENGLISH.participles_of_going
+PREDICATE_STARTS = ENGLISH.predicate_starts
+ROBOT_WORDS = ENGLISH.robot_words
+ROOM_GENERIC = ENGLISH.room_generic
+ROOM_PREPOSITIONS = ENGLISH.room_prepositions
+SUB_KINDS = ENGLISH.sub_kinds
+VALUE_FAMILIES = ENGLISH.value_families

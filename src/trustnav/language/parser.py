@@ -15,7 +15,12 @@ from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
-from trustnav.language.lexicon import NAVIGATION_VERBS, ROBOT_WORDS, ROOM_PREPOSITIONS
+from trustnav.language.lexicon import (
+    ENGLISH,
+    NAVIGATION_VERBS,
+    ROBOT_WORDS,
+    ROOM_PREPOSITIONS,
+)
 from trustnav.language.model import (
     Choice,
     Mention,
@@ -862,7 +867,7 @@ class _ClauseParser:
             not_rooms, not_modifiers = after.not_rooms, after.not_modifiers
             if not head and room is not None and len(rooms) > 1:
                 # "the sauna in the kitchen": a room word used for a thing inside a room
-                head = [word for word in room.words if word not in lexicon.ROOM_GENERIC]
+                head = [word for word in room.words if word not in ENGLISH.room_generic]
                 rooms = rooms[1:]
             room = rooms[0] if rooms else None
             other_rooms = rooms[1:]  # "the garage freezer in the kitchen": both must hold
@@ -1091,7 +1096,7 @@ class _ClauseParser:
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
         if (
-            all(w in lexicon.ROOM_GENERIC for w in words)
+            all(w in ENGLISH.room_generic for w in words)
             and nxt is not None
             and nxt.text in _CONTAINING
         ):
@@ -1195,7 +1200,7 @@ def _modifier(w: _PhraseWords, i: int, end: int) -> None:
 
 
 def _room_word(w: _PhraseWords, i: int, end: int) -> None:
-    while w.modifiers and lexicon.adjective_class(w.modifiers[-1]) is None:
+    while w.modifiers and ENGLISH.adjective_class(w.modifiers[-1]) is None:
         w.room_words.insert(0, w.modifiers.pop())  # "the kids room desk", "guest room"
     w.room_words.append(w.tokens[i].word)
 

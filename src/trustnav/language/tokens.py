@@ -10,7 +10,7 @@ import itertools
 from dataclasses import dataclass, field
 from enum import Enum
 
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.language.text import ARROWS, normalize, singular, split_words
 from trustnav.language.typos import correct_in_compound, correct_typo
 from trustnav.language.vocabulary import Phrase, Vocabulary
@@ -87,74 +87,12 @@ class Token:
     phrase: Phrase = field(default_factory=tuple)
 
 
-_LEXICON_WORDS: frozenset[str] = frozenset().union(
-    lexicon.DETERMINERS_DEFINITE,
-    lexicon.DETERMINERS_INDEFINITE,
-    lexicon.QUANTIFIERS_ALL,
-    lexicon.NUMBER_WORDS,
-    lexicon.ORDINAL_WORDS,
-    lexicon.PREPOSITIONS,
-    lexicon.CONJUNCTIONS,
-    lexicon.PRONOUNS_ANAPHORIC,
-    lexicon.PRONOUNS_OTHER,
-    lexicon.NEGATIONS,
-    lexicon.FILLER,
-    lexicon.NAVIGATION_VERBS,
-    lexicon.PURPOSE_VERBS,
-    lexicon.SEQUENCE_CUES,
-    lexicon.SEQUENCE_ORDINAL_ADVERBS,
-    lexicon.FIRST_CUES,
-    lexicon.ANY_ORDER_WORDS,
-    lexicon.NEAREST_WORDS,
-    lexicon.FARTHEST_WORDS,
-    lexicon.NEAR_WORDS,
-    lexicon.ROOM_NOUNS,
-    lexicon.ROOM_GENERIC,
-    lexicon.HOUSEHOLD_NOUNS,
-    lexicon.OTHER_ADJECTIVES,
-    *lexicon.ADJECTIVE_CLASSES.values(),
-    lexicon.ADJECTIVE_CANONICAL,
-    {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
-    {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
-    {w for g in lexicon.ROOM_SYNONYMS for p in g for w in p.split()},
-    {w for table in (lexicon.CANCEL_PHRASES, lexicon.CANCEL_AT_END) for p in table for w in p},
-    {w for p in lexicon.AVOID_PHRASES for w in p},
-    lexicon.SKIP_WORDS,
-    lexicon.STATEMENT_SUBJECTS,
-    lexicon.REQUEST_MARKERS,
-    lexicon.WISHES,
-    lexicon.HEDGES,
-    lexicon.SUBORDINATORS,
-    lexicon.PREDICATE_STARTS,
-    {
-        "but",
-        "before",
-        "after",
-        "once",
-        "order",
-        "whichever",
-        "followed",
-        "sure",
-        "start",
-        "end",
-        "don't",
-        "let's",
-        "doesn't",
-        "can't",
-        "won't",
-        "shouldn't",
-        "please",
-        "thing",
-    },
-)
-
-
 def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]:
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
     words = [
         fixed
         for word in split_words(normalize(text), vocabulary.object_ids)
-        for fixed in lexicon.COMMON_TYPOS.get(word, word).split()
+        for fixed in ENGLISH.common_typos.get(word, word).split()
     ]
     notes: list[str] = []
     words = _hear(words, vocabulary, notes)
@@ -171,7 +109,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
     for number, unit in itertools.pairwise(tokens):
-        is_unit = unit.cls is T.UNIT or unit.text in lexicon.UNITS
+        is_unit = unit.cls is T.UNIT or unit.text in ENGLISH.units
         if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
             number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
             unit.cls = T.UNIT
@@ -180,7 +118,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         if (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
-            or token.text in lexicon.SUBORDINATORS
+            or token.text in ENGLISH.subordinators
         ):
             token.cls = T.PURPOSE
         elif token.text == "prior" and following == "to":
@@ -191,12 +129,12 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
             number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
     for shade, colour in itertools.pairwise(tokens):
-        if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
+        if shade.text in _SHADES and ENGLISH.adjective_class(colour.word) == "color":
             shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
     for token in _header(tokens, vocabulary):
         token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
     for i, token in enumerate(tokens):
-        if token.text in lexicon.VERB_NOUNS and _in_verb_slot(tokens, i):
+        if token.text in ENGLISH.verb_nouns and _in_verb_slot(tokens, i):
             token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
     for i, token in enumerate(tokens):
         if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
@@ -256,15 +194,15 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
 
 def _is_known(word: str) -> bool:
     """A word the lexicon gives a meaning to: never read as a mishearing of another."""
-    return word in _LEXICON_WORDS or lexicon.adjective_class(word) is not None
+    return word in ENGLISH.known_words or ENGLISH.adjective_class(word) is not None
 
 
 def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str]) -> str:
-    meant = lexicon.HOMOPHONES.get(word)
+    meant = ENGLISH.homophones.get(word)
     if meant is None:
         return word
-    if meant in lexicon.NUMBER_WORDS:  # only a room's number: "bedroom for", "bathroom too"
-        number = str(lexicon.NUMBER_WORDS[meant])
+    if meant in ENGLISH.number_words:  # only a room's number: "bedroom for", "bathroom too"
+        number = str(ENGLISH.number_words[meant])
         numbered = {w for r in vocabulary.rooms if number in r.identifiers for w in r.words}
         if before not in numbered:
             return word
@@ -278,7 +216,7 @@ def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
     if not word.isalpha() or word in vocabulary.object_ids:
         return False
     return not any(
-        w in _LEXICON_WORDS or w in vocabulary.known_words or w in vocabulary.room_words
+        w in ENGLISH.known_words or w in vocabulary.known_words or w in vocabulary.room_words
         for w in (word, form)
     ) and not word.endswith("ly")
 
@@ -290,7 +228,7 @@ def _group_phrases(
     tokens: list[Token] = []
     i = 0
     longest = max(vocabulary.max_phrase_length, 1)
-    adjusted = [lexicon.canonical_adjective(w) for w in canonical]
+    adjusted = [ENGLISH.canonical_adjective(w) for w in canonical]
     starts = vocabulary.phrase_starts
     while i < len(words):
         may_start = canonical[i] in starts or adjusted[i] in starts
@@ -331,14 +269,14 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.OBJECT_ID)
     if word.isdigit():
         return token(T.NUMBER, number=int(word))
-    if word in lexicon.ORDINAL_WORDS:
-        return token(T.ORDINAL, number=lexicon.ORDINAL_WORDS[word])
-    if word in lexicon.NUMBER_WORDS:
-        return token(T.NUMBER, number=lexicon.NUMBER_WORDS[word])
+    if word in ENGLISH.ordinal_words:
+        return token(T.ORDINAL, number=ENGLISH.ordinal_words[word])
+    if word in ENGLISH.number_words:
+        return token(T.NUMBER, number=ENGLISH.number_words[word])
     for cls, words in _FIXED_CLASSES:
         if word in words:
             return token(cls)
-    adjective = lexicon.canonical_adjective(form)
+    adjective = ENGLISH.canonical_adjective(form)
     if (form,) in vocabulary.kind_phrases:
         return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
     if form in vocabulary.room_words or word in vocabulary.room_words:
@@ -347,51 +285,43 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
     if form in vocabulary.property_words or form in {"size", "sized"}:
         return token(T.UNIT)  # "capacity" in "the table with capacity 8", "king-size"
-    if lexicon.adjective_class(adjective) or adjective in lexicon.OTHER_ADJECTIVES:
+    if ENGLISH.adjective_class(adjective) or adjective in ENGLISH.other_adjectives:
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
-    if form in lexicon.ROOM_NOUNS:
+    if form in ENGLISH.room_nouns:
         return token(T.ROOM)
-    if form in lexicon.ROOM_GENERIC:
+    if form in ENGLISH.room_generic:
         return token(T.ROOM_GENERIC)
     if (form,) in vocabulary.absent_phrases:
         return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
-    if word in lexicon.NAVIGATION_VERBS:
+    if word in ENGLISH.navigation_verbs:
         return token(T.VERB)
-    if word in lexicon.PURPOSE_VERBS:
+    if word in ENGLISH.purpose_verbs:
         return token(T.PURPOSE_VERB)
-    if word in lexicon.FILLER or word in lexicon.PRONOUNS_OTHER or word.endswith("ly"):
-        return token(T.PRONOUN if word in lexicon.PRONOUNS_OTHER else T.FILLER)
-    if word in _LEXICON_WORDS and form not in _NOUN_PARTS:
+    if word in ENGLISH.filler or word in ENGLISH.pronouns_other or word.endswith("ly"):
+        return token(T.PRONOUN if word in ENGLISH.pronouns_other else T.FILLER)
+    if word in ENGLISH.known_words and form not in ENGLISH.noun_parts:
         return token(T.FILLER)
     return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
 
 
-_NOUN_PARTS: frozenset[str] = frozenset().union(
-    {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
-    {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
-    lexicon.HOUSEHOLD_NOUNS,
-)
-"""Words of household compounds ("espresso" machine): nouns, even where the map lacks them."""
-
-
 _FIXED_CLASSES: tuple[tuple[T, frozenset[str]], ...] = (
-    (T.SEQUENCE, lexicon.SEQUENCE_CUES | lexicon.SEQUENCE_ORDINAL_ADVERBS),
-    (T.FIRST, lexicon.FIRST_CUES),
+    (T.SEQUENCE, ENGLISH.sequence_cues | ENGLISH.sequence_ordinal_adverbs),
+    (T.FIRST, ENGLISH.first_cues),
     (T.BEFORE, frozenset({"before"})),
     (T.AFTER, frozenset({"after"})),
     (T.ONCE, frozenset({"once"})),
     (T.BUT, frozenset({"but"})),
-    (T.NEGATION, lexicon.NEGATIONS),
-    (T.SKIP, lexicon.SKIP_WORDS),
-    (T.DEFINITE, lexicon.DETERMINERS_DEFINITE),
-    (T.INDEFINITE, lexicon.DETERMINERS_INDEFINITE),
-    (T.ALL, lexicon.QUANTIFIERS_ALL),
-    (T.NEAREST, lexicon.NEAREST_WORDS),
-    (T.FARTHEST, lexicon.FARTHEST_WORDS),
-    (T.ANAPHOR, lexicon.PRONOUNS_ANAPHORIC),
-    (T.CONJUNCTION, lexicon.CONJUNCTIONS),
-    (T.NEAR, lexicon.NEAR_WORDS - {"next", "close", "at", "on", "by"}),
-    (T.PREPOSITION, lexicon.PREPOSITIONS),
+    (T.NEGATION, ENGLISH.negations),
+    (T.SKIP, ENGLISH.skip_words),
+    (T.DEFINITE, ENGLISH.determiners_definite),
+    (T.INDEFINITE, ENGLISH.determiners_indefinite),
+    (T.ALL, ENGLISH.quantifiers_all),
+    (T.NEAREST, ENGLISH.nearest_words),
+    (T.FARTHEST, ENGLISH.farthest_words),
+    (T.ANAPHOR, ENGLISH.pronouns_anaphoric),
+    (T.CONJUNCTION, ENGLISH.conjunctions),
+    (T.NEAR, ENGLISH.near_words - {"next", "close", "at", "on", "by"}),
+    (T.PREPOSITION, ENGLISH.prepositions),
 )
 
 
@@ -455,7 +385,7 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         return True  # "nav: sofa, fridge": a label before the list
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
-        return after.text in _MOTION_PARTICLES or at_head and after.text in lexicon.CHORE_PARTICLES
+        return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -502,7 +432,7 @@ def _after_room_preposition(tokens: list[Token], i: int) -> bool:
     j = i - 1
     while j >= 0 and tokens[j].cls is T.DEFINITE:
         j -= 1
-    return j >= 0 and tokens[j].text in lexicon.ROOM_PREPOSITIONS
+    return j >= 0 and tokens[j].text in ENGLISH.room_prepositions
 
 
 def _after_noun(tokens: list[Token], i: int) -> bool:

@@ -13,7 +13,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 from functools import lru_cache
 
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.language.text import words_of_label
 from trustnav.map.index import MapIndex, RoomEntry
 
@@ -23,7 +23,7 @@ Phrase = tuple[str, ...]
 @lru_cache(maxsize=65536)
 def phrase_of(text: str) -> Phrase:
     """The canonical words of a phrase: singular, lower case, adjectives canonical."""
-    return tuple(lexicon.canonical_adjective(w) for w in words_of_label(text))
+    return tuple(ENGLISH.canonical_adjective(w) for w in words_of_label(text))
 
 
 def _number_of(words: Phrase) -> int | None:
@@ -113,7 +113,7 @@ class Vocabulary:
                     kind_phrases[alias_phrase].add(alias_key)
                     kind_objects[alias_key].append(entry.id)
                     kind_names.setdefault(alias_key, key)
-        synonym_groups = [tuple(phrase_of(p) for p in group) for group in lexicon.KIND_SYNONYMS]
+        synonym_groups = [tuple(phrase_of(p) for p in group) for group in ENGLISH.kind_synonyms]
         for key in list(kind_objects):
             phrase = tuple(key.split())
             for group in synonym_groups:
@@ -129,7 +129,7 @@ class Vocabulary:
         for phrase in own_phrases:
             head_words[phrase[-1]].add(" ".join(phrase))
             for word in phrase[:-1]:  # "bed_double", "chair_office": the noun may come first
-                if word in lexicon.HOUSEHOLD_NOUNS and lexicon.is_postmodifier(phrase[-1]):
+                if word in ENGLISH.household_nouns and ENGLISH.is_postmodifier(phrase[-1]):
                     noun_first[word].add(" ".join(phrase))
         for word, keys in noun_first.items():
             head_words[word].update(keys)
@@ -158,8 +158,8 @@ class Vocabulary:
         absent: set[Phrase] = set()
         for group in synonym_groups:
             absent.update(p for p in group if p not in present)
-        absent.update(phrase_of(p) for p in lexicon.KNOWN_COMPOUNDS)
-        absent.update(phrase_of(w) for w in lexicon.HOUSEHOLD_NOUNS)
+        absent.update(phrase_of(p) for p in ENGLISH.known_compounds)
+        absent.update(phrase_of(w) for w in ENGLISH.household_nouns)
         absent -= present
         known_words = (
             {w for phrase in kind_phrases for w in phrase} | set(room_words) | set(value_objects)
@@ -247,10 +247,10 @@ def _kind_phrase(object_type: str) -> Phrase:
 def _attribute_of(property_name: str, value_words: Phrase) -> str:
     """Which attribute a property records: by its name, else by what its value looks like."""
     name = property_name.strip().lower()
-    if name in lexicon.PROPERTY_NAME_CLASSES:
-        return lexicon.PROPERTY_NAME_CLASSES[name]
+    if name in ENGLISH.property_name_classes:
+        return ENGLISH.property_name_classes[name]
     for word in value_words:
-        attribute = lexicon.adjective_class(word)
+        attribute = ENGLISH.adjective_class(word)
         if attribute:
             return attribute
     return re.sub(r"\W+", "_", name) or "property"
@@ -276,7 +276,7 @@ def _room_vocabulary(index: MapIndex, room_id: str, owned: set[str]) -> RoomVoca
     identifiers = {w for w in own if w.isdigit() or len(w) == 1}
     type_phrase = tuple(w for w in phrase_of(room.type) if not w.isdigit())
     id_phrase = tuple(w for w in phrase_of(room.id) if w.isalpha() and len(w) > 1)
-    for group in lexicon.ROOM_SYNONYMS:
+    for group in ENGLISH.room_synonyms:
         phrases = [phrase_of(p) for p in group]
         if type_phrase in phrases or id_phrase in phrases:
             for phrase in phrases:
