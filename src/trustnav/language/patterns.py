@@ -135,12 +135,14 @@ class Matcher(Generic[State]):
     def first_match(
         self, state: State, tokens: Sequence[Token], i: int
     ) -> tuple[Rule[State], int] | None:
-        """The first rule whose tokens and guard hold at ``i``, and where its match ends."""
+        """The first rule whose guard and tokens hold at ``i``, and where its match ends.
+
+        Guards are pure tests of the state, so they are asked first: they are the cheaper test."""
         for rule, rest, skip in self.candidates(tokens[i]):
-            end = _match(rest, tokens, i + skip) if rest else i + skip
-            if end is None or rule.ahead and _match(rule.ahead, tokens, end) is None:
+            if rule.when is not None and not rule.when(state):
                 continue
-            if rule.when is None or rule.when(state):
+            end = _match(rest, tokens, i + skip) if rest else i + skip
+            if end is not None and (not rule.ahead or _match(rule.ahead, tokens, end) is not None):
                 return rule, end
         return None
 

@@ -75,7 +75,7 @@ _NOUN_STARTS = frozenset(
 )
 
 
-@dataclass
+@dataclass(slots=True)
 class Token:
     text: str
     """The words as written (lower case)."""
@@ -89,11 +89,13 @@ class Token:
 
 def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]:
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
-    words = [
-        fixed
-        for word in split_words(normalize(text), vocabulary.object_ids)
-        for fixed in ENGLISH.common_typos.get(word, word).split()
-    ]
+    typos = ENGLISH.common_typos
+    words: list[str] = []
+    for word in split_words(normalize(text), vocabulary.object_ids):
+        if word in typos:
+            words.extend(typos[word].split())
+        else:
+            words.append(word)
     notes: list[str] = []
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
@@ -213,12 +215,17 @@ def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str])
 
 
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
-    if not word.isalpha() or word in vocabulary.object_ids:
+    if not word.isalpha() or word in vocabulary.object_ids or word.endswith("ly"):
         return False
-    return not any(
-        w in ENGLISH.known_words or w in vocabulary.known_words or w in vocabulary.room_words
-        for w in (word, form)
-    ) and not word.endswith("ly")
+    return not (_is_word(word, vocabulary) or form != word and _is_word(form, vocabulary))
+
+
+def _is_word(word: str, vocabulary: Vocabulary) -> bool:
+    return (
+        word in ENGLISH.known_words
+        or word in vocabulary.known_words
+        or word in vocabulary.room_words
+    )
 
 
 def _group_phrases(
@@ -260,22 +267,25 @@ def _group_phrases(
 
 
 def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:
-    def token(cls: T, **extra: object) -> Token:
-        return Token(text=word, word=form, cls=cls, **extra)  # type: ignore[arg-type]
+    """The class of a word alone, tested in a fixed order: punctuation, ids, numbers, the
+    function words, then the map's kinds, rooms and values before the lexicon's."""
 
-    if word in ".,;:!?()" or word in ARROWS:
+    def token(cls: T) -> Token:
+        return Token(text=word, word=form, cls=cls)
+
+    if word in _PUNCTUATION:
         return token(T.PUNCT)
     if word in vocabulary.object_ids:
         return token(T.OBJECT_ID)
     if word.isdigit():
-        return token(T.NUMBER, number=int(word))
+        return Token(text=word, word=form, cls=T.NUMBER, number=int(word))
     if word in ENGLISH.ordinal_words:
-        return token(T.ORDINAL, number=ENGLISH.ordinal_words[word])
+        return Token(text=word, word=form, cls=T.ORDINAL, number=ENGLISH.ordinal_words[word])
     if word in ENGLISH.number_words:
-        return token(T.NUMBER, number=ENGLISH.number_words[word])
-    for cls, words in _FIXED_CLASSES:
-        if word in words:
-            return token(cls)
+        return Token(text=word, word=form, cls=T.NUMBER, number=ENGLISH.number_words[word])
+    fixed = _FIXED_CLASS_OF.get(word)
+    if fixed is not None:
+        return token(fixed)
     adjective = ENGLISH.canonical_adjective(form)
     if (form,) in vocabulary.kind_phrases:
         return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
@@ -323,6 +333,11 @@ _FIXED_CLASSES: tuple[tuple[T, frozenset[str]], ...] = (
     (T.NEAR, ENGLISH.near_words - {"next", "close", "at", "on", "by"}),
     (T.PREPOSITION, ENGLISH.prepositions),
 )
+_FIXED_CLASS_OF: dict[str, T] = {
+    word: cls for cls, words in reversed(_FIXED_CLASSES) for word in words
+}
+"""Word -> its class: the first table listing a word gives it (later rows are written first)."""
+_PUNCTUATION = frozenset(".,;:!?()") | ARROWS
 
 
 def _contextual(tokens: list[Token], i: int) -> Token:
