@@ -7,6 +7,7 @@ word in *this* home) and the lexicon (so that absent things, verbs and cues are 
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -110,47 +111,12 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
-    for number, unit in itertools.pairwise(tokens):
-        is_unit = unit.cls is T.UNIT or unit.text in ENGLISH.units
-        if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
-            number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
-            unit.cls = T.UNIT
-    for i, token in enumerate(tokens):
-        following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        if (
-            (token.text, following) in _PURPOSE_OPENERS
-            or token.text == "because"
-            or token.text in ENGLISH.subordinators
-        ):
-            token.cls = T.PURPOSE
-        elif token.text == "prior" and following == "to":
-            token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
-    tokens = [t for t in tokens if t.text]
-    for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
-        opens = i == 0 or tokens[i - 1].cls is T.PUNCT or tokens[i - 1].cls is T.KIND
-        if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
-            number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
-    for shade, colour in itertools.pairwise(tokens):
-        if shade.text in _SHADES and ENGLISH.adjective_class(colour.word) == "color":
-            shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
-    for token in _header(tokens, vocabulary):
-        token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
-    for i, token in enumerate(tokens):
-        if token.text in ENGLISH.verb_nouns and _in_verb_slot(tokens, i):
-            token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
-    for i, token in enumerate(tokens):
-        if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
-            token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
-    for i, token in enumerate(tokens):
-        if (
-            token.cls is T.KIND
-            and token.word in vocabulary.room_words
-            and _after_room_preposition(tokens, i)
-        ):
-            token.cls = T.ROOM  # "the bed in the WC": after "in", a room's own name is the room
-    for previous, token in itertools.pairwise(tokens):
-        if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
-            token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
+    texts = {t.text for t in tokens}
+    classes = {t.cls for t in tokens}
+    for rule in _NEIGHBOUR_RULES:  # each runs only where its trigger occurs
+        if rule.triggered(texts, classes):
+            tokens = rule.run(tokens, vocabulary) or tokens
+            classes |= rule.creates
     return tokens, notes
 
 
@@ -452,3 +418,149 @@ def _after_room_preposition(tokens: list[Token], i: int) -> bool:
 
 def _after_noun(tokens: list[Token], i: int) -> bool:
     return i > 0 and tokens[i - 1].cls in NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}
+
+
+def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for number, unit in itertools.pairwise(tokens):
+        is_unit = unit.cls is T.UNIT or unit.text in ENGLISH.units
+        if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
+            number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
+            unit.cls = T.UNIT
+
+
+def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    for i, token in enumerate(tokens):
+        following = tokens[i + 1].text if i + 1 < len(tokens) else ""
+        if (
+            (token.text, following) in _PURPOSE_OPENERS
+            or token.text == "because"
+            or token.text in ENGLISH.subordinators
+        ):
+            token.cls = T.PURPOSE
+        elif token.text == "prior" and following == "to":
+            token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
+    return [t for t in tokens if t.text]
+
+
+def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
+        opens = i == 0 or tokens[i - 1].cls is T.PUNCT or tokens[i - 1].cls is T.KIND
+        if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
+            number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
+
+
+def _shade_of_colour(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for shade, colour in itertools.pairwise(tokens):
+        if shade.text in _SHADES and ENGLISH.adjective_class(colour.word) == "color":
+            shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
+
+
+def _label(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for token in _header(tokens, vocabulary):
+        token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
+
+
+def _verb_noun_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, token in enumerate(tokens):
+        if token.text in ENGLISH.verb_nouns and _in_verb_slot(tokens, i):
+            token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
+
+
+def _unknown_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, token in enumerate(tokens):
+        if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
+            token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
+
+
+def _room_name_after_in(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, token in enumerate(tokens):
+        if (
+            token.cls is T.KIND
+            and token.word in vocabulary.room_words
+            and _after_room_preposition(tokens, i)
+        ):
+            token.cls = T.ROOM  # "the bed in the WC": after "in", a room's own name is the room
+
+
+def _room_letter(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for previous, token in itertools.pairwise(tokens):
+        if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
+            token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
+
+
+@dataclass(frozen=True, slots=True)
+class _NeighbourRule:
+    """A reading of words by their neighbours, run over the tokens when its trigger occurs.
+
+    The trigger: some token has one of ``words`` and some token one of ``classes`` (either
+    may be left empty); where it is absent the rule could change nothing, so it is skipped.
+    ``creates`` are the classes it may give, which can trigger a later rule. A rule may return
+    a new token list (when it drops tokens)."""
+
+    name: str
+    run: Callable[[list[Token], Vocabulary], list[Token] | None]
+    words: frozenset[str] = frozenset()
+    classes: frozenset[T] = frozenset()
+    creates: frozenset[T] = frozenset()
+
+    def triggered(self, texts: set[str], classes: set[T]) -> bool:
+        return not (self.words and self.words.isdisjoint(texts)) and not (
+            self.classes and self.classes.isdisjoint(classes)
+        )
+
+
+_NEIGHBOUR_RULES = (
+    _NeighbourRule(
+        "a number before a unit qualifies",
+        _number_before_unit,
+        classes=frozenset({T.NUMBER}),
+        creates=frozenset({T.ADJECTIVE, T.UNIT}),
+    ),
+    _NeighbourRule(
+        "purpose openers, prior to",
+        _purpose_openers,
+        words=frozenset({w for w, _ in _PURPOSE_OPENERS} | {"because", "prior"})
+        | ENGLISH.subordinators,
+        creates=frozenset({T.PURPOSE, T.BEFORE}),
+    ),
+    _NeighbourRule(
+        "a list's numbering",
+        _list_numbering,
+        words=frozenset({")", "."}),
+        classes=frozenset({T.NUMBER}),
+        creates=frozenset({T.FILLER}),
+    ),
+    _NeighbourRule(
+        "a shade before a colour",
+        _shade_of_colour,
+        words=_SHADES,
+        creates=frozenset({T.ADJECTIVE}),
+    ),
+    _NeighbourRule("a label before a colon", _label, words=frozenset({":"})),
+    _NeighbourRule(
+        "a verb-noun in the verb slot",
+        _verb_noun_as_verb,
+        words=ENGLISH.verb_nouns,
+        creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "an unknown word used as a verb",
+        _unknown_as_verb,
+        classes=frozenset({T.UNKNOWN}),
+        creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "a room's own name after a room preposition",
+        _room_name_after_in,
+        words=ENGLISH.room_prepositions,
+        classes=frozenset({T.KIND}),
+        creates=frozenset({T.ROOM}),
+    ),
+    _NeighbourRule(
+        "a letter after a room names it",
+        _room_letter,
+        classes=frozenset({T.ROOM}),
+        creates=frozenset({T.ROOM}),
+    ),
+)
+"""Readings by neighbours, in the order they apply: each sees what the rules before it gave."""
