@@ -123,6 +123,125 @@ def test_every_phrase_rule_has_a_case() -> None:
     assert sorted(r.name for r in parser._PHRASE_RULES) == sorted(c[0] for c in CASES)
 
 
+QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
+    (
+        "not in the den, not white",
+        "the armchair not in the kitchen",
+        {"head": ("armchair",), "not_rooms": ({"words": ("kitchen",)},)},
+    ),
+    (
+        "that is, located",
+        "the sofa located in the kitchen",
+        {"head": ("sofa",), "room": {"words": ("kitchen",)}},
+    ),
+    (
+        "an adjective after a linker",
+        "the wardrobe that is white",
+        {"head": ("wardrobe",), "modifiers": ("white",)},
+    ),
+    (
+        "down in, up in",
+        "the sofa down in the kitchen",
+        {"head": ("sofa",), "room": {"words": ("kitchen",)}},
+    ),
+    (
+        "in front of",
+        "the chair in front of the tv",
+        {
+            "head": ("chair",),
+            "relation": {"kind": "near", "reference": {"text": "the tv", "head": ("tv",)}},
+        },
+    ),
+    (
+        "a room after in or of",
+        "the sofa in the kitchen",
+        {"head": ("sofa",), "room": {"words": ("kitchen",)}},
+    ),
+    ("there", "the lamp there", {"head": ("lamp",), "room": {"anaphoric": True}}),
+    (
+        "a room that ends the phrase",
+        "the sink bathroom",
+        {"head": ("sink",), "room": {"words": ("bathroom",)}},
+    ),
+    (
+        "closest to, farthest from",
+        "the chair farthest from the door",
+        {
+            "head": ("chair",),
+            "relation": {"kind": "farthest", "reference": {"text": "the door", "head": ("door",)}},
+        },
+    ),
+    (
+        "the reference of a relation",
+        "the closest chair to the tv",
+        {
+            "head": ("chair",),
+            "relation": {"kind": "nearest", "reference": {"text": "the tv", "head": ("tv",)}},
+        },
+    ),
+    (
+        "next to, near",
+        "the lamp next to the sofa",
+        {
+            "head": ("lamp",),
+            "relation": {"kind": "near", "reference": {"text": "the sofa", "head": ("sofa",)}},
+        },
+    ),
+    ("with, made of", "the table made of oak", {"head": ("table",), "modifiers": ("oak",)}),
+]
+
+
+@pytest.fixture
+def qualifiers_fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
+    """The names of the qualifier rules that match, in the order they do."""
+    names: list[str] = []
+    first_match = parser._QUALIFIER_MATCHER.first_match
+
+    def recording(state: Any, tokens: Any, i: int) -> Any:
+        found = first_match(state, tokens, i)
+        if found is not None:
+            names.append(found[0].name)
+        return found
+
+    monkeypatch.setattr(parser._QUALIFIER_MATCHER, "first_match", recording)
+    return names
+
+
+@pytest.mark.parametrize(
+    ("rule", "text", "mention"), QUALIFIER_CASES, ids=[c[0] for c in QUALIFIER_CASES]
+)
+def test_each_qualifier_rule_fires_and_qualifies_the_mention(
+    vocabulary: Vocabulary,
+    qualifiers_fired: list[str],
+    rule: str,
+    text: str,
+    mention: dict[str, Any],
+) -> None:
+    found = parser._ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
+    assert rule in qualifiers_fired
+    assert found is not None
+    assert found.model_dump(exclude_defaults=True) == {"text": text, **mention}
+
+
+def test_every_qualifier_rule_has_a_case() -> None:
+    assert sorted(r.name for r in parser._QUALIFIER_RULES) == sorted(c[0] for c in QUALIFIER_CASES)
+
+
+def test_a_room_that_does_not_end_the_phrase_is_not_this_phrase_s(vocabulary: Vocabulary) -> None:
+    found = parser._ClauseParser(tokenize("the sink bathroom please", vocabulary)[0]).noun_phrase()
+    assert found is not None and found.room is None and found.text == "the sink"
+
+
+def test_a_relation_without_its_reference_keeps_only_its_kind(vocabulary: Vocabulary) -> None:
+    found = parser._ClauseParser(tokenize("the closest chair to", vocabulary)[0]).noun_phrase()
+    assert found is not None and found.relation is not None
+    assert (found.relation.kind, found.relation.reference, found.text) == (
+        "nearest",
+        None,
+        "the closest chair to",
+    )
+
+
 def test_a_word_no_rule_takes_ends_the_phrase(vocabulary: Vocabulary) -> None:
     found = parser._ClauseParser(tokenize("the sofa please", vocabulary)[0]).noun_phrase()
     assert found is not None and found.text == "the sofa"

@@ -893,89 +893,19 @@ class _ClauseParser:
         )
 
     def post_modifiers(self, room: RoomRef | None, superlative: str | None) -> _After:
-        """What follows a noun: rooms, a relation, "that is white", "that is not in the den"."""
+        """What follows a noun: rooms, a relation, "that is white", "that is not in the den",
+        read by the rules of ``_QUALIFIER_RULES``."""
         after = _After(rooms=[room] if room is not None else [])
         if superlative:
             after.relation = Relation(kind=superlative)
-        modifiers = after.modifiers
-        after_linker = False
-        while (token := self.peek()) is not None:
-            relation = after.relation
-            if token.cls is T.NEGATION and self.negated_qualifier(after):
-                continue
-            if token.text in _LINKERS:
-                self.i += 1  # "the sofa (that is) located in the living room"
-                after_linker = True
-                continue
-            if token.cls is T.ADJECTIVE and after_linker:  # "the wardrobe that is white"
-                modifiers.append(token.word)
-                self.i += 1
-                continue
-            if token.text in _PLACE_ADVERBS and self.room_follows(self.i + 1):
-                self.i += 1  # "the cooler down in the cellar", "up in the attic"
-                continue
-            if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
-                parsed = self.room_phrase(self.i + 1)
-                if parsed is None:
-                    if token.text == "in" and self._front_of():
-                        self.i += 3
-                        after.relation = self.reference("near") or relation
-                        continue
-                    break
-                after.rooms.append(parsed[0])
-                self.i = parsed[1]
-            elif token.cls is T.ANAPHOR and token.text == "there":
-                after.rooms.append(RoomRef(anaphoric=True))
-                self.i += 1
-            elif token.cls is T.ROOM and not after.rooms and (parsed := self.room_phrase(self.i)):
-                if parsed[1] < len(self.tokens):
-                    break  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
-                after.rooms.append(parsed[0])
-                self.i = parsed[1]
-            elif token.cls in {T.NEAREST, T.FARTHEST}:
-                self.i += 1
-                kind = "nearest" if token.cls is T.NEAREST else "farthest"
-                after.relation = self.reference(kind) or Relation(kind=kind)
-            elif (
-                relation is not None
-                and relation.reference is None
-                and not relation.reference_is_previous
-                and token.text in {"to", "from"}
-            ):
-                found = self.reference(relation.kind)
-                if found is None:
-                    break
-                after.relation = found
-            elif token.cls is T.NEAR:
-                self.i += 1
-                if (nxt := self.peek()) is not None and nxt.text in {"to", "by", "of"}:
-                    self.i += 1
-                parsed = self.room_phrase(self.i)
-                if parsed is not None:
-                    after.rooms.append(parsed[0])
-                    self.i = parsed[1]
-                    continue
-                after.relation = self.reference("near", skip_preposition=False) or relation
-            elif token.text in {"with", "made"}:
-                j = self.i + 1
-                skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
-                while j < len(self.tokens) and self.tokens[j].cls in skip:
-                    j += 1
-                words = []  # "with capacity 8", "with 4 seats", "made of oak"
-                while j < len(self.tokens) and self.tokens[j].cls in {
-                    T.ADJECTIVE,
-                    T.NUMBER,
-                    T.UNIT,
-                }:
-                    if self.tokens[j].cls is not T.UNIT:
-                        words.append(self.tokens[j].word)
-                    j += 1
-                if not words:
-                    break
-                modifiers.extend(words)
-                self.i = j
-            else:
+        state = _Qualifiers(self, after)
+        while not state.done and self.i < len(self.tokens):
+            found = _QUALIFIER_MATCHER.first_match(state, self.tokens, self.i)
+            if found is None:
                 break
+            rule, end = found
+            start, self.i = self.i, end
+            rule.action(state, start, end)
         return after
 
     def room_follows(self, j: int) -> bool:
@@ -1268,6 +1198,174 @@ _PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
 matches ends the phrase."""
 
 _PHRASE_MATCHER = Matcher(_PHRASE_RULES)
+
+
+@dataclass(slots=True)
+class _Qualifiers:
+    """The qualifiers read after a noun so far: the state the qualifier rules act on.
+
+    An action may read a sub-phrase (a room, a reference) from the parser; when that fails the
+    phrase ends where the rule began (``stop``)."""
+
+    parser: _ClauseParser
+    after: _After
+    after_linker: bool = False
+    done: bool = False
+
+    def stop(self, at: int) -> None:
+        self.parser.i, self.done = at, True
+
+    def relation_pending(self) -> bool:
+        """A superlative or "near" waiting for its reference: "closest" ... "to the oven"."""
+        relation = self.after.relation
+        return (
+            relation is not None
+            and relation.reference is None
+            and not relation.reference_is_previous
+        )
+
+    def room_follows_adverb(self) -> bool:
+        return self.parser.room_follows(self.parser.i + 1)  # "down in the cellar"
+
+    def no_room_after_in(self) -> bool:
+        return self.parser.room_phrase(self.parser.i + 1) is None
+
+
+def _negated(q: _Qualifiers, i: int, end: int) -> None:
+    q.parser.i = i
+    if not q.parser.negated_qualifier(q.after):
+        q.stop(i)
+
+
+def _linker(q: _Qualifiers, i: int, end: int) -> None:
+    q.after_linker = True  # "the sofa (that is) located in the living room"
+
+
+def _linked_adjective(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.modifiers.append(q.parser.tokens[i].word)  # "the wardrobe that is white"
+
+
+def _place_adverb(q: _Qualifiers, i: int, end: int) -> None:
+    pass  # "the cooler down in the cellar", "up in the attic"
+
+
+def _in_front_of(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.relation = q.parser.reference("near") or q.after.relation
+
+
+def _room_after_preposition(q: _Qualifiers, i: int, end: int) -> None:
+    parsed = q.parser.room_phrase(end)
+    if parsed is None:
+        q.stop(i)
+        return
+    q.after.rooms.append(parsed[0])
+    q.parser.i = parsed[1]
+
+
+def _there(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.rooms.append(RoomRef(anaphoric=True))
+
+
+def _room_at_end(q: _Qualifiers, i: int, end: int) -> None:
+    parsed = q.parser.room_phrase(i)
+    if parsed is None or parsed[1] < len(q.parser.tokens):
+        q.stop(i)  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
+        return
+    q.after.rooms.append(parsed[0])
+    q.parser.i = parsed[1]
+
+
+def _superlative_after(q: _Qualifiers, i: int, end: int) -> None:
+    kind = "nearest" if q.parser.tokens[i].cls is T.NEAREST else "farthest"
+    q.after.relation = q.parser.reference(kind) or Relation(kind=kind)
+
+
+def _reference(q: _Qualifiers, i: int, end: int) -> None:
+    q.parser.i = i  # ``reference`` reads the "to" / "from" itself
+    relation = q.after.relation
+    found = q.parser.reference(relation.kind) if relation is not None else None
+    if found is None:
+        q.done = True  # where ``reference`` stopped: after the preposition it read
+        return
+    q.after.relation = found
+
+
+def _near(q: _Qualifiers, i: int, end: int) -> None:
+    parser = q.parser
+    if (nxt := parser.peek()) is not None and nxt.text in {"to", "by", "of"}:
+        parser.i += 1
+    parsed = parser.room_phrase(parser.i)
+    if parsed is not None:  # "near the kitchen": a room, not a reference object
+        q.after.rooms.append(parsed[0])
+        parser.i = parsed[1]
+        return
+    q.after.relation = parser.reference("near", skip_preposition=False) or q.after.relation
+
+
+def _with_values(q: _Qualifiers, i: int, end: int) -> None:
+    tokens = q.parser.tokens
+    j = end
+    skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
+    while j < len(tokens) and tokens[j].cls in skip:
+        j += 1
+    words = []  # "with capacity 8", "with 4 seats", "made of oak"
+    while j < len(tokens) and tokens[j].cls in {T.ADJECTIVE, T.NUMBER, T.UNIT}:
+        if tokens[j].cls is not T.UNIT:
+            words.append(tokens[j].word)
+        j += 1
+    if not words:
+        q.stop(i)
+        return
+    q.after.modifiers.extend(words)
+    q.parser.i = j
+
+
+_QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
+    Rule("not in the den, not white", (of(T.NEGATION),), _negated),
+    Rule("that is, located", (Tok(texts=_LINKERS),), _linker),
+    Rule(
+        "an adjective after a linker",
+        (of(T.ADJECTIVE),),
+        _linked_adjective,
+        when=lambda q: q.after_linker,
+    ),
+    Rule(
+        "down in, up in",
+        (Tok(texts=_PLACE_ADVERBS),),
+        _place_adverb,
+        when=_Qualifiers.room_follows_adverb,
+    ),
+    Rule(
+        "in front of",
+        (words("in", T.PREPOSITION), words("front"), words("of")),
+        _in_front_of,
+        when=_Qualifiers.no_room_after_in,
+    ),
+    Rule(
+        "a room after in or of",
+        (Tok(texts=ROOM_PREPOSITIONS | {"of"}, classes=frozenset({T.PREPOSITION})),),
+        _room_after_preposition,
+    ),
+    Rule("there", (words("there", T.ANAPHOR),), _there),
+    Rule(
+        "a room that ends the phrase",
+        (of(T.ROOM),),
+        _room_at_end,
+        when=lambda q: not q.after.rooms,
+    ),
+    Rule("closest to, farthest from", (of(T.NEAREST, T.FARTHEST),), _superlative_after),
+    Rule(
+        "the reference of a relation",
+        (words("to from"),),
+        _reference,
+        when=_Qualifiers.relation_pending,
+    ),
+    Rule("next to, near", (of(T.NEAR),), _near),
+    Rule("with, made of", (words("with made"),), _with_values),
+)
+"""What may follow a noun, in the order tried; a token no rule takes ends the phrase."""
+
+_QUALIFIER_MATCHER = Matcher(_QUALIFIER_RULES)
 
 
 def _forget(runs: list[Run], mention: Mention) -> None:
