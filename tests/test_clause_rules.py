@@ -178,6 +178,73 @@ def test_correction_needs_something_to_correct(vocabulary: Vocabulary, fired: li
     assert not any(name.startswith("correction") for name in fired)
 
 
+ORDER_CASES: list[tuple[str, str, str, set[int]]] = [
+    ("sentence end", "go to the sofa. the fridge in any order", "go to the sofa . the fridge", {1}),
+    (
+        "whichever sink is closer",
+        "go to whichever sink is closer",
+        "go to nearest sink",
+        set(),
+    ),
+    (
+        "whichever is closer first",
+        "the sofa or the fridge, whichever is closer first, then the tv",
+        "the sofa or the fridge , , then the tv",
+        {0},
+    ),
+    (
+        "whichever is closer",
+        "the sofa and the fridge, whichever is closer",
+        "the sofa and the fridge ,",
+        {0},
+    ),
+    (
+        "in any order",
+        "visit the sofa and the fridge in any order",
+        "visit the sofa and the fridge",
+        {0},
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("rule", "text", "kept", "sentences"), ORDER_CASES, ids=[c[0] for c in ORDER_CASES]
+)
+def test_each_order_phrase_rule_fires(
+    monkeypatch: pytest.MonkeyPatch,
+    vocabulary: Vocabulary,
+    rule: str,
+    text: str,
+    kept: str,
+    sentences: set[int],
+) -> None:
+    names: list[str] = []
+    first_match = parser._ORDER_PHRASE_MATCHER.first_match
+
+    def recording(state: Any, tokens: Any, i: int) -> Any:
+        found = first_match(state, tokens, i)
+        if found is not None:
+            names.append(found[0].name)
+        return found
+
+    monkeypatch.setattr(parser._ORDER_PHRASE_MATCHER, "first_match", recording)
+    tokens, any_order = parser._drop_order_phrases(tokenize(text, vocabulary)[0])
+    assert rule in names
+    assert (" ".join(t.text for t in tokens), any_order) == (kept, sentences)
+
+
+def test_every_order_phrase_rule_has_a_case() -> None:
+    assert sorted(r.name for r in parser._ORDER_PHRASE_RULES) == sorted(c[0] for c in ORDER_CASES)
+
+
+def test_the_order_given_is_dropped_without_marking_the_sentence(vocabulary: Vocabulary) -> None:
+    tokens, any_order = parser._drop_order_phrases(
+        tokenize("visit the sofa and the fridge in the order given", vocabulary)[0]
+    )
+    assert " ".join(t.text for t in tokens) == "visit the sofa and the fridge given"
+    assert any_order == set()
+
+
 # --- the matcher ------------------------------------------------------------------------
 
 

@@ -279,48 +279,80 @@ def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
 
 
 def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
-    """Remove "in any order", "whichever is closer first"; return the sentences they mark."""
-    kept: list[Token] = []
-    any_order: set[int] = set()
-    sentence = 0
+    """Remove "in any order", "whichever is closer first" (the rules of
+    ``_ORDER_PHRASE_RULES``); return the kept tokens and the sentences those phrases mark."""
+    state = _OrderPhrases(tokens)
     i = 0
     while i < len(tokens):
-        token = tokens[i]
-        if token.cls is T.PUNCT and token.text in ".!?;":
-            sentence += 1
-        if token.text == "whichever" and i + 1 < len(tokens) and tokens[i + 1].cls is T.KIND:
-            # "whichever sink is closer": the nearest sink
-            kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
-            kept.append(tokens[i + 1])
-            i += 2
-            while i < len(tokens) and tokens[i].text in _COMPARING:
-                i += 1
-            continue
-        if token.text == "whichever":
-            any_order.add(sentence)
-            j = i + 1
-            while j < len(tokens) and tokens[j].cls is not T.PUNCT and tokens[j].cls is not T.FIRST:
-                j += 1
-            i = j + 1 if j < len(tokens) and tokens[j].cls is T.FIRST else j
-            continue
-        if token.text in {"order", "sequence"} and token.cls is not T.PURPOSE:
-            window = [t.text for t in kept[-3:]]
-            if any(w in _ANY_ORDER_TRIGGERS for w in window):
-                any_order.add(sentence)
-            while kept and kept[-1].text in _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {
-                "in",
-                "the",
-                "no",
-                "an",
-                "a",
-                "of",
-            }:
-                kept.pop()
+        found = _ORDER_PHRASE_MATCHER.first_match(state, tokens, i)
+        if found is None:
+            state.kept.append(tokens[i])
             i += 1
             continue
-        kept.append(token)
-        i += 1
-    return kept, any_order
+        rule, end = found
+        rule.action(state, i, end)
+        i = end
+    return state.kept, state.any_order
+
+
+@dataclass(slots=True)
+class _OrderPhrases:
+    """The tokens kept so far and the sentences said to have no order."""
+
+    tokens: list[Token]
+    kept: list[Token] = field(default_factory=list)
+    any_order: set[int] = field(default_factory=set)
+    sentence: int = 0
+
+
+def _count_sentence(s: _OrderPhrases, i: int, end: int) -> None:
+    s.sentence += 1
+    s.kept.append(s.tokens[i])
+
+
+def _whichever_kind(s: _OrderPhrases, i: int, end: int) -> None:
+    s.kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
+    s.kept.append(s.tokens[i + 1])  # "whichever sink is closer": the nearest sink
+
+
+def _no_order(s: _OrderPhrases, i: int, end: int) -> None:
+    s.any_order.add(s.sentence)
+
+
+_ORDER_WORDS_BEFORE = (
+    _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {"in", "the", "no", "an", "a", "of"}
+)
+
+
+def _in_any_order(s: _OrderPhrases, i: int, end: int) -> None:
+    """ "in any order" marks the sentence; "in the order given" only goes: a look back at the
+    words before "order", which are dropped with it."""
+    if any(t.text in _ANY_ORDER_TRIGGERS for t in s.kept[-3:]):
+        s.any_order.add(s.sentence)
+    while s.kept and s.kept[-1].text in _ORDER_WORDS_BEFORE:
+        s.kept.pop()
+
+
+_UP_TO_A_BREAK = Tok(not_classes=frozenset({T.PUNCT, T.FIRST}), star=True)
+
+_ORDER_PHRASE_RULES: tuple[Rule[_OrderPhrases], ...] = (
+    Rule("sentence end", (words(". ! ? ;", T.PUNCT),), _count_sentence),
+    Rule(
+        "whichever sink is closer",
+        (words("whichever"), of(T.KIND), Tok(texts=_COMPARING, star=True)),
+        _whichever_kind,
+    ),
+    Rule("whichever is closer first", (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)), _no_order),
+    Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _no_order),
+    Rule(
+        "in any order",
+        (Tok(texts=frozenset({"order", "sequence"}), not_classes=frozenset({T.PURPOSE})),),
+        _in_any_order,
+    ),
+)
+"""Phrasings that say how to order a list rather than what to visit, in the order tried."""
+
+_ORDER_PHRASE_MATCHER = Matcher(_ORDER_PHRASE_RULES)
 
 
 def _split_clauses(tokens: list[Token]) -> list[Clause]:
