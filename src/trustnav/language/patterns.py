@@ -98,8 +98,9 @@ def _match(elements: tuple[Tok, ...], tokens: Sequence[Token], i: int) -> int | 
     return i
 
 
-_Candidate = tuple["Rule[State]", tuple[Tok, ...], int]
-"""A rule that may match at a token, what is left of its pattern to test, and from where."""
+_Candidate = tuple["Rule[State]", "Guard[State] | None", tuple[Tok, ...], int, tuple[Tok, ...], int]
+"""A rule that may match at a token: its guard, what is left of its pattern to test and from
+where (after the token), and what is left of its lookahead and from where (after the end)."""
 
 
 class Matcher(Generic[State]):
@@ -115,20 +116,11 @@ class Matcher(Generic[State]):
         self._candidates: dict[tuple[str | None, T], tuple[_Candidate[State], ...]] = {}
 
     def candidates(self, token: Token) -> tuple[_Candidate[State], ...]:
-        """The rules that may match at ``token``, in table order (cached per word and class).
-
-        The index decides a first element exactly unless it excludes words, so for the others
-        only the rest of the pattern is left to test."""
+        """The rules that may match at ``token``, in table order (cached per word and class)."""
         key = (token.text if token.text in self._texts else None, token.cls)
         found = self._candidates.get(key)
         if found is None:
-            found = tuple(
-                (r, r.pattern[1:], 1)
-                if r.pattern and not r.pattern[0].not_texts
-                else (r, r.pattern, 0)
-                for r in self.rules
-                if _may_start(_first(r), *key)
-            )
+            found = tuple(_candidate(r) for r in self.rules if _may_start(_first(r), *key))
             self._candidates[key] = found
         return found
 
@@ -138,13 +130,24 @@ class Matcher(Generic[State]):
         """The first rule whose guard and tokens hold at ``i``, and where its match ends.
 
         Guards are pure tests of the state, so they are asked first: they are the cheaper test."""
-        for rule, rest, skip in self.candidates(tokens[i]):
-            if rule.when is not None and not rule.when(state):
+        for rule, when, rest, skip, ahead, ahead_skip in self.candidates(tokens[i]):
+            if when is not None and not when(state):
                 continue
             end = _match(rest, tokens, i + skip) if rest else i + skip
-            if end is not None and (not rule.ahead or _match(rule.ahead, tokens, end) is not None):
+            if end is None:
+                continue
+            if not ahead or _match(ahead, tokens, end + ahead_skip) is not None:
                 return rule, end
         return None
+
+
+def _candidate(rule: Rule[State]) -> _Candidate[State]:
+    """The index decides a first element exactly unless it excludes words; for the others only
+    the rest of the pattern (or, for a rule that consumes nothing, of the lookahead) is tested."""
+    skip = 0 if _first(rule).not_texts else 1
+    if rule.pattern:
+        return rule, rule.when, rule.pattern[skip:], skip, rule.ahead, 0
+    return rule, rule.when, (), 0, rule.ahead[skip:], skip
 
 
 def _first(rule: Rule[State]) -> Tok:
