@@ -20,7 +20,7 @@ class LexiconError(ValueError):
     """A language module lacks a table the parser needs."""
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True)
 class Lexicon:
     """Every word list of one language (the upper-case names of its data module, lower-cased),
     and the look-ups derived from them."""
