@@ -3,6 +3,7 @@ and the mention it reads; a new way of saying a thing is a row plus a case here.
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import pytest
@@ -34,6 +35,22 @@ def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
 
     monkeypatch.setattr(parser._PHRASE_MATCHER, "first_match", recording)
     return names
+
+
+def _plain(value: Any) -> Any:
+    """A parsed value as plain data without its defaults, whether the parse model is made of
+    pydantic models or of dataclasses."""
+    if hasattr(value, "model_dump"):
+        return value.model_dump(exclude_defaults=True)
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {
+            f.name: _plain(v)
+            for f in dataclasses.fields(value)
+            if (v := getattr(value, f.name)) != f.default
+        }
+    if isinstance(value, tuple):
+        return tuple(_plain(v) for v in value)
+    return value
 
 
 CASES: list[tuple[str, str, dict[str, Any]]] = [
@@ -116,7 +133,7 @@ def test_each_phrase_rule_fires_and_reads_its_mention(
 ) -> None:
     found = parser._ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
     assert rule in fired
-    assert found is not None and found.model_dump(exclude_defaults=True) == mention
+    assert found is not None and _plain(found) == mention
 
 
 def test_every_phrase_rule_has_a_case() -> None:
@@ -220,7 +237,7 @@ def test_each_qualifier_rule_fires_and_qualifies_the_mention(
     found = parser._ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
     assert rule in qualifiers_fired
     assert found is not None
-    assert found.model_dump(exclude_defaults=True) == {"text": text, **mention}
+    assert _plain(found) == {"text": text, **mention}
 
 
 def test_every_qualifier_rule_has_a_case() -> None:
