@@ -27,6 +27,7 @@ from trustnav.language.model import (
     ParsedInstruction,
     Quantity,
     Relation,
+    RelationKind,
     RoomRef,
     Step,
 )
@@ -924,7 +925,7 @@ class _ClauseParser:
             count=w.count,
         )
 
-    def post_modifiers(self, room: RoomRef | None, superlative: str | None) -> _After:
+    def post_modifiers(self, room: RoomRef | None, superlative: RelationKind | None) -> _After:
         """What follows a noun: rooms, a relation, "that is white", "that is not in the den",
         read by the rules of ``_QUALIFIER_RULES``."""
         after = _After(rooms=[room] if room is not None else [])
@@ -1097,7 +1098,7 @@ class _PhraseWords:
     room_words: list[str] = field(default_factory=list)
     room_number: int | None = None
     ordinal: int | None = None
-    superlative: str | None = None
+    superlative: RelationKind | None = None
     rank: int = 1
     head: list[str] = field(default_factory=list)
     plural: bool = False
@@ -1308,7 +1309,7 @@ def _room_at_end(q: _Qualifiers, i: int, end: int) -> None:
 
 
 def _superlative_after(q: _Qualifiers, i: int, end: int) -> None:
-    kind = "nearest" if q.parser.tokens[i].cls is T.NEAREST else "farthest"
+    kind: RelationKind = "nearest" if q.parser.tokens[i].cls is T.NEAREST else "farthest"
     q.after.relation = q.parser.reference(kind) or Relation(kind=kind)
 
 
