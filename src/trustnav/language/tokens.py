@@ -127,35 +127,41 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     "toy chess" the toy chest; a word the map itself uses is never changed.
     """
     heard: list[str] = []
+    kinds, own_pair_words, homophones = (
+        vocabulary.kind_phrases,
+        vocabulary.own_pair_words,
+        ENGLISH.homophones,
+    )
     i = 0
     while i < len(words):
         word = words[i]
         after = words[i + 1] if i + 1 < len(words) else ""
-        joined = word + after
-        if (
-            after
-            and (joined,) in vocabulary.kind_phrases
-            and (word, after) not in vocabulary.kind_phrases
-            and not ((word,) in vocabulary.kind_phrases and (after,) in vocabulary.kind_phrases)
-        ):
-            notes.append(f'read "{word} {after}" as "{joined}"')
-            heard.append(joined)
-            i += 2
-            continue
-        pair = (singular(word), singular(after))
-        if (
-            after
-            and (pair[0] in vocabulary.own_pair_words or pair[1] in vocabulary.own_pair_words)
-            and pair not in vocabulary.kind_phrases
-            and pair not in vocabulary.absent_phrases
-        ):
-            fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
-            if fixed is not None:
-                notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
-                heard.extend(fixed)
+        if after:
+            joined = word + after
+            if (
+                (joined,) in kinds
+                and (word, after) not in kinds
+                and not ((word,) in kinds and (after,) in kinds)
+            ):
+                notes.append(f'read "{word} {after}" as "{joined}"')
+                heard.append(joined)
                 i += 2
                 continue
-        heard.append(_homophone(word, heard[-1] if heard else "", vocabulary, notes))
+            pair = (singular(word), singular(after))
+            if (
+                (pair[0] in own_pair_words or pair[1] in own_pair_words)
+                and pair not in kinds
+                and pair not in vocabulary.absent_phrases
+            ):
+                fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
+                if fixed is not None:
+                    notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
+                    heard.extend(fixed)
+                    i += 2
+                    continue
+        if word in homophones:
+            word = _homophone(word, heard[-1] if heard else "", vocabulary, notes)
+        heard.append(word)
         i += 1
     return heard
 
