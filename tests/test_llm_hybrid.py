@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from dataclasses import asdict
 
 import pytest
 from pydantic_ai.messages import ModelMessage, ModelResponse, TextPart
@@ -65,9 +66,16 @@ def client(read: Reader) -> LlmClient:
     return LlmClient(model(read), LlmConfig(output_mode="native"))
 
 
+def as_answer(parsed: ParsedInstruction) -> str:
+    """The JSON an LLM answers with for ``parsed`` (the schema has no ``order_conflict``)."""
+    fields = asdict(parsed)
+    del fields["order_conflict"]
+    return json.dumps(fields)
+
+
 def agreeing(vocabulary: Vocabulary) -> Reader:
     """(a) reads every instruction exactly as the rule parser does."""
-    return lambda text: parse_instruction(text, vocabulary).model_dump_json()
+    return lambda text: as_answer(parse_instruction(text, vocabulary))
 
 
 def wrong_object(vocabulary: Vocabulary) -> Reader:
@@ -79,7 +87,7 @@ def wrong_object(vocabulary: Vocabulary) -> Reader:
             Step(targets=tuple(_swap(m) for m in step.targets), choice=step.choice)
             for step in parsed.steps
         )
-        return ParsedInstruction(steps=steps or (Step(targets=(_swap(None),)),)).model_dump_json()
+        return as_answer(ParsedInstruction(steps=steps or (Step(targets=(_swap(None),)),)))
 
     return read
 
@@ -107,7 +115,7 @@ def right_where_rules_fail(vocabulary: Vocabulary) -> Reader:
 
     def read(text: str) -> str:
         if text not in PARAPHRASES:
-            return parse_instruction(text, vocabulary).model_dump_json()
+            return as_answer(parse_instruction(text, vocabulary))
         head, room, _ = PARAPHRASES[text]
         target: dict[str, object] = {"text": head, "head": [head]}
         if room:

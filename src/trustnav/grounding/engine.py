@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Sequence
+from dataclasses import replace
 
 from trustnav.geometry import Point
 from trustnav.grounding.context import Context, Scope
@@ -324,13 +325,11 @@ class _Grounder:
         reference = mention.relation.reference if mention.relation else None
         if reference is not None and mention.head and self.is_building_part(mention.head):
             # "the corner of the kitchen by the fridge": the fridge is where to go
-            mention = reference.model_copy(update={"room": reference.room or mention.room})
+            mention = replace(reference, room=reference.room or mention.room)
         elif reference is not None and reference.head and self.is_building_part(reference.head):
             # "the lamp by the wall in the office": the wall cannot narrow, its room can
             context.notes.append(f'"{reference.text}" is not on the map; it does not narrow')
-            mention = mention.model_copy(
-                update={"relation": None, "room": mention.room or reference.room}
-            )
+            mention = replace(mention, relation=None, room=mention.room or reference.room)
         notes: list[str] = []
         try:
             candidates = self.candidates(mention, context, notes)

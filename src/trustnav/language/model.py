@@ -3,103 +3,103 @@
 It is the contract between parsers (the deterministic one in :mod:`trustnav.language.parser`
 and the LLM one of the hybrid assessor) and the grounding engine, which resolves the words to
 map objects. Words are lower case and singular; nothing here refers to a map id.
+
+These are frozen slotted dataclasses, not pydantic models: an instruction builds and copies
+them many times on the hot path (change one with :func:`dataclasses.replace`). Validation
+happens where data comes in from outside: the LLM's answer is read by the pydantic schema of
+:mod:`trustnav.llm.parse_schema` and converted to these.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, replace
 from typing import Literal
-
-from pydantic import BaseModel, ConfigDict, Field
 
 Quantity = Literal["one", "any", "all"]
 Choice = Literal["ask", "any"]
 RelationKind = Literal["nearest", "farthest", "near"]
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-
-class RoomRef(_Frozen):
+@dataclass(frozen=True, slots=True)
+class RoomRef:
     """Words naming a room ("kitchen", "living room", "kids"), a number, or "that room"."""
 
     words: tuple[str, ...] = ()
     number: int | None = None
-    anaphoric: bool = Field(
-        False, description='"that room", "the same room": the previous target\'s room'
-    )
-    containing: Mention | None = Field(
-        None, description='"the room with the printer": the room of that object'
-    )
+    anaphoric: bool = False
+    """ "that room", "the same room": the previous target's room."""
+    containing: Mention | None = None
+    """ "the room with the printer": the room of that object."""
 
 
-class Mention(_Frozen):
+@dataclass(frozen=True, slots=True)
+class Mention:
     """One noun phrase that names a target (or a reference point)."""
 
-    text: str = Field(description="the words of the instruction this mention was read from")
-    head: tuple[str, ...] = Field(
-        default=(), description='the object kind, e.g. ("coffee", "table"); empty for a room only'
-    )
-    modifiers: tuple[str, ...] = Field(
-        default=(), description='property words such as colour, material, size: ("red", "wooden")'
-    )
+    text: str
+    """The words of the instruction this mention was read from."""
+    head: tuple[str, ...] = ()
+    """The object kind, e.g. ("coffee", "table"); empty for a room only."""
+    modifiers: tuple[str, ...] = ()
+    """Property words such as colour, material, size: ("red", "wooden")."""
     room: RoomRef | None = None
-    other_rooms: tuple[RoomRef, ...] = Field(
-        default=(), description='more room qualifiers: "the garage freezer in the kitchen"'
-    )
-    not_rooms: tuple[RoomRef, ...] = Field(
-        default=(), description='"the armchair that is not in the den"'
-    )
-    not_modifiers: tuple[str, ...] = Field(default=(), description='"the lamp that is not white"')
+    other_rooms: tuple[RoomRef, ...] = ()
+    """More room qualifiers: "the garage freezer in the kitchen"."""
+    not_rooms: tuple[RoomRef, ...] = ()
+    """ "the armchair that is not in the den"."""
+    not_modifiers: tuple[str, ...] = ()
+    """ "the lamp that is not white"."""
     relation: Relation | None = None
-    quantity: Quantity = Field(
-        "one",
-        description='"one": the (must be unique); "any": a/any (nearest will do); "all": every/plural',
-    )
-    count: int | None = Field(None, description='"two chairs", "both sinks": how many are meant')
-    anaphoric: bool = Field(False, description='"it", "there": the previous target again')
-    refines: bool = Field(
-        False,
-        description='"the one in bedroom 2": more about the previous target, or another of its kind',
-    )
+    quantity: Quantity = "one"
+    """ "one": the (must be unique); "any": a/any (nearest will do); "all": every/plural."""
+    count: int | None = None
+    """ "two chairs", "both sinks": how many are meant."""
+    anaphoric: bool = False
+    """ "it", "there": the previous target again."""
+    refines: bool = False
+    """ "the one in bedroom 2": more about the previous target, or another of its kind."""
 
     @property
     def names_room_only(self) -> bool:
         return not self.head and not self.anaphoric and self.room is not None
 
 
-class Relation(_Frozen):
+@dataclass(frozen=True, slots=True)
+class Relation:
     """A spatial relation: nearest / farthest (to a reference, or to the robot), or near X."""
 
     kind: RelationKind
-    reference: Mention | None = Field(
-        None, description="the reference object; None means the robot's current position"
-    )
-    reference_is_previous: bool = Field(False, description='"closest to it": the previous target')
-    rank: int = Field(1, ge=1, description='"the second closest chair": 2')
+    reference: Mention | None = None
+    """The reference object; None means the robot's current position."""
+    reference_is_previous: bool = False
+    """ "closest to it": the previous target."""
+    rank: int = 1
+    """ "the second closest chair": 2."""
 
 
-class Step(_Frozen):
+@dataclass(frozen=True, slots=True)
+class Step:
     """Targets with no order among them: they are visited nearest-first."""
 
     targets: tuple[Mention, ...]
-    choice: Choice | None = Field(
-        None, description='"A or B": visit one of the targets ("ask" which, or "any": the nearest)'
-    )
+    choice: Choice | None = None
+    """ "A or B": visit one of the targets ("ask" which, or "any": the nearest)."""
 
 
-class ParsedInstruction(_Frozen):
+@dataclass(frozen=True, slots=True)
+class ParsedInstruction:
     steps: tuple[Step, ...] = ()
-    excluded: tuple[Mention, ...] = Field(default=(), description='"but not the chair"')
-    avoided: tuple[Mention, ...] = Field(
-        default=(), description='"avoid the garage", "without going through the kitchen"'
-    )
-    cancelled_by: str | None = Field(
-        None, description='"never mind": the words that took everything asked back'
-    )
-    notes: tuple[str, ...] = Field(
-        default=(), description="what the parser assumed, e.g. typo fixes"
-    )
+    excluded: tuple[Mention, ...] = ()
+    """ "but not the chair"."""
+    avoided: tuple[Mention, ...] = ()
+    """ "avoid the garage", "without going through the kitchen"."""
+    cancelled_by: str | None = None
+    """ "never mind": the words that took everything asked back."""
+    order_conflict: str | None = None
+    """Ordering cues that contradict each other ("A before B ... B before A"), said as a reason:
+    the order cannot be known, so nothing is executed before the person says it again."""
+    notes: tuple[str, ...] = ()
+    """What the parser assumed, e.g. typo fixes."""
 
     @property
     def cancelled(self) -> bool:
@@ -110,5 +110,73 @@ class ParsedInstruction(_Frozen):
         return tuple(m for step in self.steps for m in step.targets)
 
 
-Mention.model_rebuild()
-RoomRef.model_rebuild()
+def normalised(parsed: ParsedInstruction) -> ParsedInstruction:
+    """The one shape grounding reads, whichever parser produced ``parsed``.
+
+    Words lower case and stripped, no empty word and no empty step. The rule parser's output is already in this shape and comes back unchanged (the
+    same object); an LLM's answer may not be.
+    """
+    steps = tuple(_normal_step(s) for s in parsed.steps if s.targets)
+    excluded = tuple(_normal_mention(m) for m in parsed.excluded)
+    avoided = tuple(_normal_mention(m) for m in parsed.avoided)
+    if _same(steps, parsed.steps) and _same(excluded, parsed.excluded):
+        if _same(avoided, parsed.avoided):
+            return parsed
+    return replace(parsed, steps=steps, excluded=excluded, avoided=avoided)
+
+
+def _same(new: tuple[object, ...], old: tuple[object, ...]) -> bool:
+    return len(new) == len(old) and all(a is b for a, b in zip(new, old, strict=True))
+
+
+def _normal_step(step: Step) -> Step:
+    targets = tuple(_normal_mention(m) for m in step.targets)
+    return step if _same(targets, step.targets) else replace(step, targets=targets)
+
+
+def _words(words: tuple[str, ...]) -> tuple[str, ...]:
+    if all(w and w == w.strip().lower() for w in words):
+        return words
+    return tuple(w.strip().lower() for w in words if w.strip())
+
+
+def _normal_room(room: RoomRef) -> RoomRef:
+    words = _words(room.words)
+    containing = room.containing and _normal_mention(room.containing)
+    if words is room.words and containing is room.containing:
+        return room
+    return replace(room, words=words, containing=containing)
+
+
+def _normal_mention(mention: Mention) -> Mention:
+    head, modifiers = _words(mention.head), _words(mention.modifiers)
+    not_modifiers = _words(mention.not_modifiers)
+    room = mention.room and _normal_room(mention.room)
+    other_rooms = tuple(_normal_room(r) for r in mention.other_rooms)
+    not_rooms = tuple(_normal_room(r) for r in mention.not_rooms)
+    relation = mention.relation
+    reference = relation.reference if relation else None
+    if relation is not None and reference is not None:
+        if (normal := _normal_mention(reference)) is not reference:
+            relation = replace(relation, reference=normal)
+    unchanged = (
+        head is mention.head
+        and modifiers is mention.modifiers
+        and not_modifiers is mention.not_modifiers
+        and room is mention.room
+        and _same(other_rooms, mention.other_rooms)
+        and _same(not_rooms, mention.not_rooms)
+        and relation is mention.relation
+    )
+    if unchanged:
+        return mention
+    return replace(
+        mention,
+        head=head,
+        modifiers=modifiers,
+        not_modifiers=not_modifiers,
+        room=room,
+        other_rooms=other_rooms,
+        not_rooms=not_rooms,
+        relation=relation,
+    )

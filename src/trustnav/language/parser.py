@@ -22,8 +22,10 @@ from trustnav.language.model import (
     ParsedInstruction,
     Quantity,
     Relation,
+    RelationKind,
     RoomRef,
     Step,
+    normalised,
 )
 from trustnav.language.text import ARROWS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
@@ -137,11 +139,10 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
         else:
             continue
         target = group[index]
-        group[index] = target.model_copy(
-            update={
-                "not_rooms": target.not_rooms + ((negated.room,) if negated.room else ()),
-                "not_modifiers": target.not_modifiers + negated.modifiers,
-            }
+        group[index] = replace(
+            target,
+            not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
+            not_modifiers=target.not_modifiers + negated.modifiers,
         )
         reading.excluded.remove(negated)
         read.excluded.remove(negated)
@@ -153,9 +154,7 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
         return steps  # the steps are frozen: nothing to copy
     keys = {_identity(m) for m in skipped}
     return [
-        step.model_copy(
-            update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)}
-        )
+        replace(step, targets=tuple(m for m in step.targets if _identity(m) not in keys))
         for step in steps
     ]
 
@@ -179,7 +178,7 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
                 and previous.room is not None
                 and previous.head
             ):
-                mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+                mention = replace(previous, room=mention.room, text=mention.text)
                 listed = not {"one", "ones"} & set(mention.text.split())  # not "the one in C"
                 if listed and not targets and distributed:  # one set: "all the lamps in A and B"
                     last = distributed.pop()
@@ -189,22 +188,16 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
         unchanged = len(targets) == len(step.targets) and all(
             a is b for a, b in zip(targets, step.targets, strict=True)
         )
-        distributed.append(
-            step if unchanged else step.model_copy(update={"targets": tuple(targets)})
-        )
+        distributed.append(step if unchanged else replace(step, targets=tuple(targets)))
     return distributed
 
 
 def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
-    return (
-        mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
-    )
+    return mention if mention.room or mention.anaphoric else replace(mention, room=room)
 
 
 def _placed(step: Step, room: RoomRef | None) -> Step:
-    return step.model_copy(
-        update={"targets": tuple(_placed_mention(m, room) for m in step.targets)}
-    )
+    return replace(step, targets=tuple(_placed_mention(m, room) for m in step.targets))
 
 
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
@@ -256,12 +249,14 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
-    return ParsedInstruction(
-        steps=tuple(step for step in steps if step.targets),
-        excluded=tuple(read.excluded)
-        + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
-        avoided=tuple(read.avoided),
-        notes=tuple(notes),
+    return normalised(
+        ParsedInstruction(
+            steps=tuple(step for step in steps if step.targets),
+            excluded=tuple(read.excluded)
+            + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
+            avoided=tuple(read.avoided),
+            notes=tuple(notes),
+        )
     )
 
 
@@ -492,9 +487,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             room = runs[-1].targets.pop()[0].room  # "kitchen: bed" is the bed in the kitchen
             if not runs[-1].targets:
                 runs.pop()
-            targets = [
-                t if t.room or t.anaphoric else t.model_copy(update={"room": room}) for t in targets
-            ]
+            targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
@@ -759,7 +752,7 @@ class _ClauseParser:
         room_words: list[str] = []
         room_number: int | None = None
         ordinal: int | None = None
-        superlative: str | None = None
+        superlative: RelationKind | None = None
         rank = 1
         head: list[str] = []
         plural = False
@@ -854,7 +847,7 @@ class _ClauseParser:
         elif superlative:
             relation = Relation(kind=superlative)
         if relation is not None and rank > 1 and relation.kind != "near":
-            relation = relation.model_copy(update={"rank": rank})
+            relation = replace(relation, rank=rank)
         if plural and quantity == "one":
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
@@ -872,7 +865,7 @@ class _ClauseParser:
             count=count,
         )
 
-    def post_modifiers(self, room: RoomRef | None, superlative: str | None) -> _After:
+    def post_modifiers(self, room: RoomRef | None, superlative: RelationKind | None) -> _After:
         """What follows a noun: rooms, a relation, "that is white", "that is not in the den"."""
         after = _After(rooms=[room] if room is not None else [])
         if superlative:
@@ -914,7 +907,7 @@ class _ClauseParser:
                 self.i = parsed[1]
             elif token.cls in {T.NEAREST, T.FARTHEST}:
                 self.i += 1
-                kind = "nearest" if token.cls is T.NEAREST else "farthest"
+                kind: RelationKind = "nearest" if token.cls is T.NEAREST else "farthest"
                 after.relation = self.reference(kind) or Relation(kind=kind)
             elif (
                 relation is not None
@@ -992,7 +985,7 @@ class _ClauseParser:
         a, b = self.peek(1), self.peek(2)
         return a is not None and b is not None and a.text == "front" and b.text == "of"
 
-    def reference(self, kind: str, skip_preposition: bool = True) -> Relation | None:
+    def reference(self, kind: RelationKind, skip_preposition: bool = True) -> Relation | None:
         """The reference point after "closest to", "next to", "farthest from"."""
         if (
             skip_preposition
@@ -1034,7 +1027,7 @@ class _ClauseParser:
                 ):
                     parsed = self.room_phrase(self.i + 1)
                     if parsed is not None:
-                        mention = mention.model_copy(update={"room": parsed[0]})
+                        mention = replace(mention, room=parsed[0])
                         self.i = parsed[1]
                 return Relation(kind=kind, reference=mention)
             self.i = saved
@@ -1119,38 +1112,35 @@ def _room_alone(group: list[Mention]) -> bool:
 
 def _another(mention: Mention, detail: Mention) -> Mention:
     """ "Then the one in the sunroom": another object of the kind just named."""
-    return mention.model_copy(
-        update={
-            "text": detail.text,
-            "room": detail.room,
-            "relation": detail.relation,
-            "modifiers": detail.modifiers,
-            "quantity": "one",
-            "count": None,
-        }
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room,
+        relation=detail.relation,
+        modifiers=detail.modifiers,
+        quantity="one",
+        count=None,
     )
 
 
 def _corrected(mention: Mention, detail: Mention) -> Mention:
     """The mention with what the correction names put in place of what it said before."""
-    return mention.model_copy(
-        update={
-            "text": detail.text,
-            "room": detail.room or mention.room,
-            "relation": detail.relation or mention.relation,
-            "modifiers": detail.modifiers or mention.modifiers,
-        }
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=detail.modifiers or mention.modifiers,
     )
 
 
 def _refine(mention: Mention, detail: Mention) -> Mention:
     """Add the qualifiers of "the one in bedroom 2" to the mention it follows."""
-    return mention.model_copy(
-        update={
-            "room": detail.room or mention.room,
-            "relation": detail.relation or mention.relation,
-            "modifiers": mention.modifiers + detail.modifiers,
-        }
+    return replace(
+        mention,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=mention.modifiers + detail.modifiers,
     )
 
 

@@ -1,7 +1,7 @@
 """The LLM mention parser, and the LLM-first hybrid assessor built on it.
 
-The LLM only parses (the same :class:`ParsedInstruction` structure the deterministic parser
-produces); which objects exist, match and are ambiguous is decided by the grounding engine, in
+The LLM only parses (into :mod:`trustnav.llm.parse_schema`, converted to the same
+:class:`ParsedInstruction` the deterministic parser produces); which objects exist, match and are ambiguous is decided by the grounding engine, in
 code. Its prompt holds the map's vocabulary, not the map, so it stays bounded as homes grow.
 The LLM-first assessor (``hybrid-llm-first``) trusts the LLM's parse and takes the deterministic
 parser only when the LLM fails; the default hybrid (:mod:`trustnav.llm.agreement`) grounds both.
@@ -18,6 +18,7 @@ from trustnav.language.model import ParsedInstruction
 from trustnav.language.text import MAX_INSTRUCTION_CHARS
 from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.client import LlmClient, LlmError, LlmTask
+from trustnav.llm.parse_schema import LlmParse, to_parsed
 from trustnav.llm.summary import vocabulary_summary
 from trustnav.results import Usage
 from trustnav.risk.base import Flag, RiskAssessment
@@ -61,7 +62,7 @@ class MentionParser:
             vocabulary.kinds(), vocabulary.room_names(), vocabulary.property_values()
         )
         self.task = LlmTask(
-            name="mention-parser", instructions=_INSTRUCTIONS + words, output_type=ParsedInstruction
+            name="mention-parser", instructions=_INSTRUCTIONS + words, output_type=LlmParse
         )
 
     def parse(self, instruction: str) -> tuple[ParsedInstruction | None, str, Usage]:
@@ -73,9 +74,10 @@ class MentionParser:
             reply = self.client.run(self.task, instruction)
         except LlmError as exc:
             return None, str(exc), exc.usage.fell_back()
-        if not reply.output.mentions:
+        parsed = to_parsed(reply.output)
+        if not parsed.mentions:
             return None, "the LLM found no target in the instruction", reply.usage.fell_back()
-        return reply.output, "", reply.usage
+        return parsed, "", reply.usage
 
 
 def fallback_note(problem: str) -> Flag:
