@@ -112,6 +112,15 @@ def ground(
         plan.extend(ordered)
         context.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
     notes = tuple(parsed.notes) + tuple(context.notes) + grounder.route_notes(plan)
+    if parsed.order_conflict is not None:  # the cues contradict: ask, never guess the order
+        groundings.append(
+            MentionGrounding(
+                mention=Mention(text="the order"),
+                status=Status.UNRESOLVED,
+                reason=parsed.order_conflict,
+                severity=1.0,
+            )
+        )
     return GroundedInstruction(
         parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
     )

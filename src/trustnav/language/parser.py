@@ -27,6 +27,16 @@ from trustnav.language.model import (
     Step,
     normalised,
 )
+from trustnav.language.ordering import (
+    Anchored,
+    Before,
+    Constraint,
+    First,
+    Last,
+    OrderConflict,
+    Unordered,
+    solve,
+)
 from trustnav.language.text import ARROWS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
@@ -79,15 +89,6 @@ class Run:
     either: bool = False
     choice: Choice | None = None
 
-    def steps(self, any_order: set[int]) -> list[Step]:
-        mentions = tuple(m for group in self.targets for m in group)
-        if self.choice is not None:  # "the sofa or the armchair, whichever is closer"
-            choice = "any" if self.sentence in any_order else self.choice
-            return [Step(targets=mentions, choice=choice)]
-        if self.as_set or self.sentence in any_order:
-            return [Step(targets=mentions)]
-        return [Step(targets=(m,)) for m in mentions]
-
 
 @dataclass
 class ClauseReading:
@@ -108,6 +109,7 @@ class Linearised:
     excluded: list[Mention] = field(default_factory=list)
     skipped: list[Mention] = field(default_factory=list)
     avoided: list[Mention] = field(default_factory=list)
+    order_conflict: str | None = None
 
 
 @dataclass
@@ -255,6 +257,7 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             excluded=tuple(read.excluded)
             + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
             avoided=tuple(read.avoided),
+            order_conflict=read.order_conflict,
             notes=tuple(notes),
         )
     )
@@ -557,103 +560,126 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content and not alone_first
         carried, carried_first = Cue.NONE, False
-    read.steps = _place(runs, any_order)
+    ordering = _Ordering(any_order)
+    for run in runs:
+        ordering.add(run)
+    steps, read.order_conflict = ordering.steps()
+    read.steps = list(steps)
     return read
 
 
-def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
-    """Put each run's steps where its cue says, relative to the runs before it.
+class _Ordering:
+    """The ordering cues of the runs, read into constraints over the runs' mentions.
 
-    A run that only names a target already placed is an anchor, not a new visit: "after the
-    bathtub, the towel rack" puts the towel rack right after the bathtub; "the fridge last"
-    moves the fridge to the end.
+    Each cue is one rule (:meth:`place`); the only state is what a cue refers back to: the
+    run placed last ("but before that"), the sentence's runs ("but only after Y"), an anchor
+    waiting for the run it places ("after the bathtub, ...") and runs waiting for the next
+    ("before Y, X").
     """
-    blocks: list[list[Step]] = []
-    deferred: list[list[Step]] = []
-    final: list[list[Step]] = []  # "last": after everything else
-    last: int | None = None
-    front = 0  # blocks moved to the front by "first"
-    sentence, sentence_start = -1, 0
-    anchor_after: int | None = None
-    anchor_before: int | None = None
-    for run in runs:
-        if run.sentence != sentence:
-            sentence, sentence_start = run.sentence, len(blocks)
-        block = run.steps(any_order)
-        cue = run.cue
-        anchor = _anchor(block, blocks + final)
-        if anchor is not None and (run.last or cue in _ANCHOR_CUES):
-            if anchor < len(blocks) and len(blocks[anchor]) > 1:  # free the named step
-                pieces = [[step] for step in blocks[anchor]]
-                blocks[anchor : anchor + 1] = pieces
-                last = None if last is None else last + (len(pieces) - 1 if last > anchor else 0)
-                anchor = _anchor(block, blocks)
-            if anchor is None or anchor >= len(blocks):  # named last already
-                continue
-            if run.last:
-                final.append(blocks.pop(anchor))
-                last = None if not blocks else min(last or 0, len(blocks) - 1)
-            elif cue is Cue.AFTER_PREVIOUS and last is not None and last != anchor:
-                moved = blocks.pop(last)
-                anchor = anchor - 1 if last < anchor else anchor
-                blocks.insert(anchor + 1, moved)
-                last = anchor + 1
-            elif cue is Cue.SUBORDINATE_BEFORE:
-                anchor_before = anchor
-            else:
-                anchor_after = anchor
-            continue
+
+    def __init__(self, any_order: set[int]) -> None:
+        self.any_order = any_order
+        self.mentions: list[Mention] = []
+        self.constraints: list[Constraint] = []
+        self.lasts: set[int] = set()
+        self.previous: tuple[int, ...] = ()
+        self.sentence, self.in_sentence = -1, list[int]()
+        self.waiting_anchor: Anchored | None = None
+        self.deferred: list[tuple[int, ...]] = []
+        self.opened: tuple[int, ...] = ()
+
+    def add(self, run: Run) -> None:
+        if run.sentence != self.sentence:
+            self.sentence, self.in_sentence = run.sentence, []
+        anchor = self.anchor(run)
+        if anchor is not None and (run.last or run.cue in _ANCHOR_CUES):
+            self.anchored(run, anchor)
+            return
+        if anchor is not None and self.waiting_anchor is not None and not run.last:
+            self.place(run, (anchor,))  # "before the toilet, the bathtub": moved, not revisited
+            return
+        nodes = self.new_nodes(run)
         if run.last:
-            final.append(block)
-            continue
-        if cue is Cue.SUBORDINATE_BEFORE:
-            deferred.append(block)
-            continue
-        if anchor_after is not None:
-            blocks.insert(anchor_after + 1, block)
-            last = anchor_after + 1
-        elif anchor_before is not None:
-            blocks.insert(anchor_before, block)
-            last = anchor_before
-        elif run.first:
-            blocks.insert(front, block)
-            last, front = front, front + 1
-        elif cue is Cue.BEFORE_PREVIOUS and last is not None:
-            blocks.insert(last, block)
-        elif cue is Cue.AFTER_PREVIOUS and last is not None:
-            blocks.insert(last, block)
-            last += 1
-        elif cue is Cue.AFTER_SENTENCE:
-            blocks.insert(sentence_start, block)
-            last = sentence_start
+            self.lasts.update(nodes)
+            self.constraints.extend(Last(n) for n in nodes)
+        elif run.cue is Cue.SUBORDINATE_BEFORE:
+            self.deferred.append(nodes)  # "before Y, X": Y right after X
         else:
-            blocks.append(block)
-            last = len(blocks) - 1
-        anchor_after = anchor_before = None
-        for later in deferred:
-            blocks.insert(last + 1, later)
-            last += 1
-        deferred = []
-    blocks.extend(deferred)
-    blocks.extend(final)
-    return [step for block in blocks for step in block]
+            self.place(run, nodes)
+
+    def anchored(self, run: Run, anchor: int) -> None:
+        """A run that names a target already placed is its anchor, not a second visit."""
+        if anchor in self.lasts:
+            return  # named last already: it stays last
+        if run.last:  # "..., but the printer last"
+            self.lasts.add(anchor)
+            self.constraints.append(Last(anchor))
+        elif run.cue is Cue.AFTER_PREVIOUS and self.previous and anchor not in self.previous:
+            self.constraints.append(Anchored(self.previous, anchor))  # "X after the bathtub"
+        else:  # "before the bathtub, X" / "after the bathtub, X": X is placed next
+            after = run.cue is not Cue.SUBORDINATE_BEFORE
+            self.waiting_anchor = Anchored((), anchor, after)
+
+    def place(self, run: Run, nodes: tuple[int, ...]) -> None:
+        """The constraint of a new run's cue; the first rule that applies wins."""
+        previous = self.previous
+        self.constraints.extend(Before(self.opened[-1], n) for n in nodes if self.opened)
+        self.opened = nodes if run.cue is Cue.SUBORDINATE_AFTER else ()  # "after Y, X"
+        if self.waiting_anchor is not None:
+            self.constraints.append(replace(self.waiting_anchor, nodes=nodes))
+        elif run.first:
+            self.constraints.extend(First(n) for n in nodes)
+        elif run.cue in {Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS} and previous:
+            self.constraints.extend(Before(n, previous[0]) for n in nodes)
+            if run.cue is Cue.AFTER_PREVIOUS:  # "X after Y": X stays the run referred back to
+                nodes = previous
+        elif run.cue is Cue.AFTER_SENTENCE:  # "X, but only after Y"
+            self.constraints.extend(Before(n, m) for n in nodes for m in self.in_sentence)
+        self.waiting_anchor = None
+        self.in_sentence.extend(n for n in nodes if n not in self.in_sentence)
+        for later in self.deferred:
+            self.constraints.append(Anchored(later, nodes[-1]))
+            self.in_sentence.extend(later)
+            nodes = later
+        self.deferred = []
+        self.previous = nodes
+
+    def new_nodes(self, run: Run) -> tuple[int, ...]:
+        mentions = [m for group in run.targets for m in group]
+        start = len(self.mentions)
+        self.mentions.extend(mentions)
+        nodes = tuple(range(start, len(self.mentions)))
+        if run.choice is not None:  # "the sofa or the armchair, whichever is closer"
+            choice: Choice = "any" if run.sentence in self.any_order else run.choice
+            self.constraints.append(Unordered(nodes, choice))
+        elif run.as_set or run.sentence in self.any_order:
+            self.constraints.append(Unordered(nodes))
+        return nodes
+
+    def anchor(self, run: Run) -> int | None:
+        """The mention placed before that a run of one plain mention names again, if any."""
+        mentions = [m for group in run.targets for m in group]
+        if len(mentions) != 1 or mentions[0].quantity != "one" or mentions[0].relation is not None:
+            return None
+        key = _identity(mentions[0])
+        waiting = {n for group in self.deferred for n in group}
+        return next(
+            (n for n, m in enumerate(self.mentions) if n not in waiting and _identity(m) == key),
+            None,
+        )
+
+    def steps(self) -> tuple[tuple[Step, ...], str | None]:
+        """The steps, or (in the order said) with the reason the cues cannot all hold."""
+        try:
+            return solve(self.mentions, self.constraints), None
+        except OrderConflict as conflict:
+            reason = f"the order contradicts itself: {conflict.reason}"
+            return tuple(Step(targets=(m,)) for m in self.mentions), reason
 
 
 _ANCHOR_CUES = frozenset(
     {Cue.SUBORDINATE_AFTER, Cue.SUBORDINATE_BEFORE, Cue.AFTER_SENTENCE, Cue.AFTER_PREVIOUS}
 )
-
-
-def _anchor(block: list[Step], blocks: list[list[Step]]) -> int | None:
-    """The index of the placed block that ``block`` (one plain mention) names again, if any."""
-    mentions = [m for step in block for m in step.targets]
-    if len(mentions) != 1 or mentions[0].quantity != "one" or mentions[0].relation is not None:
-        return None
-    key = _identity(mentions[0])
-    for index, placed in enumerate(blocks):
-        if any(_identity(m) == key for step in placed for m in step.targets):
-            return index
-    return None
 
 
 def _identity(mention: Mention) -> tuple[object, ...]:
