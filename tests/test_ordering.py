@@ -1,10 +1,24 @@
-"""Ordering cues: the order of the plan, on the bundled home (start 0.2, 4.0)."""
+"""Ordering: the order of the plan on the bundled home (start 0.2, 4.0); what each cue is read
+into (a constraint); how the solver turns constraints into steps; and contradictions."""
 
 from __future__ import annotations
 
 import pytest
 
 from trustnav import build_navigator, open_map
+from trustnav.language.model import Mention
+from trustnav.language.ordering import (
+    Anchored,
+    Before,
+    Constraint,
+    First,
+    Last,
+    OrderConflict,
+    Unordered,
+    solve,
+)
+from trustnav.language.parser import parse_instruction, read_order
+from trustnav.language.vocabulary import Vocabulary
 
 HOME = build_navigator("ra-sgf", open_map())
 
@@ -117,3 +131,164 @@ HOME = build_navigator("ra-sgf", open_map())
 def test_plan_order(instruction: str, plan: list[str]) -> None:
     result = HOME.handle(instruction)
     assert (result.decision, result.plan) == ("execute", plan), result.risk.flags
+
+
+# --- cue -> constraint: what each ordering cue is read into, before it is solved ---------------
+
+VOCABULARY = Vocabulary.build(open_map())
+
+
+def described(mentions: list[Mention], constraint: Constraint) -> str:
+    """A constraint in words: "the oven < the fridge", "first the oven", "{a, b}"."""
+    text = [m.text for m in mentions]
+    if isinstance(constraint, Before):
+        return f"{text[constraint.earlier]} < {text[constraint.later]}"
+    if isinstance(constraint, First):
+        return f"first {text[constraint.node]}"
+    if isinstance(constraint, Last):
+        return f"last {text[constraint.node]}"
+    if isinstance(constraint, Unordered):
+        inside = "{" + ", ".join(text[n] for n in constraint.nodes) + "}"
+        return inside if constraint.choice is None else f"{constraint.choice} one of {inside}"
+    side = "after" if constraint.after else "before"
+    return f"{', '.join(text[n] for n in constraint.nodes)} right {side} {text[constraint.anchor]}"
+
+
+@pytest.mark.parametrize(
+    ("instruction", "constraints"),
+    [
+        # in the order said: these cues confirm it and add nothing
+        ("Go to the sofa and the tv", []),
+        ("Go to the sofa, then the tv", []),
+        ("Go to the sofa, next the tv", []),
+        ("Go to the sofa. After that, the tv", []),
+        ("Go to the sofa, and finally the tv", []),
+        ("Go to the toilet before the dresser", []),
+        ("sofa -> tv", []),
+        # moved by a cue
+        ("Go to the fridge, but first check the oven", ["first the oven"]),
+        ("Go to the bathtub last, then the sofa", ["last the bathtub"]),
+        ("Go to the bathtub after the toilet", ["the toilet < the bathtub"]),
+        ("After you check the sink, go to the sofa", ["the sink < the sofa"]),
+        ("Visit the TV, then the fridge, but before that the sofa", ["the sofa < the fridge"]),
+        (
+            "Visit the microwave before the oven, but only after the trash can.",
+            ["the trash can < the microwave", "the trash can < the oven"],
+        ),
+        ("Before going to the bed, check the TV", ["the bed right after the tv"]),
+        # no order among them
+        (
+            "Go to the toilet, the bathtub and the sink in any order",
+            ["{the toilet, the bathtub, the sink}"],
+        ),
+        (
+            "Visit the bathtub and the printer, whichever is closer first",
+            ["{the bathtub, the printer}"],
+        ),
+        ("Go to the sofa or the tv", ["ask one of {the sofa, the tv}"]),
+        ("Go to the sofa or the tv, whichever is closer", ["any one of {the sofa, the tv}"]),
+        # a target named again is an anchor, not a second visit
+        ("Visit the printer, the tv and the bathtub, but the printer last", ["last the printer"]),
+        ("Go to the oven, and after the oven the sofa", ["the sofa right after the oven"]),
+        (
+            "Go to the sofa and the tv. Go to the fridge after the sofa.",
+            ["the fridge right after the sofa"],
+        ),
+        (
+            "Before the bathtub, go to the toilet, and after the bathtub go to the sink",
+            ["the bathtub right after the toilet", "the sink right after the bathtub"],
+        ),
+    ],
+)
+def test_cue_is_read_into_constraints(instruction: str, constraints: list[str]) -> None:
+    mentions, order = read_order(instruction, VOCABULARY)
+    assert [described(mentions, c) for c in order] == constraints
+
+
+# --- constraints -> steps: the solver ----------------------------------------------------------
+
+LETTERS = "abcd"
+
+
+def solved(constraints: list[Constraint]) -> str:
+    """The steps for mentions a, b, c, d: "a c b d", a step of several as "[a c]"."""
+    steps = solve([Mention(text=x, head=(x,)) for x in LETTERS], constraints)
+    words = [" ".join(m.text for m in step.targets) for step in steps]
+    return " ".join(w if " " not in w else f"[{w}]" for w in words)
+
+
+@pytest.mark.parametrize(
+    ("constraints", "order"),
+    [
+        ([], "a b c d"),
+        ([Before(3, 0)], "d a b c"),
+        ([Before(2, 1)], "a c b d"),
+        ([First(2)], "c a b d"),
+        ([First(3), First(1)], "b d a c"),
+        ([Last(0)], "b c d a"),
+        ([Last(2), Last(0)], "b d a c"),
+        ([First(1), Last(2)], "b a d c"),
+        ([Unordered((0, 2))], "[a c] b d"),
+        ([Unordered((1, 3)), Before(3, 0)], "[b d] a c"),
+        ([Anchored((3,), 0)], "a d b c"),
+        ([Anchored((2, 3), 0)], "a c d b"),
+        ([Anchored((0,), 2, after=False)], "b a c d"),
+        ([Anchored((3,), 1), Anchored((0,), 3)], "b d a c"),
+        # "first" and "last" yield to an explicit order
+        ([First(1), Before(3, 1)], "d b a c"),
+        ([Last(0), Before(0, 1)], "c d a b"),
+    ],
+)
+def test_constraints_are_solved_into_steps(constraints: list[Constraint], order: str) -> None:
+    assert solved(constraints) == order
+
+
+def test_a_choice_is_one_step_that_keeps_its_choice() -> None:
+    steps = solve([Mention(text=x) for x in LETTERS], [Unordered((1, 2), "any")])
+    assert [(len(s.targets), s.choice) for s in steps] == [(1, None), (2, "any"), (1, None)]
+
+
+@pytest.mark.parametrize(
+    ("constraints", "reason"),
+    [
+        ([Before(0, 1), Before(1, 0)], '"a" and "b" are each asked for before the other'),
+        (
+            [Before(0, 1), Before(1, 2), Before(2, 0)],
+            '"a" and "b" and "c" are each asked for before the other',
+        ),
+        ([First(2), Last(2)], '"c" is asked for both first and last'),
+        ([Anchored((1,), 0), Before(1, 0)], '"a" and "b" are each asked for before the other'),
+        ([Anchored((1,), 0), Anchored((1,), 2)], '"b" cannot be right after "c"'),
+        ([Anchored((1,), 1)], '"b" cannot be right after "b"'),
+    ],
+)
+def test_contradicting_constraints_are_refused_with_the_reason(
+    constraints: list[Constraint], reason: str
+) -> None:
+    with pytest.raises(OrderConflict) as raised:
+        solve([Mention(text=x) for x in LETTERS], constraints)
+    assert raised.value.reason.startswith(reason)
+
+
+@pytest.mark.parametrize(
+    ("instruction", "named"),
+    [
+        ("After the sofa, go to the tv. After the tv, go to the sofa.", ['"the sofa"', '"the tv"']),
+        (
+            "After the sofa, go to the tv. Before the sofa, go to the tv.",
+            ['"the sofa"', '"the tv"'],
+        ),
+        (
+            "Before the bathtub, go to the toilet. Before the toilet, go to the bathtub.",
+            ['"the bathtub"', '"the toilet"'],
+        ),
+        ("Go to the sofa first, then the tv, and the sofa last", ['"the sofa"']),
+    ],
+)
+def test_contradicting_cues_are_never_executed(instruction: str, named: list[str]) -> None:
+    parsed = parse_instruction(instruction, VOCABULARY)
+    assert parsed.order_conflict is not None
+    result = HOME.handle(instruction)
+    assert (result.decision, result.plan) == ("clarify", [])
+    flags = [f for f in result.risk.flags if "the order contradicts itself" in f]
+    assert len(flags) == 1 and all(name in flags[0] for name in named), result.risk.flags

@@ -177,7 +177,8 @@ class _Chains:
         return True
 
     def key(self, chain: int) -> int:
-        return min(self.keys[u] for u in self.members[chain])
+        """A chain is where its anchor was said: what is glued to it moves there."""
+        return self.keys[chain]
 
 
 def _sorted(
@@ -204,7 +205,11 @@ def _sorted(
     for c in live:
         for d in after[c]:
             waiting[d] += 1
-    ready = [(chains.key(c), c) for c in live if waiting[c] == 0]
+    # as early as the earliest said of what it must precede: "d before a" puts d right before a
+    keys = {
+        c: (min(chains.key(d) for d in {c} | _reachable(after, c)), chains.key(c)) for c in live
+    }
+    ready = [(keys[c], c) for c in live if waiting[c] == 0]
     heapq.heapify(ready)
     order: list[int] = []
     while ready:
@@ -213,7 +218,7 @@ def _sorted(
         for d in after[c]:
             waiting[d] -= 1
             if waiting[d] == 0:
-                heapq.heappush(ready, (chains.key(d), d))
+                heapq.heappush(ready, (keys[d], d))
     return order, [c for c in live if waiting[c] > 0]
 
 

@@ -109,6 +109,10 @@ class Linearised:
     excluded: list[Mention] = field(default_factory=list)
     skipped: list[Mention] = field(default_factory=list)
     avoided: list[Mention] = field(default_factory=list)
+    said: list[Mention] = field(default_factory=list)
+    """The targets in the order they were said, before the ordering cues are applied."""
+    order: list[Constraint] = field(default_factory=list)
+    """What the ordering cues say, over ``said`` (by position)."""
     order_conflict: str | None = None
 
 
@@ -245,9 +249,7 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     notes.extend(discourse.notes)
     if discourse.cancelled:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
-    tokens, any_order = _drop_order_phrases(discourse.tokens)
-    clauses = _split_clauses(tokens)
-    read = _linearise(clauses, any_order)
+    read = _read(discourse.tokens)
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
@@ -261,6 +263,19 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             notes=tuple(notes),
         )
     )
+
+
+def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[Constraint]]:
+    """What the ordering cues of ``text`` say before they are solved: its target mentions in
+    the order said, and the constraints over them (by position). For inspecting a reading."""
+    tokens, _ = tokenize(text, vocabulary)
+    read = _read(read_discourse(tokens).tokens)
+    return read.said, read.order
+
+
+def _read(tokens: list[Token]) -> Linearised:
+    tokens, any_order = _drop_order_phrases(tokens)
+    return _linearise(_split_clauses(tokens), any_order)
 
 
 def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
@@ -564,7 +579,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     for run in runs:
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
-    read.steps = list(steps)
+    read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
     return read
 
 
