@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from trustnav import build_navigator, open_map
-from trustnav.language.model import Mention
+from trustnav.language.model import Mention, OrderContradiction
 from trustnav.language.ordering import (
     Anchored,
     Before,
@@ -249,46 +249,58 @@ def test_a_choice_is_one_step_that_keeps_its_choice() -> None:
 
 
 @pytest.mark.parametrize(
-    ("constraints", "reason"),
+    ("constraints", "kind", "targets"),
     [
-        ([Before(0, 1), Before(1, 0)], '"a" and "b" are each asked for before the other'),
-        (
-            [Before(0, 1), Before(1, 2), Before(2, 0)],
-            '"a" and "b" and "c" are each asked for before the other',
-        ),
-        ([First(2), Last(2)], '"c" is asked for both first and last'),
-        ([Anchored((1,), 0), Before(1, 0)], '"a" and "b" are each asked for before the other'),
-        ([Anchored((1,), 0), Anchored((1,), 2)], '"b" cannot be right after "c"'),
-        ([Anchored((1,), 1)], '"b" cannot be right after "b"'),
+        ([Before(0, 1), Before(1, 0)], "each_before", ("a", "b")),
+        ([Before(0, 1), Before(1, 2), Before(2, 0)], "each_before", ("a", "b", "c")),
+        ([First(2), Last(2)], "first_and_last", ("c",)),
+        ([Anchored((1,), 0), Before(1, 0)], "each_before", ("a", "b")),
+        ([Anchored((1,), 0), Anchored((1,), 2)], "beside_and_elsewhere", ("b", "c")),
+        ([Anchored((1,), 1)], "beside_and_elsewhere", ("b",)),
     ],
 )
-def test_contradicting_constraints_are_refused_with_the_reason(
-    constraints: list[Constraint], reason: str
+def test_contradicting_constraints_are_refused_saying_how(
+    constraints: list[Constraint], kind: str, targets: tuple[str, ...]
 ) -> None:
     with pytest.raises(OrderConflict) as raised:
         solve([Mention(text=x) for x in LETTERS], constraints)
-    assert raised.value.reason.startswith(reason)
+    assert raised.value.contradiction == OrderContradiction(kind, targets)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize(
-    ("instruction", "named"),
+    ("instruction", "kind", "targets", "reason"),
     [
-        ("After the sofa, go to the tv. After the tv, go to the sofa.", ['"the sofa"', '"the tv"']),
+        (
+            "After the sofa, go to the tv. After the tv, go to the sofa.",
+            "each_before",
+            ("the sofa", "the tv"),
+            '"the sofa" and "the tv" are each asked for before the other',
+        ),
         (
             "After the sofa, go to the tv. Before the sofa, go to the tv.",
-            ['"the sofa"', '"the tv"'],
+            "each_before",
+            ("the sofa", "the tv"),
+            '"the sofa" and "the tv" are each asked for before the other',
         ),
         (
             "Before the bathtub, go to the toilet. Before the toilet, go to the bathtub.",
-            ['"the bathtub"', '"the toilet"'],
+            "beside_and_elsewhere",
+            ("the bathtub", "the toilet"),
+            '"the bathtub" and "the toilet": one is asked for right next to the other',
         ),
-        ("Go to the sofa first, then the tv, and the sofa last", ['"the sofa"']),
+        (
+            "Go to the sofa first, then the tv, and the sofa last",
+            "first_and_last",
+            ("the sofa",),
+            '"the sofa" is asked for both first and last',
+        ),
     ],
 )
-def test_contradicting_cues_are_never_executed(instruction: str, named: list[str]) -> None:
+def test_contradicting_cues_are_never_executed(
+    instruction: str, kind: str, targets: tuple[str, ...], reason: str
+) -> None:
     parsed = parse_instruction(instruction, VOCABULARY)
-    assert parsed.order_conflict is not None
+    assert parsed.order_conflict == OrderContradiction(kind, targets)  # type: ignore[arg-type]
     result = HOME.handle(instruction)
     assert (result.decision, result.plan) == ("clarify", [])
-    flags = [f for f in result.risk.flags if "the order contradicts itself" in f]
-    assert len(flags) == 1 and all(name in flags[0] for name in named), result.risk.flags
+    assert any(f"the order contradicts itself: {reason}" in flag for flag in result.risk.flags)

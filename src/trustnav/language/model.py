@@ -18,6 +18,7 @@ from typing import Literal
 Quantity = Literal["one", "any", "all"]
 Choice = Literal["ask", "any"]
 RelationKind = Literal["nearest", "farthest", "near"]
+Contradiction = Literal["each_before", "first_and_last", "beside_and_elsewhere"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -87,6 +88,19 @@ class Step:
 
 
 @dataclass(frozen=True, slots=True)
+class OrderContradiction:
+    """Ordering cues that cannot all hold, and the targets they are about (their words).
+
+    ``each_before``: each is asked for before the other; ``first_and_last``: one target is asked
+    for both first and last; ``beside_and_elsewhere``: asked for right next to the last of
+    ``targets`` while the cues put it somewhere else too.
+    """
+
+    kind: Contradiction
+    targets: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
 class ParsedInstruction:
     steps: tuple[Step, ...] = ()
     excluded: tuple[Mention, ...] = ()
@@ -95,9 +109,9 @@ class ParsedInstruction:
     """ "avoid the garage", "without going through the kitchen"."""
     cancelled_by: str | None = None
     """ "never mind": the words that took everything asked back."""
-    order_conflict: str | None = None
-    """Ordering cues that contradict each other ("A before B ... B before A"), said as a reason:
-    the order cannot be known, so nothing is executed before the person says it again."""
+    order_conflict: OrderContradiction | None = None
+    """Ordering cues that contradict each other ("after A, B ... after B, A"): the order cannot
+    be known, so nothing is executed before the person says it again."""
     notes: tuple[str, ...] = ()
     """What the parser assumed, e.g. typo fixes."""
 

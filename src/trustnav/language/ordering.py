@@ -12,16 +12,16 @@ numbered in the order they were said:
 Where no constraint speaks, mentions keep the order they were said in. :func:`solve` turns the
 mentions and constraints into steps; constraints that cannot all hold ("A before B" and "B
 before A", a target both first and last) raise :class:`OrderConflict` naming them: such an order
-is never guessed.
+is never guessed; the instruction carries the :class:`OrderContradiction` and is not executed.
 """
 
 from __future__ import annotations
 
 import heapq
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from trustnav.language.model import Choice, Mention, Step
+from trustnav.language.model import Choice, Contradiction, Mention, OrderContradiction, Step
 
 
 @dataclass(frozen=True, slots=True)
@@ -67,11 +67,11 @@ Constraint = Before | First | Last | Unordered | Anchored
 
 
 class OrderConflict(Exception):
-    """The ordering cues contradict each other; ``reason`` says which targets, for a person."""
+    """The ordering cues contradict each other; ``contradiction`` says how, and which targets."""
 
-    def __init__(self, reason: str) -> None:
-        super().__init__(reason)
-        self.reason = reason
+    def __init__(self, kind: Contradiction, targets: Sequence[Mention]) -> None:
+        self.contradiction = OrderContradiction(kind, tuple(dict.fromkeys(m.text for m in targets)))
+        super().__init__(f"{kind}: {', '.join(self.contradiction.targets)}")
 
 
 def solve(mentions: Sequence[Mention], constraints: Sequence[Constraint]) -> tuple[Step, ...]:
@@ -79,8 +79,8 @@ def solve(mentions: Sequence[Mention], constraints: Sequence[Constraint]) -> tup
     unit_of, units, choices = _units(len(mentions), constraints)
     chains = _Chains([min(u) for u in units])
 
-    def said(nodes: Sequence[int]) -> str:
-        return " and ".join(dict.fromkeys(f'"{mentions[n].text}"' for n in nodes))
+    def named(nodes: Sequence[int]) -> list[Mention]:
+        return [mentions[n] for n in nodes]
 
     firsts: set[int] = set()
     lasts: set[int] = set()
@@ -89,11 +89,8 @@ def solve(mentions: Sequence[Mention], constraints: Sequence[Constraint]) -> tup
         if isinstance(constraint, Anchored):
             moved = list(dict.fromkeys(unit_of[n] for n in constraint.nodes))
             if not chains.glue(moved, unit_of[constraint.anchor], constraint.after):
-                side = "after" if constraint.after else "before"
-                raise OrderConflict(
-                    f"{said(constraint.nodes)} cannot be right {side} "
-                    f"{said([constraint.anchor])}: the cues place it elsewhere too"
-                )
+                nodes = [*constraint.nodes, constraint.anchor]
+                raise OrderConflict("beside_and_elsewhere", named(nodes))
         elif isinstance(constraint, First):
             firsts.add(unit_of[constraint.node])
         elif isinstance(constraint, Last):
@@ -103,28 +100,23 @@ def solve(mentions: Sequence[Mention], constraints: Sequence[Constraint]) -> tup
     first_chains = {chains.of[u] for u in firsts}
     last_chains = {chains.of[u] for u in lasts}
     for chain in sorted(first_chains & last_chains):
-        named = [n for u in chains.members[chain] for n in units[u]]
-        raise OrderConflict(f"{said(named)} is asked for both first and last")
+        nodes = [n for u in chains.members[chain] for n in units[u]]
+        raise OrderConflict("first_and_last", named(nodes))
     edges: list[tuple[int, int]] = []
     for a, b in before:
         if chains.of[a] != chains.of[b]:
             edges.append((chains.of[a], chains.of[b]))
         elif chains.position(a) > chains.position(b):
-            raise OrderConflict(_each_before([units[a][0], units[b][0]], said))
+            raise OrderConflict("each_before", named(sorted([units[a][0], units[b][0]])))
     order, stuck = _sorted(chains, edges, first_chains, last_chains)
     if stuck:
-        raise OrderConflict(
-            _each_before([n for c in stuck for u in chains.members[c] for n in units[u]], said)
-        )
+        nodes = [n for c in stuck for u in chains.members[c] for n in units[u]]
+        raise OrderConflict("each_before", named(sorted(nodes)))
     return tuple(
         Step(targets=tuple(mentions[n] for n in units[u]), choice=choices.get(u))
         for chain in order
         for u in chains.members[chain]
     )
-
-
-def _each_before(nodes: list[int], said: Callable[[Sequence[int]], str]) -> str:
-    return f"{said(sorted(nodes))} are each asked for before the other"
 
 
 def _units(

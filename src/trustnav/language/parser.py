@@ -19,6 +19,7 @@ from trustnav.language.lexicon import NAVIGATION_VERBS, ROBOT_WORDS, ROOM_PREPOS
 from trustnav.language.model import (
     Choice,
     Mention,
+    OrderContradiction,
     ParsedInstruction,
     Quantity,
     Relation,
@@ -113,7 +114,7 @@ class Linearised:
     """The targets in the order they were said, before the ordering cues are applied."""
     order: list[Constraint] = field(default_factory=list)
     """What the ordering cues say, over ``said`` (by position)."""
-    order_conflict: str | None = None
+    order_conflict: OrderContradiction | None = None
 
 
 @dataclass
@@ -683,13 +684,12 @@ class _Ordering:
             None,
         )
 
-    def steps(self) -> tuple[tuple[Step, ...], str | None]:
-        """The steps, or (in the order said) with the reason the cues cannot all hold."""
+    def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
+        """The steps, or the targets in the order said and how the cues contradict."""
         try:
             return solve(self.mentions, self.constraints), None
         except OrderConflict as conflict:
-            reason = f"the order contradicts itself: {conflict.reason}"
-            return tuple(Step(targets=(m,)) for m in self.mentions), reason
+            return tuple(Step(targets=(m,)) for m in self.mentions), conflict.contradiction
 
 
 _ANCHOR_CUES = frozenset(
