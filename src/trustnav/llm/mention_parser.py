@@ -1,8 +1,8 @@
 """The LLM mention parser, and the LLM-first hybrid assessor built on it.
 
 The LLM only parses (into :mod:`trustnav.llm.parse_schema`, converted to the same
-:class:`ParsedInstruction` the deterministic parser produces); which objects exist, match and are ambiguous is decided by the grounding engine, in
-code. Its prompt holds the map's vocabulary, not the map, so it stays bounded as homes grow.
+:class:`ParsedInstruction` the deterministic parser produces); which objects exist, match and
+are ambiguous is decided by the grounding engine, in code. Its prompt holds the map's vocabulary, not the map, so it stays bounded as homes grow.
 The LLM-first assessor (``hybrid-llm-first``) trusts the LLM's parse and takes the deterministic
 parser only when the LLM fails; the default hybrid (:mod:`trustnav.llm.agreement`) grounds both.
 """
