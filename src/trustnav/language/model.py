@@ -12,6 +12,7 @@ happens where data comes in from outside: the LLM's answer is read by the pydant
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from typing import Literal
 
@@ -127,70 +128,60 @@ class ParsedInstruction:
 def normalised(parsed: ParsedInstruction) -> ParsedInstruction:
     """The one shape grounding reads, whichever parser produced ``parsed``.
 
-    Words lower case and stripped, no empty word and no empty step. The rule parser's output is already in this shape and comes back unchanged (the
-    same object); an LLM's answer may not be.
+    Words lower case and stripped, no empty word and no empty step. The rule parser's output is
+    already in this shape and comes back as it is (one pass over its words, no copy); an LLM's
+    answer may not be.
     """
-    steps = tuple(_normal_step(s) for s in parsed.steps if s.targets)
-    excluded = tuple(_normal_mention(m) for m in parsed.excluded)
-    avoided = tuple(_normal_mention(m) for m in parsed.avoided)
-    if _same(steps, parsed.steps) and _same(excluded, parsed.excluded):
-        if _same(avoided, parsed.avoided):
-            return parsed
-    return replace(parsed, steps=steps, excluded=excluded, avoided=avoided)
+    mentions = [*parsed.mentions, *parsed.excluded, *parsed.avoided]
+    if all(step.targets for step in parsed.steps) and all(
+        w and w == w.strip().lower() for m in mentions for w in _all_words(m)
+    ):
+        return parsed
+    return replace(
+        parsed,
+        steps=tuple(
+            replace(s, targets=tuple(_normal(m) for m in s.targets))
+            for s in parsed.steps
+            if s.targets
+        ),
+        excluded=tuple(_normal(m) for m in parsed.excluded),
+        avoided=tuple(_normal(m) for m in parsed.avoided),
+    )
 
 
-def _same(new: tuple[object, ...], old: tuple[object, ...]) -> bool:
-    return len(new) == len(old) and all(a is b for a, b in zip(new, old, strict=True))
-
-
-def _normal_step(step: Step) -> Step:
-    targets = tuple(_normal_mention(m) for m in step.targets)
-    return step if _same(targets, step.targets) else replace(step, targets=targets)
+def _all_words(mention: Mention) -> Iterator[str]:
+    yield from mention.head
+    yield from mention.modifiers
+    yield from mention.not_modifiers
+    rooms = (mention.room,) if mention.room else ()
+    for room in (*rooms, *mention.other_rooms, *mention.not_rooms):
+        yield from room.words
+        if room.containing:
+            yield from _all_words(room.containing)
+    if mention.relation and mention.relation.reference:
+        yield from _all_words(mention.relation.reference)
 
 
 def _words(words: tuple[str, ...]) -> tuple[str, ...]:
-    if all(w and w == w.strip().lower() for w in words):
-        return words
     return tuple(w.strip().lower() for w in words if w.strip())
 
 
-def _normal_room(room: RoomRef) -> RoomRef:
-    words = _words(room.words)
-    containing = room.containing and _normal_mention(room.containing)
-    if words is room.words and containing is room.containing:
-        return room
-    return replace(room, words=words, containing=containing)
+def _room(room: RoomRef) -> RoomRef:
+    containing = room.containing and _normal(room.containing)
+    return replace(room, words=_words(room.words), containing=containing)
 
 
-def _normal_mention(mention: Mention) -> Mention:
-    head, modifiers = _words(mention.head), _words(mention.modifiers)
-    not_modifiers = _words(mention.not_modifiers)
-    room = mention.room and _normal_room(mention.room)
-    other_rooms = tuple(_normal_room(r) for r in mention.other_rooms)
-    not_rooms = tuple(_normal_room(r) for r in mention.not_rooms)
+def _normal(mention: Mention) -> Mention:
     relation = mention.relation
-    reference = relation.reference if relation else None
-    if relation is not None and reference is not None:
-        if (normal := _normal_mention(reference)) is not reference:
-            relation = replace(relation, reference=normal)
-    unchanged = (
-        head is mention.head
-        and modifiers is mention.modifiers
-        and not_modifiers is mention.not_modifiers
-        and room is mention.room
-        and _same(other_rooms, mention.other_rooms)
-        and _same(not_rooms, mention.not_rooms)
-        and relation is mention.relation
-    )
-    if unchanged:
-        return mention
+    if relation is not None and relation.reference is not None:
+        relation = replace(relation, reference=_normal(relation.reference))
     return replace(
         mention,
-        head=head,
-        modifiers=modifiers,
-        not_modifiers=not_modifiers,
-        room=room,
-        other_rooms=other_rooms,
-        not_rooms=not_rooms,
+        head=_words(mention.head),
+        modifiers=_words(mention.modifiers),
+        not_modifiers=_words(mention.not_modifiers),
+        room=mention.room and _room(mention.room),
+        other_rooms=tuple(_room(r) for r in mention.other_rooms),
+        not_rooms=tuple(_room(r) for r in mention.not_rooms),
         relation=relation,
     )

@@ -76,6 +76,8 @@ class OrderConflict(Exception):
 
 def solve(mentions: Sequence[Mention], constraints: Sequence[Constraint]) -> tuple[Step, ...]:
     """The steps that honour every constraint, otherwise in the order the mentions were said."""
+    if not constraints:
+        return tuple(Step(targets=(m,)) for m in mentions)
     unit_of, units, choices = _units(len(mentions), constraints)
     chains = _Chains([min(u) for u in units])
 
