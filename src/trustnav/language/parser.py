@@ -3,9 +3,10 @@
 Two stages. Clauses are cut at punctuation, conjunctions and ordering cues, each remembering how
 it is ordered against its neighbours (then / before / after / first / no cue). Inside a clause,
 noun phrases become mentions with their head, modifiers, room qualifier and spatial relation.
-Targets are visited in the order given, moved by the cues; a list marked as having no order
-("in any order", "whichever is closer first", "A and B first") becomes one step, visited
-nearest-first, and so does every plural ("all the windows").
+Each ordering cue becomes a constraint (:mod:`trustnav.language.ordering`) and one solver orders
+the targets; a list marked as having no order ("in any order", "whichever is closer first", "A
+and B first") becomes one step, visited nearest-first, and so does every plural ("all the
+windows").
 """
 
 from __future__ import annotations
@@ -599,7 +600,8 @@ class _Ordering:
         self.constraints: list[Constraint] = []
         self.lasts: set[int] = set()
         self.previous: tuple[int, ...] = ()
-        self.sentence, self.in_sentence = -1, list[int]()
+        self.sentence = -1
+        self.in_sentence: list[int] = []
         self.waiting_anchor: Anchored | None = None
         self.deferred: list[tuple[int, ...]] = []
         self.opened: tuple[int, ...] = ()
