@@ -124,6 +124,7 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
         + ORDER_CONTRADICTIONS[d["contradiction"]].format(
             " and ".join(f'"{t}"' for t in d["targets"])
         )
+        + "; please say the whole instruction again in the order you want"
     ),
     Code.TOO_LONG: lambda d: (
         f"the instruction is {d['length']} characters long; "
