@@ -119,6 +119,10 @@ HOME = build_navigator("ra-sgf", open_map())
         ),
         ("Go to the oven, and after the oven the sofa", ["oven_k_1", "sofa_lr_1"]),
         (
+            "Go to the tv, the sofa and the fridge. Go to the tv after the fridge.",
+            ["sofa_lr_1", "refrigerator_k_1", "tv_lr_1"],
+        ),
+        (
             "go to the fridge last then the sofa then the bathtub",
             ["sofa_lr_1", "bathtub_bt_1", "refrigerator_k_1"],
         ),
@@ -193,6 +197,10 @@ def described(mentions: list[Mention], constraint: Constraint) -> str:
         (
             "Go to the sofa and the tv. Go to the fridge after the sofa.",
             ["the fridge right after the sofa"],
+        ),
+        (
+            "Go to the tv, the sofa and the fridge. Go to the tv after the fridge.",
+            ["the tv right after the fridge"],
         ),
         (
             "Before the bathtub, go to the toilet, and after the bathtub go to the sink",
@@ -278,6 +286,12 @@ def test_contradicting_constraints_are_refused_saying_how(
         ),
         (
             "After the sofa, go to the tv. Before the sofa, go to the tv.",
+            "each_before",
+            ("the sofa", "the tv"),
+            '"the sofa" and "the tv" are each asked for before the other',
+        ),
+        (
+            "Go to the sofa after the tv. Go to the tv after the sofa.",
             "each_before",
             ("the sofa", "the tv"),
             '"the sofa" and "the tv" are each asked for before the other',

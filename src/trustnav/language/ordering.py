@@ -66,6 +66,17 @@ class Anchored:
 Constraint = Before | First | Last | Unordered | Anchored
 
 
+def nodes_of(constraint: Constraint) -> tuple[int, ...]:
+    """The mentions a constraint is about."""
+    if isinstance(constraint, Before):
+        return (constraint.earlier, constraint.later)
+    if isinstance(constraint, First | Last):
+        return (constraint.node,)
+    if isinstance(constraint, Anchored):
+        return (*constraint.nodes, constraint.anchor)
+    return constraint.nodes
+
+
 class OrderConflict(Exception):
     """The ordering cues contradict each other; ``contradiction`` says how, and which targets."""
 

@@ -11,6 +11,7 @@ windows").
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from enum import Enum
 
@@ -37,6 +38,7 @@ from trustnav.language.ordering import (
     Last,
     OrderConflict,
     Unordered,
+    nodes_of,
     solve,
 )
 from trustnav.language.text import ARROWS
@@ -633,10 +635,25 @@ class _Ordering:
             self.lasts.add(anchor)
             self.constraints.append(Last(anchor))
         elif run.cue is Cue.AFTER_PREVIOUS and self.previous and anchor not in self.previous:
-            self.constraints.append(Anchored(self.previous, anchor))  # "X after the bathtub"
+            moved = self.named_before(self.previous)  # "X after the bathtub"
+            self.constraints.append(Anchored(moved, anchor))
         else:  # "before the bathtub, X" / "after the bathtub, X": X is placed next
             after = run.cue is not Cue.SUBORDINATE_BEFORE
             self.waiting_anchor = Anchored((), anchor, after)
+
+    def named_before(self, nodes: tuple[int, ...]) -> tuple[int, ...]:
+        """The run just read, or the target it names again: "Go to the tv after the sofa" when
+        the tv was named before is that tv being ordered, not a second visit to it."""
+        last = len(self.mentions) - 1
+        if nodes != (last,) or any(last in nodes_of(c) for c in self.constraints):
+            return nodes
+        earlier = self.naming(self.mentions[last], range(last))
+        if earlier is None:
+            return nodes
+        self.mentions.pop()
+        self.in_sentence = [n for n in self.in_sentence if n != last]
+        self.previous = (earlier,)
+        return self.previous
 
     def place(self, run: Run, nodes: tuple[int, ...]) -> None:
         """The constraint of a new run's cue; the first rule that applies wins."""
@@ -675,16 +692,21 @@ class _Ordering:
         return nodes
 
     def anchor(self, run: Run) -> int | None:
-        """The mention placed before that a run of one plain mention names again, if any."""
+        """The target placed before that a run of one plain mention names again, if any."""
         mentions = [m for group in run.targets for m in group]
-        if len(mentions) != 1 or mentions[0].quantity != "one" or mentions[0].relation is not None:
+        if len(mentions) != 1:
             return None
-        key = _identity(mentions[0])
         waiting = {n for group in self.deferred for n in group}
-        return next(
-            (n for n, m in enumerate(self.mentions) if n not in waiting and _identity(m) == key),
-            None,
-        )
+        placed = (n for n in range(len(self.mentions)) if n not in waiting)
+        return self.naming(mentions[0], placed)
+
+    def naming(self, mention: Mention, among: Iterable[int]) -> int | None:
+        """The first of ``among`` that plain ``mention`` ("the sofa", not "a chair", not "the
+        closest chair") names again."""
+        if mention.quantity != "one" or mention.relation is not None:
+            return None
+        key = _identity(mention)
+        return next((n for n in among if _identity(self.mentions[n]) == key), None)
 
     def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
         """The steps, or the targets in the order said and how the cues contradict."""
