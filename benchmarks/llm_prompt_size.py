@@ -44,6 +44,7 @@ from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.assembly import hybrid, hybrid_llm_first, ra_sgf_llm
 from trustnav.llm.baselines import SllmpNavigator, TaLlmpaNavigator
 from trustnav.llm.client import LlmClient
+from trustnav.llm.parse_schema import from_parsed
 from trustnav.map.index import MapIndex
 from trustnav.map.model import SemanticMap
 from trustnav.navigator import Navigator
@@ -166,7 +167,7 @@ class ScriptedModel:
             )  # fmt: skip
         if role.startswith("You read"):
             parsed = assessment.grounding.parsed if assessment.grounding else None
-            return answer(parsed.model_dump(mode="json") if parsed else {"steps": []})
+            return answer(from_parsed(parsed).model_dump(mode="json") if parsed else {"steps": []})
         if info.function_tools:
             step = sum(isinstance(m, ModelRequest) for m in messages)
             calls = self.tool_calls(step, assessment)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from dataclasses import asdict
 
 import pytest
 from pydantic_ai.messages import ModelMessage, ModelResponse, TextPart
@@ -28,6 +27,7 @@ from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.agreement import AgreementHybrid
 from trustnav.llm.assembly import hybrid, hybrid_llm_first, ra_sgf_llm
 from trustnav.llm.client import LlmClient
+from trustnav.llm.parse_schema import from_parsed
 from trustnav.map.index import MapIndex
 from trustnav.map.model import SemanticMap
 from trustnav.pipeline import Pipeline
@@ -67,10 +67,8 @@ def client(read: Reader) -> LlmClient:
 
 
 def as_answer(parsed: ParsedInstruction) -> str:
-    """The JSON an LLM answers with for ``parsed`` (the schema has no ``order_conflict``)."""
-    fields = asdict(parsed)
-    del fields["order_conflict"]
-    return json.dumps(fields)
+    """The JSON an LLM answers with for ``parsed``."""
+    return from_parsed(parsed).model_dump_json()
 
 
 def agreeing(vocabulary: Vocabulary) -> Reader:

@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import json
-from dataclasses import asdict
-
 import pytest
 from pydantic import ValidationError
 
@@ -14,16 +11,15 @@ from trustnav.data import bundled_dataset_path
 from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step, normalised
 from trustnav.language.parser import parse_instruction
 from trustnav.language.vocabulary import Vocabulary
-from trustnav.llm.parse_schema import LlmParse, to_parsed
+from trustnav.llm.parse_schema import LlmParse, from_parsed, to_parsed
 
 INDEX = open_map()
 VOCABULARY = Vocabulary.build(INDEX)
 
 
 def as_answer(parsed: ParsedInstruction) -> str:
-    fields = asdict(parsed)
-    del fields["order_conflict"]
-    return json.dumps(fields)
+    """The JSON an LLM answers with for ``parsed``."""
+    return from_parsed(parsed).model_dump_json()
 
 
 def test_an_llm_answer_of_the_rule_parse_converts_back_to_it() -> None:

@@ -7,6 +7,7 @@ answer is converted once, here, and then normalised like the rule parser's outpu
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -103,6 +104,13 @@ class LlmParse(_Frozen):
 
 Mention.model_rebuild()
 RoomRef.model_rebuild()
+
+
+def from_parsed(parsed: model.ParsedInstruction) -> LlmParse:
+    """The answer an LLM would give for ``parsed`` (stand-in models in tests and benchmarks)."""
+    fields = asdict(parsed)
+    del fields["order_conflict"]  # an LLM answers steps; it has no contradiction to report
+    return LlmParse.model_validate(fields)
 
 
 def to_parsed(answer: LlmParse) -> model.ParsedInstruction:
