@@ -119,6 +119,13 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
         f'"{d["mention"]}" is part of the building, not an object on the map: which object there?'
     ),
     Code.NOTHING_TO_GO_TO: lambda d: "found nothing in the instruction to go to",
+    Code.ORDER_CONFLICT: lambda d: (
+        "the order contradicts itself: "
+        + ORDER_CONTRADICTIONS[d["contradiction"]].format(
+            " and ".join(f'"{t}"' for t in d["targets"])
+        )
+        + "; please say the whole instruction again in the order you want"
+    ),
     Code.TOO_LONG: lambda d: (
         f"the instruction is {d['length']} characters long; "
         f"at most {d['limit']} are read, please say it in fewer words"
@@ -145,6 +152,13 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
     ),
     Code.REPORTED: lambda d: str(d["text"]),
 }
+
+ORDER_CONTRADICTIONS: dict[str, str] = {
+    "each_before": "{} are each asked for before the other",
+    "first_and_last": "{} is asked for both first and last",
+    "beside_and_elsewhere": "{}: one is asked for right next to the other, and elsewhere too",
+}
+"""How ordering cues contradict (the ``contradiction`` of an ``ORDER_CONFLICT``)."""
 
 CONTEXT_REASONS: dict[str, str] = {
     "room_named": "the room named",

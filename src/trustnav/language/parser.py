@@ -3,13 +3,15 @@
 Two stages. Clauses are cut at punctuation, conjunctions and ordering cues, each remembering how
 it is ordered against its neighbours (then / before / after / first / no cue). Inside a clause,
 noun phrases become mentions with their head, modifiers, room qualifier and spatial relation.
-Targets are visited in the order given, moved by the cues; a list marked as having no order
-("in any order", "whichever is closer first", "A and B first") becomes one step, visited
-nearest-first, and so does every plural ("all the windows").
+Each ordering cue becomes a constraint (:mod:`trustnav.language.ordering`) and one solver orders
+the targets; a list marked as having no order ("in any order", "whichever is closer first", "A
+and B first") becomes one step, visited nearest-first, and so does every plural ("all the
+windows").
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from enum import Enum
 
@@ -24,12 +26,25 @@ from trustnav.language.lexicon import (
 from trustnav.language.model import (
     Choice,
     Mention,
+    OrderContradiction,
     ParsedInstruction,
     Quantity,
     Relation,
     RelationKind,
     RoomRef,
     Step,
+    normalised,
+)
+from trustnav.language.ordering import (
+    Anchored,
+    Before,
+    Constraint,
+    First,
+    Last,
+    OrderConflict,
+    Unordered,
+    nodes_of,
+    solve,
 )
 from trustnav.language.patterns import Action, Matcher, Rule, Tok, of, words
 from trustnav.language.text import ARROWS
@@ -84,15 +99,6 @@ class Run:
     either: bool = False
     choice: Choice | None = None
 
-    def steps(self, any_order: set[int]) -> list[Step]:
-        mentions = tuple(m for group in self.targets for m in group)
-        if self.choice is not None:  # "the sofa or the armchair, whichever is closer"
-            choice = "any" if self.sentence in any_order else self.choice
-            return [Step(targets=mentions, choice=choice)]
-        if self.as_set or self.sentence in any_order:
-            return [Step(targets=mentions)]
-        return [Step(targets=(m,)) for m in mentions]
-
 
 @dataclass
 class ClauseReading:
@@ -113,6 +119,11 @@ class Linearised:
     excluded: list[Mention] = field(default_factory=list)
     skipped: list[Mention] = field(default_factory=list)
     avoided: list[Mention] = field(default_factory=list)
+    said: list[Mention] = field(default_factory=list)
+    """The targets in the order they were said, before the ordering cues are applied."""
+    order: list[Constraint] = field(default_factory=list)
+    """What the ordering cues say, over ``said`` (by position)."""
+    order_conflict: OrderContradiction | None = None
 
 
 @dataclass
@@ -144,11 +155,10 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
         else:
             continue
         target = group[index]
-        group[index] = target.model_copy(
-            update={
-                "not_rooms": target.not_rooms + ((negated.room,) if negated.room else ()),
-                "not_modifiers": target.not_modifiers + negated.modifiers,
-            }
+        group[index] = replace(
+            target,
+            not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
+            not_modifiers=target.not_modifiers + negated.modifiers,
         )
         reading.excluded.remove(negated)
         read.excluded.remove(negated)
@@ -160,9 +170,7 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
         return steps  # the steps are frozen: nothing to copy
     keys = {_identity(m) for m in skipped}
     return [
-        step.model_copy(
-            update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)}
-        )
+        replace(step, targets=tuple(m for m in step.targets if _identity(m) not in keys))
         for step in steps
     ]
 
@@ -186,7 +194,7 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
                 and previous.room is not None
                 and previous.head
             ):
-                mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+                mention = replace(previous, room=mention.room, text=mention.text)
                 listed = not {"one", "ones"} & set(mention.text.split())  # not "the one in C"
                 if listed and not targets and distributed:  # one set: "all the lamps in A and B"
                     last = distributed.pop()
@@ -196,22 +204,16 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
         unchanged = len(targets) == len(step.targets) and all(
             a is b for a, b in zip(targets, step.targets, strict=True)
         )
-        distributed.append(
-            step if unchanged else step.model_copy(update={"targets": tuple(targets)})
-        )
+        distributed.append(step if unchanged else replace(step, targets=tuple(targets)))
     return distributed
 
 
 def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
-    return (
-        mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
-    )
+    return mention if mention.room or mention.anaphoric else replace(mention, room=room)
 
 
 def _placed(step: Step, room: RoomRef | None) -> Step:
-    return step.model_copy(
-        update={"targets": tuple(_placed_mention(m, room) for m in step.targets)}
-    )
+    return replace(step, targets=tuple(_placed_mention(m, room) for m in step.targets))
 
 
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
@@ -257,19 +259,33 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     notes.extend(discourse.notes)
     if discourse.cancelled:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
-    tokens, any_order = _drop_order_phrases(discourse.tokens)
-    clauses = _split_clauses(tokens)
-    read = _linearise(clauses, any_order)
+    read = _read(discourse.tokens)
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
-    return ParsedInstruction(
-        steps=tuple(step for step in steps if step.targets),
-        excluded=tuple(read.excluded)
-        + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
-        avoided=tuple(read.avoided),
-        notes=tuple(notes),
+    return normalised(
+        ParsedInstruction(
+            steps=tuple(step for step in steps if step.targets),
+            excluded=tuple(read.excluded)
+            + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
+            avoided=tuple(read.avoided),
+            order_conflict=read.order_conflict,
+            notes=tuple(notes),
+        )
     )
+
+
+def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[Constraint]]:
+    """What the ordering cues of ``text`` say before they are solved: its target mentions in
+    the order said, and the constraints over them (by position). For inspecting a reading."""
+    tokens, _ = tokenize(text, vocabulary)
+    read = _read(read_discourse(tokens).tokens)
+    return read.said, read.order
+
+
+def _read(tokens: list[Token]) -> Linearised:
+    tokens, any_order = _drop_order_phrases(tokens)
+    return _linearise(_split_clauses(tokens), any_order)
 
 
 def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
@@ -608,9 +624,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             room = runs[-1].targets.pop()[0].room  # "kitchen: bed" is the bed in the kitchen
             if not runs[-1].targets:
                 runs.pop()
-            targets = [
-                t if t.room or t.anaphoric else t.model_copy(update={"room": room}) for t in targets
-            ]
+            targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
@@ -680,103 +694,146 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content and not alone_first
         carried, carried_first = Cue.NONE, False
-    read.steps = _place(runs, any_order)
+    ordering = _Ordering(any_order)
+    for run in runs:
+        ordering.add(run)
+    steps, read.order_conflict = ordering.steps()
+    read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
     return read
 
 
-def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
-    """Put each run's steps where its cue says, relative to the runs before it.
+class _Ordering:
+    """The ordering cues of the runs, read into constraints over the runs' mentions.
 
-    A run that only names a target already placed is an anchor, not a new visit: "after the
-    bathtub, the towel rack" puts the towel rack right after the bathtub; "the fridge last"
-    moves the fridge to the end.
+    Each cue is one rule (:meth:`place`); the only state is what a cue refers back to: the
+    run placed last ("but before that"), the sentence's runs ("but only after Y"), an anchor
+    waiting for the run it places ("after the bathtub, ...") and runs waiting for the next
+    ("before Y, X").
     """
-    blocks: list[list[Step]] = []
-    deferred: list[list[Step]] = []
-    final: list[list[Step]] = []  # "last": after everything else
-    last: int | None = None
-    front = 0  # blocks moved to the front by "first"
-    sentence, sentence_start = -1, 0
-    anchor_after: int | None = None
-    anchor_before: int | None = None
-    for run in runs:
-        if run.sentence != sentence:
-            sentence, sentence_start = run.sentence, len(blocks)
-        block = run.steps(any_order)
-        cue = run.cue
-        anchor = _anchor(block, blocks + final)
-        if anchor is not None and (run.last or cue in _ANCHOR_CUES):
-            if anchor < len(blocks) and len(blocks[anchor]) > 1:  # free the named step
-                pieces = [[step] for step in blocks[anchor]]
-                blocks[anchor : anchor + 1] = pieces
-                last = None if last is None else last + (len(pieces) - 1 if last > anchor else 0)
-                anchor = _anchor(block, blocks)
-            if anchor is None or anchor >= len(blocks):  # named last already
-                continue
-            if run.last:
-                final.append(blocks.pop(anchor))
-                last = None if not blocks else min(last or 0, len(blocks) - 1)
-            elif cue is Cue.AFTER_PREVIOUS and last is not None and last != anchor:
-                moved = blocks.pop(last)
-                anchor = anchor - 1 if last < anchor else anchor
-                blocks.insert(anchor + 1, moved)
-                last = anchor + 1
-            elif cue is Cue.SUBORDINATE_BEFORE:
-                anchor_before = anchor
-            else:
-                anchor_after = anchor
-            continue
+
+    def __init__(self, any_order: set[int]) -> None:
+        self.any_order = any_order
+        self.mentions: list[Mention] = []
+        self.constraints: list[Constraint] = []
+        self.lasts: set[int] = set()
+        self.previous: tuple[int, ...] = ()
+        self.sentence = -1
+        self.in_sentence: list[int] = []
+        self.waiting_anchor: Anchored | None = None
+        self.deferred: list[tuple[int, ...]] = []
+        self.opened: tuple[int, ...] = ()
+
+    def add(self, run: Run) -> None:
+        if run.sentence != self.sentence:
+            self.sentence, self.in_sentence = run.sentence, []
+        anchor = self.anchor(run)
+        if anchor is not None and (run.last or run.cue in _ANCHOR_CUES):
+            self.anchored(run, anchor)
+            return
+        if anchor is not None and self.waiting_anchor is not None and not run.last:
+            self.place(run, (anchor,))  # "before the toilet, the bathtub": moved, not revisited
+            return
+        nodes = self.new_nodes(run)
         if run.last:
-            final.append(block)
-            continue
-        if cue is Cue.SUBORDINATE_BEFORE:
-            deferred.append(block)
-            continue
-        if anchor_after is not None:
-            blocks.insert(anchor_after + 1, block)
-            last = anchor_after + 1
-        elif anchor_before is not None:
-            blocks.insert(anchor_before, block)
-            last = anchor_before
-        elif run.first:
-            blocks.insert(front, block)
-            last, front = front, front + 1
-        elif cue is Cue.BEFORE_PREVIOUS and last is not None:
-            blocks.insert(last, block)
-        elif cue is Cue.AFTER_PREVIOUS and last is not None:
-            blocks.insert(last, block)
-            last += 1
-        elif cue is Cue.AFTER_SENTENCE:
-            blocks.insert(sentence_start, block)
-            last = sentence_start
+            self.lasts.update(nodes)
+            self.constraints.extend(Last(n) for n in nodes)
+        elif run.cue is Cue.SUBORDINATE_BEFORE:
+            self.deferred.append(nodes)  # "before Y, X": Y right after X
         else:
-            blocks.append(block)
-            last = len(blocks) - 1
-        anchor_after = anchor_before = None
-        for later in deferred:
-            blocks.insert(last + 1, later)
-            last += 1
-        deferred = []
-    blocks.extend(deferred)
-    blocks.extend(final)
-    return [step for block in blocks for step in block]
+            self.place(run, nodes)
+
+    def anchored(self, run: Run, anchor: int) -> None:
+        """A run that names a target already placed is its anchor, not a second visit."""
+        if anchor in self.lasts:
+            return  # named last already: it stays last
+        if run.last:  # "..., but the printer last"
+            self.lasts.add(anchor)
+            self.constraints.append(Last(anchor))
+        elif run.cue is Cue.AFTER_PREVIOUS and self.previous and anchor not in self.previous:
+            moved = self.named_before(self.previous)  # "X after the bathtub"
+            self.constraints.append(Anchored(moved, anchor))
+        else:  # "before the bathtub, X" / "after the bathtub, X": X is placed next
+            after = run.cue is not Cue.SUBORDINATE_BEFORE
+            self.waiting_anchor = Anchored((), anchor, after)
+
+    def named_before(self, nodes: tuple[int, ...]) -> tuple[int, ...]:
+        """The run just read, or the target it names again: "Go to the tv after the sofa" when
+        the tv was named before is that tv being ordered, not a second visit to it."""
+        last = len(self.mentions) - 1
+        if nodes != (last,) or any(last in nodes_of(c) for c in self.constraints):
+            return nodes
+        earlier = self.naming(self.mentions[last], range(last))
+        if earlier is None:
+            return nodes
+        self.mentions.pop()
+        self.in_sentence = [n for n in self.in_sentence if n != last]
+        self.previous = (earlier,)
+        return self.previous
+
+    def place(self, run: Run, nodes: tuple[int, ...]) -> None:
+        """The constraint of a new run's cue; the first rule that applies wins."""
+        previous = self.previous
+        self.constraints.extend(Before(self.opened[-1], n) for n in nodes if self.opened)
+        self.opened = nodes if run.cue is Cue.SUBORDINATE_AFTER else ()  # "after Y, X"
+        if self.waiting_anchor is not None:
+            self.constraints.append(replace(self.waiting_anchor, nodes=nodes))
+        elif run.first:
+            self.constraints.extend(First(n) for n in nodes)
+        elif run.cue in {Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS} and previous:
+            self.constraints.extend(Before(n, previous[0]) for n in nodes)
+            if run.cue is Cue.AFTER_PREVIOUS:  # "X after Y": X stays the run referred back to
+                nodes = previous
+        elif run.cue is Cue.AFTER_SENTENCE:  # "X, but only after Y"
+            self.constraints.extend(Before(n, m) for n in nodes for m in self.in_sentence)
+        self.waiting_anchor = None
+        self.in_sentence.extend(n for n in nodes if n not in self.in_sentence)
+        for later in self.deferred:
+            self.constraints.append(Anchored(later, nodes[-1]))
+            self.in_sentence.extend(later)
+            nodes = later
+        self.deferred = []
+        self.previous = nodes
+
+    def new_nodes(self, run: Run) -> tuple[int, ...]:
+        mentions = [m for group in run.targets for m in group]
+        start = len(self.mentions)
+        self.mentions.extend(mentions)
+        nodes = tuple(range(start, len(self.mentions)))
+        if run.choice is not None:  # "the sofa or the armchair, whichever is closer"
+            choice: Choice = "any" if run.sentence in self.any_order else run.choice
+            self.constraints.append(Unordered(nodes, choice))
+        elif run.as_set or run.sentence in self.any_order:
+            self.constraints.append(Unordered(nodes))
+        return nodes
+
+    def anchor(self, run: Run) -> int | None:
+        """The target placed before that a run of one plain mention names again, if any."""
+        mentions = [m for group in run.targets for m in group]
+        if len(mentions) != 1:
+            return None
+        waiting = {n for group in self.deferred for n in group}
+        placed = (n for n in range(len(self.mentions)) if n not in waiting)
+        return self.naming(mentions[0], placed)
+
+    def naming(self, mention: Mention, among: Iterable[int]) -> int | None:
+        """The first of ``among`` that plain ``mention`` ("the sofa", not "a chair", not "the
+        closest chair") names again."""
+        if mention.quantity != "one" or mention.relation is not None:
+            return None
+        key = _identity(mention)
+        return next((n for n in among if _identity(self.mentions[n]) == key), None)
+
+    def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
+        """The steps, or the targets in the order said and how the cues contradict."""
+        try:
+            return solve(self.mentions, self.constraints), None
+        except OrderConflict as conflict:
+            return tuple(Step(targets=(m,)) for m in self.mentions), conflict.contradiction
 
 
 _ANCHOR_CUES = frozenset(
     {Cue.SUBORDINATE_AFTER, Cue.SUBORDINATE_BEFORE, Cue.AFTER_SENTENCE, Cue.AFTER_PREVIOUS}
 )
-
-
-def _anchor(block: list[Step], blocks: list[list[Step]]) -> int | None:
-    """The index of the placed block that ``block`` (one plain mention) names again, if any."""
-    mentions = [m for step in block for m in step.targets]
-    if len(mentions) != 1 or mentions[0].quantity != "one" or mentions[0].relation is not None:
-        return None
-    key = _identity(mentions[0])
-    for index, placed in enumerate(blocks):
-        if any(_identity(m) == key for step in placed for m in step.targets):
-            return index
-    return None
 
 
 def _identity(mention: Mention) -> tuple[object, ...]:
@@ -907,7 +964,7 @@ class _ClauseParser:
         elif w.superlative:
             relation = Relation(kind=w.superlative)
         if relation is not None and w.rank > 1 and relation.kind != "near":
-            relation = relation.model_copy(update={"rank": w.rank})
+            relation = replace(relation, rank=w.rank)
         if w.plural and quantity == "one":
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
@@ -975,7 +1032,7 @@ class _ClauseParser:
         a, b = self.peek(1), self.peek(2)
         return a is not None and b is not None and a.text == "front" and b.text == "of"
 
-    def reference(self, kind: str, skip_preposition: bool = True) -> Relation | None:
+    def reference(self, kind: RelationKind, skip_preposition: bool = True) -> Relation | None:
         """The reference point after "closest to", "next to", "farthest from"."""
         if (
             skip_preposition
@@ -1017,7 +1074,7 @@ class _ClauseParser:
                 ):
                     parsed = self.room_phrase(self.i + 1)
                     if parsed is not None:
-                        mention = mention.model_copy(update={"room": parsed[0]})
+                        mention = replace(mention, room=parsed[0])
                         self.i = parsed[1]
                 return Relation(kind=kind, reference=mention)
             self.i = saved
@@ -1416,38 +1473,35 @@ def _room_alone(group: list[Mention]) -> bool:
 
 def _another(mention: Mention, detail: Mention) -> Mention:
     """ "Then the one in the sunroom": another object of the kind just named."""
-    return mention.model_copy(
-        update={
-            "text": detail.text,
-            "room": detail.room,
-            "relation": detail.relation,
-            "modifiers": detail.modifiers,
-            "quantity": "one",
-            "count": None,
-        }
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room,
+        relation=detail.relation,
+        modifiers=detail.modifiers,
+        quantity="one",
+        count=None,
     )
 
 
 def _corrected(mention: Mention, detail: Mention) -> Mention:
     """The mention with what the correction names put in place of what it said before."""
-    return mention.model_copy(
-        update={
-            "text": detail.text,
-            "room": detail.room or mention.room,
-            "relation": detail.relation or mention.relation,
-            "modifiers": detail.modifiers or mention.modifiers,
-        }
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=detail.modifiers or mention.modifiers,
     )
 
 
 def _refine(mention: Mention, detail: Mention) -> Mention:
     """Add the qualifiers of "the one in bedroom 2" to the mention it follows."""
-    return mention.model_copy(
-        update={
-            "room": detail.room or mention.room,
-            "relation": detail.relation or mention.relation,
-            "modifiers": mention.modifiers + detail.modifiers,
-        }
+    return replace(
+        mention,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=mention.modifiers + detail.modifiers,
     )
 
 
