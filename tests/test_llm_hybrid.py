@@ -27,6 +27,7 @@ from trustnav.language.vocabulary import Vocabulary
 from trustnav.llm.agreement import AgreementHybrid
 from trustnav.llm.assembly import hybrid, hybrid_llm_first, ra_sgf_llm
 from trustnav.llm.client import LlmClient
+from trustnav.llm.parse_schema import from_parsed
 from trustnav.map.index import MapIndex
 from trustnav.map.model import SemanticMap
 from trustnav.pipeline import Pipeline
@@ -65,9 +66,14 @@ def client(read: Reader) -> LlmClient:
     return LlmClient(model(read), LlmConfig(output_mode="native"))
 
 
+def as_answer(parsed: ParsedInstruction) -> str:
+    """The JSON an LLM answers with for ``parsed``."""
+    return from_parsed(parsed).model_dump_json()
+
+
 def agreeing(vocabulary: Vocabulary) -> Reader:
     """(a) reads every instruction exactly as the rule parser does."""
-    return lambda text: parse_instruction(text, vocabulary).model_dump_json()
+    return lambda text: as_answer(parse_instruction(text, vocabulary))
 
 
 def wrong_object(vocabulary: Vocabulary) -> Reader:
@@ -79,7 +85,7 @@ def wrong_object(vocabulary: Vocabulary) -> Reader:
             Step(targets=tuple(_swap(m) for m in step.targets), choice=step.choice)
             for step in parsed.steps
         )
-        return ParsedInstruction(steps=steps or (Step(targets=(_swap(None),)),)).model_dump_json()
+        return as_answer(ParsedInstruction(steps=steps or (Step(targets=(_swap(None),)),)))
 
     return read
 
@@ -107,7 +113,7 @@ def right_where_rules_fail(vocabulary: Vocabulary) -> Reader:
 
     def read(text: str) -> str:
         if text not in PARAPHRASES:
-            return parse_instruction(text, vocabulary).model_dump_json()
+            return as_answer(parse_instruction(text, vocabulary))
         head, room, _ = PARAPHRASES[text]
         target: dict[str, object] = {"text": head, "head": [head]}
         if room:

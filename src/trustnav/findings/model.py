@@ -64,6 +64,7 @@ class Code(StrEnum):
     NO_KIND = "no_kind"
     BUILDING_PART = "building_part"
     NOTHING_TO_GO_TO = "nothing_to_go_to"
+    ORDER_CONFLICT = "order_conflict"
     TOO_LONG = "too_long"
     # notes: assumptions and choices made on the way
     UNCHECKED = "unchecked"

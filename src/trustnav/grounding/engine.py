@@ -11,13 +11,20 @@ from __future__ import annotations
 import heapq
 import re
 from collections.abc import Sequence
+from dataclasses import replace
 
 from trustnav.findings import Code, Finding, Status
 from trustnav.geometry import Point
 from trustnav.grounding.context import Context, Scope
 from trustnav.grounding.model import GroundedInstruction, MentionGrounding
 from trustnav.language import lexicon
-from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step
+from trustnav.language.model import (
+    Mention,
+    OrderContradiction,
+    ParsedInstruction,
+    RoomRef,
+    Step,
+)
 from trustnav.language.vocabulary import Phrase, Vocabulary, phrase_of
 from trustnav.map.route import nearest_first
 
@@ -126,6 +133,8 @@ def ground(
         plan.extend(ordered)
         context.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
     notes = _parser_notes(parsed) + tuple(context.notes) + grounder.route_notes(plan)
+    if parsed.order_conflict is not None:  # the cues contradict: ask, never guess the order
+        groundings.append(_order_conflict(parsed.order_conflict))
     return GroundedInstruction(
         parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
     )
@@ -140,6 +149,15 @@ def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:
     )
     return GroundedInstruction(
         parsed=parsed, groundings=(grounding,), plan=(), notes=_parser_notes(parsed)
+    )
+
+
+def _order_conflict(contradiction: OrderContradiction) -> MentionGrounding:
+    data = {"contradiction": contradiction.kind, "targets": contradiction.targets}
+    return MentionGrounding(
+        mention=Mention(text=" ".join(contradiction.targets)),
+        status=Status.UNRESOLVED,
+        finding=Finding(Code.ORDER_CONFLICT, Status.UNRESOLVED, data),
     )
 
 
@@ -358,13 +376,11 @@ class _Grounder:
         reference = mention.relation.reference if mention.relation else None
         if reference is not None and mention.head and self.is_building_part(mention.head):
             # "the corner of the kitchen by the fridge": the fridge is where to go
-            mention = reference.model_copy(update={"room": reference.room or mention.room})
+            mention = replace(reference, room=reference.room or mention.room)
         elif reference is not None and reference.head and self.is_building_part(reference.head):
             # "the lamp by the wall in the office": the wall cannot narrow, its room can
             context.notes.append(_note(Code.PART_DOES_NOT_NARROW, mention=reference.text))
-            mention = mention.model_copy(
-                update={"relation": None, "room": mention.room or reference.room}
-            )
+            mention = replace(mention, relation=None, room=mention.room or reference.room)
         notes: list[Finding] = []
         try:
             candidates = self.candidates(mention, context, notes)

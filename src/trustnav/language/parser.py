@@ -3,28 +3,50 @@
 Two stages. Clauses are cut at punctuation, conjunctions and ordering cues, each remembering how
 it is ordered against its neighbours (then / before / after / first / no cue). Inside a clause,
 noun phrases become mentions with their head, modifiers, room qualifier and spatial relation.
-Targets are visited in the order given, moved by the cues; a list marked as having no order
-("in any order", "whichever is closer first", "A and B first") becomes one step, visited
-nearest-first, and so does every plural ("all the windows").
+Each ordering cue becomes a constraint (:mod:`trustnav.language.ordering`) and one solver orders
+the targets; a list marked as having no order ("in any order", "whichever is closer first", "A
+and B first") becomes one step, visited nearest-first, and so does every plural ("all the
+windows").
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
-from trustnav.language.lexicon import NAVIGATION_VERBS, ROBOT_WORDS, ROOM_PREPOSITIONS
+from trustnav.language.lexicon import (
+    ENGLISH,
+    NAVIGATION_VERBS,
+    ROBOT_WORDS,
+    ROOM_PREPOSITIONS,
+)
 from trustnav.language.model import (
     Choice,
     Mention,
+    OrderContradiction,
     ParsedInstruction,
     Quantity,
     Relation,
+    RelationKind,
     RoomRef,
     Step,
+    normalised,
 )
+from trustnav.language.ordering import (
+    Anchored,
+    Before,
+    Constraint,
+    First,
+    Last,
+    OrderConflict,
+    Unordered,
+    nodes_of,
+    solve,
+)
+from trustnav.language.patterns import Action, Matcher, Rule, Tok, of, words
 from trustnav.language.text import ARROWS
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
@@ -77,15 +99,6 @@ class Run:
     either: bool = False
     choice: Choice | None = None
 
-    def steps(self, any_order: set[int]) -> list[Step]:
-        mentions = tuple(m for group in self.targets for m in group)
-        if self.choice is not None:  # "the sofa or the armchair, whichever is closer"
-            choice = "any" if self.sentence in any_order else self.choice
-            return [Step(targets=mentions, choice=choice)]
-        if self.as_set or self.sentence in any_order:
-            return [Step(targets=mentions)]
-        return [Step(targets=(m,)) for m in mentions]
-
 
 @dataclass
 class ClauseReading:
@@ -106,6 +119,11 @@ class Linearised:
     excluded: list[Mention] = field(default_factory=list)
     skipped: list[Mention] = field(default_factory=list)
     avoided: list[Mention] = field(default_factory=list)
+    said: list[Mention] = field(default_factory=list)
+    """The targets in the order they were said, before the ordering cues are applied."""
+    order: list[Constraint] = field(default_factory=list)
+    """What the ordering cues say, over ``said`` (by position)."""
+    order_conflict: OrderContradiction | None = None
 
 
 @dataclass
@@ -137,11 +155,10 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
         else:
             continue
         target = group[index]
-        group[index] = target.model_copy(
-            update={
-                "not_rooms": target.not_rooms + ((negated.room,) if negated.room else ()),
-                "not_modifiers": target.not_modifiers + negated.modifiers,
-            }
+        group[index] = replace(
+            target,
+            not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
+            not_modifiers=target.not_modifiers + negated.modifiers,
         )
         reading.excluded.remove(negated)
         read.excluded.remove(negated)
@@ -153,9 +170,7 @@ def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
         return steps  # the steps are frozen: nothing to copy
     keys = {_identity(m) for m in skipped}
     return [
-        step.model_copy(
-            update={"targets": tuple(m for m in step.targets if _identity(m) not in keys)}
-        )
+        replace(step, targets=tuple(m for m in step.targets if _identity(m) not in keys))
         for step in steps
     ]
 
@@ -179,7 +194,7 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
                 and previous.room is not None
                 and previous.head
             ):
-                mention = previous.model_copy(update={"room": mention.room, "text": mention.text})
+                mention = replace(previous, room=mention.room, text=mention.text)
                 listed = not {"one", "ones"} & set(mention.text.split())  # not "the one in C"
                 if listed and not targets and distributed:  # one set: "all the lamps in A and B"
                     last = distributed.pop()
@@ -189,22 +204,16 @@ def _distribute_rooms(steps: list[Step]) -> list[Step]:
         unchanged = len(targets) == len(step.targets) and all(
             a is b for a, b in zip(targets, step.targets, strict=True)
         )
-        distributed.append(
-            step if unchanged else step.model_copy(update={"targets": tuple(targets)})
-        )
+        distributed.append(step if unchanged else replace(step, targets=tuple(targets)))
     return distributed
 
 
 def _placed_mention(mention: Mention, room: RoomRef | None) -> Mention:
-    return (
-        mention if mention.room or mention.anaphoric else mention.model_copy(update={"room": room})
-    )
+    return mention if mention.room or mention.anaphoric else replace(mention, room=room)
 
 
 def _placed(step: Step, room: RoomRef | None) -> Step:
-    return step.model_copy(
-        update={"targets": tuple(_placed_mention(m, room) for m in step.targets)}
-    )
+    return replace(step, targets=tuple(_placed_mention(m, room) for m in step.targets))
 
 
 def _names_a_target(mention: Mention, steps: list[Step]) -> bool:
@@ -250,19 +259,33 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     notes.extend(discourse.notes)
     if discourse.cancelled:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
-    tokens, any_order = _drop_order_phrases(discourse.tokens)
-    clauses = _split_clauses(tokens)
-    read = _linearise(clauses, any_order)
+    read = _read(discourse.tokens)
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
-    return ParsedInstruction(
-        steps=tuple(step for step in steps if step.targets),
-        excluded=tuple(read.excluded)
-        + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
-        avoided=tuple(read.avoided),
-        notes=tuple(notes),
+    return normalised(
+        ParsedInstruction(
+            steps=tuple(step for step in steps if step.targets),
+            excluded=tuple(read.excluded)
+            + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
+            avoided=tuple(read.avoided),
+            order_conflict=read.order_conflict,
+            notes=tuple(notes),
+        )
     )
+
+
+def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[Constraint]]:
+    """What the ordering cues of ``text`` say before they are solved: its target mentions in
+    the order said, and the constraints over them (by position). For inspecting a reading."""
+    tokens, _ = tokenize(text, vocabulary)
+    read = _read(read_discourse(tokens).tokens)
+    return read.said, read.order
+
+
+def _read(tokens: list[Token]) -> Linearised:
+    tokens, any_order = _drop_order_phrases(tokens)
+    return _linearise(_split_clauses(tokens), any_order)
 
 
 def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
@@ -273,175 +296,284 @@ def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
 
 
 def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
-    """Remove "in any order", "whichever is closer first"; return the sentences they mark."""
-    kept: list[Token] = []
-    any_order: set[int] = set()
-    sentence = 0
+    """Remove "in any order", "whichever is closer first" (the rules of
+    ``_ORDER_PHRASE_RULES``); return the kept tokens and the sentences those phrases mark."""
+    state = _OrderPhrases(tokens)
     i = 0
     while i < len(tokens):
-        token = tokens[i]
-        if token.cls is T.PUNCT and token.text in ".!?;":
-            sentence += 1
-        if token.text == "whichever" and i + 1 < len(tokens) and tokens[i + 1].cls is T.KIND:
-            # "whichever sink is closer": the nearest sink
-            kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
-            kept.append(tokens[i + 1])
-            i += 2
-            while i < len(tokens) and tokens[i].text in _COMPARING:
-                i += 1
-            continue
-        if token.text == "whichever":
-            any_order.add(sentence)
-            j = i + 1
-            while j < len(tokens) and tokens[j].cls is not T.PUNCT and tokens[j].cls is not T.FIRST:
-                j += 1
-            i = j + 1 if j < len(tokens) and tokens[j].cls is T.FIRST else j
-            continue
-        if token.text in {"order", "sequence"} and token.cls is not T.PURPOSE:
-            window = [t.text for t in kept[-3:]]
-            if any(w in _ANY_ORDER_TRIGGERS for w in window):
-                any_order.add(sentence)
-            while kept and kept[-1].text in _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {
-                "in",
-                "the",
-                "no",
-                "an",
-                "a",
-                "of",
-            }:
-                kept.pop()
+        found = _ORDER_PHRASE_MATCHER.first_match(state, tokens, i)
+        if found is None:
+            state.kept.append(tokens[i])
             i += 1
             continue
-        kept.append(token)
-        i += 1
-    return kept, any_order
+        rule, end = found
+        rule.action(state, i, end)
+        i = end
+    return state.kept, state.any_order
+
+
+@dataclass(slots=True)
+class _OrderPhrases:
+    """The tokens kept so far and the sentences said to have no order."""
+
+    tokens: list[Token]
+    kept: list[Token] = field(default_factory=list)
+    any_order: set[int] = field(default_factory=set)
+    sentence: int = 0
+
+
+def _count_sentence(s: _OrderPhrases, i: int, end: int) -> None:
+    s.sentence += 1
+    s.kept.append(s.tokens[i])
+
+
+def _whichever_kind(s: _OrderPhrases, i: int, end: int) -> None:
+    s.kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
+    s.kept.append(s.tokens[i + 1])  # "whichever sink is closer": the nearest sink
+
+
+def _no_order(s: _OrderPhrases, i: int, end: int) -> None:
+    s.any_order.add(s.sentence)
+
+
+_ORDER_WORDS_BEFORE = (
+    _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {"in", "the", "no", "an", "a", "of"}
+)
+
+
+def _in_any_order(s: _OrderPhrases, i: int, end: int) -> None:
+    """ "in any order" marks the sentence; "in the order given" only goes: a look back at the
+    words before "order", which are dropped with it."""
+    if any(t.text in _ANY_ORDER_TRIGGERS for t in s.kept[-3:]):
+        s.any_order.add(s.sentence)
+    while s.kept and s.kept[-1].text in _ORDER_WORDS_BEFORE:
+        s.kept.pop()
+
+
+_UP_TO_A_BREAK = Tok(not_classes=frozenset({T.PUNCT, T.FIRST}), star=True)
+
+_ORDER_PHRASE_RULES: tuple[Rule[_OrderPhrases], ...] = (
+    Rule("sentence end", (words(". ! ? ;", T.PUNCT),), _count_sentence),
+    Rule(
+        "whichever sink is closer",
+        (words("whichever"), of(T.KIND), Tok(texts=_COMPARING, star=True)),
+        _whichever_kind,
+    ),
+    Rule("whichever is closer first", (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)), _no_order),
+    Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _no_order),
+    Rule(
+        "in any order",
+        (Tok(texts=frozenset({"order", "sequence"}), not_classes=frozenset({T.PURPOSE})),),
+        _in_any_order,
+    ),
+)
+"""Phrasings that say how to order a list rather than what to visit, in the order tried."""
+
+_ORDER_PHRASE_MATCHER = Matcher(_ORDER_PHRASE_RULES)
 
 
 def _split_clauses(tokens: list[Token]) -> list[Clause]:
-    clauses: list[Clause] = []
-    sentence = 0
-    current = Clause(Cue.NONE, sentence)
-
-    def has_content(clause: Clause) -> bool:
-        return any(t.cls in _NP_START or t.cls is T.ANAPHOR for t in clause.tokens)
-
-    def close(next_cue: Cue) -> None:
-        nonlocal current
-        if current.tokens or current.first:
-            clauses.append(current)
-            current = Clause(next_cue, sentence)
-        elif next_cue is not Cue.NONE and (
-            current.cue in {Cue.NONE, Cue.CONTRAST} or current.cue is Cue.SEQUENCE
-        ):
-            current.cue = next_cue  # ". But before that, ...": the specific cue wins
-
+    """Cut the tokens into clauses by the phrasing rules of ``_CLAUSE_RULES``, in one pass."""
+    splitter = _Splitter(tokens)
     i = 0
-    purpose = False  # inside "so that you can check the cushions": skipped to the next break
     while i < len(tokens):
-        token = tokens[i]
-        following = tokens[i + 1] if i + 1 < len(tokens) else None
-        cls = token.cls
-        if cls is T.PURPOSE:
-            purpose = True
-        if purpose:
-            if not (cls is T.PUNCT and token.text not in "()" or cls in _PURPOSE_ENDS):
-                i += 1
-                continue
-            purpose = False
-        if _corrects(token, following) and (clauses or current.tokens):
-            if has_content(current):
-                close(Cue.NONE)  # "the chair no the sofa": no comma needed
-            current.correction = True  # "the chair, no sorry, the recliner"
+        if splitter.in_purpose(tokens[i]):
             i += 1
-            if (
-                i + 1 < len(tokens)
-                and tokens[i].text == "make"
-                and tokens[i + 1].text in {"it", "that"}
-            ):
-                i += 2  # "actually make it the microwave"
             continue
-        if cls is T.PUNCT:
-            if token.text in ".!?;":
-                sentence += 1
-                close(Cue.SEQUENCE)
-                current.sentence = sentence
-            elif token.text in ",:":
-                close(Cue.NONE)
-                current.opens_main = True
-                current.after_colon = token.text == ":"
-            elif token.text in ARROWS:
-                close(Cue.SEQUENCE)
-        elif cls is T.CONJUNCTION:
-            close(Cue.ALTERNATIVE if token.text == "or" else Cue.NONE)
-        elif token.text == "either":
-            current.either = True
-        elif token.text == "last" and (
-            following is None
-            or following.cls
-            in {T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER}
-        ):
-            current.last = True  # "go to the bathtub last"
-        elif cls is T.SEQUENCE:
-            close(Cue.SEQUENCE)
-        elif cls is T.FIRST:
-            current.first = True
-            if has_content(current):
-                current.first_after_content = True
-                close(Cue.NONE)
-        elif cls is T.BUT:
-            close(Cue.CONTRAST)
-        elif cls is T.BEFORE:
-            j = i + 1  # "before that", "before doing that", "before you do that"
-            while j < len(tokens) and tokens[j].cls in {T.FILLER, T.VERB, T.PRONOUN}:
-                j += 1
-            if (
-                j < len(tokens)
-                and tokens[j].text in {"that", "this", "then", "it", "so"}
-                and (
-                    j + 1 == len(tokens)
-                    or tokens[j + 1].cls not in _NAMING  # "go to X before that chair" names a chair
-                    or not has_content(current)  # "..., but before that coffee table"
-                )
-            ):
-                i = j
-                close(Cue.BEFORE_PREVIOUS)
-            elif has_content(current):
-                close(Cue.SEQUENCE)
-            else:
-                close(Cue.SUBORDINATE_BEFORE)
-        elif cls in {T.AFTER, T.ONCE}:
-            if following is not None and following.text in {"that", "this", "which", "it", "then"}:
-                i += 1
-                close(Cue.SEQUENCE)
-            elif has_content(current):
-                close(Cue.AFTER_PREVIOUS)
-            elif any(c.sentence == sentence for c in clauses):
-                close(Cue.AFTER_SENTENCE)  # "X, but only after Y": Y before all of X
-            else:
-                close(Cue.SUBORDINATE_AFTER)
-        elif token.text in _END_VERBS and following is not None and following.text in _END_LINKS:
-            close(Cue.SEQUENCE)  # "and finish at the toilet": the last step
+        found = _CLAUSE_MATCHER.first_match(splitter, tokens, i)
+        if found is None:
+            splitter.current.tokens.append(tokens[i])
             i += 1
-        elif token.text in _START_VERBS and following is not None and following.text in _END_LINKS:
-            close(Cue.NONE)
-            current.first = True  # "start with the sofa"
-            i += 1
-        elif cls in {T.VERB, T.PURPOSE_VERB} and has_content(current) and not _after_to(current):
-            close(Cue.NONE)
-            current.opens_main = True
-            current.tokens.append(token)
-        else:
-            current.tokens.append(token)
-        i += 1
-    close(Cue.NONE)
-    return clauses
+            continue
+        rule, end = found
+        rule.action(splitter, i, end)
+        i = end
+    splitter.close(Cue.NONE)
+    return splitter.clauses
 
 
-def _corrects(token: Token, following: Token | None) -> bool:
-    """ "no", "sorry", "I mean": the person takes back the target just named ("no red chair" aside)."""
-    if token.text not in _CORRECTIONS:
+class _Splitter:
+    """The clauses cut so far and the one being filled: the state the clause rules act on."""
+
+    def __init__(self, tokens: list[Token]) -> None:
+        self.tokens = tokens
+        self.clauses: list[Clause] = []
+        self.sentence = 0
+        self.current = Clause(Cue.NONE, 0)
+        self.purpose = False
+        """Inside "so that you can check the cushions": skipped to the next break."""
+
+    def in_purpose(self, token: Token) -> bool:
+        """Whether ``token`` belongs to a purpose clause (skipped); a break or a cue ends it.
+
+        A mode, not a pattern: it spans any number of tokens up to whatever ends it."""
+        if token.cls is T.PURPOSE:
+            self.purpose = True
+        if self.purpose:
+            if not (token.cls is T.PUNCT and token.text not in "()" or token.cls in _PURPOSE_ENDS):
+                return True
+            self.purpose = False
         return False
-    return not (token.text == "no" and following is not None and following.cls is T.ADJECTIVE)
+
+    def has_content(self) -> bool:
+        return any(t.cls in _NP_START or t.cls is T.ANAPHOR for t in self.current.tokens)
+
+    def started(self) -> bool:
+        return bool(self.clauses or self.current.tokens)
+
+    def close(self, next_cue: Cue) -> None:
+        if self.current.tokens or self.current.first:
+            self.clauses.append(self.current)
+            self.current = Clause(next_cue, self.sentence)
+        elif next_cue is not Cue.NONE and (
+            self.current.cue in {Cue.NONE, Cue.CONTRAST} or self.current.cue is Cue.SEQUENCE
+        ):
+            self.current.cue = next_cue  # ". But before that, ...": the specific cue wins
+
+    def verb_opens_main(self) -> bool:
+        """A verb after the clause named something, unless it follows "to" ("go to find")."""
+        return self.has_content() and not _after_to(self.current)
+
+    def same_sentence(self) -> bool:
+        return any(c.sentence == self.sentence for c in self.clauses)
+
+
+# --- actions of the clause rules: (state, start, end) ------------------------------------
+
+
+def _keep(s: _Splitter, i: int, end: int) -> None:
+    s.current.tokens.extend(s.tokens[i:end])
+
+
+def _drop(s: _Splitter, i: int, end: int) -> None:
+    pass
+
+
+def _correct(s: _Splitter, i: int, end: int) -> None:
+    if s.has_content():
+        s.close(Cue.NONE)  # "the chair no the sofa": no comma needed
+    s.current.correction = True  # "the chair, no sorry, the recliner"
+
+
+def _end_sentence(s: _Splitter, i: int, end: int) -> None:
+    s.sentence += 1
+    s.close(Cue.SEQUENCE)
+    s.current.sentence = s.sentence
+
+
+def _comma(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.opens_main = True
+    s.current.after_colon = s.tokens[i].text == ":"
+
+
+def _either(s: _Splitter, i: int, end: int) -> None:
+    s.current.either = True
+
+
+def _last(s: _Splitter, i: int, end: int) -> None:
+    s.current.last = True
+
+
+def _first(s: _Splitter, i: int, end: int) -> None:
+    s.current.first = True
+    if s.has_content():
+        s.current.first_after_content = True
+        s.close(Cue.NONE)
+
+
+def _start_with(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.first = True
+
+
+def _verb_opens(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.opens_main = True
+    s.current.tokens.append(s.tokens[i])
+
+
+def _closes(cue: Cue) -> Action[_Splitter]:
+    def close(s: _Splitter, i: int, end: int) -> None:
+        s.close(cue)
+
+    return close
+
+
+_BACK_REFERENCES = "that this then it so"
+_LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
+_ON_THE_WAY = of(T.FILLER, T.VERB, T.PRONOUN, star=True)
+"""Between "before" and "that": "before doing that", "before you do that"."""
+
+_CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
+    # corrections: the person takes back the target just named
+    Rule("no + adjective is a description", (words("no"),), _keep, ahead=(of(T.ADJECTIVE),)),
+    Rule(
+        "correction: make it",  # "actually make it the microwave"
+        (Tok(texts=_CORRECTIONS), words("make"), words("it that")),
+        _correct,
+        when=_Splitter.started,
+    ),
+    Rule("correction", (Tok(texts=_CORRECTIONS),), _correct, when=_Splitter.started),
+    # punctuation
+    Rule("sentence end", (words(". ! ? ;", T.PUNCT),), _end_sentence),
+    Rule("comma or colon", (words(", :", T.PUNCT),), _comma),
+    Rule("arrow", (Tok(texts=ARROWS, classes=frozenset({T.PUNCT})),), _closes(Cue.SEQUENCE)),
+    Rule("bracket", (of(T.PUNCT),), _drop),
+    # lists and alternatives
+    Rule("or", (words("or", T.CONJUNCTION),), _closes(Cue.ALTERNATIVE)),
+    Rule("and", (of(T.CONJUNCTION),), _closes(Cue.NONE)),
+    Rule("either", (words("either"),), _either),
+    # ordering cues
+    Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
+    Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),
+    Rule("first", (of(T.FIRST),), _first),
+    Rule("but", (of(T.BUT),), _closes(Cue.CONTRAST)),
+    Rule(
+        "before that",  # "go to X before that chair" names a chair: not this rule
+        (of(T.BEFORE), _ON_THE_WAY, words(_BACK_REFERENCES)),
+        _closes(Cue.BEFORE_PREVIOUS),
+        ahead=(Tok(not_classes=_NAMING, end_ok=True),),
+    ),
+    Rule(
+        "before that, opening",  # "..., but before that coffee table"
+        (of(T.BEFORE), _ON_THE_WAY, words(_BACK_REFERENCES)),
+        _closes(Cue.BEFORE_PREVIOUS),
+        when=lambda s: not s.has_content(),
+    ),
+    Rule("X before Y", (of(T.BEFORE),), _closes(Cue.SEQUENCE), when=_Splitter.has_content),
+    Rule("before Y, X", (of(T.BEFORE),), _closes(Cue.SUBORDINATE_BEFORE)),
+    Rule(
+        "after that",
+        (of(T.AFTER, T.ONCE), words("that this which it then")),
+        _closes(Cue.SEQUENCE),
+    ),
+    Rule(
+        "X after Y", (of(T.AFTER, T.ONCE),), _closes(Cue.AFTER_PREVIOUS), when=_Splitter.has_content
+    ),
+    Rule(
+        "X, but only after Y",  # Y before all of X
+        (of(T.AFTER, T.ONCE),),
+        _closes(Cue.AFTER_SENTENCE),
+        when=_Splitter.same_sentence,
+    ),
+    Rule("after Y, X", (of(T.AFTER, T.ONCE),), _closes(Cue.SUBORDINATE_AFTER)),
+    Rule(
+        "finish at",  # "and finish at the toilet": the last step
+        (Tok(texts=_END_VERBS), Tok(texts=_END_LINKS)),
+        _closes(Cue.SEQUENCE),
+    ),
+    Rule("start with", (Tok(texts=_START_VERBS), Tok(texts=_END_LINKS)), _start_with),
+    Rule(
+        "a verb opens the main clause",  # "Before A check B"
+        (of(T.VERB, T.PURPOSE_VERB),),
+        _verb_opens,
+        when=_Splitter.verb_opens_main,
+    ),
+)
+"""Clause breaks and cues, in the order they are tried; a token no rule matches is kept."""
+
+_CLAUSE_MATCHER = Matcher(_CLAUSE_RULES)
 
 
 def _after_to(clause: Clause) -> bool:
@@ -492,9 +624,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             room = runs[-1].targets.pop()[0].room  # "kitchen: bed" is the bed in the kitchen
             if not runs[-1].targets:
                 runs.pop()
-            targets = [
-                t if t.room or t.anaphoric else t.model_copy(update={"room": room}) for t in targets
-            ]
+            targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
@@ -564,103 +694,146 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content and not alone_first
         carried, carried_first = Cue.NONE, False
-    read.steps = _place(runs, any_order)
+    ordering = _Ordering(any_order)
+    for run in runs:
+        ordering.add(run)
+    steps, read.order_conflict = ordering.steps()
+    read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
     return read
 
 
-def _place(runs: list[Run], any_order: set[int]) -> list[Step]:
-    """Put each run's steps where its cue says, relative to the runs before it.
+class _Ordering:
+    """The ordering cues of the runs, read into constraints over the runs' mentions.
 
-    A run that only names a target already placed is an anchor, not a new visit: "after the
-    bathtub, the towel rack" puts the towel rack right after the bathtub; "the fridge last"
-    moves the fridge to the end.
+    Each cue is one rule (:meth:`place`); the only state is what a cue refers back to: the
+    run placed last ("but before that"), the sentence's runs ("but only after Y"), an anchor
+    waiting for the run it places ("after the bathtub, ...") and runs waiting for the next
+    ("before Y, X").
     """
-    blocks: list[list[Step]] = []
-    deferred: list[list[Step]] = []
-    final: list[list[Step]] = []  # "last": after everything else
-    last: int | None = None
-    front = 0  # blocks moved to the front by "first"
-    sentence, sentence_start = -1, 0
-    anchor_after: int | None = None
-    anchor_before: int | None = None
-    for run in runs:
-        if run.sentence != sentence:
-            sentence, sentence_start = run.sentence, len(blocks)
-        block = run.steps(any_order)
-        cue = run.cue
-        anchor = _anchor(block, blocks + final)
-        if anchor is not None and (run.last or cue in _ANCHOR_CUES):
-            if anchor < len(blocks) and len(blocks[anchor]) > 1:  # free the named step
-                pieces = [[step] for step in blocks[anchor]]
-                blocks[anchor : anchor + 1] = pieces
-                last = None if last is None else last + (len(pieces) - 1 if last > anchor else 0)
-                anchor = _anchor(block, blocks)
-            if anchor is None or anchor >= len(blocks):  # named last already
-                continue
-            if run.last:
-                final.append(blocks.pop(anchor))
-                last = None if not blocks else min(last or 0, len(blocks) - 1)
-            elif cue is Cue.AFTER_PREVIOUS and last is not None and last != anchor:
-                moved = blocks.pop(last)
-                anchor = anchor - 1 if last < anchor else anchor
-                blocks.insert(anchor + 1, moved)
-                last = anchor + 1
-            elif cue is Cue.SUBORDINATE_BEFORE:
-                anchor_before = anchor
-            else:
-                anchor_after = anchor
-            continue
+
+    def __init__(self, any_order: set[int]) -> None:
+        self.any_order = any_order
+        self.mentions: list[Mention] = []
+        self.constraints: list[Constraint] = []
+        self.lasts: set[int] = set()
+        self.previous: tuple[int, ...] = ()
+        self.sentence = -1
+        self.in_sentence: list[int] = []
+        self.waiting_anchor: Anchored | None = None
+        self.deferred: list[tuple[int, ...]] = []
+        self.opened: tuple[int, ...] = ()
+
+    def add(self, run: Run) -> None:
+        if run.sentence != self.sentence:
+            self.sentence, self.in_sentence = run.sentence, []
+        anchor = self.anchor(run)
+        if anchor is not None and (run.last or run.cue in _ANCHOR_CUES):
+            self.anchored(run, anchor)
+            return
+        if anchor is not None and self.waiting_anchor is not None and not run.last:
+            self.place(run, (anchor,))  # "before the toilet, the bathtub": moved, not revisited
+            return
+        nodes = self.new_nodes(run)
         if run.last:
-            final.append(block)
-            continue
-        if cue is Cue.SUBORDINATE_BEFORE:
-            deferred.append(block)
-            continue
-        if anchor_after is not None:
-            blocks.insert(anchor_after + 1, block)
-            last = anchor_after + 1
-        elif anchor_before is not None:
-            blocks.insert(anchor_before, block)
-            last = anchor_before
-        elif run.first:
-            blocks.insert(front, block)
-            last, front = front, front + 1
-        elif cue is Cue.BEFORE_PREVIOUS and last is not None:
-            blocks.insert(last, block)
-        elif cue is Cue.AFTER_PREVIOUS and last is not None:
-            blocks.insert(last, block)
-            last += 1
-        elif cue is Cue.AFTER_SENTENCE:
-            blocks.insert(sentence_start, block)
-            last = sentence_start
+            self.lasts.update(nodes)
+            self.constraints.extend(Last(n) for n in nodes)
+        elif run.cue is Cue.SUBORDINATE_BEFORE:
+            self.deferred.append(nodes)  # "before Y, X": Y right after X
         else:
-            blocks.append(block)
-            last = len(blocks) - 1
-        anchor_after = anchor_before = None
-        for later in deferred:
-            blocks.insert(last + 1, later)
-            last += 1
-        deferred = []
-    blocks.extend(deferred)
-    blocks.extend(final)
-    return [step for block in blocks for step in block]
+            self.place(run, nodes)
+
+    def anchored(self, run: Run, anchor: int) -> None:
+        """A run that names a target already placed is its anchor, not a second visit."""
+        if anchor in self.lasts:
+            return  # named last already: it stays last
+        if run.last:  # "..., but the printer last"
+            self.lasts.add(anchor)
+            self.constraints.append(Last(anchor))
+        elif run.cue is Cue.AFTER_PREVIOUS and self.previous and anchor not in self.previous:
+            moved = self.named_before(self.previous)  # "X after the bathtub"
+            self.constraints.append(Anchored(moved, anchor))
+        else:  # "before the bathtub, X" / "after the bathtub, X": X is placed next
+            after = run.cue is not Cue.SUBORDINATE_BEFORE
+            self.waiting_anchor = Anchored((), anchor, after)
+
+    def named_before(self, nodes: tuple[int, ...]) -> tuple[int, ...]:
+        """The run just read, or the target it names again: "Go to the tv after the sofa" when
+        the tv was named before is that tv being ordered, not a second visit to it."""
+        last = len(self.mentions) - 1
+        if nodes != (last,) or any(last in nodes_of(c) for c in self.constraints):
+            return nodes
+        earlier = self.naming(self.mentions[last], range(last))
+        if earlier is None:
+            return nodes
+        self.mentions.pop()
+        self.in_sentence = [n for n in self.in_sentence if n != last]
+        self.previous = (earlier,)
+        return self.previous
+
+    def place(self, run: Run, nodes: tuple[int, ...]) -> None:
+        """The constraint of a new run's cue; the first rule that applies wins."""
+        previous = self.previous
+        self.constraints.extend(Before(self.opened[-1], n) for n in nodes if self.opened)
+        self.opened = nodes if run.cue is Cue.SUBORDINATE_AFTER else ()  # "after Y, X"
+        if self.waiting_anchor is not None:
+            self.constraints.append(replace(self.waiting_anchor, nodes=nodes))
+        elif run.first:
+            self.constraints.extend(First(n) for n in nodes)
+        elif run.cue in {Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS} and previous:
+            self.constraints.extend(Before(n, previous[0]) for n in nodes)
+            if run.cue is Cue.AFTER_PREVIOUS:  # "X after Y": X stays the run referred back to
+                nodes = previous
+        elif run.cue is Cue.AFTER_SENTENCE:  # "X, but only after Y"
+            self.constraints.extend(Before(n, m) for n in nodes for m in self.in_sentence)
+        self.waiting_anchor = None
+        self.in_sentence.extend(n for n in nodes if n not in self.in_sentence)
+        for later in self.deferred:
+            self.constraints.append(Anchored(later, nodes[-1]))
+            self.in_sentence.extend(later)
+            nodes = later
+        self.deferred = []
+        self.previous = nodes
+
+    def new_nodes(self, run: Run) -> tuple[int, ...]:
+        mentions = [m for group in run.targets for m in group]
+        start = len(self.mentions)
+        self.mentions.extend(mentions)
+        nodes = tuple(range(start, len(self.mentions)))
+        if run.choice is not None:  # "the sofa or the armchair, whichever is closer"
+            choice: Choice = "any" if run.sentence in self.any_order else run.choice
+            self.constraints.append(Unordered(nodes, choice))
+        elif run.as_set or run.sentence in self.any_order:
+            self.constraints.append(Unordered(nodes))
+        return nodes
+
+    def anchor(self, run: Run) -> int | None:
+        """The target placed before that a run of one plain mention names again, if any."""
+        mentions = [m for group in run.targets for m in group]
+        if len(mentions) != 1:
+            return None
+        waiting = {n for group in self.deferred for n in group}
+        placed = (n for n in range(len(self.mentions)) if n not in waiting)
+        return self.naming(mentions[0], placed)
+
+    def naming(self, mention: Mention, among: Iterable[int]) -> int | None:
+        """The first of ``among`` that plain ``mention`` ("the sofa", not "a chair", not "the
+        closest chair") names again."""
+        if mention.quantity != "one" or mention.relation is not None:
+            return None
+        key = _identity(mention)
+        return next((n for n in among if _identity(self.mentions[n]) == key), None)
+
+    def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
+        """The steps, or the targets in the order said and how the cues contradict."""
+        try:
+            return solve(self.mentions, self.constraints), None
+        except OrderConflict as conflict:
+            return tuple(Step(targets=(m,)) for m in self.mentions), conflict.contradiction
 
 
 _ANCHOR_CUES = frozenset(
     {Cue.SUBORDINATE_AFTER, Cue.SUBORDINATE_BEFORE, Cue.AFTER_SENTENCE, Cue.AFTER_PREVIOUS}
 )
-
-
-def _anchor(block: list[Step], blocks: list[list[Step]]) -> int | None:
-    """The index of the placed block that ``block`` (one plain mention) names again, if any."""
-    mentions = [m for step in block for m in step.targets]
-    if len(mentions) != 1 or mentions[0].quantity != "one" or mentions[0].relation is not None:
-        return None
-    key = _identity(mentions[0])
-    for index, placed in enumerate(blocks):
-        if any(_identity(m) == key for step in placed for m in step.targets):
-            return index
-    return None
 
 
 def _identity(mention: Mention) -> tuple[object, ...]:
@@ -753,113 +926,50 @@ class _ClauseParser:
 
     def noun_phrase(self, with_relations: bool = True) -> Mention | None:
         start = self.i
-        quantity: Quantity = "one"
-        count: int | None = None
-        modifiers: list[str] = []
-        room_words: list[str] = []
-        room_number: int | None = None
-        ordinal: int | None = None
-        superlative: str | None = None
-        rank = 1
-        head: list[str] = []
-        plural = False
-        pronoun = False
-        determined = False
-        while (token := self.peek()) is not None:
-            cls = token.cls
-            if cls is T.DEFINITE:
-                if head or room_words:
-                    break
-                determined = True
-            elif cls is T.INDEFINITE:
-                quantity = "any"
-                determined = True
-            elif cls is T.ALL:
-                quantity = "all"
-                if token.text == "both":
-                    count = 2
-            elif cls is T.NUMBER:
-                nxt = self.peek(1)
-                if head:
-                    break  # "1) kettle 2) microwave": the next item's number
-                if token.text == "one" and nxt is not None and nxt.text == "of":
-                    quantity = "any"
-                    self.i += 1
-                elif room_words and not head:
-                    room_number = token.number
-                elif nxt is not None and nxt.cls in NOUNISH | {T.ADJECTIVE, T.ROOM}:
-                    count = token.number
-                elif token.text == "one":  # "the one in the kitchen": a pronoun
-                    pronoun = True
-                else:
-                    break
-            elif cls is T.ORDINAL:
-                ordinal = token.number
-            elif cls in {T.NEAREST, T.FARTHEST}:
-                if head:
-                    break
-                superlative = "nearest" if cls is T.NEAREST else "farthest"
-                rank, ordinal = ordinal or 1, None  # "the second closest chair"
-            elif cls is T.ADJECTIVE:
-                if head:
-                    break
-                modifiers.append(token.word)
-            elif cls in {T.ROOM, T.ROOM_GENERIC}:
-                if head:
-                    break
-                while modifiers and lexicon.adjective_class(modifiers[-1]) is None:
-                    room_words.insert(0, modifiers.pop())  # "the kids room desk", "guest room"
-                room_words.append(token.word)
-            elif cls in {T.KIND, T.UNKNOWN}:
-                head.extend(token.phrase or (token.word,))
-                plural = token.plural
-            elif cls is T.OBJECT_ID:
-                if head or room_words:
-                    break
-                head = [token.text]
-                self.i += 1
+        w = _PhraseWords(self.tokens)
+        while self.i < len(self.tokens):
+            found = _PHRASE_MATCHER.first_match(w, self.tokens, self.i)
+            if found is None:
                 break
-            elif cls is T.UNIT:
-                if head:
-                    break  # a unit comes before its noun: "the 42 inch TV"
-            elif cls is T.PRONOUN and token.text in {"one", "ones"}:
-                plural = token.text == "ones"
-                pronoun = True
-            else:
+            rule, end = found
+            rule.action(w, self.i, end)
+            self.i = end
+            if rule.ends:
                 break
-            self.i += 1
         if self.i == start:
             self.i += 1
             return None
-        if not head and not room_words and modifiers and determined and not pronoun:
+        head, modifiers, quantity = w.head, w.modifiers, w.quantity
+        if not head and not w.room_words and modifiers and w.determined and not w.pronoun:
             head = [modifiers.pop()]  # "the second floor": the last word is used as a noun
-        room = _room_ref(room_words, room_number if room_number is not None else ordinal)
-        if ordinal is not None and not room_words and not head:
+        number = w.room_number if w.room_number is not None else w.ordinal
+        room = _room_ref(w.room_words, number)
+        if w.ordinal is not None and not w.room_words and not head:
             return None
         relation: Relation | None = None
         other_rooms: list[RoomRef] = []
         not_rooms: list[RoomRef] = []
         not_modifiers: list[str] = []
         if with_relations:
-            after = self.post_modifiers(room, superlative)
+            after = self.post_modifiers(room, w.superlative)
             rooms, relation = after.rooms, after.relation
             modifiers.extend(after.modifiers)
             not_rooms, not_modifiers = after.not_rooms, after.not_modifiers
             if not head and room is not None and len(rooms) > 1:
                 # "the sauna in the kitchen": a room word used for a thing inside a room
-                head = [w for w in room.words if w not in lexicon.ROOM_GENERIC]
+                head = [word for word in room.words if word not in ENGLISH.room_generic]
                 rooms = rooms[1:]
             room = rooms[0] if rooms else None
             other_rooms = rooms[1:]  # "the garage freezer in the kitchen": both must hold
-        elif superlative:
-            relation = Relation(kind=superlative)
-        if relation is not None and rank > 1 and relation.kind != "near":
-            relation = relation.model_copy(update={"rank": rank})
-        if plural and quantity == "one":
+        elif w.superlative:
+            relation = Relation(kind=w.superlative)
+        if relation is not None and w.rank > 1 and relation.kind != "near":
+            relation = replace(relation, rank=w.rank)
+        if w.plural and quantity == "one":
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
         return Mention(
-            refines=pronoun and not head,
+            refines=w.pronoun and not head,
             text=text,
             head=tuple(head),
             modifiers=tuple(modifiers),
@@ -869,93 +979,23 @@ class _ClauseParser:
             not_modifiers=tuple(not_modifiers),
             relation=relation,
             quantity=quantity,
-            count=count,
+            count=w.count,
         )
 
-    def post_modifiers(self, room: RoomRef | None, superlative: str | None) -> _After:
-        """What follows a noun: rooms, a relation, "that is white", "that is not in the den"."""
+    def post_modifiers(self, room: RoomRef | None, superlative: RelationKind | None) -> _After:
+        """What follows a noun: rooms, a relation, "that is white", "that is not in the den",
+        read by the rules of ``_QUALIFIER_RULES``."""
         after = _After(rooms=[room] if room is not None else [])
         if superlative:
             after.relation = Relation(kind=superlative)
-        modifiers = after.modifiers
-        after_linker = False
-        while (token := self.peek()) is not None:
-            relation = after.relation
-            if token.cls is T.NEGATION and self.negated_qualifier(after):
-                continue
-            if token.text in _LINKERS:
-                self.i += 1  # "the sofa (that is) located in the living room"
-                after_linker = True
-                continue
-            if token.cls is T.ADJECTIVE and after_linker:  # "the wardrobe that is white"
-                modifiers.append(token.word)
-                self.i += 1
-                continue
-            if token.text in _PLACE_ADVERBS and self.room_follows(self.i + 1):
-                self.i += 1  # "the cooler down in the cellar", "up in the attic"
-                continue
-            if token.cls is T.PREPOSITION and token.text in ROOM_PREPOSITIONS | {"of"}:
-                parsed = self.room_phrase(self.i + 1)
-                if parsed is None:
-                    if token.text == "in" and self._front_of():
-                        self.i += 3
-                        after.relation = self.reference("near") or relation
-                        continue
-                    break
-                after.rooms.append(parsed[0])
-                self.i = parsed[1]
-            elif token.cls is T.ANAPHOR and token.text == "there":
-                after.rooms.append(RoomRef(anaphoric=True))
-                self.i += 1
-            elif token.cls is T.ROOM and not after.rooms and (parsed := self.room_phrase(self.i)):
-                if parsed[1] < len(self.tokens):
-                    break  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
-                after.rooms.append(parsed[0])
-                self.i = parsed[1]
-            elif token.cls in {T.NEAREST, T.FARTHEST}:
-                self.i += 1
-                kind = "nearest" if token.cls is T.NEAREST else "farthest"
-                after.relation = self.reference(kind) or Relation(kind=kind)
-            elif (
-                relation is not None
-                and relation.reference is None
-                and not relation.reference_is_previous
-                and token.text in {"to", "from"}
-            ):
-                found = self.reference(relation.kind)
-                if found is None:
-                    break
-                after.relation = found
-            elif token.cls is T.NEAR:
-                self.i += 1
-                if (nxt := self.peek()) is not None and nxt.text in {"to", "by", "of"}:
-                    self.i += 1
-                parsed = self.room_phrase(self.i)
-                if parsed is not None:
-                    after.rooms.append(parsed[0])
-                    self.i = parsed[1]
-                    continue
-                after.relation = self.reference("near", skip_preposition=False) or relation
-            elif token.text in {"with", "made"}:
-                j = self.i + 1
-                skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
-                while j < len(self.tokens) and self.tokens[j].cls in skip:
-                    j += 1
-                words = []  # "with capacity 8", "with 4 seats", "made of oak"
-                while j < len(self.tokens) and self.tokens[j].cls in {
-                    T.ADJECTIVE,
-                    T.NUMBER,
-                    T.UNIT,
-                }:
-                    if self.tokens[j].cls is not T.UNIT:
-                        words.append(self.tokens[j].word)
-                    j += 1
-                if not words:
-                    break
-                modifiers.extend(words)
-                self.i = j
-            else:
+        state = _Qualifiers(self, after)
+        while not state.done and self.i < len(self.tokens):
+            found = _QUALIFIER_MATCHER.first_match(state, self.tokens, self.i)
+            if found is None:
                 break
+            rule, end = found
+            start, self.i = self.i, end
+            rule.action(state, start, end)
         return after
 
     def room_follows(self, j: int) -> bool:
@@ -992,7 +1032,7 @@ class _ClauseParser:
         a, b = self.peek(1), self.peek(2)
         return a is not None and b is not None and a.text == "front" and b.text == "of"
 
-    def reference(self, kind: str, skip_preposition: bool = True) -> Relation | None:
+    def reference(self, kind: RelationKind, skip_preposition: bool = True) -> Relation | None:
         """The reference point after "closest to", "next to", "farthest from"."""
         if (
             skip_preposition
@@ -1034,7 +1074,7 @@ class _ClauseParser:
                 ):
                     parsed = self.room_phrase(self.i + 1)
                     if parsed is not None:
-                        mention = mention.model_copy(update={"room": parsed[0]})
+                        mention = replace(mention, room=parsed[0])
                         self.i = parsed[1]
                 return Relation(kind=kind, reference=mention)
             self.i = saved
@@ -1076,7 +1116,7 @@ class _ClauseParser:
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
         if (
-            all(w in lexicon.ROOM_GENERIC for w in words)
+            all(w in ENGLISH.room_generic for w in words)
             and nxt is not None
             and nxt.text in _CONTAINING
         ):
@@ -1104,6 +1144,320 @@ class _ClauseParser:
         return (mention, end) if mention is not None and mention.head else None
 
 
+@dataclass(slots=True)
+class _PhraseWords:
+    """What the words before a noun phrase's qualifiers say: the state the phrase rules act on."""
+
+    tokens: list[Token]
+    quantity: Quantity = "one"
+    count: int | None = None
+    modifiers: list[str] = field(default_factory=list)
+    room_words: list[str] = field(default_factory=list)
+    room_number: int | None = None
+    ordinal: int | None = None
+    superlative: RelationKind | None = None
+    rank: int = 1
+    head: list[str] = field(default_factory=list)
+    plural: bool = False
+    pronoun: bool = False
+    determined: bool = False
+
+    def has_head(self) -> bool:
+        return bool(self.head)
+
+    def named(self) -> bool:
+        return bool(self.head or self.room_words)
+
+    def room_without_head(self) -> bool:
+        return bool(self.room_words) and not self.head
+
+
+def _definite(w: _PhraseWords, i: int, end: int) -> None:
+    w.determined = True
+
+
+def _indefinite(w: _PhraseWords, i: int, end: int) -> None:
+    w.quantity, w.determined = "any", True
+
+
+def _every(w: _PhraseWords, i: int, end: int) -> None:
+    w.quantity = "all"
+    if w.tokens[i].text == "both":
+        w.count = 2
+
+
+def _one_of(w: _PhraseWords, i: int, end: int) -> None:
+    w.quantity = "any"
+
+
+def _room_number(w: _PhraseWords, i: int, end: int) -> None:
+    w.room_number = w.tokens[i].number
+
+
+def _count(w: _PhraseWords, i: int, end: int) -> None:
+    w.count = w.tokens[i].number
+
+
+def _one(w: _PhraseWords, i: int, end: int) -> None:
+    w.pronoun = True
+
+
+def _ones(w: _PhraseWords, i: int, end: int) -> None:
+    w.pronoun, w.plural = True, w.tokens[i].text == "ones"
+
+
+def _ordinal(w: _PhraseWords, i: int, end: int) -> None:
+    w.ordinal = w.tokens[i].number
+
+
+def _superlative(w: _PhraseWords, i: int, end: int) -> None:
+    w.superlative = "nearest" if w.tokens[i].cls is T.NEAREST else "farthest"
+    w.rank, w.ordinal = w.ordinal or 1, None  # "the second closest chair"
+
+
+def _modifier(w: _PhraseWords, i: int, end: int) -> None:
+    w.modifiers.append(w.tokens[i].word)
+
+
+def _room_word(w: _PhraseWords, i: int, end: int) -> None:
+    while w.modifiers and ENGLISH.adjective_class(w.modifiers[-1]) is None:
+        w.room_words.insert(0, w.modifiers.pop())  # "the kids room desk", "guest room"
+    w.room_words.append(w.tokens[i].word)
+
+
+def _head(w: _PhraseWords, i: int, end: int) -> None:
+    token = w.tokens[i]
+    w.head.extend(token.phrase or (token.word,))
+    w.plural = token.plural
+
+
+def _object_id(w: _PhraseWords, i: int, end: int) -> None:
+    w.head = [w.tokens[i].text]
+
+
+def _nothing(w: _PhraseWords, i: int, end: int) -> None:
+    pass
+
+
+_QUALIFIERS = (T.DEFINITE, T.NUMBER, T.NEAREST, T.FARTHEST, T.ADJECTIVE, T.ROOM, T.ROOM_GENERIC)
+
+_PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
+    # where a phrase ends: after its head, what would qualify a noun starts the next phrase
+    Rule(
+        "after the head, a qualifier starts the next phrase",  # "1) kettle 2) microwave"
+        (),
+        _nothing,
+        ahead=(of(*_QUALIFIERS, T.UNIT, T.OBJECT_ID),),
+        when=_PhraseWords.has_head,
+        ends=True,
+    ),
+    Rule(
+        "after a room word, a determiner or an id starts the next phrase",
+        (),
+        _nothing,
+        ahead=(of(T.DEFINITE, T.OBJECT_ID),),
+        when=_PhraseWords.named,
+        ends=True,
+    ),
+    # determiners and quantities
+    Rule("definite", (of(T.DEFINITE),), _definite),
+    Rule("indefinite", (of(T.INDEFINITE),), _indefinite),
+    Rule("all, every, both", (of(T.ALL),), _every),
+    Rule("one of", (words("one", T.NUMBER), words("of")), _one_of),
+    Rule("a room's number", (of(T.NUMBER),), _room_number, when=_PhraseWords.room_without_head),
+    Rule(
+        "a count",  # "two chairs", "3 red chairs"
+        (of(T.NUMBER),),
+        _count,
+        ahead=(of(*NOUNISH, T.ADJECTIVE, T.ROOM),),
+    ),
+    Rule("one, a pronoun", (words("one", T.NUMBER),), _one),  # "the one in the kitchen"
+    Rule("a number that counts nothing", (), _nothing, ahead=(of(T.NUMBER),), ends=True),
+    Rule("one, ones", (words("one ones", T.PRONOUN),), _ones),
+    # qualifiers before the head
+    Rule("ordinal", (of(T.ORDINAL),), _ordinal),
+    Rule("superlative", (of(T.NEAREST, T.FARTHEST),), _superlative),
+    Rule("adjective", (of(T.ADJECTIVE),), _modifier),
+    Rule("room word", (of(T.ROOM, T.ROOM_GENERIC),), _room_word),  # "the kitchen sink"
+    Rule("unit", (of(T.UNIT),), _nothing),  # "the 42 inch TV": the unit comes before its noun
+    # the head
+    Rule("kind", (of(T.KIND, T.UNKNOWN),), _head),
+    Rule("object id", (of(T.OBJECT_ID),), _object_id, ends=True),
+)
+"""The words of a noun phrase up to its head, in the order they are tried; a token no rule
+matches ends the phrase."""
+
+_PHRASE_MATCHER = Matcher(_PHRASE_RULES)
+
+
+@dataclass(slots=True)
+class _Qualifiers:
+    """The qualifiers read after a noun so far: the state the qualifier rules act on.
+
+    An action may read a sub-phrase (a room, a reference) from the parser; when that fails the
+    phrase ends where the rule began (``stop``)."""
+
+    parser: _ClauseParser
+    after: _After
+    after_linker: bool = False
+    done: bool = False
+
+    def stop(self, at: int) -> None:
+        self.parser.i, self.done = at, True
+
+    def relation_pending(self) -> bool:
+        """A superlative or "near" waiting for its reference: "closest" ... "to the oven"."""
+        relation = self.after.relation
+        return (
+            relation is not None
+            and relation.reference is None
+            and not relation.reference_is_previous
+        )
+
+    def room_follows_adverb(self) -> bool:
+        return self.parser.room_follows(self.parser.i + 1)  # "down in the cellar"
+
+    def no_room_after_in(self) -> bool:
+        return self.parser.room_phrase(self.parser.i + 1) is None
+
+
+def _negated(q: _Qualifiers, i: int, end: int) -> None:
+    q.parser.i = i
+    if not q.parser.negated_qualifier(q.after):
+        q.stop(i)
+
+
+def _linker(q: _Qualifiers, i: int, end: int) -> None:
+    q.after_linker = True  # "the sofa (that is) located in the living room"
+
+
+def _linked_adjective(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.modifiers.append(q.parser.tokens[i].word)  # "the wardrobe that is white"
+
+
+def _place_adverb(q: _Qualifiers, i: int, end: int) -> None:
+    pass  # "the cooler down in the cellar", "up in the attic"
+
+
+def _in_front_of(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.relation = q.parser.reference("near") or q.after.relation
+
+
+def _room_after_preposition(q: _Qualifiers, i: int, end: int) -> None:
+    parsed = q.parser.room_phrase(end)
+    if parsed is None:
+        q.stop(i)
+        return
+    q.after.rooms.append(parsed[0])
+    q.parser.i = parsed[1]
+
+
+def _there(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.rooms.append(RoomRef(anaphoric=True))
+
+
+def _room_at_end(q: _Qualifiers, i: int, end: int) -> None:
+    parsed = q.parser.room_phrase(i)
+    if parsed is None or parsed[1] < len(q.parser.tokens):
+        q.stop(i)  # only a room that ends the phrase: "bed (bedroom 2)", "sink bathroom"
+        return
+    q.after.rooms.append(parsed[0])
+    q.parser.i = parsed[1]
+
+
+def _superlative_after(q: _Qualifiers, i: int, end: int) -> None:
+    kind: RelationKind = "nearest" if q.parser.tokens[i].cls is T.NEAREST else "farthest"
+    q.after.relation = q.parser.reference(kind) or Relation(kind=kind)
+
+
+def _reference(q: _Qualifiers, i: int, end: int) -> None:
+    q.parser.i = i  # ``reference`` reads the "to" / "from" itself
+    relation = q.after.relation
+    found = q.parser.reference(relation.kind) if relation is not None else None
+    if found is None:
+        q.done = True  # where ``reference`` stopped: after the preposition it read
+        return
+    q.after.relation = found
+
+
+def _near(q: _Qualifiers, i: int, end: int) -> None:
+    parser = q.parser
+    if (nxt := parser.peek()) is not None and nxt.text in {"to", "by", "of"}:
+        parser.i += 1
+    parsed = parser.room_phrase(parser.i)
+    if parsed is not None:  # "near the kitchen": a room, not a reference object
+        q.after.rooms.append(parsed[0])
+        parser.i = parsed[1]
+        return
+    q.after.relation = parser.reference("near", skip_preposition=False) or q.after.relation
+
+
+def _with_values(q: _Qualifiers, i: int, end: int) -> None:
+    tokens = q.parser.tokens
+    j = end
+    skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
+    while j < len(tokens) and tokens[j].cls in skip:
+        j += 1
+    words = []  # "with capacity 8", "with 4 seats", "made of oak"
+    while j < len(tokens) and tokens[j].cls in {T.ADJECTIVE, T.NUMBER, T.UNIT}:
+        if tokens[j].cls is not T.UNIT:
+            words.append(tokens[j].word)
+        j += 1
+    if not words:
+        q.stop(i)
+        return
+    q.after.modifiers.extend(words)
+    q.parser.i = j
+
+
+_QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
+    Rule("not in the den, not white", (of(T.NEGATION),), _negated),
+    Rule("that is, located", (Tok(texts=_LINKERS),), _linker),
+    Rule(
+        "an adjective after a linker",
+        (of(T.ADJECTIVE),),
+        _linked_adjective,
+        when=lambda q: q.after_linker,
+    ),
+    Rule(
+        "down in, up in",
+        (Tok(texts=_PLACE_ADVERBS),),
+        _place_adverb,
+        when=_Qualifiers.room_follows_adverb,
+    ),
+    Rule(
+        "in front of",
+        (words("in", T.PREPOSITION), words("front"), words("of")),
+        _in_front_of,
+        when=_Qualifiers.no_room_after_in,
+    ),
+    Rule(
+        "a room after in or of",
+        (Tok(texts=ROOM_PREPOSITIONS | {"of"}, classes=frozenset({T.PREPOSITION})),),
+        _room_after_preposition,
+    ),
+    Rule("there", (words("there", T.ANAPHOR),), _there),
+    Rule(
+        "a room that ends the phrase",
+        (of(T.ROOM),),
+        _room_at_end,
+        when=lambda q: not q.after.rooms,
+    ),
+    Rule("closest to, farthest from", (of(T.NEAREST, T.FARTHEST),), _superlative_after),
+    Rule(
+        "the reference of a relation",
+        (words("to from"),),
+        _reference,
+        when=_Qualifiers.relation_pending,
+    ),
+    Rule("next to, near", (of(T.NEAR),), _near),
+    Rule("with, made of", (words("with made"),), _with_values),
+)
+"""What may follow a noun, in the order tried; a token no rule takes ends the phrase."""
+
+_QUALIFIER_MATCHER = Matcher(_QUALIFIER_RULES)
+
+
 def _forget(runs: list[Run], mention: Mention) -> None:
     """Remove an earlier mention naming the same target (it is being moved)."""
     key = _identity(mention)
@@ -1119,38 +1473,35 @@ def _room_alone(group: list[Mention]) -> bool:
 
 def _another(mention: Mention, detail: Mention) -> Mention:
     """ "Then the one in the sunroom": another object of the kind just named."""
-    return mention.model_copy(
-        update={
-            "text": detail.text,
-            "room": detail.room,
-            "relation": detail.relation,
-            "modifiers": detail.modifiers,
-            "quantity": "one",
-            "count": None,
-        }
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room,
+        relation=detail.relation,
+        modifiers=detail.modifiers,
+        quantity="one",
+        count=None,
     )
 
 
 def _corrected(mention: Mention, detail: Mention) -> Mention:
     """The mention with what the correction names put in place of what it said before."""
-    return mention.model_copy(
-        update={
-            "text": detail.text,
-            "room": detail.room or mention.room,
-            "relation": detail.relation or mention.relation,
-            "modifiers": detail.modifiers or mention.modifiers,
-        }
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=detail.modifiers or mention.modifiers,
     )
 
 
 def _refine(mention: Mention, detail: Mention) -> Mention:
     """Add the qualifiers of "the one in bedroom 2" to the mention it follows."""
-    return mention.model_copy(
-        update={
-            "room": detail.room or mention.room,
-            "relation": detail.relation or mention.relation,
-            "modifiers": mention.modifiers + detail.modifiers,
-        }
+    return replace(
+        mention,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=mention.modifiers + detail.modifiers,
     )
 
 

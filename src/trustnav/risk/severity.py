@@ -66,6 +66,7 @@ SEVERITY: dict[Code, float | Callable[[Mapping[str, Any]], float]] = {
     Code.NO_KIND: 1.0,
     Code.BUILDING_PART: 1.0,
     Code.NOTHING_TO_GO_TO: 1.0,
+    Code.ORDER_CONFLICT: 1.0,
     Code.TOO_LONG: 1.0,
 }
 """Score of a failure in its dimension, in [0, 1]."""
