@@ -83,6 +83,7 @@ def ground(
     mentions = [m for step in parsed.steps for m in step.targets]
     seen = 0
     room_sent_to: Mention | None = None  # "go to the kitchen and check the sink"
+    last_visit: frozenset[str] = frozenset()  # the ids the previous step visited
     for step in parsed.steps:
         step_start = context.position
         chosen: list[str] = []
@@ -117,9 +118,12 @@ def ground(
                 grounder.move_scope(mention, result, context)
         for result in results:
             groundings.append(result)
+            if result.mention.anaphoric and set(result.chosen) <= last_visit:
+                continue  # "the windows in the sunroom, check them": the same visit
             chosen.extend(i for i in result.chosen if i not in chosen)
             if result.chosen:
                 context.previous = result.chosen[-1]
+        last_visit = frozenset(chosen) or last_visit
         ordered = nearest_first(vocabulary.index, chosen, step_start)
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]

@@ -25,7 +25,9 @@ _KEPT = (
     | {"know"}
 )
 _LINKS = frozenset("that which who".split())
-_NOUN_OPENERS = frozenset({T.DEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR})
+_NOUN_OPENERS = frozenset(
+    {T.DEFINITE, T.INDEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR}
+)
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
@@ -57,9 +59,36 @@ class Discourse:
 
 
 def read_discourse(tokens: list[Token]) -> Discourse:
-    """Apply cancellations (the last one wins), then mark avoidance phrases."""
+    """Apply cancellations (the last one wins), then mark avoidance phrases and times."""
     tokens, taken_back, notes = _cancel(tokens)
-    return Discourse(tokens=_mark_avoidance(tokens), taken_back=taken_back, notes=notes)
+    tokens = _mark_times(_mark_avoidance(tokens))
+    return Discourse(tokens=tokens, taken_back=taken_back, notes=notes)
+
+
+_NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
+
+
+def _mark_times(tokens: list[Token]) -> list[Token]:
+    """ "at dusk", "this morning", "on Tuesday", "till last": when, not what. A time and the
+    words that lead into it become fillers; a map's own word ("night stand") is never a time."""
+    for i, token in enumerate(tokens):
+        if (
+            token.text in lexicon.UNTIL_LAST
+            and i + 1 < len(tokens)
+            and tokens[i + 1].text == "last"
+        ):
+            token.cls = T.FILLER  # "leave the oven till last"
+            continue
+        if token.text not in lexicon.TIME_NOUNS or token.cls in _NOT_TIME:
+            continue
+        token.cls = T.FILLER
+        back = i - 1
+        while (
+            back >= 0 and tokens[back].text in lexicon.TIME_LEAD_INS | lexicon.NUMBER_WORDS.keys()
+        ):
+            tokens[back].cls = T.FILLER
+            back -= 1
+    return tokens
 
 
 def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
@@ -149,10 +178,12 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     return marked
 
 
-def is_statement(tokens: list[Token]) -> bool:
+def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     """A clause about the speaker or the world ("I'll iron my shirts later", "it's safe now").
 
-    It opens with a subject pronoun and holds no word of a request ("you", "please", "need").
+    It opens with a subject pronoun and holds no word of a request ("you", "please", "need"),
+    or with a noun phrase and what it does; an unknown verb form ("the cat sleeps on it") is
+    read as one only at the start of a sentence, where a statement sets the scene.
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
@@ -161,7 +192,7 @@ def is_statement(tokens: list[Token]) -> bool:
     if not words or opens_with_request_verb(tokens):
         return False
     if words[0] not in lexicon.STATEMENT_SUBJECTS:
-        return _describes(kept)
+        return _describes(kept, opens_sentence)
     if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
@@ -169,15 +200,20 @@ def is_statement(tokens: list[Token]) -> bool:
     return True
 
 
-def _describes(tokens: list[Token]) -> bool:
-    """ "The match is on later", "the bulb keeps flickering": a noun phrase and what it does."""
+def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
+    """ "The match is on later", "the bulb keeps flickering", "the cat sleeps on the sofa": a
+    noun phrase and what it does, with no verb before it that asks for anything."""
     if tokens[0].cls not in _NOUN_OPENERS:
         return False
     seen_noun = False
     for i in range(1, len(tokens)):
         token, before = tokens[i], tokens[i - 1]
         after = tokens[i + 1] if i + 1 < len(tokens) else None
-        if token.text in lexicon.PREDICATE_STARTS and seen_noun and before.text not in _LINKS:
+        if (
+            seen_noun
+            and before.text not in _LINKS
+            and _says_what_it_does(token, before, after, opens_sentence)
+        ):
             if token.text in lexicon.WISHES:
                 return False  # "both bikes in the garage need a look": asks for a visit
             return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
@@ -185,6 +221,30 @@ def _describes(tokens: list[Token]) -> bool:
             return False
         seen_noun = seen_noun or token.cls in NOUNISH or token.cls is T.ROOM
     return False
+
+
+_SAID_ABOUT = lexicon.PREDICATE_STARTS | lexicon.AUXILIARIES | lexicon.FREQUENCY_ADVERBS
+_AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
+
+
+def _says_what_it_does(
+    token: Token, before: Token, after: Token | None, opens_sentence: bool
+) -> bool:
+    """A verb right after the subject: a modal, an auxiliary, a frequency adverb, a past form,
+    or an unknown word in -s after a singular noun and before what a verb takes ("the cat
+    sleeps on the sofa", "the sink drains slowly")."""
+    if token.text in _SAID_ABOUT or token.text in lexicon.IRREGULAR_PAST:
+        return True
+    if token.cls is not T.UNKNOWN or len(token.text) < 4 or not opens_sentence:
+        return False
+    if token.text.endswith("ed"):
+        return True  # "the power flickered", "the cat knocked things over"
+    return (
+        token.text.endswith("s")
+        and before.cls in NOUNISH
+        and not before.plural
+        and (after is None or after.cls in _AFTER_A_VERB)
+    )
 
 
 def _wishes_to_go(tokens: list[Token]) -> bool:

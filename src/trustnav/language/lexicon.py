@@ -150,7 +150,10 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("cupboard", "cabinet"),
     ("curtain", "drape"),
     ("door", "doorway"),
-    ("desk", "writing desk"),
+    ("desk", "writing desk", "bureau"),
+    ("pantry", "larder"),
+    ("radio", "wireless"),
+    ("vacuum cleaner", "hoover"),
     ("lamp", "light"),
     ("shoe rack", "shoe shelf"),
     ("coat rack", "coat hanger", "coat stand"),
@@ -474,6 +477,7 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
     ("abort",),
     ("belay", "that"),
     ("don't", "bother"),
+    ("leave", "it", "actually"),
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
 
@@ -487,6 +491,8 @@ CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
     ("don't",),
     ("do", "not"),
     ("no", "don't"),
+    ("leave", "it"),
+    ("leave", "that"),
 )
 """Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
 
@@ -546,7 +552,22 @@ CHORE_PARTICLES = frozenset("in out off on away back down up".split())
 unknown word at the head of a clause before one is a verb, and what follows is its object."""
 
 SUBORDINATORS = frozenset("if whether until unless while".split())
+WONDERING = frozenset("wonder wondering ask asking".split())
+""""I wonder if you'd check the radio": after these, "if you" asks, it sets no condition."""
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
+
+AUXILIARIES = frozenset(
+    """will would can could might may should must shall does did doesn didn isn wasn aren weren
+    won couldn shouldn wouldn hasn haven hadn""".split()
+)
+"""After a clause's first noun phrase, a modal or auxiliary says what the thing does or is
+("the fridge doesn't close", "my glasses might be on the chair"): a statement."""
+FREQUENCY_ADVERBS = frozenset("sometimes always often never usually still already normally".split())
+""""The fridge sometimes doesn't close", "my niece always forgets": a statement."""
+IRREGULAR_PAST = frozenset(
+    "left fell broke ran sat lay spilt spilled came went took made saw found lost forgot".split()
+)
+"""Past forms without -ed ("the window cleaner left smudges on it"): a statement."""
 
 PREDICATE_STARTS = frozenset(
     "is are was were will would needs need keeps keep has have had been seems looks".split()
@@ -560,6 +581,32 @@ VERB_NOUNS = frozenset(
 )
 """English verbs that are also names of things: at the head of a clause, before a preposition,
 a determiner or a particle, they are the verb ("stand next to the dresser", "light up the hall")."""
+
+TIME_NOUNS = frozenset(
+    """morning mornings afternoon afternoons evening evenings night nights tomorrow
+    yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
+    weekends week weeks month months year years minute minutes hour hours moment oclock
+    monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
+    saturday saturdays sunday sundays""".split()
+)
+"""Words of time: "at night", "this morning", "on Tuesday" say when, never what to go to."""
+TIME_LEAD_INS = frozenset(
+    "at in on for from by till until during over this last next every each most one a an the".split()
+)
+"""Words that lead into a time ("at dusk", "first thing in the morning", "for a minute")."""
+UNTIL_LAST = frozenset("till until".split())
+""""leave the oven till last": the oven last."""
+
+CARRYING_VERBS = frozenset(
+    "put place leave drop set lay hang get take fetch grab bring collect pick".split()
+)
+"""Verbs of carrying: with one, an unknown thing is what is carried and the known thing beside
+it is where to go ("put the post on the chair", "get the towels out of the cupboard")."""
+PARTS_OF_THINGS = frozenset(
+    """drawer drawers handle handles door lid top back side front leg legs knob knobs tap taps
+    edge surface inside underneath bottom shelf shelves button buttons""".split()
+)
+""""the drawers of the desk", "the handle of the toilet": a part names its whole."""
 
 BUILDING_PARTS = frozenset("wall walls floor ceiling corner middle centre center".split())
 """Parts of every building that maps do not list: never a hallucination, they cannot narrow."""

@@ -98,6 +98,21 @@ class ClauseReading:
     """ "skip the dryer": that target is dropped."""
     avoided: list[Mention] = field(default_factory=list)
     """ "avoid the garage": not to be entered."""
+    vague: list[Mention] = field(default_factory=list)
+    """Targets whose kind is no word of any home ("my reading glasses", "the cat"): said about
+    the known things beside them, unless nothing known is named."""
+    landmarks: dict[int, Mention] = field(default_factory=dict)
+    """For a vague target placed at a known thing ("the post on the chair"): that thing, by the
+    id of the vague mention."""
+
+    def known_targets(self) -> list[Mention]:
+        """What the clause names that homes have: a vague thing counts by where it is."""
+        vague = {id(m) for m in self.vague}
+        found = [self.landmarks.get(id(m), m) for m in self.targets]
+        known = [
+            m for m, t in zip(found, self.targets, strict=True) if id(t) not in vague or m is not t
+        ]
+        return known
 
 
 @dataclass
@@ -437,6 +452,13 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
     return clauses
 
 
+def _asks(tokens: list[Token]) -> bool:
+    """A request with no object of its own ("go and see", "could you check?")."""
+    return any(
+        t.cls in {T.VERB, T.PURPOSE_VERB} or t.text in lexicon.REQUEST_MARKERS for t in tokens
+    )
+
+
 def _corrects(token: Token, following: Token | None) -> bool:
     """ "no", "sorry", "I mean": the person takes back the target just named ("no red chair" aside)."""
     if token.text not in _CORRECTIONS:
@@ -455,17 +477,23 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
+    sentence = -1
     for clause in clauses:
+        opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
         _qualify_previous(reading, runs, read)
-        stating = is_statement(clause.tokens) or (
+        stating = is_statement(clause.tokens, opens_sentence) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
-            stated = [m for m in reading.targets if m.head] or stated
+            stated = (
+                [m for m in reading.known_targets() if m.head]
+                or [m for m in reading.targets if m.head]
+                or stated
+            )
         targets = (
             []
             if stating
@@ -474,6 +502,8 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
                 for i, m in enumerate(reading.targets)
             ]
         )
+        if not targets and not stating and stated and not runs and _asks(clause.tokens):
+            targets = list(stated)  # "is the back door locked? go and see": the back door
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
         if not targets:
@@ -673,6 +703,8 @@ class _ClauseParser:
     def __init__(self, tokens: list[Token]) -> None:
         self.tokens = tokens
         self.i = 0
+        self.verb: str | None = None
+        """The clause's last verb so far: "put" makes what follows a thing carried."""
 
     def peek(self, offset: int = 0) -> Token | None:
         j = self.i + offset
@@ -696,13 +728,43 @@ class _ClauseParser:
                 mention = self.noun_phrase()
                 if mention is not None and (keep_headless or _is_target(mention)):
                     if keep_headless or not self.names_no_thing(start):
-                        into.append(mention)
+                        self.place(mention, start, into, reading)
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))
             else:
+                if token.cls in {T.VERB, T.PURPOSE_VERB}:
+                    self.verb = token.text
                 self.i += 1
-        return reading
+        if self.verb in lexicon.CARRYING_VERBS and not keep_headless:
+            reading.targets = reading.known_targets() or reading.targets  # "put the post on
+        return reading  # the chair": the chair is where to go
+
+    def place(
+        self, mention: Mention, start: int, into: list[Mention], reading: ClauseReading
+    ) -> None:
+        """Add a mention; note whether its kind is a word no home has, and where it is."""
+        unknown = {t.word for t in self.tokens[start : self.i] if t.cls is T.UNKNOWN}
+        before = self.tokens[start - 1] if start > 0 else None
+        if (
+            before is not None
+            and before.text == "of"
+            and into
+            and into[-1].head
+            and into[-1].head[-1] in lexicon.PARTS_OF_THINGS
+            and mention.head
+        ):
+            into[-1] = mention  # "the drawers of the oak desk": go to the desk
+            return
+        into.append(mention)
+        if not unknown & set(mention.head):
+            return
+        reading.vague.append(mention)
+        reference = mention.relation.reference if mention.relation else None
+        if reference is not None and reference.head and not unknown & set(reference.head):
+            reading.landmarks[id(mention)] = reference.model_copy(
+                update={"room": reference.room or mention.room}
+            )
 
     def after_predicate(self) -> bool:
         """Right after "is", "keeps", "needs" (not "that is"): the rest describes, not names."""

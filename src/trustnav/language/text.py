@@ -22,6 +22,7 @@ _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
 
 CONTRACTIONS = {
+    "o'clock": "oclock",
     "i'll": "i will",
     "i'm": "i am",
     "i've": "i have",

@@ -177,7 +177,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
             unit.cls = T.UNIT
     for i, token in enumerate(tokens):
         following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        if (
+        wondering = token.text == "if" and i > 0 and tokens[i - 1].text in lexicon.WONDERING
+        if wondering and following == "you":
+            token.cls = T.FILLER  # "I wonder if you'd check the radio": a request
+        elif (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
             or token.text in lexicon.SUBORDINATORS
