@@ -191,6 +191,8 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         return True
     if not words or opens_with_request_verb(tokens):
         return False
+    if words[0] in lexicon.QUESTION_OPENERS and len(words) > 1:  # "is the back door locked?"
+        return not any(w in lexicon.REQUEST_MARKERS for w in words)
     if words[0] not in lexicon.STATEMENT_SUBJECTS:
         return _describes(kept, opens_sentence)
     if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
@@ -205,24 +207,34 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     noun phrase and what it does, with no verb before it that asks for anything."""
     if tokens[0].cls not in _NOUN_OPENERS:
         return False
+    at = predicate_start(tokens, opens_sentence)
+    if at is None:
+        return False
+    after = tokens[at + 1] if at + 1 < len(tokens) else None
+    if tokens[at].text in lexicon.WISHES:
+        return False  # "both bikes in the garage need a look": asks for a visit
+    return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
+
+
+def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
+    """Where what is said about a clause's first noun phrase begins ("the fridge | sometimes
+    doesn't close", "the back door | locked"), or None when a verb or a break comes first."""
     seen_noun = False
     for i in range(1, len(tokens)):
         token, before = tokens[i], tokens[i - 1]
         after = tokens[i + 1] if i + 1 < len(tokens) else None
-        if (
-            seen_noun
-            and before.text not in _LINKS
-            and _says_what_it_does(token, before, after, opens_sentence)
-        ):
-            if token.text in lexicon.WISHES:
-                return False  # "both bikes in the garage need a look": asks for a visit
-            return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
+        if seen_noun and before.text not in _LINKS:
+            if _says_what_it_does(token, before, after, opens_sentence):
+                return i
+            if token.cls is T.UNKNOWN and before.cls is T.KIND and token.text.endswith(_STATES):
+                return i  # "is the back door locked", "is the shower dripping"
         if token.cls in {T.VERB, T.PUNCT}:
-            return False
+            return None
         seen_noun = seen_noun or token.cls in NOUNISH or token.cls is T.ROOM
-    return False
+    return None
 
 
+_STATES = ("ed", "ing")
 _SAID_ABOUT = lexicon.PREDICATE_STARTS | lexicon.AUXILIARIES | lexicon.FREQUENCY_ADVERBS
 _AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
 

@@ -527,6 +527,11 @@ HEDGES = frozenset("guess think suppose reckon believe".split())
 """"and then I guess the sofa": a hedge before a target, not a statement, unless a verb of
 being follows ("I think the kettle is in the kitchen")."""
 COPULAS = frozenset("is are was were".split())
+QUESTION_OPENERS = frozenset("is are was were did does has have".split())
+WHICH_WORDS = frozenset("which what".split())
+""""Which bed is closest to the fish tank? Go to that one.": the question describes one thing."""
+""""is the back door locked?": a question about the world, like a statement, names no target;
+a request for a look after it goes to what it asked about."""
 STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"), ("i", "know"))
 """Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
 """A clause opened by one of these is about the speaker or the world, unless it asks for something."""
@@ -553,6 +558,10 @@ unknown word at the head of a clause before one is a verb, and what follows is i
 
 SUBORDINATORS = frozenset("if whether until unless while".split())
 WONDERING = frozenset("wonder wondering ask asking".split())
+CHECKING_WHETHER = frozenset("check checking verify confirm inspect".split())
+""""check whether the washing machine has finished": what follows names what to check."""
+LOOKING_VERBS = frozenset("go check see look inspect visit examine verify confirm".split())
+"""Verbs that ask for a look: "is the back door locked? go and see" goes to the back door."""
 """"I wonder if you'd check the radio": after these, "if you" asks, it sets no condition."""
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
 

@@ -14,7 +14,12 @@ from dataclasses import dataclass, field, replace
 from enum import Enum
 
 from trustnav.language import lexicon
-from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
+from trustnav.language.discourse import (
+    is_statement,
+    opens_with_request_verb,
+    predicate_start,
+    read_discourse,
+)
 from trustnav.language.lexicon import NAVIGATION_VERBS, ROBOT_WORDS, ROOM_PREPOSITIONS
 from trustnav.language.model import (
     Choice,
@@ -452,10 +457,25 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
     return clauses
 
 
+def _stated_things(tokens: list[Token], opens_sentence: bool) -> list[Mention]:
+    """What a statement or question names: its subject apart from what is said about it, and
+    the known things in preference to the words no home has ("my glasses | might be on the
+    red chair": the red chair)."""
+    if tokens and tokens[0].text in lexicon.QUESTION_OPENERS:
+        tokens = tokens[1:]
+    asks_which = bool(tokens) and tokens[0].text in lexicon.WHICH_WORDS  # "which bed is
+    cut = None if asks_which else predicate_start(tokens, opens_sentence)  # closest to ..."
+    parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
+    readings = [_ClauseParser(part).parse() for part in parts if part]
+    known = [m for r in readings for m in r.known_targets() if m.head]
+    return known or [m for r in readings for m in r.targets if m.head]
+
+
 def _asks(tokens: list[Token]) -> bool:
-    """A request with no object of its own ("go and see", "could you check?")."""
-    return any(
-        t.cls in {T.VERB, T.PURPOSE_VERB} or t.text in lexicon.REQUEST_MARKERS for t in tokens
+    """A request for a look with no object of its own ("go and see", "could you check?");
+    "don't worry about that" asks for nothing."""
+    return any(t.text in lexicon.LOOKING_VERBS for t in tokens) and not any(
+        t.cls is T.NEGATION for t in tokens
     )
 
 
@@ -489,11 +509,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
-            stated = (
-                [m for m in reading.known_targets() if m.head]
-                or [m for m in reading.targets if m.head]
-                or stated
-            )
+            stated = _stated_things(clause.tokens, opens_sentence) or stated
         targets = (
             []
             if stating

@@ -177,9 +177,12 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
             unit.cls = T.UNIT
     for i, token in enumerate(tokens):
         following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        wondering = token.text == "if" and i > 0 and tokens[i - 1].text in lexicon.WONDERING
-        if wondering and following == "you":
-            token.cls = T.FILLER  # "I wonder if you'd check the radio": a request
+        asked = i > 0 and token.text in {"if", "whether"}
+        before = tokens[i - 1].text if asked else ""
+        if (before in lexicon.WONDERING and following == "you") or (
+            before in lexicon.CHECKING_WHETHER and following in lexicon.DETERMINERS_DEFINITE
+        ):
+            token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
         elif (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
