@@ -56,6 +56,7 @@ class Code(StrEnum):
     SEVERAL_REFERENCES = "several_references"
     WHICH_OF_CHOICE = "which_of_choice"
     NO_REFERENT = "no_referent"
+    EXCLUSION_UNCLEAR = "exclusion_unclear"
     IT_REFERS_TO_NOTHING = "it_refers_to_nothing"
     WHICH_ROOM = "which_room"
     IN_NO_ROOM = "in_no_room"

@@ -78,7 +78,7 @@ def ground(
     grounder = _Grounder(vocabulary)
     context = Context(position=start, answers=list(answers))
     grounder.set_exclusions(parsed, context)
-    groundings: list[MentionGrounding] = []
+    groundings: list[MentionGrounding] = list(grounder.unclear)
     plan: list[str] = []
     mentions = [m for step in parsed.steps for m in step.targets]
     seen = 0
@@ -198,6 +198,8 @@ class _Grounder:
         self.avoided_rooms: dict[str, str] = {}
         """Rooms to keep clear of -> how the person said it ("avoid the garage")."""
         self.avoided_ids: dict[str, str] = {}
+        self.unclear: list[MentionGrounding] = []
+        """Exclusions that name nothing: the person is asked what to leave out."""
 
     # --- context -------------------------------------------------------------------------
     def in_context(
@@ -439,12 +441,23 @@ class _Grounder:
         )
 
     def excluded_ids(self, mentions: Sequence[Mention], context: Context) -> frozenset[str]:
+        """What the person ruled out. A thing the home lacks rules nothing out; words that name
+        nothing ("but not that one" with nothing before it) must be asked about, never dropped."""
         found: set[str] = set()
         for mention in mentions:
             try:
                 found.update(self.candidates(mention, context, []))
-            except _Failure:
-                continue
+            except _Failure as failure:
+                if failure.status is Status.UNRESOLVED:
+                    self.unclear.append(
+                        MentionGrounding(
+                            mention=mention,
+                            status=Status.UNRESOLVED,
+                            finding=Finding(
+                                Code.EXCLUSION_UNCLEAR, Status.UNRESOLVED, {"mention": mention.text}
+                            ),
+                        )
+                    )
         return frozenset(found)
 
     def candidates(self, mention: Mention, context: Context, notes: list[Finding]) -> list[str]:

@@ -481,6 +481,16 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
 
+CORRECTION_PHRASES: tuple[tuple[str, ...], ...] = (
+    ("i", "mean"),
+    ("i", "meant"),
+    ("not", "that", "one"),
+    ("not", "that"),
+)
+"""Phrases that take back the target just named and let the next one replace it ("the desk
+lamp, sorry, I mean the floor lamp"; "the floor lamp in the den, no, not that one, the one in
+the sunroom")."""
+
 CANCEL_TAKES_OBJECT = frozenset({("never", "mind"), ("nevermind",), ("cancel",), ("forget",)})
 """Of those, the ones that may name what they take back: "never mind the sofa" skips the sofa."""
 

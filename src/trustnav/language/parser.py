@@ -145,8 +145,9 @@ _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
 
 def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> None:
-    """ "the plants, except the one in the hall": a qualifier the previous target must not have."""
-    for negated in list(reading.excluded):
+    """ "the plants, except the one in the hall", "all the mirrors but skip the one in the
+    hall": a qualifier the previous target must not have."""
+    for negated in [*reading.excluded, *reading.skipped]:
         refines = negated.refines or negated.names_room_only  # "and not in the study"
         if not refines or negated.head or not (negated.room or negated.modifiers):
             continue
@@ -163,8 +164,9 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
                 "not_modifiers": target.not_modifiers + negated.modifiers,
             }
         )
-        reading.excluded.remove(negated)
-        read.excluded.remove(negated)
+        for said in (reading.excluded, read.excluded, reading.skipped, read.skipped):
+            if negated in said:
+                said.remove(negated)
 
 
 def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
@@ -368,11 +370,12 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
                 i += 1
                 continue
             purpose = False
-        if _corrects(token, following) and (clauses or current.tokens):
+        said = _correction_length(tokens, i)
+        if said and (clauses or current.tokens):
             if has_content(current):
                 close(Cue.NONE)  # "the chair no the sofa": no comma needed
             current.correction = True  # "the chair, no sorry, the recliner"
-            i += 1
+            i += said
             if (
                 i + 1 < len(tokens)
                 and tokens[i].text == "make"
@@ -477,6 +480,16 @@ def _asks(tokens: list[Token]) -> bool:
     return any(t.text in lexicon.LOOKING_VERBS for t in tokens) and not any(
         t.cls is T.NEGATION for t in tokens
     )
+
+
+def _correction_length(tokens: list[Token], i: int) -> int:
+    """How many words at ``i`` take back the target just named: a phrase of the table ("I
+    mean", "not that one"), or one word of correction; 0 if none does."""
+    for phrase in lexicon.CORRECTION_PHRASES:
+        if tuple(t.text for t in tokens[i : i + len(phrase)]) == phrase:
+            return len(phrase)
+    following = tokens[i + 1] if i + 1 < len(tokens) else None
+    return 1 if _corrects(tokens[i], following) else 0
 
 
 def _corrects(token: Token, following: Token | None) -> bool:
@@ -742,9 +755,10 @@ class _ClauseParser:
                     break  # "check the window is shut": what follows says how it is
                 start = self.i
                 mention = self.noun_phrase()
-                if mention is not None and (keep_headless or _is_target(mention)):
-                    if keep_headless or not self.names_no_thing(start):
-                        self.place(mention, start, into, reading)
+                ruled_out = into is not reading.targets and mention is not None
+                if mention is not None and (keep_headless or _is_target(mention) or ruled_out):
+                    if keep_headless or not self.names_no_thing(start):  # "except that one"
+                        self.place(mention, start, into, reading)  # is asked about
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))

@@ -59,6 +59,7 @@ SEVERITY: dict[Code, float | Callable[[Mapping[str, Any]], float]] = {
     Code.WHICH_OF_CHOICE: lambda d: max(0.5, _one_of(max(len(d["objects"]), 2))),
     Code.NO_REFERENT: 1.0,
     Code.IT_REFERS_TO_NOTHING: 1.0,
+    Code.EXCLUSION_UNCLEAR: 1.0,
     Code.WHICH_ROOM: 1.0,
     Code.IN_NO_ROOM: 1.0,
     Code.PREVIOUS_IN_NO_ROOM: 1.0,
