@@ -210,11 +210,14 @@ class _Grounder:
         Only a mention with no room, relation or quantity of its own is narrowed, and only to
         exactly one candidate; otherwise the candidates the context favours come first.
         """
+        scope = context.scope
+        if mention.relation is not None and mention.room is None and scope and scope.routine:
+            # "In the study, check the desk, then the window farthest from it": the study's
+            return self.in_rooms_of(candidates, set(scope.rooms)) or candidates
         if mention.room is not None or mention.relation is not None or mention.anaphoric:
             return candidates
         if mention.quantity == "any" or not candidates:
             return candidates
-        scope = context.scope
         if len(candidates) == 1:  # the plain kind elsewhere, or the routine room's sub-kind?
             outside = (
                 scope is not None

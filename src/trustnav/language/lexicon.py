@@ -604,7 +604,7 @@ a determiner or a particle, they are the verb ("stand next to the dresser", "lig
 TIME_NOUNS = frozenset(
     """morning mornings afternoon afternoons evening evenings night nights tomorrow
     yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
-    weekends week weeks month months year years minute minutes hour hours moment oclock
+    weekends week weeks month months year years minute minutes hour hours moment oclock time
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
     saturday saturdays sunday sundays""".split()
 )

@@ -755,7 +755,7 @@ class _ClauseParser:
                     break  # "check the window is shut": what follows says how it is
                 start = self.i
                 mention = self.noun_phrase()
-                ruled_out = into is not reading.targets and mention is not None
+                ruled_out = into is not reading.targets and mention is not None and mention.refines
                 if mention is not None and (keep_headless or _is_target(mention) or ruled_out):
                     if keep_headless or not self.names_no_thing(start):  # "except that one"
                         self.place(mention, start, into, reading)  # is asked about
