@@ -104,20 +104,30 @@ class ClauseReading:
     avoided: list[Mention] = field(default_factory=list)
     """ "avoid the garage": not to be entered."""
     vague: list[Mention] = field(default_factory=list)
-    """Targets whose kind is no word of any home ("my reading glasses", "the cat"): said about
-    the known things beside them, unless nothing known is named."""
+    """Targets of a kind this home does not have ("my reading glasses", "the towels"): things
+    said about, carried to or found at the known things beside them, unless none is named."""
     landmarks: dict[int, Mention] = field(default_factory=dict)
     """For a vague target placed at a known thing ("the post on the chair"): that thing, by the
     id of the vague mention."""
 
     def known_targets(self) -> list[Mention]:
-        """What the clause names that homes have: a vague thing counts by where it is."""
+        """What the clause names that this home has."""
         vague = {id(m) for m in self.vague}
-        found = [self.landmarks.get(id(m), m) for m in self.targets]
-        known = [
-            m for m, t in zip(found, self.targets, strict=True) if id(t) not in vague or m is not t
-        ]
-        return known
+        return [m for m in self.targets if id(m) not in vague]
+
+    def carried_away(self) -> list[Mention]:
+        """The targets of a clause of carrying: its object, if this home has no such thing, is
+        what is carried; the place it is carried to or from is where to go ("put the post on
+        the chair", "get the towels out of the cupboard"). A place the home lacks stays."""
+        if not self.targets or all(self.targets[0] is not m for m in self.vague):
+            return self.targets
+        carried, rest = self.targets[0], self.targets[1:]
+        place = self.landmarks.get(id(carried))
+        if place is not None:
+            return [place, *rest]
+        if all(m.names_room_only for m in rest):  # "get the hoover out of the utility room":
+            return self.targets  # the hoover must be there
+        return rest
 
 
 @dataclass
@@ -763,18 +773,23 @@ class _ClauseParser:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))
             else:
-                if token.cls in {T.VERB, T.PURPOSE_VERB}:
+                if token.cls in {T.VERB, T.PURPOSE_VERB} or token.text in lexicon.CARRYING_VERBS:
                     self.verb = token.text
                 self.i += 1
         if self.verb in lexicon.CARRYING_VERBS and not keep_headless:
-            reading.targets = reading.known_targets() or reading.targets  # "put the post on
-        return reading  # the chair": the chair is where to go
+            reading.targets = reading.carried_away()
+        return reading
 
     def place(
         self, mention: Mention, start: int, into: list[Mention], reading: ClauseReading
     ) -> None:
         """Add a mention; note whether its kind is a word no home has, and where it is."""
-        unknown = {t.word for t in self.tokens[start : self.i] if t.cls is T.UNKNOWN}
+        unknown = {
+            w
+            for t in self.tokens[start : self.i]
+            if t.cls is T.UNKNOWN or t.absent
+            for w in t.word.split()
+        }
         before = self.tokens[start - 1] if start > 0 else None
         if (
             before is not None
@@ -791,7 +806,7 @@ class _ClauseParser:
             return
         reading.vague.append(mention)
         reference = mention.relation.reference if mention.relation else None
-        if reference is not None and reference.head and not unknown & set(reference.head):
+        if reference is not None and reference.head and unknown <= set(mention.head):
             reading.landmarks[id(mention)] = reference.model_copy(
                 update={"room": reference.room or mention.room}
             )

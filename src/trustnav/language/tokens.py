@@ -85,6 +85,8 @@ class Token:
     plural: bool = False
     number: int | None = None
     phrase: Phrase = field(default_factory=tuple)
+    absent: bool = False
+    """A kind of household thing this map does not have ("towels" in a home with none)."""
 
 
 _LEXICON_WORDS: frozenset[str] = frozenset().union(
@@ -317,6 +319,7 @@ def _group_phrases(
                         cls=T.KIND,
                         plural=plurals[i + n - 1],
                         phrase=phrase,
+                        absent=phrase not in vocabulary.kind_phrases,
                     )
                 )
                 i += n
@@ -360,7 +363,7 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
     if form in lexicon.ROOM_GENERIC:
         return token(T.ROOM_GENERIC)
     if (form,) in vocabulary.absent_phrases:
-        return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
+        return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,), absent=True)
     if word in lexicon.NAVIGATION_VERBS:
         return token(T.VERB)
     if word in lexicon.PURPOSE_VERBS:
