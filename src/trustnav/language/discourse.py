@@ -198,7 +198,10 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
-        return any(w in lexicon.COPULAS for w in words[2:])
+        said = kept[2:]  # "I think a coat hanger fell down" says what happened
+        return any(w in lexicon.COPULAS for w in words[2:]) or (
+            bool(said) and _describes(said, opens_sentence=True)
+        )
     return True
 
 
@@ -230,11 +233,12 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
                 return i  # "is the back door locked", "is the shower dripping"
         if token.cls in {T.VERB, T.PUNCT}:
             return None
-        seen_noun = seen_noun or token.cls in NOUNISH or token.cls is T.ROOM
+        seen_noun = seen_noun or token.cls in _SUBJECT_WORDS
     return None
 
 
 _STATES = ("ed", "ing")
+_SUBJECT_WORDS = NOUNISH | {T.ROOM, T.ADJECTIVE}  # "the guests will do those"
 _SAID_ABOUT = lexicon.PREDICATE_STARTS | lexicon.AUXILIARIES | lexicon.FREQUENCY_ADVERBS
 _AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
 
@@ -276,6 +280,6 @@ def opens_with_request_verb(tokens: list[Token]) -> bool:
     if any(t.text in lexicon.REQUEST_MARKERS for t in tokens):
         return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
-    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB}:
-        return False
+    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB} or first.text.endswith("ing"):
+        return False  # "(it's) looking droopy": a request opens with the verb's plain form
     return first.text in lexicon.NAVIGATION_VERBS or first.text in lexicon.VERB_NOUNS

@@ -115,6 +115,16 @@ class ClauseReading:
         vague = {id(m) for m in self.vague}
         return [m for m in self.targets if id(m) not in vague]
 
+    def placed_targets(self) -> list[Mention]:
+        """The known targets, a thing this home lacks counted by where it is ("I left my scarf
+        on the chair": the chair)."""
+        vague = {id(m) for m in self.vague}
+        return [
+            self.landmarks.get(id(m), m)
+            for m in self.targets
+            if id(m) not in vague or id(m) in self.landmarks
+        ]
+
     def carried_away(self) -> list[Mention]:
         """The targets of a clause of carrying: its object, if this home has no such thing, is
         what is carried; the place it is carried to or from is where to go ("put the post on
@@ -480,8 +490,22 @@ def _stated_things(tokens: list[Token], opens_sentence: bool) -> list[Mention]:
     cut = None if asks_which else predicate_start(tokens, opens_sentence)  # closest to ..."
     parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
     readings = [_ClauseParser(part).parse() for part in parts if part]
-    known = [m for r in readings for m in r.known_targets() if m.head]
+    known = [m for r in readings for m in r.placed_targets() if m.head]
     return known or [m for r in readings for m in r.targets if m.head]
+
+
+def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
+    """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
+    plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
+    if not stated:
+        return mention
+    if mention.anaphoric:
+        return stated[-1]
+    if mention.room is not None and mention.room.anaphoric:
+        room = next((m.room for m in reversed(stated) if m.room and not m.room.anaphoric), None)
+        if room is not None:
+            return mention.model_copy(update={"room": room})
+    return mention
 
 
 def _asks(tokens: list[Token]) -> bool:
@@ -537,7 +561,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             []
             if stating
             else [
-                stated[-1] if m.anaphoric and stated and not runs and i == 0 else m
+                _stated_referent(m, stated) if not runs and i == 0 else m
                 for i, m in enumerate(reading.targets)
             ]
         )
@@ -801,15 +825,24 @@ class _ClauseParser:
         ):
             into[-1] = mention  # "the drawers of the oak desk": go to the desk
             return
-        into.append(mention)
+        if before is not None and before.text == "either" and mention.quantity == "one":
+            mention = mention.model_copy(update={"quantity": "any"})  # "either freezer"
         if not unknown & set(mention.head):
+            into.append(mention)
             return
-        reading.vague.append(mention)
         reference = mention.relation.reference if mention.relation else None
+        place = None
         if reference is not None and reference.head and unknown <= set(mention.head):
-            reading.landmarks[id(mention)] = reference.model_copy(
-                update={"room": reference.room or mention.room}
-            )
+            place = reference.model_copy(update={"room": reference.room or mention.room})
+        if place is not None and mention.head[-1] in lexicon.PARTS_OF_THINGS:
+            into.append(place)  # "run the taps in the bathtub": go to the bathtub
+            return
+        if mention.quantity == "any" and any(m.head and m not in reading.vague for m in into):
+            return  # "give the mirror a wipe": what is done, not where
+        into.append(mention)
+        reading.vague.append(mention)
+        if place is not None:
+            reading.landmarks[id(mention)] = place
 
     def after_predicate(self) -> bool:
         """Right after "is", "keeps", "needs" (not "that is"): the rest describes, not names."""
