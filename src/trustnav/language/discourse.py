@@ -21,6 +21,8 @@ _KEPT = (
     | lexicon.HEDGES
     | lexicon.WISHES
     | lexicon.PREDICATE_STARTS
+    | lexicon.AUXILIARIES
+    | lexicon.FREQUENCY_ADVERBS
     | lexicon.PARTICIPLES_OF_GOING
     | {"know"}
 )
@@ -198,9 +200,11 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
-        said = kept[2:]  # "I think a coat hanger fell down" says what happened
-        return any(w in lexicon.COPULAS for w in words[2:]) or (
-            bool(said) and _describes(said, opens_sentence=True)
+        said = kept[2:]  # "I think a coat hanger fell down", "I think I left it there"
+        return (
+            any(w in lexicon.COPULAS for w in words[2:])
+            or (len(words) > 2 and words[2] in lexicon.STATEMENT_SUBJECTS)
+            or (bool(said) and _describes(said, opens_sentence=True))
         )
     return True
 

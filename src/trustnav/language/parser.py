@@ -817,15 +817,18 @@ class _ClauseParser:
         before = self.tokens[start - 1] if start > 0 else None
         if (
             before is not None
-            and before.text == "of"
             and into
             and into[-1].head
             and into[-1].head[-1] in lexicon.PARTS_OF_THINGS
             and mention.head
+            and (before.text == "of" or before.text in {"in", "on"} and into[-1] in reading.vague)
         ):
-            into[-1] = mention  # "the drawers of the oak desk": go to the desk
+            into[-1] = mention  # "the drawers of the oak desk", "the taps in the bathtub"
             return
-        if before is not None and before.text == "either" and mention.quantity == "one":
+        either = (before is not None and before.text == "either") or self.tokens[
+            start
+        ].text == "either"
+        if either and mention.quantity == "one":
             mention = mention.model_copy(update={"quantity": "any"})  # "either freezer"
         if not unknown & set(mention.head):
             into.append(mention)
