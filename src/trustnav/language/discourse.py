@@ -61,10 +61,31 @@ class Discourse:
 
 
 def read_discourse(tokens: list[Token]) -> Discourse:
-    """Apply cancellations (the last one wins), then mark avoidance phrases and times."""
+    """Apply cancellations (the last one wins), then mark idioms, avoidance phrases, times."""
     tokens, taken_back, notes = _cancel(tokens)
-    tokens = _mark_times(_mark_avoidance(tokens))
+    tokens = _mark_times(_mark_avoidance(_read_idioms(tokens)))
     return Discourse(tokens=tokens, taken_back=taken_back, notes=notes)
+
+
+_IDIOMS_STARTING = _by_first_word(tuple(lexicon.IDIOMS))
+
+
+def _read_idioms(tokens: list[Token]) -> list[Token]:
+    """ "keep an eye on the tv" is "check the tv"; "a bit" says how much, not what."""
+    read: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        starting = _IDIOMS_STARTING.get(tokens[i].text, ())
+        phrase = next((p for p in starting if _matches(tokens, i, p)), None)
+        if phrase is None:
+            read.append(tokens[i])
+            i += 1
+            continue
+        meaning = lexicon.IDIOMS[phrase]
+        cls = T.VERB if meaning else T.FILLER
+        read.append(Token(text=" ".join(phrase), word=meaning or phrase[-1], cls=cls))
+        i += len(phrase)
+    return read
 
 
 _NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
@@ -191,7 +212,12 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     words = [t.text for t in kept]
     if any(tuple(words[: len(p)]) == p for p in lexicon.STATEMENT_OPENERS):
         return True
-    if not words or opens_with_request_verb(tokens):
+    if not words:
+        return False
+    thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
+    if thing_first and not any(w in lexicon.ADDRESSING for w in words):
+        return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
+    if opens_with_request_verb(tokens):
         return False
     if words[0] in lexicon.QUESTION_OPENERS and len(words) > 1:  # "is the back door locked?"
         return not any(w in lexicon.REQUEST_MARKERS for w in words)
@@ -217,10 +243,13 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     at = predicate_start(tokens, opens_sentence)
     if at is None:
         return False
-    after = tokens[at + 1] if at + 1 < len(tokens) else None
     if tokens[at].text in lexicon.WISHES:
         return False  # "both bikes in the garage need a look": asks for a visit
-    return after is None or after.text not in lexicon.PARTICIPLES_OF_GOING
+    # "the sink should be checked", "the sofa is to be cleaned": a request in the passive
+    return not any(t.text in _ASKED_PARTICIPLES for t in tokens[at + 1 : at + 4])
+
+
+_ASKED_PARTICIPLES = lexicon.PARTICIPLES_OF_GOING | lexicon.PARTICIPLES_OF_CHORES
 
 
 def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:

@@ -546,6 +546,18 @@ STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"
 """Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
 """A clause opened by one of these is about the speaker or the world, unless it asks for something."""
 
+ADDRESSING = frozenset("you your yourself robot please let lets".split())
+"""Words that speak to the robot: a clause with one asks, whatever its subject."""
+IDIOMS: dict[tuple[str, ...], str] = {
+    ("keep", "an", "eye", "on"): "check",
+    ("keep", "an", "eye", "out", "for"): "check",
+    ("look", "after"): "tend",
+    ("looks", "after"): "tend",
+    ("a", "bit"): "",
+    ("a", "little", "bit"): "",
+    ("a", "lot"): "",
+}
+"""Phrases read as one word: a verb (what it means), or "" for a filler ("a bit")."""
 REQUEST_MARKERS = frozenset("you your yourself robot please let lets should must gotta".split())
 """Words that make a first-person clause a request ("I'd like you to go", "please")."""
 WISHES = frozenset("need needs want wants like".split())
@@ -556,6 +568,12 @@ PARTICIPLES_OF_GOING = frozenset(
     "checked visited inspected cleaned seen reached covered handled examined looked verified done".split()
 )
 """"make sure the sofa and the fridge are checked first" asks for a visit: not a statement."""
+
+PARTICIPLES_OF_CHORES = frozenset(
+    """switched turned wiped watered closed opened emptied tidied dusted locked unlocked fixed
+    vacuumed hoovered mopped swept""".split()
+)
+""""the lamp in the den should be switched off": a request in the passive, not a statement."""
 
 VERBS_OF_DOING = frozenset(
     "make take bring drop open close turn switch clean tidy start begin end finish stay wait".split()

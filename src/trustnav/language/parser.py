@@ -383,8 +383,8 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         token = tokens[i]
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         cls = token.cls
-        if cls is T.PURPOSE:
-            purpose = True
+        if cls is T.PURPOSE or _purpose_opens(token, following, has_content(current)):
+            purpose = True  # "so that you can ...", "to make grandad a cuppa"
         if purpose:
             if not (cls is T.PUNCT and token.text not in "()" or cls in _PURPOSE_ENDS):
                 i += 1
@@ -506,6 +506,16 @@ def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
         if room is not None:
             return mention.model_copy(update={"room": room})
     return mention
+
+
+def _purpose_opens(token: Token, following: Token | None, after_content: bool) -> bool:
+    """ "to" and a verb of doing after a target: why, not where ("the kettle to make tea")."""
+    return (
+        after_content
+        and token.text == "to"
+        and following is not None
+        and (following.cls is T.PURPOSE_VERB or following.text in lexicon.VERBS_OF_DOING)
+    )
 
 
 def _asks(tokens: list[Token]) -> bool:
