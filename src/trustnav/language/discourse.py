@@ -83,7 +83,8 @@ def _read_idioms(tokens: list[Token]) -> list[Token]:
             continue
         meaning = lexicon.IDIOMS[phrase]
         cls = T.VERB if meaning else T.FILLER
-        read.append(Token(text=" ".join(phrase), word=meaning or phrase[-1], cls=cls))
+        said = meaning or " ".join(phrase)
+        read.append(Token(text=said, word=said, cls=cls))
         i += len(phrase)
     return read
 

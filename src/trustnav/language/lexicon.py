@@ -546,6 +546,9 @@ STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"
 """Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
 """A clause opened by one of these is about the speaker or the world, unless it asks for something."""
 
+SO_YOU_ASKS = frozenset("need needs should must have".split())
+SO_YOU_FILLERS = frozenset("only just also".split())
+""""so you only need to check the window" asks; "so you can reach it" says why."""
 ADDRESSING = frozenset("you your yourself robot please let lets".split())
 """Words that speak to the robot: a clause with one asks, whatever its subject."""
 IDIOMS: dict[tuple[str, ...], str] = {

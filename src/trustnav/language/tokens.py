@@ -181,7 +181,9 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         following = tokens[i + 1].text if i + 1 < len(tokens) else ""
         asked = i > 0 and token.text in {"if", "whether"}
         before = tokens[i - 1].text if asked else ""
-        if (before in lexicon.WONDERING and following == "you") or (
+        if (token.text, following) == ("so", "you") and _asks_after(tokens, i + 2):
+            token.cls = T.FILLER  # "so you only need to check the window": a request
+        elif (before in lexicon.WONDERING and following == "you") or (
             before in lexicon.CHECKING_WHETHER and following in lexicon.DETERMINERS_DEFINITE
         ):
             token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
@@ -220,6 +222,13 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
             token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
     return tokens, notes
+
+
+def _asks_after(tokens: list[Token], j: int) -> bool:
+    """After "so you": a word of asking ("need", "should"), past fillers ("only", "just")."""
+    while j < len(tokens) and tokens[j].text in lexicon.SO_YOU_FILLERS:
+        j += 1
+    return j < len(tokens) and tokens[j].text in lexicon.SO_YOU_ASKS
 
 
 def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[str]:
