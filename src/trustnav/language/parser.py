@@ -383,7 +383,9 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         token = tokens[i]
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         cls = token.cls
-        if cls is T.PURPOSE or _purpose_opens(token, following, has_content(current)):
+        if cls is T.PURPOSE or _purpose_opens(
+            token, following, has_content(current) or bool(clauses)
+        ):
             purpose = True  # "so that you can ...", "to make grandad a cuppa"
         if purpose:
             if not (cls is T.PUNCT and token.text not in "()" or cls in _PURPOSE_ENDS):
@@ -514,8 +516,12 @@ def _purpose_opens(token: Token, following: Token | None, after_content: bool) -
         after_content
         and token.text == "to"
         and following is not None
-        and (following.cls is T.PURPOSE_VERB or following.text in lexicon.VERBS_OF_DOING)
+        and (following.cls in _VERB_LIKE or following.text in lexicon.VERBS_OF_DOING)
     )
+
+
+_VERB_LIKE = frozenset({T.PURPOSE_VERB, T.UNKNOWN, T.FILLER})
+"""After "to", what is not a place: "to clear the air", "to descale it"."""
 
 
 def _asks(tokens: list[Token]) -> bool:
@@ -838,6 +844,9 @@ class _ClauseParser:
         either = (before is not None and before.text == "either") or self.tokens[
             start
         ].text == "either"
+        span = self.tokens[start : self.i]
+        if mention.room is not None and any(t.cls is T.ALL for t in span[1:]):
+            mention = mention.model_copy(update={"quantity": "all"})  # "the lamp in each bedroom"
         if either and mention.quantity == "one":
             mention = mention.model_copy(update={"quantity": "any"})  # "either freezer"
         if not unknown & set(mention.head):
