@@ -604,9 +604,7 @@ AUXILIARIES = frozenset(
 ("the fridge doesn't close", "my glasses might be on the chair"): a statement."""
 FREQUENCY_ADVERBS = frozenset("sometimes always often never usually still already normally".split())
 """"The fridge sometimes doesn't close", "my niece always forgets": a statement."""
-IRREGULAR_PAST = frozenset(
-    "left fell broke ran sat lay spilt spilled came went took made saw found lost forgot".split()
-)
+IRREGULAR_PAST = frozenset("left fell broke ran sat lay spilt spilled lost forgot knocked".split())
 """Past forms without -ed ("the window cleaner left smudges on it"): a statement."""
 
 PREDICATE_STARTS = frozenset(

@@ -482,7 +482,18 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
     return clauses
 
 
-def _stated_things(tokens: list[Token], opens_sentence: bool) -> list[Mention]:
+def _not_a_choice(clause: Clause) -> bool:
+    return clause.cue is not Cue.ALTERNATIVE
+
+
+def _nearest_will_do(mention: Mention) -> Mention:
+    """ "either freezer": any one of them, so the nearest."""
+    if mention.quantity != "one" or mention.anaphoric:
+        return mention
+    return mention.model_copy(update={"quantity": "any"})
+
+
+def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Mention], bool]:
     """What a statement or question names: its subject apart from what is said about it, and
     the known things in preference to the words no home has ("my glasses | might be on the
     red chair": the red chair)."""
@@ -493,7 +504,9 @@ def _stated_things(tokens: list[Token], opens_sentence: bool) -> list[Mention]:
     parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
     readings = [_ClauseParser(part).parse() for part in parts if part]
     known = [m for r in readings for m in r.placed_targets() if m.head]
-    return known or [m for r in readings for m in r.targets if m.head]
+    if known:
+        return known, True
+    return [m for r in readings for m in r.targets if m.head], False
 
 
 def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
@@ -560,6 +573,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
+    stated_known = False  # whether that is a thing this home has
     sentence = -1
     for clause in clauses:
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
@@ -572,7 +586,9 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
-            stated = _stated_things(clause.tokens, opens_sentence) or stated
+            things, known = _stated_things(clause.tokens, opens_sentence)
+            if things and (known or not stated_known):  # "the stove is | making a noise"
+                stated, stated_known = things, known
         targets = (
             []
             if stating
@@ -583,6 +599,8 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         )
         if not targets and not stating and stated and not runs and _asks(clause.tokens):
             targets = list(stated)  # "is the back door locked? go and see": the back door
+        if clause.either and _not_a_choice(clause) and len(targets) == 1:
+            targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
         if not targets:
@@ -869,6 +887,8 @@ class _ClauseParser:
     def after_predicate(self) -> bool:
         """Right after "is", "keeps", "needs" (not "that is"): the rest describes, not names."""
         before, linker = self.peek(-1), self.peek(-2)
+        if before is not None and before.text == "be" and linker is not None:
+            return linker.text in lexicon.AUXILIARIES  # "the stove should be hoovered"
         if before is None or before.text not in lexicon.PREDICATE_STARTS:
             return False
         return linker is None or linker.text not in _LINKERS

@@ -1,0 +1,272 @@
+"""What is said around a request: statements and questions, things carried or found at a
+place, parts of things, times, idioms, corrections. Each table row has its case here, on a
+home made for these tests, so that a new phrasing is a row plus a test."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from trustnav import PlanResult, Point, build_navigator
+from trustnav.language import lexicon
+from trustnav.map import MapIndex, parse_map
+
+
+def _object(oid: str, kind: str, x: float, y: float, **props: Any) -> dict[str, Any]:
+    return {
+        "id": oid,
+        "type": kind,
+        "position": {"x": x, "y": y},
+        "properties": [{"name": k, "value": v} for k, v in props.items()],
+    }
+
+
+ROOMS: dict[str, tuple[str, list[dict[str, Any]]]] = {
+    "garage": (
+        "Garage",
+        [_object("freezer_g", "freezer", 1.0, 1.0), _object("workbench_g", "workbench", 3.0, 1.0)],
+    ),
+    "utility": ("Utility Room", [_object("freezer_u", "freezer", 9.0, 1.0)]),
+    "kitchen": (
+        "Kitchen",
+        [
+            _object("sink_k", "sink", 12.0, 1.0),
+            _object("stove_k", "stove", 13.0, 1.0),
+            _object("fridge_k", "refrigerator", 14.0, 1.0),
+        ],
+    ),
+    "living_room": (
+        "Living Room",
+        [
+            _object("sofa_l", "sofa", 11.0, 11.0),
+            _object("tv_l", "tv", 12.0, 11.0),
+            _object("chair_l_1", "chair", 12.5, 11.5, color="blue"),
+            _object("chair_l_2", "chair", 16.0, 13.0, color="green"),
+        ],
+    ),
+    "bathroom_1": ("Bathroom", [_object("mirror_b1", "mirror", 21.0, 1.0)]),
+    "bathroom_2": ("Bathroom", [_object("mirror_b2", "mirror", 21.0, 11.0)]),
+    "bedroom_1": ("Bedroom", [_object("lamp_b1", "lamp", 31.0, 1.0)]),
+    "bedroom_2": ("Bedroom", [_object("lamp_b2", "lamp", 31.0, 11.0)]),
+}
+HOME = MapIndex.build(
+    parse_map(
+        {
+            "rooms": [
+                {"id": rid, "type": kind, "objects": [o["id"] for o in objects]}
+                for rid, (kind, objects) in ROOMS.items()
+            ],
+            "objects": [o for _, objects in ROOMS.values() for o in objects],
+        }
+    )
+)
+GATE = build_navigator("ra-sgf", HOME)
+START = Point(10.0, 6.0)
+
+
+def run(instruction: str) -> PlanResult:
+    return GATE.handle(instruction, START)
+
+
+def outcome(instruction: str) -> tuple[str, list[str]]:
+    result = run(instruction)
+    return result.decision, result.plan
+
+
+# --- statements and questions ------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("instruction", "plan"),
+    [
+        ("The cat sleeps on the sofa, so go and check it.", ["sofa_l"]),
+        ("The fridge sometimes doesn't close, so make sure it's shut.", ["fridge_k"]),
+        ("My reading glasses might be on the workbench, can you check?", ["workbench_g"]),
+        ("I think I left my scarf on the sofa, could you check?", ["sofa_l"]),
+        (
+            "The plumber will fix the sink tomorrow, so don't worry about that. Check the stove.",
+            ["stove_k"],
+        ),
+        ("The tv has been flickering, keep an eye on it.", ["tv_l"]),
+        ("A storm is due. Check the sofa, the guests will do the rest.", ["sofa_l"]),
+    ],
+)
+def test_a_statement_sets_the_scene_and_names_no_target(instruction: str, plan: list[str]) -> None:
+    assert outcome(instruction) == ("execute", plan)
+
+
+@pytest.mark.parametrize("word", sorted(lexicon.AUXILIARIES))
+def test_a_modal_after_the_subject_makes_a_statement(word: str) -> None:
+    assert outcome(f"My keys {word} be on the workbench, can you check?") == (
+        "execute",
+        ["workbench_g"],
+    )
+
+
+@pytest.mark.parametrize("word", sorted(lexicon.FREQUENCY_ADVERBS))
+def test_a_frequency_adverb_after_the_subject_makes_a_statement(word: str) -> None:
+    assert outcome(f"The cat {word} sleeps on the sofa, so check it.") == ("execute", ["sofa_l"])
+
+
+@pytest.mark.parametrize("word", sorted(lexicon.IRREGULAR_PAST))
+def test_a_past_form_after_the_subject_makes_a_statement(word: str) -> None:
+    assert outcome(f"The cat {word} a toy on the sofa, so check it.") == ("execute", ["sofa_l"])
+
+
+@pytest.mark.parametrize("word", sorted(lexicon.PARTICIPLES_OF_CHORES))
+def test_a_request_in_the_passive_is_a_request(word: str) -> None:
+    assert outcome(f"The stove should be {word}, then the sink.") == (
+        "execute",
+        ["stove_k", "sink_k"],
+    )
+
+
+@pytest.mark.parametrize("opener", sorted(lexicon.QUESTION_OPENERS))
+def test_a_question_then_a_look_goes_to_what_it_asked_about(opener: str) -> None:
+    assert outcome(f"{opener} the stove on? go and see") == ("execute", ["stove_k"])
+
+
+def test_a_question_about_a_thing_the_home_lacks_is_a_hallucination() -> None:
+    assert outcome("is the piano in tune go and check") == ("reject", [])
+
+
+@pytest.mark.parametrize("verb", sorted(lexicon.LOOKING_VERBS - {"go"}))
+def test_a_look_asked_after_a_statement_goes_to_what_it_named(verb: str) -> None:
+    assert outcome(f"The stove is making a noise, please {verb}.") == ("execute", ["stove_k"])
+
+
+def test_which_question_describes_one_thing() -> None:
+    assert outcome("Which chair is closest to the tv? Go to that one.") == (
+        "execute",
+        ["chair_l_1"],
+    )
+
+
+def test_a_room_named_in_a_statement_is_there() -> None:
+    assert outcome(
+        "The plumber is coming about the mirror in bathroom 2, so check the mirror in there."
+    ) == ("execute", ["mirror_b2"])
+
+
+@pytest.mark.parametrize("word", sorted(lexicon.SO_YOU_ASKS))
+def test_so_you_need_asks(word: str) -> None:
+    assert outcome(f"The sink is fine, so you only {word} to check the stove.") == (
+        "execute",
+        ["stove_k"],
+    )
+
+
+@pytest.mark.parametrize("word", sorted(lexicon.WONDERING))
+def test_wondering_if_you_would_asks(word: str) -> None:
+    assert outcome(f"i {word} if you'd check on the stove") == ("execute", ["stove_k"])
+
+
+@pytest.mark.parametrize("verb", sorted(lexicon.CHECKING_WHETHER))
+def test_checking_whether_names_what_to_check(verb: str) -> None:
+    assert outcome(f"{verb} whether the stove is off") == ("execute", ["stove_k"])
+
+
+# --- things carried, parts, times, idioms --------------------------------------------------
+@pytest.mark.parametrize("verb", sorted(lexicon.CARRYING_VERBS))
+def test_a_thing_carried_to_or_from_a_place_goes_to_the_place(verb: str) -> None:
+    assert outcome(f"{verb} the post on the workbench") == ("execute", ["workbench_g"])
+
+
+def test_a_place_the_home_lacks_is_still_a_hallucination() -> None:
+    assert outcome("Hang the coats on the coat rack by the sofa.") == ("reject", [])
+    assert outcome("Get the vacuum cleaner out of the garage.") == ("reject", [])
+
+
+@pytest.mark.parametrize("part", ["drawers", "handle", "door", "lid", "top", "knobs"])
+def test_a_part_of_a_thing_names_the_thing(part: str) -> None:
+    assert outcome(f"check the {part} of the freezer in the garage") == ("execute", ["freezer_g"])
+
+
+def test_parts_in_a_thing_the_home_does_not_list_name_the_thing() -> None:
+    assert outcome("Run the taps in the sink for a minute.") == ("execute", ["sink_k"])
+
+
+@pytest.mark.parametrize(
+    "when",
+    [
+        "at dusk",
+        "this morning",
+        "on tuesday",
+        "for a minute",
+        "at ten o'clock",
+        "tomorrow",
+        "this time",
+    ],
+)
+def test_a_time_is_never_a_thing(when: str) -> None:
+    assert outcome(f"check the stove {when}") == ("execute", ["stove_k"])
+
+
+def test_till_last_is_last() -> None:
+    assert outcome("Leave the stove till last. First do the sink, then the fridge.") == (
+        "execute",
+        ["sink_k", "fridge_k", "stove_k"],
+    )
+
+
+@pytest.mark.parametrize(("phrase", "meaning"), sorted(lexicon.IDIOMS.items()))
+def test_idioms_read_as_one_word(phrase: tuple[str, ...], meaning: str) -> None:
+    if meaning:
+        assert outcome(f"{' '.join(phrase)} the stove") == ("execute", ["stove_k"])
+    else:
+        assert outcome(f"The sink was leaking {' '.join(phrase)}, check it.") == (
+            "execute",
+            ["sink_k"],
+        )
+
+
+def test_a_purpose_after_a_target_is_a_reason() -> None:
+    assert outcome("Run the sink first, then the stove, to clear the air out of the pipes.") == (
+        "execute",
+        ["sink_k", "stove_k"],
+    )
+    assert outcome("go to the stove to make grandad a cuppa then the fridge") == (
+        "execute",
+        ["stove_k", "fridge_k"],
+    )
+
+
+# --- corrections, exclusions, references ---------------------------------------------------
+@pytest.mark.parametrize("phrase", [" ".join(p) for p in lexicon.CORRECTION_PHRASES])
+def test_a_correction_replaces_the_target_just_named(phrase: str) -> None:
+    assert outcome(f"go to the workbench, {phrase}, the sofa") == ("execute", ["sofa_l"])
+
+
+def test_an_exclusion_that_names_nothing_is_asked_about() -> None:
+    assert outcome("check all the mirrors except that one")[0] == "clarify"
+
+
+def test_skip_the_one_in_a_room_narrows_the_set() -> None:
+    assert outcome("check all the mirrors but skip the one in bathroom 1") == (
+        "execute",
+        ["mirror_b2"],
+    )
+
+
+def test_an_anaphor_to_the_set_just_named_adds_no_visit() -> None:
+    assert outcome("the mirrors in the bathrooms um check them") == (
+        "execute",
+        ["mirror_b1", "mirror_b2"],
+    )
+
+
+def test_a_routine_room_narrows_a_superlative() -> None:
+    assert outcome("In the living room, check the tv, then the chair farthest from it.") == (
+        "execute",
+        ["tv_l", "chair_l_2"],
+    )
+
+
+def test_either_of_a_kind_is_the_nearest() -> None:
+    assert outcome("Check either freezer.") == ("execute", ["freezer_u"])
+
+
+def test_the_thing_in_each_room_is_every_rooms_thing() -> None:
+    assert outcome("Switch off the lamp in each bedroom, in any order.") == (
+        "execute",
+        ["lamp_b1", "lamp_b2"],
+    )
