@@ -274,16 +274,29 @@ class _Grounder:
         return _first(chosen, candidates)
 
     def sub_kinds_in(self, mention: Mention, rooms: tuple[str, ...]) -> list[str]:
-        """The room's objects of the kinds the head names ("lamp": its floor lamp)."""
-        if not mention.head or mention.modifiers:
+        """The room's objects of the kinds the head names ("lamp": its floor lamp), that fit
+        the mention's properties ("the brown chair": the study's brown armchair)."""
+        if not mention.head:
             return []
         try:
             keys, prefix = self.kinds(mention.head)
+            if prefix:
+                return []
+            found = self.in_rooms(self.sub_kinds(mention.head, keys), set(rooms))
+            for word in mention.modifiers:
+                found = self.matching(word, found)
         except _Failure:
             return []
-        if prefix:
-            return []
-        return self.in_rooms(self.sub_kinds(mention.head, keys), set(rooms))
+        return found
+
+    def matching(self, word: str, candidates: list[str]) -> list[str]:
+        """The candidates that record ``word`` as a property value (none may: then no one)."""
+        vocabulary = self.vocabulary
+        word = lexicon.canonical_adjective(word)
+        accepted = {word} | lexicon.VALUE_FAMILIES.get(word, frozenset())
+        return [
+            c for c in candidates if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
+        ]
 
     def next_rooms(self, context: Context) -> tuple[str, ...]:
         """The room of the next target that names one or is grounded to one object."""
