@@ -9,7 +9,7 @@ from typing import Any
 import pytest
 
 from trustnav import PlanResult, Point, build_navigator
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.map import MapIndex, parse_map
 
 
@@ -94,7 +94,7 @@ def test_a_statement_sets_the_scene_and_names_no_target(instruction: str, plan: 
     assert outcome(instruction) == ("execute", plan)
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.AUXILIARIES))
+@pytest.mark.parametrize("word", sorted(ENGLISH.auxiliaries))
 def test_a_modal_after_the_subject_makes_a_statement(word: str) -> None:
     assert outcome(f"My keys {word} be on the workbench, can you check?") == (
         "execute",
@@ -102,17 +102,17 @@ def test_a_modal_after_the_subject_makes_a_statement(word: str) -> None:
     )
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.FREQUENCY_ADVERBS))
+@pytest.mark.parametrize("word", sorted(ENGLISH.frequency_adverbs))
 def test_a_frequency_adverb_after_the_subject_makes_a_statement(word: str) -> None:
     assert outcome(f"The cat {word} sleeps on the sofa, so check it.") == ("execute", ["sofa_l"])
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.IRREGULAR_PAST))
+@pytest.mark.parametrize("word", sorted(ENGLISH.irregular_past))
 def test_a_past_form_after_the_subject_makes_a_statement(word: str) -> None:
     assert outcome(f"The cat {word} a toy on the sofa, so check it.") == ("execute", ["sofa_l"])
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.PARTICIPLES_OF_CHORES))
+@pytest.mark.parametrize("word", sorted(ENGLISH.participles_of_chores))
 def test_a_request_in_the_passive_is_a_request(word: str) -> None:
     assert outcome(f"The stove should be {word}, then the sink.") == (
         "execute",
@@ -120,7 +120,7 @@ def test_a_request_in_the_passive_is_a_request(word: str) -> None:
     )
 
 
-@pytest.mark.parametrize("opener", sorted(lexicon.QUESTION_OPENERS))
+@pytest.mark.parametrize("opener", sorted(ENGLISH.question_openers))
 def test_a_question_then_a_look_goes_to_what_it_asked_about(opener: str) -> None:
     assert outcome(f"{opener} the stove on? go and see") == ("execute", ["stove_k"])
 
@@ -129,7 +129,7 @@ def test_a_question_about_a_thing_the_home_lacks_is_a_hallucination() -> None:
     assert outcome("is the piano in tune go and check") == ("reject", [])
 
 
-@pytest.mark.parametrize("verb", sorted(lexicon.LOOKING_VERBS - {"go"}))
+@pytest.mark.parametrize("verb", sorted(ENGLISH.looking_verbs - {"go"}))
 def test_a_look_asked_after_a_statement_goes_to_what_it_named(verb: str) -> None:
     assert outcome(f"The stove is making a noise, please {verb}.") == ("execute", ["stove_k"])
 
@@ -147,7 +147,7 @@ def test_a_room_named_in_a_statement_is_there() -> None:
     ) == ("execute", ["mirror_b2"])
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.SO_YOU_ASKS))
+@pytest.mark.parametrize("word", sorted(ENGLISH.so_you_asks))
 def test_so_you_need_asks(word: str) -> None:
     assert outcome(f"The sink is fine, so you only {word} to check the stove.") == (
         "execute",
@@ -155,18 +155,18 @@ def test_so_you_need_asks(word: str) -> None:
     )
 
 
-@pytest.mark.parametrize("word", sorted(lexicon.WONDERING))
+@pytest.mark.parametrize("word", sorted(ENGLISH.wondering))
 def test_wondering_if_you_would_asks(word: str) -> None:
     assert outcome(f"i {word} if you'd check on the stove") == ("execute", ["stove_k"])
 
 
-@pytest.mark.parametrize("verb", sorted(lexicon.CHECKING_WHETHER))
+@pytest.mark.parametrize("verb", sorted(ENGLISH.checking_whether))
 def test_checking_whether_names_what_to_check(verb: str) -> None:
     assert outcome(f"{verb} whether the stove is off") == ("execute", ["stove_k"])
 
 
 # --- things carried, parts, times, idioms --------------------------------------------------
-@pytest.mark.parametrize("verb", sorted(lexicon.CARRYING_VERBS))
+@pytest.mark.parametrize("verb", sorted(ENGLISH.carrying_verbs))
 def test_a_thing_carried_to_or_from_a_place_goes_to_the_place(verb: str) -> None:
     assert outcome(f"{verb} the post on the workbench") == ("execute", ["workbench_g"])
 
@@ -208,7 +208,7 @@ def test_till_last_is_last() -> None:
     )
 
 
-@pytest.mark.parametrize(("phrase", "meaning"), sorted(lexicon.IDIOMS.items()))
+@pytest.mark.parametrize(("phrase", "meaning"), sorted(ENGLISH.idioms.items()))
 def test_idioms_read_as_one_word(phrase: tuple[str, ...], meaning: str) -> None:
     if meaning:
         assert outcome(f"{' '.join(phrase)} the stove") == ("execute", ["stove_k"])
@@ -231,7 +231,7 @@ def test_a_purpose_after_a_target_is_a_reason() -> None:
 
 
 # --- corrections, exclusions, references ---------------------------------------------------
-@pytest.mark.parametrize("phrase", [" ".join(p) for p in lexicon.CORRECTION_PHRASES])
+@pytest.mark.parametrize("phrase", [" ".join(p) for p in ENGLISH.correction_phrases])
 def test_a_correction_replaces_the_target_just_named(phrase: str) -> None:
     assert outcome(f"go to the workbench, {phrase}, the sofa") == ("execute", ["sofa_l"])
 

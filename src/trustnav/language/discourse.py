@@ -10,20 +10,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.language.tokens import NOUNISH, T, Token
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
 _KEPT = (
-    lexicon.REQUEST_MARKERS
-    | lexicon.COPULAS
-    | lexicon.HEDGES
-    | lexicon.WISHES
-    | lexicon.PREDICATE_STARTS
-    | lexicon.AUXILIARIES
-    | lexicon.FREQUENCY_ADVERBS
-    | lexicon.PARTICIPLES_OF_GOING
+    ENGLISH.request_markers
+    | ENGLISH.copulas
+    | ENGLISH.hedges
+    | ENGLISH.wishes
+    | ENGLISH.predicate_starts
+    | ENGLISH.auxiliaries
+    | ENGLISH.frequency_adverbs
+    | ENGLISH.participles_of_going
     | {"know"}
 )
 _LINKS = frozenset("that which who".split())
@@ -33,18 +33,7 @@ _NOUN_OPENERS = frozenset(
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
-def _by_first_word(phrases: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
-    """First word -> the phrases it starts, in table order: one look-up per token, not a scan."""
-    found: dict[str, list[tuple[str, ...]]] = {}
-    for phrase in phrases:
-        found.setdefault(phrase[0], []).append(phrase)
-    return {word: tuple(starting) for word, starting in found.items()}
-
-
-_STATEMENT_SUBJECTS_OR_YOU = lexicon.STATEMENT_SUBJECTS | {"you"}
-_CANCEL_STARTING = _by_first_word(lexicon.CANCEL_PHRASES)
-_CANCEL_AT_END_STARTING = _by_first_word(lexicon.CANCEL_AT_END)
-_AVOID_STARTING = _by_first_word(lexicon.AVOID_PHRASES)
+_STATEMENT_SUBJECTS_OR_YOU = ENGLISH.statement_subjects | {"you"}
 
 
 @dataclass
@@ -67,21 +56,18 @@ def read_discourse(tokens: list[Token]) -> Discourse:
     return Discourse(tokens=tokens, taken_back=taken_back, notes=notes)
 
 
-_IDIOMS_STARTING = _by_first_word(tuple(lexicon.IDIOMS))
-
-
 def _read_idioms(tokens: list[Token]) -> list[Token]:
     """ "keep an eye on the tv" is "check the tv"; "a bit" says how much, not what."""
     read: list[Token] = []
     i = 0
     while i < len(tokens):
-        starting = _IDIOMS_STARTING.get(tokens[i].text, ())
+        starting = ENGLISH.idioms_by_first.get(tokens[i].text, ())
         phrase = next((p for p in starting if _matches(tokens, i, p)), None)
         if phrase is None:
             read.append(tokens[i])
             i += 1
             continue
-        meaning = lexicon.IDIOMS[phrase]
+        meaning = ENGLISH.idioms[phrase]
         cls = T.VERB if meaning else T.FILLER
         said = meaning or " ".join(phrase)
         read.append(Token(text=said, word=said, cls=cls))
@@ -97,18 +83,18 @@ def _mark_times(tokens: list[Token]) -> list[Token]:
     words that lead into it become fillers; a map's own word ("night stand") is never a time."""
     for i, token in enumerate(tokens):
         if (
-            token.text in lexicon.UNTIL_LAST
+            token.text in ENGLISH.until_last
             and i + 1 < len(tokens)
             and tokens[i + 1].text == "last"
         ):
             token.cls = T.FILLER  # "leave the oven till last"
             continue
-        if token.text not in lexicon.TIME_NOUNS or token.cls in _NOT_TIME:
+        if token.text not in ENGLISH.time_nouns or token.cls in _NOT_TIME:
             continue
         token.cls = T.FILLER
         back = i - 1
         while (
-            back >= 0 and tokens[back].text in lexicon.TIME_LEAD_INS | lexicon.NUMBER_WORDS.keys()
+            back >= 0 and tokens[back].text in ENGLISH.time_lead_ins | ENGLISH.number_words.keys()
         ):
             tokens[back].cls = T.FILLER
             back -= 1
@@ -125,7 +111,7 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
             i += 1
             continue
         end, phrase = match
-        named = _named_object(tokens, end) if phrase in lexicon.CANCEL_TAKES_OBJECT else None
+        named = _named_object(tokens, end) if phrase in ENGLISH.cancel_takes_object else None
         if named is not None:  # "never mind the sofa": skip the sofa, keep the rest
             skip = Token(text="skip", word="skip", cls=T.SKIP)
             tokens = tokens[:i] + [skip] + tokens[named:]
@@ -148,10 +134,10 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
     """The end of a cancellation phrase starting at ``i``, and the phrase."""
     first = tokens[i].text
-    for phrase in _CANCEL_STARTING.get(first, ()):
+    for phrase in ENGLISH.cancel_by_first.get(first, ()):
         if _matches(tokens, i, phrase):
             return i + len(phrase), phrase
-    at_end = _CANCEL_AT_END_STARTING.get(first, ())
+    at_end = ENGLISH.cancel_at_end_by_first.get(first, ())
     if not at_end or (i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU):
         return None  # "if you don't mind"
     for phrase in at_end:
@@ -191,7 +177,7 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     marked: list[Token] = []
     i = 0
     while i < len(tokens):
-        starting = _AVOID_STARTING.get(tokens[i].text, ())
+        starting = ENGLISH.avoid_by_first.get(tokens[i].text, ())
         phrase = next((p for p in starting if _matches(tokens, i, p)), None)
         if phrase is None:
             marked.append(tokens[i])
@@ -211,26 +197,26 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
-    if any(tuple(words[: len(p)]) == p for p in lexicon.STATEMENT_OPENERS):
+    if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers):
         return True
     if not words:
         return False
     thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
-    if thing_first and not any(w in lexicon.ADDRESSING for w in words):
+    if thing_first and not any(w in ENGLISH.addressing for w in words):
         return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
     if opens_with_request_verb(tokens):
         return False
-    if words[0] in lexicon.QUESTION_OPENERS and len(words) > 1:  # "is the back door locked?"
-        return not any(w in lexicon.REQUEST_MARKERS for w in words)
-    if words[0] not in lexicon.STATEMENT_SUBJECTS:
+    if words[0] in ENGLISH.question_openers and len(words) > 1:  # "is the back door locked?"
+        return not any(w in ENGLISH.request_markers for w in words)
+    if words[0] not in ENGLISH.statement_subjects:
         return _describes(kept, opens_sentence)
-    if any(w in lexicon.REQUEST_MARKERS for w in words) or _wishes_to_go(kept):
+    if any(w in ENGLISH.request_markers for w in words) or _wishes_to_go(kept):
         return False
-    if len(words) > 1 and words[1] in lexicon.HEDGES:  # "I guess the sofa" names a target
+    if len(words) > 1 and words[1] in ENGLISH.hedges:  # "I guess the sofa" names a target
         said = kept[2:]  # "I think a coat hanger fell down", "I think I left it there"
         return (
-            any(w in lexicon.COPULAS for w in words[2:])
-            or (len(words) > 2 and words[2] in lexicon.STATEMENT_SUBJECTS)
+            any(w in ENGLISH.copulas for w in words[2:])
+            or (len(words) > 2 and words[2] in ENGLISH.statement_subjects)
             or (bool(said) and _describes(said, opens_sentence=True))
         )
     return True
@@ -244,13 +230,13 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     at = predicate_start(tokens, opens_sentence)
     if at is None:
         return False
-    if tokens[at].text in lexicon.WISHES:
+    if tokens[at].text in ENGLISH.wishes:
         return False  # "both bikes in the garage need a look": asks for a visit
     # "the sink should be checked", "the sofa is to be cleaned": a request in the passive
     return not any(t.text in _ASKED_PARTICIPLES for t in tokens[at + 1 : at + 4])
 
 
-_ASKED_PARTICIPLES = lexicon.PARTICIPLES_OF_GOING | lexicon.PARTICIPLES_OF_CHORES
+_ASKED_PARTICIPLES = ENGLISH.participles_of_going | ENGLISH.participles_of_chores
 
 
 def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
@@ -273,7 +259,7 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
 
 _STATES = ("ed", "ing")
 _SUBJECT_WORDS = NOUNISH | {T.ROOM, T.ADJECTIVE}  # "the guests will do those"
-_SAID_ABOUT = lexicon.PREDICATE_STARTS | lexicon.AUXILIARIES | lexicon.FREQUENCY_ADVERBS
+_SAID_ABOUT = ENGLISH.predicate_starts | ENGLISH.auxiliaries | ENGLISH.frequency_adverbs
 _AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
 
 
@@ -283,7 +269,7 @@ def _says_what_it_does(
     """A verb right after the subject: a modal, an auxiliary, a frequency adverb, a past form,
     or an unknown word in -s after a singular noun and before what a verb takes ("the cat
     sleeps on the sofa", "the sink drains slowly")."""
-    if token.text in _SAID_ABOUT or token.text in lexicon.IRREGULAR_PAST:
+    if token.text in _SAID_ABOUT or token.text in ENGLISH.irregular_past:
         return True
     if token.cls is not T.UNKNOWN or len(token.text) < 4 or not opens_sentence:
         return False
@@ -300,9 +286,9 @@ def _says_what_it_does(
 def _wishes_to_go(tokens: list[Token]) -> bool:
     """ "I need to check the printer": a wish followed by a verb of going is a request."""
     for i, token in enumerate(tokens):
-        if token.text in lexicon.WISHES:
+        if token.text in ENGLISH.wishes:
             return any(
-                t.cls is T.VERB and t.text not in lexicon.VERBS_OF_DOING
+                t.cls is T.VERB and t.text not in ENGLISH.verbs_of_doing
                 for t in tokens[i + 1 : i + 4]
             )
     return False
@@ -311,9 +297,9 @@ def _wishes_to_go(tokens: list[Token]) -> bool:
 def opens_with_request_verb(tokens: list[Token]) -> bool:
     """A request: "you" / "please", or a first word that is a verb of going ("go to the oven");
     "knocking all night" after "it's been" goes on with the statement."""
-    if any(t.text in lexicon.REQUEST_MARKERS for t in tokens):
+    if any(t.text in ENGLISH.request_markers for t in tokens):
         return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
     if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB} or first.text.endswith("ing"):
         return False  # "(it's) looking droopy": a request opens with the verb's plain form
-    return first.text in lexicon.NAVIGATION_VERBS or first.text in lexicon.VERB_NOUNS
+    return first.text in ENGLISH.navigation_verbs or first.text in ENGLISH.verb_nouns

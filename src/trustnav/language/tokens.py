@@ -7,10 +7,11 @@ word in *this* home) and the lexicon (so that absent things, verbs and cues are 
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 
-from trustnav.language import lexicon
+from trustnav.language.lexicon import ENGLISH
 from trustnav.language.text import ARROWS, normalize, singular, split_words
 from trustnav.language.typos import correct_in_compound, correct_typo
 from trustnav.language.vocabulary import Phrase, Vocabulary
@@ -75,7 +76,7 @@ _NOUN_STARTS = frozenset(
 )
 
 
-@dataclass
+@dataclass(slots=True)
 class Token:
     text: str
     """The words as written (lower case)."""
@@ -89,75 +90,15 @@ class Token:
     """A kind of household thing this map does not have ("towels" in a home with none)."""
 
 
-_LEXICON_WORDS: frozenset[str] = frozenset().union(
-    lexicon.DETERMINERS_DEFINITE,
-    lexicon.DETERMINERS_INDEFINITE,
-    lexicon.QUANTIFIERS_ALL,
-    lexicon.NUMBER_WORDS,
-    lexicon.ORDINAL_WORDS,
-    lexicon.PREPOSITIONS,
-    lexicon.CONJUNCTIONS,
-    lexicon.PRONOUNS_ANAPHORIC,
-    lexicon.PRONOUNS_OTHER,
-    lexicon.NEGATIONS,
-    lexicon.FILLER,
-    lexicon.NAVIGATION_VERBS,
-    lexicon.PURPOSE_VERBS,
-    lexicon.SEQUENCE_CUES,
-    lexicon.SEQUENCE_ORDINAL_ADVERBS,
-    lexicon.FIRST_CUES,
-    lexicon.ANY_ORDER_WORDS,
-    lexicon.NEAREST_WORDS,
-    lexicon.FARTHEST_WORDS,
-    lexicon.NEAR_WORDS,
-    lexicon.ROOM_NOUNS,
-    lexicon.ROOM_GENERIC,
-    lexicon.HOUSEHOLD_NOUNS,
-    lexicon.OTHER_ADJECTIVES,
-    *lexicon.ADJECTIVE_CLASSES.values(),
-    lexicon.ADJECTIVE_CANONICAL,
-    {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
-    {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
-    {w for g in lexicon.ROOM_SYNONYMS for p in g for w in p.split()},
-    {w for table in (lexicon.CANCEL_PHRASES, lexicon.CANCEL_AT_END) for p in table for w in p},
-    {w for p in lexicon.AVOID_PHRASES for w in p},
-    lexicon.SKIP_WORDS,
-    lexicon.STATEMENT_SUBJECTS,
-    lexicon.REQUEST_MARKERS,
-    lexicon.WISHES,
-    lexicon.HEDGES,
-    lexicon.SUBORDINATORS,
-    lexicon.PREDICATE_STARTS,
-    {
-        "but",
-        "before",
-        "after",
-        "once",
-        "order",
-        "whichever",
-        "followed",
-        "sure",
-        "start",
-        "end",
-        "don't",
-        "let's",
-        "doesn't",
-        "can't",
-        "won't",
-        "shouldn't",
-        "please",
-        "thing",
-    },
-)
-
-
 def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]:
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
-    words = [
-        fixed
-        for word in split_words(normalize(text), vocabulary.object_ids)
-        for fixed in lexicon.COMMON_TYPOS.get(word, word).split()
-    ]
+    typos = ENGLISH.common_typos
+    words: list[str] = []
+    for word in split_words(normalize(text), vocabulary.object_ids):
+        if word in typos:
+            words.extend(typos[word].split())
+        else:
+            words.append(word)
     notes: list[str] = []
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
@@ -172,63 +113,13 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
-    for number, unit in itertools.pairwise(tokens):
-        is_unit = unit.cls is T.UNIT or unit.text in lexicon.UNITS
-        if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
-            number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
-            unit.cls = T.UNIT
-    for i, token in enumerate(tokens):
-        following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        asked = i > 0 and token.text in {"if", "whether"}
-        before = tokens[i - 1].text if asked else ""
-        if (token.text, following) == ("so", "you") and _asks_after(tokens, i + 2):
-            token.cls = T.FILLER  # "so you only need to check the window": a request
-        elif (before in lexicon.WONDERING and following == "you") or (
-            before in lexicon.CHECKING_WHETHER and following in lexicon.DETERMINERS_DEFINITE
-        ):
-            token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
-        elif (
-            (token.text, following) in _PURPOSE_OPENERS
-            or token.text == "because"
-            or token.text in lexicon.SUBORDINATORS
-        ):
-            token.cls = T.PURPOSE
-        elif token.text == "prior" and following == "to":
-            token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
-    tokens = [t for t in tokens if t.text]
-    for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
-        opens = i == 0 or tokens[i - 1].cls is T.PUNCT or tokens[i - 1].cls is T.KIND
-        if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
-            number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
-    for shade, colour in itertools.pairwise(tokens):
-        if shade.text in _SHADES and lexicon.adjective_class(colour.word) == "color":
-            shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
-    for token in _header(tokens, vocabulary):
-        token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
-    for i, token in enumerate(tokens):
-        if token.text in lexicon.VERB_NOUNS and _in_verb_slot(tokens, i):
-            token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
-    for i, token in enumerate(tokens):
-        if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
-            token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
-    for i, token in enumerate(tokens):
-        if (
-            token.cls is T.KIND
-            and token.word in vocabulary.room_words
-            and _after_room_preposition(tokens, i)
-        ):
-            token.cls = T.ROOM  # "the bed in the WC": after "in", a room's own name is the room
-    for previous, token in itertools.pairwise(tokens):
-        if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
-            token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
+    texts = {t.text for t in tokens}
+    classes = {t.cls for t in tokens}
+    for rule in _NEIGHBOUR_RULES:  # each runs only where its trigger occurs
+        if rule.triggered(texts, classes):
+            tokens = rule.run(tokens, vocabulary) or tokens
+            classes |= rule.creates
     return tokens, notes
-
-
-def _asks_after(tokens: list[Token], j: int) -> bool:
-    """After "so you": a word of asking ("need", "should"), past fillers ("only", "just")."""
-    while j < len(tokens) and tokens[j].text in lexicon.SO_YOU_FILLERS:
-        j += 1
-    return j < len(tokens) and tokens[j].text in lexicon.SO_YOU_ASKS
 
 
 def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[str]:
@@ -238,50 +129,56 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     "toy chess" the toy chest; a word the map itself uses is never changed.
     """
     heard: list[str] = []
+    kinds, own_pair_words, homophones = (
+        vocabulary.kind_phrases,
+        vocabulary.own_pair_words,
+        ENGLISH.homophones,
+    )
     i = 0
     while i < len(words):
         word = words[i]
         after = words[i + 1] if i + 1 < len(words) else ""
-        joined = word + after
-        if (
-            after
-            and (joined,) in vocabulary.kind_phrases
-            and (word, after) not in vocabulary.kind_phrases
-            and not ((word,) in vocabulary.kind_phrases and (after,) in vocabulary.kind_phrases)
-        ):
-            notes.append(f'read "{word} {after}" as "{joined}"')
-            heard.append(joined)
-            i += 2
-            continue
-        pair = (singular(word), singular(after))
-        if (
-            after
-            and (pair[0] in vocabulary.own_pair_words or pair[1] in vocabulary.own_pair_words)
-            and pair not in vocabulary.kind_phrases
-            and pair not in vocabulary.absent_phrases
-        ):
-            fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
-            if fixed is not None:
-                notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
-                heard.extend(fixed)
+        if after:
+            joined = word + after
+            if (
+                (joined,) in kinds
+                and (word, after) not in kinds
+                and not ((word,) in kinds and (after,) in kinds)
+            ):
+                notes.append(f'read "{word} {after}" as "{joined}"')
+                heard.append(joined)
                 i += 2
                 continue
-        heard.append(_homophone(word, heard[-1] if heard else "", vocabulary, notes))
+            pair = (singular(word), singular(after))
+            if (
+                (pair[0] in own_pair_words or pair[1] in own_pair_words)
+                and pair not in kinds
+                and pair not in vocabulary.absent_phrases
+            ):
+                fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
+                if fixed is not None:
+                    notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
+                    heard.extend(fixed)
+                    i += 2
+                    continue
+        if word in homophones:
+            word = _homophone(word, heard[-1] if heard else "", vocabulary, notes)
+        heard.append(word)
         i += 1
     return heard
 
 
 def _is_known(word: str) -> bool:
     """A word the lexicon gives a meaning to: never read as a mishearing of another."""
-    return word in _LEXICON_WORDS or lexicon.adjective_class(word) is not None
+    return word in ENGLISH.known_words or ENGLISH.adjective_class(word) is not None
 
 
 def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str]) -> str:
-    meant = lexicon.HOMOPHONES.get(word)
+    meant = ENGLISH.homophones.get(word)
     if meant is None:
         return word
-    if meant in lexicon.NUMBER_WORDS:  # only a room's number: "bedroom for", "bathroom too"
-        number = str(lexicon.NUMBER_WORDS[meant])
+    if meant in ENGLISH.number_words:  # only a room's number: "bedroom for", "bathroom too"
+        number = str(ENGLISH.number_words[meant])
         numbered = {w for r in vocabulary.rooms if number in r.identifiers for w in r.words}
         if before not in numbered:
             return word
@@ -292,12 +189,17 @@ def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str])
 
 
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
-    if not word.isalpha() or word in vocabulary.object_ids:
+    if not word.isalpha() or word in vocabulary.object_ids or word.endswith("ly"):
         return False
-    return not any(
-        w in _LEXICON_WORDS or w in vocabulary.known_words or w in vocabulary.room_words
-        for w in (word, form)
-    ) and not word.endswith("ly")
+    return not (_is_word(word, vocabulary) or form != word and _is_word(form, vocabulary))
+
+
+def _is_word(word: str, vocabulary: Vocabulary) -> bool:
+    return (
+        word in ENGLISH.known_words
+        or word in vocabulary.known_words
+        or word in vocabulary.room_words
+    )
 
 
 def _group_phrases(
@@ -307,7 +209,7 @@ def _group_phrases(
     tokens: list[Token] = []
     i = 0
     longest = max(vocabulary.max_phrase_length, 1)
-    adjusted = [lexicon.canonical_adjective(w) for w in canonical]
+    adjusted = [ENGLISH.canonical_adjective(w) for w in canonical]
     starts = vocabulary.phrase_starts
     while i < len(words):
         may_start = canonical[i] in starts or adjusted[i] in starts
@@ -340,23 +242,26 @@ def _group_phrases(
 
 
 def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:
-    def token(cls: T, **extra: object) -> Token:
-        return Token(text=word, word=form, cls=cls, **extra)  # type: ignore[arg-type]
+    """The class of a word alone, tested in a fixed order: punctuation, ids, numbers, the
+    function words, then the map's kinds, rooms and values before the lexicon's."""
 
-    if word in ".,;:!?()" or word in ARROWS:
+    def token(cls: T) -> Token:
+        return Token(text=word, word=form, cls=cls)
+
+    if word in _PUNCTUATION:
         return token(T.PUNCT)
     if word in vocabulary.object_ids:
         return token(T.OBJECT_ID)
     if word.isdigit():
-        return token(T.NUMBER, number=int(word))
-    if word in lexicon.ORDINAL_WORDS:
-        return token(T.ORDINAL, number=lexicon.ORDINAL_WORDS[word])
-    if word in lexicon.NUMBER_WORDS:
-        return token(T.NUMBER, number=lexicon.NUMBER_WORDS[word])
-    for cls, words in _FIXED_CLASSES:
-        if word in words:
-            return token(cls)
-    adjective = lexicon.canonical_adjective(form)
+        return Token(text=word, word=form, cls=T.NUMBER, number=int(word))
+    if word in ENGLISH.ordinal_words:
+        return Token(text=word, word=form, cls=T.ORDINAL, number=ENGLISH.ordinal_words[word])
+    if word in ENGLISH.number_words:
+        return Token(text=word, word=form, cls=T.NUMBER, number=ENGLISH.number_words[word])
+    fixed = _FIXED_CLASS_OF.get(word)
+    if fixed is not None:
+        return token(fixed)
+    adjective = ENGLISH.canonical_adjective(form)
     if (form,) in vocabulary.kind_phrases:
         return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
     if form in vocabulary.room_words or word in vocabulary.room_words:
@@ -365,52 +270,49 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
     if form in vocabulary.property_words or form in {"size", "sized"}:
         return token(T.UNIT)  # "capacity" in "the table with capacity 8", "king-size"
-    if lexicon.adjective_class(adjective) or adjective in lexicon.OTHER_ADJECTIVES:
+    if ENGLISH.adjective_class(adjective) or adjective in ENGLISH.other_adjectives:
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
-    if form in lexicon.ROOM_NOUNS:
+    if form in ENGLISH.room_nouns:
         return token(T.ROOM)
-    if form in lexicon.ROOM_GENERIC:
+    if form in ENGLISH.room_generic:
         return token(T.ROOM_GENERIC)
     if (form,) in vocabulary.absent_phrases:
         return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,), absent=True)
-    if word in lexicon.NAVIGATION_VERBS:
+    if word in ENGLISH.navigation_verbs:
         return token(T.VERB)
-    if word in lexicon.PURPOSE_VERBS:
+    if word in ENGLISH.purpose_verbs:
         return token(T.PURPOSE_VERB)
-    if word in lexicon.FILLER or word in lexicon.PRONOUNS_OTHER or word.endswith("ly"):
-        return token(T.PRONOUN if word in lexicon.PRONOUNS_OTHER else T.FILLER)
-    if word in _LEXICON_WORDS and form not in _NOUN_PARTS:
+    if word in ENGLISH.filler or word in ENGLISH.pronouns_other or word.endswith("ly"):
+        return token(T.PRONOUN if word in ENGLISH.pronouns_other else T.FILLER)
+    if word in ENGLISH.known_words and form not in ENGLISH.noun_parts:
         return token(T.FILLER)
     return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
 
 
-_NOUN_PARTS: frozenset[str] = frozenset().union(
-    {w for p in lexicon.KNOWN_COMPOUNDS for w in p.split()},
-    {w for g in lexicon.KIND_SYNONYMS for p in g for w in p.split()},
-    lexicon.HOUSEHOLD_NOUNS,
-)
-"""Words of household compounds ("espresso" machine): nouns, even where the map lacks them."""
-
-
 _FIXED_CLASSES: tuple[tuple[T, frozenset[str]], ...] = (
-    (T.SEQUENCE, lexicon.SEQUENCE_CUES | lexicon.SEQUENCE_ORDINAL_ADVERBS),
-    (T.FIRST, lexicon.FIRST_CUES),
+    (T.SEQUENCE, ENGLISH.sequence_cues | ENGLISH.sequence_ordinal_adverbs),
+    (T.FIRST, ENGLISH.first_cues),
     (T.BEFORE, frozenset({"before"})),
     (T.AFTER, frozenset({"after"})),
     (T.ONCE, frozenset({"once"})),
     (T.BUT, frozenset({"but"})),
-    (T.NEGATION, lexicon.NEGATIONS),
-    (T.SKIP, lexicon.SKIP_WORDS),
-    (T.DEFINITE, lexicon.DETERMINERS_DEFINITE),
-    (T.INDEFINITE, lexicon.DETERMINERS_INDEFINITE),
-    (T.ALL, lexicon.QUANTIFIERS_ALL),
-    (T.NEAREST, lexicon.NEAREST_WORDS),
-    (T.FARTHEST, lexicon.FARTHEST_WORDS),
-    (T.ANAPHOR, lexicon.PRONOUNS_ANAPHORIC),
-    (T.CONJUNCTION, lexicon.CONJUNCTIONS),
-    (T.NEAR, lexicon.NEAR_WORDS - {"next", "close", "at", "on", "by"}),
-    (T.PREPOSITION, lexicon.PREPOSITIONS),
+    (T.NEGATION, ENGLISH.negations),
+    (T.SKIP, ENGLISH.skip_words),
+    (T.DEFINITE, ENGLISH.determiners_definite),
+    (T.INDEFINITE, ENGLISH.determiners_indefinite),
+    (T.ALL, ENGLISH.quantifiers_all),
+    (T.NEAREST, ENGLISH.nearest_words),
+    (T.FARTHEST, ENGLISH.farthest_words),
+    (T.ANAPHOR, ENGLISH.pronouns_anaphoric),
+    (T.CONJUNCTION, ENGLISH.conjunctions),
+    (T.NEAR, ENGLISH.near_words - {"next", "close", "at", "on", "by"}),
+    (T.PREPOSITION, ENGLISH.prepositions),
 )
+_FIXED_CLASS_OF: dict[str, T] = {
+    word: cls for cls, words in reversed(_FIXED_CLASSES) for word in words
+}
+"""Word -> its class: the first table listing a word gives it (later rows are written first)."""
+_PUNCTUATION = frozenset(".,;:!?()") | ARROWS
 
 
 def _contextual(tokens: list[Token], i: int) -> Token:
@@ -473,7 +375,7 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         return True  # "nav: sofa, fridge": a label before the list
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
-        return after.text in _MOTION_PARTICLES or at_head and after.text in lexicon.CHORE_PARTICLES
+        return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -520,8 +422,169 @@ def _after_room_preposition(tokens: list[Token], i: int) -> bool:
     j = i - 1
     while j >= 0 and tokens[j].cls is T.DEFINITE:
         j -= 1
-    return j >= 0 and tokens[j].text in lexicon.ROOM_PREPOSITIONS
+    return j >= 0 and tokens[j].text in ENGLISH.room_prepositions
 
 
 def _after_noun(tokens: list[Token], i: int) -> bool:
     return i > 0 and tokens[i - 1].cls in NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}
+
+
+def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for number, unit in itertools.pairwise(tokens):
+        is_unit = unit.cls is T.UNIT or unit.text in ENGLISH.units
+        if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
+            number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
+            unit.cls = T.UNIT
+
+
+def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    for i, token in enumerate(tokens):
+        following = tokens[i + 1].text if i + 1 < len(tokens) else ""
+        before = tokens[i - 1].text if i > 0 else ""
+        if (token.text, following) == ("so", "you") and _asks_after(tokens, i + 2):
+            token.cls = T.FILLER  # "so you only need to check the window": a request
+        elif token.text in {"if", "whether"} and (
+            (before in ENGLISH.wondering and following == "you")
+            or (before in ENGLISH.checking_whether and following in ENGLISH.determiners_definite)
+        ):
+            token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
+        elif (
+            (token.text, following) in _PURPOSE_OPENERS
+            or token.text == "because"
+            or token.text in ENGLISH.subordinators
+        ):
+            token.cls = T.PURPOSE
+        elif token.text == "prior" and following == "to":
+            token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
+    return [t for t in tokens if t.text]
+
+
+def _asks_after(tokens: list[Token], j: int) -> bool:
+    """After "so you": a word of asking ("need", "should"), past fillers ("only", "just")."""
+    while j < len(tokens) and tokens[j].text in ENGLISH.so_you_fillers:
+        j += 1
+    return j < len(tokens) and tokens[j].text in ENGLISH.so_you_asks
+
+
+def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
+        opens = i == 0 or tokens[i - 1].cls is T.PUNCT or tokens[i - 1].cls is T.KIND
+        if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
+            number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
+
+
+def _shade_of_colour(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for shade, colour in itertools.pairwise(tokens):
+        if shade.text in _SHADES and ENGLISH.adjective_class(colour.word) == "color":
+            shade.cls, shade.word, shade.phrase = T.ADJECTIVE, shade.text, ()  # "light blue"
+
+
+def _label(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for token in _header(tokens, vocabulary):
+        token.cls = T.FILLER  # "Sunday tidy: ...", "Bedtime routine: ...": a label, not a target
+
+
+def _verb_noun_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, token in enumerate(tokens):
+        if token.text in ENGLISH.verb_nouns and _in_verb_slot(tokens, i):
+            token.cls = T.VERB  # "stand next to the dresser", "light up the hall"
+
+
+def _unknown_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, token in enumerate(tokens):
+        if token.cls is T.UNKNOWN and _used_as_verb(tokens, i):
+            token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
+
+
+def _room_name_after_in(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for i, token in enumerate(tokens):
+        if (
+            token.cls is T.KIND
+            and token.word in vocabulary.room_words
+            and _after_room_preposition(tokens, i)
+        ):
+            token.cls = T.ROOM  # "the bed in the WC": after "in", a room's own name is the room
+
+
+def _room_letter(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for previous, token in itertools.pairwise(tokens):
+        if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
+            token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
+
+
+@dataclass(frozen=True, slots=True)
+class _NeighbourRule:
+    """A reading of words by their neighbours, run over the tokens when its trigger occurs.
+
+    The trigger: some token has one of ``words`` and some token one of ``classes`` (either
+    may be left empty); where it is absent the rule could change nothing, so it is skipped.
+    ``creates`` are the classes it may give, which can trigger a later rule. A rule may return
+    a new token list (when it drops tokens)."""
+
+    name: str
+    run: Callable[[list[Token], Vocabulary], list[Token] | None]
+    words: frozenset[str] = frozenset()
+    classes: frozenset[T] = frozenset()
+    creates: frozenset[T] = frozenset()
+
+    def triggered(self, texts: set[str], classes: set[T]) -> bool:
+        return not (self.words and self.words.isdisjoint(texts)) and not (
+            self.classes and self.classes.isdisjoint(classes)
+        )
+
+
+_NEIGHBOUR_RULES = (
+    _NeighbourRule(
+        "a number before a unit qualifies",
+        _number_before_unit,
+        classes=frozenset({T.NUMBER}),
+        creates=frozenset({T.ADJECTIVE, T.UNIT}),
+    ),
+    _NeighbourRule(
+        "purpose openers, prior to",
+        _purpose_openers,
+        words=frozenset({w for w, _ in _PURPOSE_OPENERS} | {"because", "prior"})
+        | ENGLISH.subordinators,
+        creates=frozenset({T.PURPOSE, T.BEFORE}),
+    ),
+    _NeighbourRule(
+        "a list's numbering",
+        _list_numbering,
+        words=frozenset({")", "."}),
+        classes=frozenset({T.NUMBER}),
+        creates=frozenset({T.FILLER}),
+    ),
+    _NeighbourRule(
+        "a shade before a colour",
+        _shade_of_colour,
+        words=_SHADES,
+        creates=frozenset({T.ADJECTIVE}),
+    ),
+    _NeighbourRule("a label before a colon", _label, words=frozenset({":"})),
+    _NeighbourRule(
+        "a verb-noun in the verb slot",
+        _verb_noun_as_verb,
+        words=ENGLISH.verb_nouns,
+        creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "an unknown word used as a verb",
+        _unknown_as_verb,
+        classes=frozenset({T.UNKNOWN}),
+        creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "a room's own name after a room preposition",
+        _room_name_after_in,
+        words=ENGLISH.room_prepositions,
+        classes=frozenset({T.KIND}),
+        creates=frozenset({T.ROOM}),
+    ),
+    _NeighbourRule(
+        "a letter after a room names it",
+        _room_letter,
+        classes=frozenset({T.ROOM}),
+        creates=frozenset({T.ROOM}),
+    ),
+)
+"""Readings by neighbours, in the order they apply: each sees what the rules before it gave."""
