@@ -59,6 +59,11 @@ def _shape(clause: Clause) -> str:
 
 CASES: list[tuple[str, str, list[str]]] = [
     (
+        "a noun phrase right after a noun",
+        "check the front door the back door last",
+        ["none|check the front door|", "none|the back door|last,main"],
+    ),
+    (
         "correction: i mean",
         "the desk lamp, i mean the floor lamp",
         ["none|the desk lamp|", "none|the floor lamp|correction,main"],

@@ -476,6 +476,11 @@ class _Splitter:
         """A verb after the clause named something, unless it follows "to" ("go to find")."""
         return self.has_content() and not _after_to(self.current)
 
+    def after_a_noun(self) -> bool:
+        """The clause so far ends with a noun: "the back door | the front door last"."""
+        tokens = self.current.tokens
+        return bool(tokens) and tokens[-1].cls in {T.KIND, T.OBJECT_ID}
+
     def same_sentence(self) -> bool:
         return any(c.sentence == self.sentence for c in self.clauses)
 
@@ -507,6 +512,12 @@ def _comma(s: _Splitter, i: int, end: int) -> None:
     s.close(Cue.NONE)
     s.current.opens_main = True
     s.current.after_colon = s.tokens[i].text == ":"
+
+
+def _next_phrase(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.opens_main = True
+    s.current.tokens.extend(s.tokens[i:end])
 
 
 def _either(s: _Splitter, i: int, end: int) -> None:
@@ -543,6 +554,8 @@ def _closes(cue: Cue) -> Action[_Splitter]:
 
 
 _BACK_REFERENCES = "that this then it so"
+_RELATIVES = frozenset("that this these those which".split())
+"""Not a new noun phrase after a noun: "the lamp that is next to the bed"."""
 _LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
 _ON_THE_WAY = of(T.FILLER, T.VERB, T.PRONOUN, star=True)
 """Between "before" and "that": "before doing that", "before you do that"."""
@@ -584,6 +597,12 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule("or", (words("or", T.CONJUNCTION),), _closes(Cue.ALTERNATIVE)),
     Rule("and", (of(T.CONJUNCTION),), _closes(Cue.NONE)),
     Rule("either", (words("either"),), _either),
+    Rule(
+        "a noun phrase right after a noun",  # spoken lists without commas
+        (Tok(classes=frozenset({T.DEFINITE, T.INDEFINITE, T.ALL}), not_texts=_RELATIVES),),
+        _next_phrase,
+        when=_Splitter.after_a_noun,
+    ),
     # ordering cues
     Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
     Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),
