@@ -239,6 +239,8 @@ ORDER_CASES: list[tuple[str, str, str, set[int]]] = [
         "visit the sofa and the fridge",
         {0},
     ),
+    ("nearest first", "visit all the chairs, nearest one first", "visit all the chairs ,", {0}),
+    ("farthest first", "visit all the chairs, farthest one first", "visit all the chairs ,", {0}),
 ]
 
 
@@ -263,9 +265,10 @@ def test_each_order_phrase_rule_fires(
         return found
 
     monkeypatch.setattr(parser._ORDER_PHRASE_MATCHER, "first_match", recording)
-    tokens, any_order = parser._drop_order_phrases(tokenize(text, vocabulary)[0])
+    phrases = parser._drop_order_phrases(tokenize(text, vocabulary)[0])
     assert rule in names
-    assert (" ".join(t.text for t in tokens), any_order) == (kept, sentences)
+    assert (" ".join(t.text for t in phrases.kept), phrases.any_order) == (kept, sentences)
+    assert phrases.farthest_first == (rule == "farthest first")
 
 
 def test_every_order_phrase_rule_has_a_case() -> None:
@@ -273,11 +276,11 @@ def test_every_order_phrase_rule_has_a_case() -> None:
 
 
 def test_the_order_given_is_dropped_without_marking_the_sentence(vocabulary: Vocabulary) -> None:
-    tokens, any_order = parser._drop_order_phrases(
+    phrases = parser._drop_order_phrases(
         tokenize("visit the sofa and the fridge in the order given", vocabulary)[0]
     )
-    assert " ".join(t.text for t in tokens) == "visit the sofa and the fridge given"
-    assert any_order == set()
+    assert " ".join(t.text for t in phrases.kept) == "visit the sofa and the fridge given"
+    assert phrases.any_order == set()
 
 
 # --- the matcher ------------------------------------------------------------------------

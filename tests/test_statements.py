@@ -270,3 +270,14 @@ def test_the_thing_in_each_room_is_every_rooms_thing() -> None:
         "execute",
         ["lamp_b1", "lamp_b2"],
     )
+
+
+def test_farthest_first_orders_a_set_from_the_farthest() -> None:
+    assert outcome("Visit both chairs, farthest one first.") == (
+        "execute",
+        ["chair_l_2", "chair_l_1"],
+    )
+    assert outcome("Visit both chairs, nearest one first.") == (
+        "execute",
+        ["chair_l_1", "chair_l_2"],
+    )

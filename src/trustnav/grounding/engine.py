@@ -131,7 +131,11 @@ def ground(
             if result.chosen:
                 context.previous = result.chosen[-1]
         last_visit = frozenset(chosen) or last_visit
-        ordered = nearest_first(vocabulary.index, chosen, step_start)
+        ordered = (
+            _farthest_first(vocabulary, chosen, step_start)
+            if step.farthest_first
+            else nearest_first(vocabulary.index, chosen, step_start)
+        )
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]
         plan.extend(ordered)
@@ -142,6 +146,11 @@ def ground(
     return GroundedInstruction(
         parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
     )
+
+
+def _farthest_first(vocabulary: Vocabulary, ids: list[str], origin: Point) -> list[str]:
+    objects = vocabulary.index.objects
+    return sorted(ids, key=lambda i: (-objects[i].position.distance_to(origin), i))
 
 
 def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:

@@ -86,6 +86,8 @@ class Step:
     targets: tuple[Mention, ...]
     choice: Choice | None = None
     """ "A or B": visit one of the targets ("ask" which, or "any": the nearest)."""
+    farthest_first: bool = False
+    """ "both lamps, farthest one first": the set from the farthest to the nearest."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -164,6 +164,8 @@ class Linearised:
     order: list[Constraint] = field(default_factory=list)
     """What the ordering cues say, over ``said`` (by position)."""
     order_conflict: OrderContradiction | None = None
+    farthest_first: bool = False
+    """ "farthest one first": the sets of the instruction are visited farthest first."""
 
 
 @dataclass
@@ -303,6 +305,8 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
     read = _read(discourse.tokens)
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    if read.farthest_first:  # "both lamps, farthest one first"
+        steps = [replace(s, farthest_first=True) if _is_set(s) else s for s in steps]
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
     return normalised(
@@ -317,6 +321,10 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     )
 
 
+def _is_set(step: Step) -> bool:
+    return len(step.targets) > 1 or any(m.quantity == "all" for m in step.targets)
+
+
 def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[Constraint]]:
     """What the ordering cues of ``text`` say before they are solved: its target mentions in
     the order said, and the constraints over them (by position). For inspecting a reading."""
@@ -326,8 +334,10 @@ def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[C
 
 
 def _read(tokens: list[Token]) -> Linearised:
-    tokens, any_order = _drop_order_phrases(tokens)
-    return _linearise(_split_clauses(tokens), any_order)
+    phrases = _drop_order_phrases(tokens)
+    read = _linearise(_split_clauses(phrases.kept), phrases.any_order)
+    read.farthest_first = phrases.farthest_first
+    return read
 
 
 def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
@@ -337,9 +347,9 @@ def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
     return targets[0] if targets else None
 
 
-def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
+def _drop_order_phrases(tokens: list[Token]) -> _OrderPhrases:
     """Remove "in any order", "whichever is closer first" (the rules of
-    ``_ORDER_PHRASE_RULES``); return the kept tokens and the sentences those phrases mark."""
+    ``_ORDER_PHRASE_RULES``): the kept tokens and the sentences those phrases mark."""
     state = _OrderPhrases(tokens)
     i = 0
     while i < len(tokens):
@@ -351,7 +361,7 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
         rule, end = found
         rule.action(state, i, end)
         i = end
-    return state.kept, state.any_order
+    return state
 
 
 @dataclass(slots=True)
@@ -362,6 +372,7 @@ class _OrderPhrases:
     kept: list[Token] = field(default_factory=list)
     any_order: set[int] = field(default_factory=set)
     sentence: int = 0
+    farthest_first: bool = False
 
 
 def _count_sentence(s: _OrderPhrases, i: int, end: int) -> None:
@@ -376,6 +387,11 @@ def _whichever_kind(s: _OrderPhrases, i: int, end: int) -> None:
 
 def _no_order(s: _OrderPhrases, i: int, end: int) -> None:
     s.any_order.add(s.sentence)
+
+
+def _farthest_first(s: _OrderPhrases, i: int, end: int) -> None:
+    s.any_order.add(s.sentence)
+    s.farthest_first = True
 
 
 _ORDER_WORDS_BEFORE = (
@@ -403,6 +419,12 @@ _ORDER_PHRASE_RULES: tuple[Rule[_OrderPhrases], ...] = (
     ),
     Rule("whichever is closer first", (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)), _no_order),
     Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _no_order),
+    Rule("nearest first", (of(T.NEAREST), words("one ones", star=True), of(T.FIRST)), _no_order),
+    Rule(
+        "farthest first",
+        (of(T.FARTHEST), words("one ones", star=True), of(T.FIRST)),
+        _farthest_first,
+    ),
     Rule(
         "in any order",
         (Tok(texts=frozenset({"order", "sequence"}), not_classes=frozenset({T.PURPOSE})),),

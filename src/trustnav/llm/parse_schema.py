@@ -110,6 +110,8 @@ def from_parsed(parsed: model.ParsedInstruction) -> LlmParse:
     """The answer an LLM would give for ``parsed`` (stand-in models in tests and benchmarks)."""
     fields = asdict(parsed)
     del fields["order_conflict"]  # an LLM answers steps; it has no contradiction to report
+    for step in fields["steps"]:  # nor a farthest-first order: its schema stays as it was,
+        del step["farthest_first"]  # so cached answers keep their keys
     return LlmParse.model_validate(fields)
 
 
