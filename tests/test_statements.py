@@ -34,6 +34,7 @@ ROOMS: dict[str, tuple[str, list[dict[str, Any]]]] = {
             _object("sink_k", "sink", 12.0, 1.0),
             _object("stove_k", "stove", 13.0, 1.0),
             _object("fridge_k", "refrigerator", 14.0, 1.0),
+            _object("chair_k", "chair", 13.0, 2.0),
         ],
     ),
     "living_room": (
@@ -273,11 +274,18 @@ def test_the_thing_in_each_room_is_every_rooms_thing() -> None:
 
 
 def test_farthest_first_orders_a_set_from_the_farthest() -> None:
-    assert outcome("Visit both chairs, farthest one first.") == (
+    assert outcome("Visit both chairs in the living room, farthest one first.") == (
         "execute",
         ["chair_l_2", "chair_l_1"],
     )
-    assert outcome("Visit both chairs, nearest one first.") == (
+    assert outcome("Visit both chairs in the living room, nearest one first.") == (
+        "execute",
+        ["chair_l_1", "chair_l_2"],
+    )
+
+
+def test_rooms_ruled_out_go_on_after_and() -> None:
+    assert outcome("Check every chair except the ones in the kitchen and the garage.") == (
         "execute",
         ["chair_l_1", "chair_l_2"],
     )

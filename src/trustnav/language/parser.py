@@ -184,9 +184,10 @@ _PLACE_ADVERBS = frozenset("down up over out back".split())
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
 
-def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> None:
+def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> bool:
     """ "the plants, except the one in the hall", "all the mirrors but skip the one in the
-    hall": a qualifier the previous target must not have."""
+    hall": a qualifier the previous target must not have. Whether a room was ruled out so."""
+    ruled_out = False
     for negated in [*reading.excluded, *reading.skipped]:
         refines = negated.refines or negated.names_room_only  # "and not in the study"
         if not refines or negated.head or not (negated.room or negated.modifiers):
@@ -206,6 +207,18 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
         for said in (reading.excluded, read.excluded, reading.skipped, read.skipped):
             if negated in said:
                 said.remove(negated)
+        ruled_out = ruled_out or negated.room is not None
+    return ruled_out
+
+
+def _more_rooms_ruled_out(runs: list[Run], rooms: list[Mention]) -> None:
+    """ "every radiator except the ones in the bedrooms and the bathrooms": the rooms after
+    "and" are ruled out too, from the target just qualified."""
+    group = runs[-1].targets[-1]
+    target = group[-1]
+    group[-1] = replace(
+        target, not_rooms=target.not_rooms + tuple(m.room for m in rooms if m.room is not None)
+    )
 
 
 def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
@@ -752,6 +765,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
+    qualified = False  # the clause before ruled a room out ("except the ones in X")
     sentence = -1
     for clause in clauses:
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
@@ -759,7 +773,17 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
-        _qualify_previous(reading, runs, read)
+        qualified, ruling_out = _qualify_previous(reading, runs, read), qualified
+        if (
+            ruling_out
+            and clause.cue is Cue.NONE
+            and reading.targets
+            and all(m.names_room_only for m in reading.targets)
+            and runs
+            and runs[-1].targets
+        ):
+            _more_rooms_ruled_out(runs, reading.targets)
+            qualified, reading.targets = True, []
         stating = is_statement(clause.tokens, opens_sentence) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
