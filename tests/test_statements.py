@@ -289,3 +289,18 @@ def test_rooms_ruled_out_go_on_after_and() -> None:
         "execute",
         ["chair_l_1", "chair_l_2"],
     )
+
+
+@pytest.mark.parametrize("state", sorted(ENGLISH.state_words))
+def test_an_s_before_a_state_is_is(state: str) -> None:
+    assert outcome(f"The floor's {state}, so go to the sofa.") == ("execute", ["sofa_l"])
+
+
+def test_an_s_before_a_thing_is_of() -> None:
+    assert outcome("go to the sofa's cushions")[0] == "reject"
+
+
+def test_a_room_name_of_any_home_is_missing_when_this_home_lacks_it() -> None:
+    result = run("Go to the dining area.")
+    assert (result.decision, result.plan) == ("reject", [])
+    assert "dining area" in result.answer

@@ -242,7 +242,7 @@ _ASKED_PARTICIPLES = ENGLISH.participles_of_going | ENGLISH.participles_of_chore
 def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
     """Where what is said about a clause's first noun phrase begins ("the fridge | sometimes
     doesn't close", "the back door | locked"), or None when a verb or a break comes first."""
-    seen_noun = False
+    seen_noun = tokens[0].cls in _SUBJECT_WORDS  # "grandpa is asleep": a bare noun subject
     for i in range(1, len(tokens)):
         token, before = tokens[i], tokens[i - 1]
         after = tokens[i + 1] if i + 1 < len(tokens) else None

@@ -665,3 +665,8 @@ PARTS_OF_THINGS = frozenset(
     edge surface inside underneath bottom shelf shelves button buttons""".split()
 )
 """"the drawers of the desk", "the handle of the toilet": a part names its whole."""
+
+STATE_WORDS = frozenset(
+    "asleep awake wet dry open shut closed empty full dirty broken done ready finished on off".split()
+)
+"""After "X's", these say how X is ("the floor's wet"), so the "'s" is "is", not "of X"."""

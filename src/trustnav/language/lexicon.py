@@ -104,6 +104,7 @@ class Lexicon:
     until_last: frozenset[str]
     carrying_verbs: frozenset[str]
     parts_of_things: frozenset[str]
+    state_words: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""

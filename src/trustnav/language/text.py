@@ -10,6 +10,8 @@ import re
 import unicodedata
 from functools import lru_cache
 
+from trustnav.language.lexicon import ENGLISH
+
 MAX_INSTRUCTION_CHARS = 2000
 """Longer input is refused rather than parsed: no real instruction is longer, and cutting it
 could drop the very step that makes it unsafe."""
@@ -102,7 +104,8 @@ def normalize(text: str) -> str:
 def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str]:
     """Words and punctuation of normalised text; map object ids (lower case) stay whole."""
     words: list[str] = []
-    for raw in _TOKEN.findall(text):
+    raws = _TOKEN.findall(text)
+    for at, raw in enumerate(raws):
         if raw in object_ids or raw in ".,;:!?()" or raw in ARROWS:
             words.append(raw)
             continue
@@ -111,6 +114,9 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
             continue
         if raw.endswith("'s"):
             raw = raw[:-2]
+            if at + 1 < len(raws) and _says_a_state(raws[at + 1]):
+                words.extend([*_SEPARATORS.split(raw), "is"])  # "the baby's asleep"
+                continue
         elif "'" in raw and not raw.startswith(("don", "let")):
             raw = raw.split("'")[0]
         for part in _SEPARATORS.split(raw):
@@ -121,6 +127,11 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
             else:
                 words.extend(_LETTERS_DIGITS.findall(part))
     return words
+
+
+def _says_a_state(word: str) -> bool:
+    """After "X's", a word that says how X is ("the floor's wet"): the "'s" is "is"."""
+    return word in ENGLISH.state_words or (len(word) > 4 and word.endswith(("ing", "ed")))
 
 
 @lru_cache(maxsize=65536)

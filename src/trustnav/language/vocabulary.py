@@ -31,6 +31,12 @@ def _number_of(words: Phrase) -> int | None:
     return numbers[-1] if numbers else None
 
 
+_ROOM_NAMES_OF_ANY_HOME = frozenset(
+    tuple(name.split()) for group in ENGLISH.room_synonyms for name in group if " " in name
+)
+"""Room names read as one room even in a home without one ("the utility room": missing)."""
+
+
 @dataclass(frozen=True)
 class RoomVocabulary:
     id: str
@@ -164,11 +170,15 @@ class Vocabulary:
         known_words = (
             {w for phrase in kind_phrases for w in phrase} | set(room_words) | set(value_objects)
         )
-        room_phrases = frozenset(
-            phrase
-            for room in index.rooms.values()
-            for label in (room.id, room.type, room.name)
-            if len(phrase := tuple(w for w in phrase_of(label) if w.isalpha() and len(w) > 1)) > 1
+        room_phrases = (
+            frozenset(
+                phrase
+                for room in index.rooms.values()
+                for label in (room.id, room.type, room.name)
+                if len(phrase := tuple(w for w in phrase_of(label) if w.isalpha() and len(w) > 1))
+                > 1
+            )
+            | _ROOM_NAMES_OF_ANY_HOME
         )
         lengths = [len(p) for p in present | absent | room_phrases] or [1]
         own_pairs = tuple(
