@@ -29,65 +29,24 @@ HOMES: dict[str, tuple[Path, Path]] = {"bundled": (bundled_map_path(), bundled_d
 # a fix shows up as a failure here until its entry is removed.
 KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_assisted_flat", "I need my pill box and then a glass of water from the kitchen sink"): (
-        'a thing to fetch ("a glass of water") is read as a place to go, so the plan is refused'
-    ),
-    ("blind_routines", "Before the shopping arrives, check the refrigerator."): (
-        'a clause after "before" with a verb the lexicon does not know ("arrives") is read as '
-        "a target, so the shopping is a hallucination"
+        'a thing to fetch ("a glass of water") after "I need" is read as a place to go'
     ),
     ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
         '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", '
         "so it asks which bed"
     ),
-    (
-        "blind_round2_family",
-        "Go and check the cot in the nursery please, the baby was fussing a bit earlier.",
-    ): (
-        "a statement after a comma ('the baby was fussing') whose subject is an unknown word is read as targets"
-    ),
-    (
-        "blind_round2_family",
-        "go to the wasching machine in the garage, I think the cycle's finished",
-    ): (
-        "\"cycle's finished\": 'cycle' is a synonym of the bicycles, so the statement is read as a target"
-    ),
-    (
-        "blind_round2_family",
-        "Head to the wash basin in bathroom 2, I think someone left the tap running.",
-    ): (
-        "'someone left the tap running' is not recognised as a statement ('someone' is not a subject the lexicon knows)"
-    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
-        "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
+        "other plants record a size, so an unrecorded size on the living room's plant is a "
+        "conflict (the safer reading; writers disagree on this mixed case)"
     ),
     ("blind_round2_family", "Sam's fish need checking, go to the fish tank will you"): (
         "the possessive 'Sam's fish' is read as an absent thing"
     ),
-    ("blind_round2_family", "Which bed is closest to the fish tank? Go to that one."): (
-        "a question that names the target, then 'that one', is not read"
+    ("blind_round3_sitter", "Please give the mirror a wipe, it gets steamy."): (
+        "'a wipe' after 'give the mirror' is read as a thing this home lacks (refused, not asked)"
     ),
-    (
-        "blind_round2_family",
-        "The baby's asleep so skip the nursery, go to the kitchen sink and then the dishwasher.",
-    ): ("'asleep' after a copula is not known as a predicate word"),
-    (
-        "blind_round2_family",
-        "Don't go through the dining room, the floor's wet, but I need you at the sofa and then the fireplace.",
-    ): ("'the floor's wet' inside an avoidance is read as a building part plus an unknown word"),
-    ("blind_round2_family", "Go to the armchair, I think I dropped my glasses down the side."): (
-        "'I think I dropped my glasses': a hedge followed by another first-person clause is read as targets"
-    ),
-    ("blind_round2_family", "Go to the plant in the garage, no, I mean the conservatory."): (
-        "a correction that names a room alone is not applied to the previous target's room"
-    ),
-    ("blind_round2_family", "Go to the utility room."): (
-        "'utility room' in a home without one is read as the generic word 'room' (clarify) instead of a missing room"
-    ),
-    ("blind_round2_mixed", "In the study, go to the brown chair."): (
-        "a routine room's sub-kind with a property ('brown' armchair) is not looked for"
-    ),
-    ("blind_round2_mixed", "Go to either dog bed."): (
-        "'either X' with two X is asked about instead of taking the nearest"
+    ("blind_round3_speaker", "go to the sofa in the livin room"): (
+        "'livin' is a common English word (slang), so it is not read as a typo of 'living'"
     ),
 }
 

@@ -511,6 +511,11 @@ class _Splitter:
         """A verb after the clause named something, unless it follows "to" ("go to find")."""
         return self.has_content() and not _after_to(self.current)
 
+    def after_a_target(self) -> bool:
+        """Something was named before, in this clause or an earlier one ("the kettle | to
+        make tea"); "I need you to make your way to X" named nothing yet."""
+        return self.has_content() or any(t.cls in _NP_START for c in self.clauses for t in c.tokens)
+
     def after_a_noun(self) -> bool:
         """The clause so far ends with a noun: "the back door | the front door last"."""
         tokens = self.current.tokens
@@ -603,6 +608,8 @@ def _purpose(s: _Splitter, i: int, end: int) -> None:
 _VERB_LIKE = frozenset({T.PURPOSE_VERB, T.UNKNOWN})
 """After "to", what is not a place: "to descale it", "to water the plant"."""
 _NOT_VERBS = frozenset("either both neither".split())
+_A_WAY_OF_GOING = frozenset("sure your my way".split())
+"""After "to make": "make your way", "make sure" go on asking, they give no reason."""
 
 _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     # corrections: the person takes back the target just named
@@ -683,14 +690,14 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         (words("to"),),
         _purpose,
         ahead=(Tok(classes=_VERB_LIKE, not_texts=_NOT_VERBS),),
-        when=_Splitter.started,
+        when=_Splitter.after_a_target,
     ),
     Rule(
         "to and a verb of doing is a purpose, known verb",
         (words("to"),),
         _purpose,
-        ahead=(Tok(texts=ENGLISH.verbs_of_doing),),
-        when=_Splitter.started,
+        ahead=(Tok(texts=ENGLISH.verbs_of_doing), Tok(not_texts=_A_WAY_OF_GOING, end_ok=True)),
+        when=_Splitter.after_a_target,
     ),
     Rule(
         "a verb opens the main clause",  # "Before A check B"
@@ -1075,11 +1082,18 @@ class _ClauseParser:
                 into.append(Mention(text=token.text, anaphoric=True))
             else:
                 if token.cls in {T.VERB, T.PURPOSE_VERB} or token.text in ENGLISH.carrying_verbs:
-                    self.verb = token.text
+                    self.verb = None if self.takes_the_robot() else token.text
                 self.i += 1
         if self.verb in ENGLISH.carrying_verbs and not keep_headless:
             reading.targets = reading.carried_away()
         return reading
+
+    def takes_the_robot(self) -> bool:
+        """ "take me to the X", "bring yourself to the X": a verb of going, nothing carried."""
+        after = self.peek(1)
+        return after is not None and (
+            after.text in ENGLISH.robot_words or after.text in {"us", "to"}
+        )
 
     def place(
         self, mention: Mention, start: int, into: list[Mention], reading: ClauseReading
