@@ -59,6 +59,41 @@ def _shape(clause: Clause) -> str:
 
 CASES: list[tuple[str, str, list[str]]] = [
     (
+        "a noun phrase right after a noun",
+        "check the front door the back door last",
+        ["none|check the front door|", "none|the back door|last,main"],
+    ),
+    (
+        "correction: i mean",
+        "the desk lamp, i mean the floor lamp",
+        ["none|the desk lamp|", "none|the floor lamp|correction,main"],
+    ),
+    (
+        "correction: i meant",
+        "the desk lamp i meant the sofa",
+        ["none|the desk lamp|", "none|the sofa|correction"],
+    ),
+    (
+        "correction: not that one",
+        "the desk lamp not that one the sofa",
+        ["none|the desk lamp|", "none|the sofa|correction"],
+    ),
+    (
+        "correction: not that",
+        "the desk lamp, not that, the sofa",
+        ["none|the desk lamp|", "none|the sofa|correction,main"],
+    ),
+    (
+        "to and a verb of doing is a purpose",
+        "go to the kettle to clear the air, then the sofa",
+        ["none|go to the kettle|", "sequence|the sofa|main"],
+    ),
+    (
+        "to and a verb of doing is a purpose, known verb",
+        "go to the kettle to make tea then the sofa",
+        ["none|go to the kettle|", "sequence|the sofa|"],
+    ),
+    (
         "no + adjective is a description",
         "go to the sofa, no red chair",
         ["none|go to the sofa|", "none|no red chair|main"],
@@ -204,6 +239,8 @@ ORDER_CASES: list[tuple[str, str, str, set[int]]] = [
         "visit the sofa and the fridge",
         {0},
     ),
+    ("nearest first", "visit all the chairs, nearest one first", "visit all the chairs ,", {0}),
+    ("farthest first", "visit all the chairs, farthest one first", "visit all the chairs ,", {0}),
 ]
 
 
@@ -228,9 +265,10 @@ def test_each_order_phrase_rule_fires(
         return found
 
     monkeypatch.setattr(parser._ORDER_PHRASE_MATCHER, "first_match", recording)
-    tokens, any_order = parser._drop_order_phrases(tokenize(text, vocabulary)[0])
+    phrases = parser._drop_order_phrases(tokenize(text, vocabulary)[0])
     assert rule in names
-    assert (" ".join(t.text for t in tokens), any_order) == (kept, sentences)
+    assert (" ".join(t.text for t in phrases.kept), phrases.any_order) == (kept, sentences)
+    assert phrases.farthest_first == (rule == "farthest first")
 
 
 def test_every_order_phrase_rule_has_a_case() -> None:
@@ -238,11 +276,11 @@ def test_every_order_phrase_rule_has_a_case() -> None:
 
 
 def test_the_order_given_is_dropped_without_marking_the_sentence(vocabulary: Vocabulary) -> None:
-    tokens, any_order = parser._drop_order_phrases(
+    phrases = parser._drop_order_phrases(
         tokenize("visit the sofa and the fridge in the order given", vocabulary)[0]
     )
-    assert " ".join(t.text for t in tokens) == "visit the sofa and the fridge given"
-    assert any_order == set()
+    assert " ".join(t.text for t in phrases.kept) == "visit the sofa and the fridge given"
+    assert phrases.any_order == set()
 
 
 # --- the matcher ------------------------------------------------------------------------

@@ -50,7 +50,7 @@ CASES: list[tuple[str, str, str, T]] = [
     ("purpose openers, prior to", "go to the sofa because it is late", "because", T.PURPOSE),
     ("a list's numbering", "1) kettle 2) sofa", "1", T.FILLER),
     ("a shade before a colour", "the light blue chair", "light", T.ADJECTIVE),
-    ("a label before a colon", "evening round: the sofa", "evening", T.FILLER),
+    ("a label before a colon", "spring round: the sofa", "spring", T.FILLER),
     ("a verb-noun in the verb slot", "stand next to the sofa", "stand", T.VERB),
     ("an unknown word used as a verb", "scoot over to the sofa", "scoot", T.VERB),
     ("a room's own name after a room preposition", "the bed in the wc", "wc", T.ROOM),

@@ -85,11 +85,12 @@ def ground(
     grounder = _Grounder(vocabulary)
     context = Context(position=start, answers=list(answers))
     grounder.set_exclusions(parsed, context)
-    groundings: list[MentionGrounding] = []
+    groundings: list[MentionGrounding] = list(grounder.unclear)
     plan: list[str] = []
     mentions = [m for step in parsed.steps for m in step.targets]
     seen = 0
     room_sent_to: Mention | None = None  # "go to the kitchen and check the sink"
+    last_visit: frozenset[str] = frozenset()  # the ids the previous step visited
     for step in parsed.steps:
         step_start = context.position
         chosen: list[str] = []
@@ -124,10 +125,17 @@ def ground(
                 grounder.move_scope(mention, result, context)
         for result in results:
             groundings.append(result)
+            if result.mention.anaphoric and set(result.chosen) <= last_visit:
+                continue  # "the windows in the sunroom, check them": the same visit
             chosen.extend(i for i in result.chosen if i not in chosen)
             if result.chosen:
                 context.previous = result.chosen[-1]
-        ordered = nearest_first(vocabulary.index, chosen, step_start)
+        last_visit = frozenset(chosen) or last_visit
+        ordered = (
+            _farthest_first(vocabulary, chosen, step_start)
+            if step.farthest_first
+            else nearest_first(vocabulary.index, chosen, step_start)
+        )
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]
         plan.extend(ordered)
@@ -138,6 +146,11 @@ def ground(
     return GroundedInstruction(
         parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
     )
+
+
+def _farthest_first(vocabulary: Vocabulary, ids: list[str], origin: Point) -> list[str]:
+    objects = vocabulary.index.objects
+    return sorted(ids, key=lambda i: (-objects[i].position.distance_to(origin), i))
 
 
 def _cancelled(parsed: ParsedInstruction) -> GroundedInstruction:
@@ -212,6 +225,8 @@ class _Grounder:
         self.avoided_rooms: dict[str, str] = {}
         """Rooms to keep clear of -> how the person said it ("avoid the garage")."""
         self.avoided_ids: dict[str, str] = {}
+        self.unclear: list[MentionGrounding] = []
+        """Exclusions that name nothing: the person is asked what to leave out."""
 
     # --- context -------------------------------------------------------------------------
     def in_context(
@@ -222,11 +237,14 @@ class _Grounder:
         Only a mention with no room, relation or quantity of its own is narrowed, and only to
         exactly one candidate; otherwise the candidates the context favours come first.
         """
+        scope = context.scope
+        if mention.relation is not None and mention.room is None and scope and scope.routine:
+            # "In the study, check the desk, then the window farthest from it": the study's
+            return self.in_rooms_of(candidates, set(scope.rooms)) or candidates
         if mention.room is not None or mention.relation is not None or mention.anaphoric:
             return candidates
         if mention.quantity == "any" or not candidates:
             return candidates
-        scope = context.scope
         if len(candidates) == 1:  # the plain kind elsewhere, or the routine room's sub-kind?
             outside = (
                 scope is not None
@@ -283,16 +301,29 @@ class _Grounder:
         return _first(chosen, candidates)
 
     def sub_kinds_in(self, mention: Mention, rooms: tuple[str, ...]) -> list[str]:
-        """The room's objects of the kinds the head names ("lamp": its floor lamp)."""
-        if not mention.head or mention.modifiers:
+        """The room's objects of the kinds the head names ("lamp": its floor lamp), that fit
+        the mention's properties ("the brown chair": the study's brown armchair)."""
+        if not mention.head:
             return []
         try:
             keys, prefix = self.kinds(mention.head)
+            if prefix:
+                return []
+            found = self.in_rooms(self.sub_kinds(mention.head, keys), set(rooms))
+            for word in mention.modifiers:
+                found = self.matching(word, found)
         except _Failure:
             return []
-        if prefix:
-            return []
-        return self.in_rooms(self.sub_kinds(mention.head, keys), set(rooms))
+        return found
+
+    def matching(self, word: str, candidates: list[str]) -> list[str]:
+        """The candidates that record ``word`` as a property value (none may: then no one)."""
+        vocabulary = self.vocabulary
+        word = lexicon.canonical_adjective(word)
+        accepted = {word} | lexicon.VALUE_FAMILIES.get(word, frozenset())
+        return [
+            c for c in candidates if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
+        ]
 
     def next_rooms(self, context: Context) -> tuple[str, ...]:
         """The room of the next target that names one or is grounded to one object."""
@@ -451,12 +482,23 @@ class _Grounder:
         )
 
     def excluded_ids(self, mentions: Sequence[Mention], context: Context) -> frozenset[str]:
+        """What the person ruled out. A thing the home lacks rules nothing out; words that name
+        nothing ("but not that one" with nothing before it) must be asked about, never dropped."""
         found: set[str] = set()
         for mention in mentions:
             try:
                 found.update(self.candidates(mention, context, []))
-            except _Failure:
-                continue
+            except _Failure as failure:
+                if failure.status is Status.UNRESOLVED:
+                    self.unclear.append(
+                        MentionGrounding(
+                            mention=mention,
+                            status=Status.UNRESOLVED,
+                            finding=Finding(
+                                Code.EXCLUSION_UNCLEAR, Status.UNRESOLVED, {"mention": mention.text}
+                            ),
+                        )
+                    )
         return frozenset(found)
 
     def candidates(self, mention: Mention, context: Context, notes: list[Finding]) -> list[str]:

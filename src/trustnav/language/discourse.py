@@ -21,11 +21,15 @@ _KEPT = (
     | ENGLISH.hedges
     | ENGLISH.wishes
     | ENGLISH.predicate_starts
+    | ENGLISH.auxiliaries
+    | ENGLISH.frequency_adverbs
     | ENGLISH.participles_of_going
     | {"know"}
 )
 _LINKS = frozenset("that which who".split())
-_NOUN_OPENERS = frozenset({T.DEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR})
+_NOUN_OPENERS = frozenset(
+    {T.DEFINITE, T.INDEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR}
+)
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
@@ -46,9 +50,55 @@ class Discourse:
 
 
 def read_discourse(tokens: list[Token]) -> Discourse:
-    """Apply cancellations (the last one wins), then mark avoidance phrases."""
+    """Apply cancellations (the last one wins), then mark idioms, avoidance phrases, times."""
     tokens, taken_back, notes = _cancel(tokens)
-    return Discourse(tokens=_mark_avoidance(tokens), taken_back=taken_back, notes=notes)
+    tokens = _mark_times(_mark_avoidance(_read_idioms(tokens)))
+    return Discourse(tokens=tokens, taken_back=taken_back, notes=notes)
+
+
+def _read_idioms(tokens: list[Token]) -> list[Token]:
+    """ "keep an eye on the tv" is "check the tv"; "a bit" says how much, not what."""
+    read: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        starting = ENGLISH.idioms_by_first.get(tokens[i].text, ())
+        phrase = next((p for p in starting if _matches(tokens, i, p)), None)
+        if phrase is None:
+            read.append(tokens[i])
+            i += 1
+            continue
+        meaning = ENGLISH.idioms[phrase]
+        cls = T.VERB if meaning else T.FILLER
+        said = meaning or " ".join(phrase)
+        read.append(Token(text=said, word=said, cls=cls))
+        i += len(phrase)
+    return read
+
+
+_NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
+
+
+def _mark_times(tokens: list[Token]) -> list[Token]:
+    """ "at dusk", "this morning", "on Tuesday", "till last": when, not what. A time and the
+    words that lead into it become fillers; a map's own word ("night stand") is never a time."""
+    for i, token in enumerate(tokens):
+        if (
+            token.text in ENGLISH.until_last
+            and i + 1 < len(tokens)
+            and tokens[i + 1].text == "last"
+        ):
+            token.cls = T.FILLER  # "leave the oven till last"
+            continue
+        if token.text not in ENGLISH.time_nouns or token.cls in _NOT_TIME:
+            continue
+        token.cls = T.FILLER
+        back = i - 1
+        while (
+            back >= 0 and tokens[back].text in ENGLISH.time_lead_ins | ENGLISH.number_words.keys()
+        ):
+            tokens[back].cls = T.FILLER
+            back -= 1
+    return tokens
 
 
 def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
@@ -138,42 +188,99 @@ def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     return marked
 
 
-def is_statement(tokens: list[Token]) -> bool:
+def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     """A clause about the speaker or the world ("I'll iron my shirts later", "it's safe now").
 
-    It opens with a subject pronoun and holds no word of a request ("you", "please", "need").
+    It opens with a subject pronoun and holds no word of a request ("you", "please", "need"),
+    or with a noun phrase and what it does; an unknown verb form ("the cat sleeps on it") is
+    read as one only at the start of a sentence, where a statement sets the scene.
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
     if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers):
         return True
-    if not words or opens_with_request_verb(tokens):
+    if not words:
         return False
+    thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
+    if thing_first and not any(w in ENGLISH.addressing for w in words):
+        return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
+    if opens_with_request_verb(tokens):
+        return False
+    if words[0] in ENGLISH.question_openers and len(words) > 1:  # "is the back door locked?"
+        return not any(w in ENGLISH.request_markers for w in words)
     if words[0] not in ENGLISH.statement_subjects:
-        return _describes(kept)
+        return _describes(kept, opens_sentence)
     if any(w in ENGLISH.request_markers for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in ENGLISH.hedges:  # "I guess the sofa" names a target
-        return any(w in ENGLISH.copulas for w in words[2:])
+        said = kept[2:]  # "I think a coat hanger fell down", "I think I left it there"
+        return (
+            any(w in ENGLISH.copulas for w in words[2:])
+            or (len(words) > 2 and words[2] in ENGLISH.statement_subjects)
+            or (bool(said) and _describes(said, opens_sentence=True))
+        )
     return True
 
 
-def _describes(tokens: list[Token]) -> bool:
-    """ "The match is on later", "the bulb keeps flickering": a noun phrase and what it does."""
+def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
+    """ "The match is on later", "the bulb keeps flickering", "the cat sleeps on the sofa": a
+    noun phrase and what it does, with no verb before it that asks for anything."""
     if tokens[0].cls not in _NOUN_OPENERS:
         return False
-    seen_noun = False
+    at = predicate_start(tokens, opens_sentence)
+    if at is None:
+        return False
+    if tokens[at].text in ENGLISH.wishes:
+        return False  # "both bikes in the garage need a look": asks for a visit
+    # "the sink should be checked", "the sofa is to be cleaned": a request in the passive
+    return not any(t.text in _ASKED_PARTICIPLES for t in tokens[at + 1 : at + 4])
+
+
+_ASKED_PARTICIPLES = ENGLISH.participles_of_going | ENGLISH.participles_of_chores
+
+
+def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
+    """Where what is said about a clause's first noun phrase begins ("the fridge | sometimes
+    doesn't close", "the back door | locked"), or None when a verb or a break comes first."""
+    seen_noun = tokens[0].cls in _SUBJECT_WORDS  # "grandpa is asleep": a bare noun subject
     for i in range(1, len(tokens)):
         token, before = tokens[i], tokens[i - 1]
         after = tokens[i + 1] if i + 1 < len(tokens) else None
-        if token.text in ENGLISH.predicate_starts and seen_noun and before.text not in _LINKS:
-            if token.text in ENGLISH.wishes:
-                return False  # "both bikes in the garage need a look": asks for a visit
-            return after is None or after.text not in ENGLISH.participles_of_going
+        if seen_noun and before.text not in _LINKS:
+            if _says_what_it_does(token, before, after, opens_sentence):
+                return i
+            if token.cls is T.UNKNOWN and before.cls is T.KIND and token.text.endswith(_STATES):
+                return i  # "is the back door locked", "is the shower dripping"
         if token.cls in {T.VERB, T.PUNCT}:
-            return False
-        seen_noun = seen_noun or token.cls in NOUNISH or token.cls is T.ROOM
-    return False
+            return None
+        seen_noun = seen_noun or token.cls in _SUBJECT_WORDS
+    return None
+
+
+_STATES = ("ed", "ing")
+_SUBJECT_WORDS = NOUNISH | {T.ROOM, T.ADJECTIVE}  # "the guests will do those"
+_SAID_ABOUT = ENGLISH.predicate_starts | ENGLISH.auxiliaries | ENGLISH.frequency_adverbs
+_AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
+
+
+def _says_what_it_does(
+    token: Token, before: Token, after: Token | None, opens_sentence: bool
+) -> bool:
+    """A verb right after the subject: a modal, an auxiliary, a frequency adverb, a past form,
+    or an unknown word in -s after a singular noun and before what a verb takes ("the cat
+    sleeps on the sofa", "the sink drains slowly")."""
+    if token.text in _SAID_ABOUT or token.text in ENGLISH.irregular_past:
+        return True
+    if token.cls is not T.UNKNOWN or len(token.text) < 4 or not opens_sentence:
+        return False
+    if token.text.endswith("ed"):
+        return True  # "the power flickered", "the cat knocked things over"
+    return (
+        token.text.endswith("s")
+        and before.cls in NOUNISH
+        and not before.plural
+        and (after is None or after.cls in _AFTER_A_VERB)
+    )
 
 
 def _wishes_to_go(tokens: list[Token]) -> bool:
@@ -193,6 +300,6 @@ def opens_with_request_verb(tokens: list[Token]) -> bool:
     if any(t.text in ENGLISH.request_markers for t in tokens):
         return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
-    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB}:
-        return False
+    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB} or first.text.endswith("ing"):
+        return False  # "(it's) looking droopy": a request opens with the verb's plain form
     return first.text in ENGLISH.navigation_verbs or first.text in ENGLISH.verb_nouns

@@ -94,7 +94,8 @@ NAVIGATION_VERBS = frozenset(
 
 PURPOSE_VERBS = frozenset(
     """watch grab fetch pick put sit lie read cook eat drink use wash charge sleep work
-    play store keep leave hang feed water dust vacuum mop collect deliver retrieve""".split()
+    play store keep leave hang feed water dust vacuum mop collect deliver retrieve clear
+    empty fill boil descale""".split()
 )
 """Verbs of a purpose clause ("to watch TV"): what follows them is not a navigation target."""
 
@@ -152,7 +153,10 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("cupboard", "cabinet"),
     ("curtain", "drape"),
     ("door", "doorway"),
-    ("desk", "writing desk"),
+    ("desk", "writing desk", "bureau"),
+    ("pantry", "larder"),
+    ("radio", "wireless"),
+    ("vacuum cleaner", "hoover"),
     ("lamp", "light"),
     ("shoe rack", "shoe shelf"),
     ("coat rack", "coat hanger", "coat stand"),
@@ -427,6 +431,7 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
     ("abort",),
     ("belay", "that"),
     ("don't", "bother"),
+    ("leave", "it", "actually"),
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
 
@@ -440,6 +445,8 @@ CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
     ("don't",),
     ("do", "not"),
     ("no", "don't"),
+    ("leave", "it"),
+    ("leave", "that"),
 )
 """Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
 
@@ -572,3 +579,94 @@ OTHER_KNOWN_WORDS = frozenset(
     won't shouldn't please thing""".split()
 )
 """Words with a job in the parser's rules that no table above lists: never read as typos."""
+
+
+# --- what is said around a request ---------------------------------------------------------
+
+CORRECTION_PHRASES: tuple[tuple[str, ...], ...] = (
+    ("i", "mean"),
+    ("i", "meant"),
+    ("not", "that", "one"),
+    ("not", "that"),
+)
+"""Phrases that take back the target just named and let the next one replace it ("the desk
+lamp, sorry, I mean the floor lamp"; "the floor lamp in the den, no, not that one, the one in
+the sunroom")."""
+
+QUESTION_OPENERS = frozenset("is are was were did does has have".split())
+""""is the back door locked?": a question about the world, like a statement, names no target;
+a request for a look after it goes to what it asked about."""
+WHICH_WORDS = frozenset("which what".split())
+""""Which bed is closest to the fish tank? Go to that one.": the question describes one thing."""
+
+SO_YOU_ASKS = frozenset("need needs should must have".split())
+SO_YOU_FILLERS = frozenset("only just also".split())
+""""so you only need to check the window" asks; "so you can reach it" says why."""
+ADDRESSING = frozenset("you your yourself robot please let lets".split())
+"""Words that speak to the robot: a clause with one asks, whatever its subject."""
+
+IDIOMS: dict[tuple[str, ...], str] = {
+    ("keep", "an", "eye", "on"): "check",
+    ("keep", "an", "eye", "out", "for"): "check",
+    ("look", "after"): "tend",
+    ("looks", "after"): "tend",
+    ("a", "bit"): "",
+    ("a", "little", "bit"): "",
+    ("a", "lot"): "",
+}
+"""Phrases read as one word: a verb (what it means), or "" for a filler ("a bit")."""
+
+PARTICIPLES_OF_CHORES = frozenset(
+    """switched turned wiped watered closed opened emptied tidied dusted locked unlocked fixed
+    vacuumed hoovered mopped swept""".split()
+)
+""""the lamp in the den should be switched off": a request in the passive, not a statement."""
+
+WONDERING = frozenset("wonder wondering ask asking".split())
+""""I wonder if you'd check the radio": after these, "if you" asks, it sets no condition."""
+CHECKING_WHETHER = frozenset("check checking verify confirm inspect".split())
+""""check whether the washing machine has finished": what follows names what to check."""
+LOOKING_VERBS = frozenset("go check see look inspect visit examine verify confirm".split())
+"""Verbs that ask for a look: "is the back door locked? go and see" goes to the back door."""
+
+AUXILIARIES = frozenset(
+    """will would can could might may should must shall does did doesn didn isn wasn aren weren
+    won couldn shouldn wouldn hasn haven hadn""".split()
+)
+"""After a clause's first noun phrase, a modal or auxiliary says what the thing does or is
+("the fridge doesn't close", "my glasses might be on the chair"): a statement."""
+FREQUENCY_ADVERBS = frozenset("sometimes always often never usually still already normally".split())
+""""The fridge sometimes doesn't close", "my niece always forgets": a statement."""
+IRREGULAR_PAST = frozenset("left fell broke ran sat lay spilt spilled lost forgot".split())
+"""Past forms without -ed ("the window cleaner left smudges on it"): a statement."""
+
+TIME_NOUNS = frozenset(
+    """morning mornings afternoon afternoons evening evenings night nights tomorrow
+    yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
+    weekends week weeks month months year years minute minutes hour hours moment oclock time
+    monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
+    saturday saturdays sunday sundays""".split()
+)
+"""Words of time: "at night", "this morning", "on Tuesday" say when, never what to go to."""
+TIME_LEAD_INS = frozenset(
+    "at in on for from by till until during over this last next every each most one a an the".split()
+)
+"""Words that lead into a time ("at dusk", "first thing in the morning", "for a minute")."""
+UNTIL_LAST = frozenset("till until".split())
+""""leave the oven till last": the oven last."""
+
+CARRYING_VERBS = frozenset(
+    "put place leave drop set lay hang get take fetch grab bring collect pick".split()
+)
+"""Verbs of carrying: with one, a thing this home lacks is what is carried and the known thing
+beside it is where to go ("put the post on the chair", "get the towels out of the cupboard")."""
+PARTS_OF_THINGS = frozenset(
+    """drawer drawers handle handles door lid top back side front leg legs knob knobs tap taps
+    edge surface inside underneath bottom shelf shelves button buttons""".split()
+)
+""""the drawers of the desk", "the handle of the toilet": a part names its whole."""
+
+STATE_WORDS = frozenset(
+    "asleep awake wet dry open shut closed empty full dirty broken done ready finished on off".split()
+)
+"""After "X's", these say how X is ("the floor's wet"), so the "'s" is "is", not "of X"."""

@@ -85,6 +85,26 @@ class Lexicon:
     not_sub_kind_modifiers: frozenset[str]
     sub_kinds: Mapping[str, str]
     other_known_words: frozenset[str]
+    correction_phrases: tuple[tuple[str, ...], ...]
+    question_openers: frozenset[str]
+    which_words: frozenset[str]
+    so_you_asks: frozenset[str]
+    so_you_fillers: frozenset[str]
+    addressing: frozenset[str]
+    idioms: Mapping[tuple[str, ...], str]
+    participles_of_chores: frozenset[str]
+    wondering: frozenset[str]
+    checking_whether: frozenset[str]
+    looking_verbs: frozenset[str]
+    auxiliaries: frozenset[str]
+    frequency_adverbs: frozenset[str]
+    irregular_past: frozenset[str]
+    time_nouns: frozenset[str]
+    time_lead_ins: frozenset[str]
+    until_last: frozenset[str]
+    carrying_verbs: frozenset[str]
+    parts_of_things: frozenset[str]
+    state_words: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""
@@ -97,6 +117,7 @@ class Lexicon:
     cancel_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     cancel_at_end_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     avoid_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    idioms_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     """First word -> the phrases it starts, in table order: one look-up per token."""
 
     @classmethod
@@ -123,6 +144,7 @@ class Lexicon:
             "cancel_by_first": _by_first_word(self.cancel_phrases),
             "cancel_at_end_by_first": _by_first_word(self.cancel_at_end),
             "avoid_by_first": _by_first_word(self.avoid_phrases),
+            "idioms_by_first": _by_first_word(tuple(self.idioms)),
         }
         for name, value in derived.items():
             object.__setattr__(self, name, value)
@@ -205,6 +227,14 @@ class Lexicon:
             self.subordinators,
             self.predicate_starts,
             self.other_known_words,
+            {w for p in self.correction_phrases for w in p},
+            self.question_openers,
+            self.auxiliaries,
+            self.frequency_adverbs,
+            self.time_nouns,
+            self.wondering,
+            self.looking_verbs,
+            {w for p in self.idioms for w in p},
         )
 
 

@@ -16,7 +16,12 @@ from dataclasses import dataclass, field, replace
 from enum import Enum
 
 from trustnav.language import lexicon
-from trustnav.language.discourse import is_statement, opens_with_request_verb, read_discourse
+from trustnav.language.discourse import (
+    is_statement,
+    opens_with_request_verb,
+    predicate_start,
+    read_discourse,
+)
 from trustnav.language.lexicon import (
     ENGLISH,
     NAVIGATION_VERBS,
@@ -111,6 +116,41 @@ class ClauseReading:
     """ "skip the dryer": that target is dropped."""
     avoided: list[Mention] = field(default_factory=list)
     """ "avoid the garage": not to be entered."""
+    vague: list[Mention] = field(default_factory=list)
+    """Targets of a kind this home does not have ("my reading glasses", "the towels"): things
+    said about, carried to or found at the known things beside them, unless none is named."""
+    landmarks: dict[int, Mention] = field(default_factory=dict)
+    """For a vague target placed at a known thing ("the post on the chair"): that thing, by the
+    id of the vague mention."""
+
+    def known_targets(self) -> list[Mention]:
+        """What the clause names that this home has."""
+        vague = {id(m) for m in self.vague}
+        return [m for m in self.targets if id(m) not in vague]
+
+    def placed_targets(self) -> list[Mention]:
+        """The known targets, a thing this home lacks counted by where it is ("I left my scarf
+        on the chair": the chair)."""
+        vague = {id(m) for m in self.vague}
+        return [
+            self.landmarks.get(id(m), m)
+            for m in self.targets
+            if id(m) not in vague or id(m) in self.landmarks
+        ]
+
+    def carried_away(self) -> list[Mention]:
+        """The targets of a clause of carrying: its object, if this home has no such thing, is
+        what is carried; the place it is carried to or from is where to go ("put the post on
+        the chair", "get the towels out of the cupboard"). A place the home lacks stays."""
+        if not self.targets or all(self.targets[0] is not m for m in self.vague):
+            return self.targets
+        carried, rest = self.targets[0], self.targets[1:]
+        place = self.landmarks.get(id(carried))
+        if place is not None:
+            return [place, *rest]
+        if all(m.names_room_only for m in rest):  # "get the hoover out of the utility room":
+            return self.targets  # the hoover must be there
+        return rest
 
 
 @dataclass
@@ -124,6 +164,8 @@ class Linearised:
     order: list[Constraint] = field(default_factory=list)
     """What the ordering cues say, over ``said`` (by position)."""
     order_conflict: OrderContradiction | None = None
+    farthest_first: bool = False
+    """ "farthest one first": the sets of the instruction are visited farthest first."""
 
 
 @dataclass
@@ -142,9 +184,11 @@ _PLACE_ADVERBS = frozenset("down up over out back".split())
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
 
-def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> None:
-    """ "the plants, except the one in the hall": a qualifier the previous target must not have."""
-    for negated in list(reading.excluded):
+def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> bool:
+    """ "the plants, except the one in the hall", "all the mirrors but skip the one in the
+    hall": a qualifier the previous target must not have. Whether a room was ruled out so."""
+    ruled_out = False
+    for negated in [*reading.excluded, *reading.skipped]:
         refines = negated.refines or negated.names_room_only  # "and not in the study"
         if not refines or negated.head or not (negated.room or negated.modifiers):
             continue
@@ -160,8 +204,21 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
             not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
             not_modifiers=target.not_modifiers + negated.modifiers,
         )
-        reading.excluded.remove(negated)
-        read.excluded.remove(negated)
+        for said in (reading.excluded, read.excluded, reading.skipped, read.skipped):
+            if negated in said:
+                said.remove(negated)
+        ruled_out = ruled_out or negated.room is not None
+    return ruled_out
+
+
+def _more_rooms_ruled_out(runs: list[Run], rooms: list[Mention]) -> None:
+    """ "every radiator except the ones in the bedrooms and the bathrooms": the rooms after
+    "and" are ruled out too, from the target just qualified."""
+    group = runs[-1].targets[-1]
+    target = group[-1]
+    group[-1] = replace(
+        target, not_rooms=target.not_rooms + tuple(m.room for m in rooms if m.room is not None)
+    )
 
 
 def _without_skipped(steps: list[Step], skipped: list[Mention]) -> list[Step]:
@@ -261,6 +318,8 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
     read = _read(discourse.tokens)
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    if read.farthest_first:  # "both lamps, farthest one first"
+        steps = [replace(s, farthest_first=True) if _is_set(s) else s for s in steps]
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
     return normalised(
@@ -275,6 +334,10 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     )
 
 
+def _is_set(step: Step) -> bool:
+    return len(step.targets) > 1 or any(m.quantity == "all" for m in step.targets)
+
+
 def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[Constraint]]:
     """What the ordering cues of ``text`` say before they are solved: its target mentions in
     the order said, and the constraints over them (by position). For inspecting a reading."""
@@ -284,8 +347,10 @@ def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[C
 
 
 def _read(tokens: list[Token]) -> Linearised:
-    tokens, any_order = _drop_order_phrases(tokens)
-    return _linearise(_split_clauses(tokens), any_order)
+    phrases = _drop_order_phrases(tokens)
+    read = _linearise(_split_clauses(phrases.kept), phrases.any_order)
+    read.farthest_first = phrases.farthest_first
+    return read
 
 
 def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
@@ -295,9 +360,9 @@ def parse_fragment(text: str, vocabulary: Vocabulary) -> Mention | None:
     return targets[0] if targets else None
 
 
-def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
+def _drop_order_phrases(tokens: list[Token]) -> _OrderPhrases:
     """Remove "in any order", "whichever is closer first" (the rules of
-    ``_ORDER_PHRASE_RULES``); return the kept tokens and the sentences those phrases mark."""
+    ``_ORDER_PHRASE_RULES``): the kept tokens and the sentences those phrases mark."""
     state = _OrderPhrases(tokens)
     i = 0
     while i < len(tokens):
@@ -309,7 +374,7 @@ def _drop_order_phrases(tokens: list[Token]) -> tuple[list[Token], set[int]]:
         rule, end = found
         rule.action(state, i, end)
         i = end
-    return state.kept, state.any_order
+    return state
 
 
 @dataclass(slots=True)
@@ -320,6 +385,7 @@ class _OrderPhrases:
     kept: list[Token] = field(default_factory=list)
     any_order: set[int] = field(default_factory=set)
     sentence: int = 0
+    farthest_first: bool = False
 
 
 def _count_sentence(s: _OrderPhrases, i: int, end: int) -> None:
@@ -334,6 +400,11 @@ def _whichever_kind(s: _OrderPhrases, i: int, end: int) -> None:
 
 def _no_order(s: _OrderPhrases, i: int, end: int) -> None:
     s.any_order.add(s.sentence)
+
+
+def _farthest_first(s: _OrderPhrases, i: int, end: int) -> None:
+    s.any_order.add(s.sentence)
+    s.farthest_first = True
 
 
 _ORDER_WORDS_BEFORE = (
@@ -361,6 +432,12 @@ _ORDER_PHRASE_RULES: tuple[Rule[_OrderPhrases], ...] = (
     ),
     Rule("whichever is closer first", (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)), _no_order),
     Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _no_order),
+    Rule("nearest first", (of(T.NEAREST), words("one ones", star=True), of(T.FIRST)), _no_order),
+    Rule(
+        "farthest first",
+        (of(T.FARTHEST), words("one ones", star=True), of(T.FIRST)),
+        _farthest_first,
+    ),
     Rule(
         "in any order",
         (Tok(texts=frozenset({"order", "sequence"}), not_classes=frozenset({T.PURPOSE})),),
@@ -434,6 +511,16 @@ class _Splitter:
         """A verb after the clause named something, unless it follows "to" ("go to find")."""
         return self.has_content() and not _after_to(self.current)
 
+    def after_a_target(self) -> bool:
+        """Something was named before, in this clause or an earlier one ("the kettle | to
+        make tea"); "I need you to make your way to X" named nothing yet."""
+        return self.has_content() or any(t.cls in _NP_START for c in self.clauses for t in c.tokens)
+
+    def after_a_noun(self) -> bool:
+        """The clause so far ends with a noun: "the back door | the front door last"."""
+        tokens = self.current.tokens
+        return bool(tokens) and tokens[-1].cls in {T.KIND, T.OBJECT_ID}
+
     def same_sentence(self) -> bool:
         return any(c.sentence == self.sentence for c in self.clauses)
 
@@ -465,6 +552,12 @@ def _comma(s: _Splitter, i: int, end: int) -> None:
     s.close(Cue.NONE)
     s.current.opens_main = True
     s.current.after_colon = s.tokens[i].text == ":"
+
+
+def _next_phrase(s: _Splitter, i: int, end: int) -> None:
+    s.close(Cue.NONE)
+    s.current.opens_main = True
+    s.current.tokens.extend(s.tokens[i:end])
 
 
 def _either(s: _Splitter, i: int, end: int) -> None:
@@ -501,12 +594,34 @@ def _closes(cue: Cue) -> Action[_Splitter]:
 
 
 _BACK_REFERENCES = "that this then it so"
+_RELATIVES = frozenset("that this these those which".split())
+"""Not a new noun phrase after a noun: "the lamp that is next to the bed"."""
 _LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
 _ON_THE_WAY = of(T.FILLER, T.VERB, T.PRONOUN, star=True)
 """Between "before" and "that": "before doing that", "before you do that"."""
 
+
+def _purpose(s: _Splitter, i: int, end: int) -> None:
+    s.purpose = True  # "the kettle to make grandad a cuppa": skipped to the next break
+
+
+_VERB_LIKE = frozenset({T.PURPOSE_VERB, T.UNKNOWN})
+"""After "to", what is not a place: "to descale it", "to water the plant"."""
+_NOT_VERBS = frozenset("either both neither".split())
+_A_WAY_OF_GOING = frozenset("sure your my way".split())
+"""After "to make": "make your way", "make sure" go on asking, they give no reason."""
+
 _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     # corrections: the person takes back the target just named
+    *(  # "sorry, I mean the floor lamp", "no, not that one, the one in the sunroom"
+        Rule(
+            f"correction: {' '.join(p)}",
+            tuple(words(w) for w in p),
+            _correct,
+            when=_Splitter.started,
+        )
+        for p in sorted(ENGLISH.correction_phrases, key=len, reverse=True)
+    ),
     Rule("no + adjective is a description", (words("no"),), _keep, ahead=(of(T.ADJECTIVE),)),
     Rule(
         "correction: make it",  # "actually make it the microwave"
@@ -524,6 +639,12 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule("or", (words("or", T.CONJUNCTION),), _closes(Cue.ALTERNATIVE)),
     Rule("and", (of(T.CONJUNCTION),), _closes(Cue.NONE)),
     Rule("either", (words("either"),), _either),
+    Rule(
+        "a noun phrase right after a noun",  # spoken lists without commas
+        (Tok(classes=frozenset({T.DEFINITE, T.INDEFINITE, T.ALL}), not_texts=_RELATIVES),),
+        _next_phrase,
+        when=_Splitter.after_a_noun,
+    ),
     # ordering cues
     Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
     Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),
@@ -565,6 +686,20 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     ),
     Rule("start with", (Tok(texts=_START_VERBS), Tok(texts=_END_LINKS)), _start_with),
     Rule(
+        "to and a verb of doing is a purpose",  # "the kettle to make tea", ", to clear the air"
+        (words("to"),),
+        _purpose,
+        ahead=(Tok(classes=_VERB_LIKE, not_texts=_NOT_VERBS),),
+        when=_Splitter.after_a_target,
+    ),
+    Rule(
+        "to and a verb of doing is a purpose, known verb",
+        (words("to"),),
+        _purpose,
+        ahead=(Tok(texts=ENGLISH.verbs_of_doing), Tok(not_texts=_A_WAY_OF_GOING, end_ok=True)),
+        when=_Splitter.after_a_target,
+    ),
+    Rule(
         "a verb opens the main clause",  # "Before A check B"
         (of(T.VERB, T.PURPOSE_VERB),),
         _verb_opens,
@@ -580,6 +715,55 @@ def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
 
 
+def _not_a_choice(clause: Clause) -> bool:
+    return clause.cue is not Cue.ALTERNATIVE
+
+
+def _nearest_will_do(mention: Mention) -> Mention:
+    """ "either freezer": any one of them, so the nearest."""
+    if mention.quantity != "one" or mention.anaphoric:
+        return mention
+    return replace(mention, quantity="any")
+
+
+def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Mention], bool]:
+    """What a statement or question names: its subject apart from what is said about it, and
+    the known things in preference to the words no home has ("my glasses | might be on the
+    red chair": the red chair)."""
+    if tokens and tokens[0].text in ENGLISH.question_openers:
+        tokens = tokens[1:]
+    asks_which = bool(tokens) and tokens[0].text in ENGLISH.which_words  # "which bed is
+    cut = None if asks_which else predicate_start(tokens, opens_sentence)  # closest to ..."
+    parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
+    readings = [_ClauseParser(part).parse() for part in parts if part]
+    known = [m for r in readings for m in r.placed_targets() if m.head]
+    if known:
+        return known, True
+    return [m for r in readings for m in r.targets if m.head], False
+
+
+def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
+    """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
+    plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
+    if not stated:
+        return mention
+    if mention.anaphoric:
+        return stated[-1]
+    if mention.room is not None and mention.room.anaphoric:
+        room = next((m.room for m in reversed(stated) if m.room and not m.room.anaphoric), None)
+        if room is not None:
+            return replace(mention, room=room)
+    return mention
+
+
+def _asks(tokens: list[Token]) -> bool:
+    """A request for a look with no object of its own ("go and see", "could you check?");
+    "don't worry about that" asks for nothing."""
+    return any(t.text in ENGLISH.looking_verbs for t in tokens) and not any(
+        t.cls is T.NEGATION for t in tokens
+    )
+
+
 def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     """Order the clauses' targets into steps according to the cues."""
     runs: list[Run] = []
@@ -587,25 +771,45 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
+    stated_known = False  # whether that is a thing this home has
+    qualified = False  # the clause before ruled a room out ("except the ones in X")
+    sentence = -1
     for clause in clauses:
+        opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
-        _qualify_previous(reading, runs, read)
-        stating = is_statement(clause.tokens) or (
+        qualified, ruling_out = _qualify_previous(reading, runs, read), qualified
+        if (
+            ruling_out
+            and clause.cue is Cue.NONE
+            and reading.targets
+            and all(m.names_room_only for m in reading.targets)
+            and runs
+            and runs[-1].targets
+        ):
+            _more_rooms_ruled_out(runs, reading.targets)
+            qualified, reading.targets = True, []
+        stating = is_statement(clause.tokens, opens_sentence) or (
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
-            stated = [m for m in reading.targets if m.head] or stated
+            things, known = _stated_things(clause.tokens, opens_sentence)
+            if things and (known or not stated_known):  # "the stove is | making a noise"
+                stated, stated_known = things, known
         targets = (
             []
             if stating
             else [
-                stated[-1] if m.anaphoric and stated and not runs and i == 0 else m
+                _stated_referent(m, stated) if not runs and i == 0 else m
                 for i, m in enumerate(reading.targets)
             ]
         )
+        if not targets and not stating and stated and not runs and _asks(clause.tokens):
+            targets = list(stated)  # "is the back door locked? go and see": the back door
+        if clause.either and _not_a_choice(clause) and len(targets) == 1:
+            targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
         if not targets:
@@ -846,6 +1050,8 @@ class _ClauseParser:
     def __init__(self, tokens: list[Token]) -> None:
         self.tokens = tokens
         self.i = 0
+        self.verb: str | None = None
+        """The clause's last verb so far: "put" makes what follows a thing carried."""
 
     def peek(self, offset: int = 0) -> Token | None:
         j = self.i + offset
@@ -867,19 +1073,79 @@ class _ClauseParser:
                     break  # "check the window is shut": what follows says how it is
                 start = self.i
                 mention = self.noun_phrase()
-                if mention is not None and (keep_headless or _is_target(mention)):
-                    if keep_headless or not self.names_no_thing(start):
-                        into.append(mention)
+                ruled_out = into is not reading.targets and mention is not None and mention.refines
+                if mention is not None and (keep_headless or _is_target(mention) or ruled_out):
+                    if keep_headless or not self.names_no_thing(start):  # "except that one"
+                        self.place(mention, start, into, reading)  # is asked about
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))
             else:
+                if token.cls in {T.VERB, T.PURPOSE_VERB} or token.text in ENGLISH.carrying_verbs:
+                    self.verb = None if self.takes_the_robot() else token.text
                 self.i += 1
+        if self.verb in ENGLISH.carrying_verbs and not keep_headless:
+            reading.targets = reading.carried_away()
         return reading
+
+    def takes_the_robot(self) -> bool:
+        """ "take me to the X", "bring yourself to the X": a verb of going, nothing carried."""
+        after = self.peek(1)
+        return after is not None and (
+            after.text in ENGLISH.robot_words or after.text in {"us", "to"}
+        )
+
+    def place(
+        self, mention: Mention, start: int, into: list[Mention], reading: ClauseReading
+    ) -> None:
+        """Add a mention; note whether its kind is a word no home has, and where it is."""
+        unknown = {
+            w
+            for t in self.tokens[start : self.i]
+            if t.cls is T.UNKNOWN or t.absent
+            for w in t.word.split()
+        }
+        before = self.tokens[start - 1] if start > 0 else None
+        if (
+            before is not None
+            and into
+            and into[-1].head
+            and into[-1].head[-1] in ENGLISH.parts_of_things
+            and mention.head
+            and (before.text == "of" or before.text in {"in", "on"} and into[-1] in reading.vague)
+        ):
+            into[-1] = mention  # "the drawers of the oak desk", "the taps in the bathtub"
+            return
+        either = (before is not None and before.text == "either") or self.tokens[
+            start
+        ].text == "either"
+        span = self.tokens[start : self.i]
+        if mention.room is not None and any(t.cls is T.ALL for t in span[1:]):
+            mention = replace(mention, quantity="all")  # "the lamp in each bedroom"
+        if either and mention.quantity == "one":
+            mention = replace(mention, quantity="any")  # "either freezer"
+        if not unknown & set(mention.head):
+            into.append(mention)
+            return
+        reference = mention.relation.reference if mention.relation else None
+        place = None
+        if reference is not None and reference.head and unknown <= set(mention.head):
+            place = replace(reference, room=reference.room or mention.room)
+        if place is not None and mention.head[-1] in ENGLISH.parts_of_things:
+            into.append(place)  # "run the taps in the bathtub": go to the bathtub
+            return
+        if mention.quantity == "any" and any(m.head and m not in reading.vague for m in into):
+            return  # "give the mirror a wipe": what is done, not where
+        into.append(mention)
+        reading.vague.append(mention)
+        if place is not None:
+            reading.landmarks[id(mention)] = place
 
     def after_predicate(self) -> bool:
         """Right after "is", "keeps", "needs" (not "that is"): the rest describes, not names."""
         before, linker = self.peek(-1), self.peek(-2)
+        if before is not None and before.text == "be" and linker is not None:
+            return linker.text in ENGLISH.auxiliaries  # "the stove should be hoovered"
         if before is None or before.text not in lexicon.PREDICATE_STARTS:
             return False
         return linker is None or linker.text not in _LINKERS

@@ -86,6 +86,8 @@ class Token:
     plural: bool = False
     number: int | None = None
     phrase: Phrase = field(default_factory=tuple)
+    absent: bool = False
+    """A kind of household thing this map does not have ("towels" in a home with none)."""
 
 
 def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]:
@@ -228,6 +230,7 @@ def _group_phrases(
                         cls=T.KIND,
                         plural=plurals[i + n - 1],
                         phrase=phrase,
+                        absent=phrase not in vocabulary.kind_phrases,
                     )
                 )
                 i += n
@@ -274,7 +277,7 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
     if form in ENGLISH.room_generic:
         return token(T.ROOM_GENERIC)
     if (form,) in vocabulary.absent_phrases:
-        return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,))
+        return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,), absent=True)
     if word in ENGLISH.navigation_verbs:
         return token(T.VERB)
     if word in ENGLISH.purpose_verbs:
@@ -437,7 +440,15 @@ def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
 def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     for i, token in enumerate(tokens):
         following = tokens[i + 1].text if i + 1 < len(tokens) else ""
-        if (
+        before = tokens[i - 1].text if i > 0 else ""
+        if (token.text, following) == ("so", "you") and _asks_after(tokens, i + 2):
+            token.cls = T.FILLER  # "so you only need to check the window": a request
+        elif token.text in {"if", "whether"} and (
+            (before in ENGLISH.wondering and following == "you")
+            or (before in ENGLISH.checking_whether and following in ENGLISH.determiners_definite)
+        ):
+            token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
+        elif (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
             or token.text in ENGLISH.subordinators
@@ -446,6 +457,13 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
         elif token.text == "prior" and following == "to":
             token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
     return [t for t in tokens if t.text]
+
+
+def _asks_after(tokens: list[Token], j: int) -> bool:
+    """After "so you": a word of asking ("need", "should"), past fillers ("only", "just")."""
+    while j < len(tokens) and tokens[j].text in ENGLISH.so_you_fillers:
+        j += 1
+    return j < len(tokens) and tokens[j].text in ENGLISH.so_you_asks
 
 
 def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
