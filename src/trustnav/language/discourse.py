@@ -134,8 +134,9 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
     """The end of a cancellation phrase starting at ``i``, and the phrase."""
     first = tokens[i].text
+    said_by_someone = i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU
     for phrase in ENGLISH.cancel_by_first.get(first, ()):
-        if _matches(tokens, i, phrase):
+        if _matches(tokens, i, phrase) and not said_by_someone:  # "I forget which one"
             return i + len(phrase), phrase
     at_end = ENGLISH.cancel_at_end_by_first.get(first, ())
     if not at_end or (i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU):

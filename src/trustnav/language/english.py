@@ -47,7 +47,8 @@ ORDINAL_WORDS = {
 UNITS = frozenset(
     """inch inches cm centimeter centimeters centimetre centimetres mm meter meters metre metres
     ft foot feet seat seats seater seaters kg kilo kilos kilogram kilograms liter liters litre
-    litres watt watts burner burners drawer drawers door doors person people shelf shelves""".split()
+    litres watt watts burner burners drawer drawers door doors person people shelf shelves degree
+    degrees percent""".split()
 )
 """Units after a number ("42 inch TV", "3-seater sofa"): the number is a property value."""
 
@@ -57,7 +58,7 @@ PREPOSITIONS = frozenset(
     "between along off out up down opposite".split()
 )
 ROOM_PREPOSITIONS = frozenset("in into inside within".split())
-CONJUNCTIONS = frozenset("and or plus also as well".split())
+CONJUNCTIONS = frozenset("and or plus also as well including".split())
 PRONOUNS_ANAPHORIC = frozenset("it there them".split())
 PRONOUNS_OTHER = frozenset(
     "i me you we us he she they one ones yourself itself myself here somewhere something "
@@ -156,6 +157,10 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("desk", "writing desk", "bureau"),
     ("pantry", "larder"),
     ("radio", "wireless"),
+    ("carbon monoxide alarm", "co alarm", "co detector", "carbon monoxide detector"),
+    ("smoke alarm", "smoke detector"),
+    ("consumer unit", "fuse box", "fuse board", "fusebox"),
+    ("hot water tank", "hot water cylinder", "water cylinder", "cylinder"),
     ("vacuum cleaner", "hoover"),
     ("lamp", "light"),
     ("shoe rack", "shoe shelf"),
@@ -432,6 +437,10 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
     ("belay", "that"),
     ("don't", "bother"),
     ("leave", "it", "actually"),
+    ("scrap", "that"),
+    ("scrap", "this"),
+    ("scrap", "it"),
+    ("stop", ","),
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
 
@@ -445,8 +454,9 @@ CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
     ("don't",),
     ("do", "not"),
     ("no", "don't"),
-    ("leave", "it"),
-    ("leave", "that"),
+    ("actually", "leave", "it"),
+    ("no", "leave", "it"),
+    ("just", "leave", "it"),
 )
 """Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
 
@@ -471,6 +481,10 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
     ("don't", "go", "into"),
     ("don't", "go", "in"),
     ("don't", "enter"),
+    ("do", "not", "enter"),
+    ("do", "not", "go", "into"),
+    ("do", "not", "go", "in"),
+    ("do", "not", "go", "through"),
     ("not", "through"),
     ("bypass",),
 )
@@ -643,7 +657,8 @@ IRREGULAR_PAST = frozenset("left fell broke ran sat lay spilt spilled lost forgo
 TIME_NOUNS = frozenset(
     """morning mornings afternoon afternoons evening evenings night nights tomorrow
     yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
-    weekends week weeks month months year years minute minutes hour hours moment oclock time
+    weekends week weeks month months year years minute minutes mins hour hours hrs moment oclock
+    time seconds secs
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
     saturday saturdays sunday sundays""".split()
 )
@@ -670,3 +685,18 @@ STATE_WORDS = frozenset(
     "asleep awake wet dry open shut closed empty full dirty broken done ready finished on off".split()
 )
 """After "X's", these say how X is ("the floor's wet"), so the "'s" is "is", not "of X"."""
+
+ABBREVIATIONS: dict[str, str] = {
+    "approx.": "about",
+    "approx": "about",
+    "incl.": "including",
+    "incl": "including",
+    "e.g.": "for example",
+    "eg.": "for example",
+    "i.e.": "that is",
+    "w/": "with",
+    "etc.": "",
+    "no.": "number",
+}
+"""Written shorthand, read as its words before the text is split (its full stop ends no
+sentence)."""

@@ -105,6 +105,7 @@ class Lexicon:
     carrying_verbs: frozenset[str]
     parts_of_things: frozenset[str]
     state_words: frozenset[str]
+    abbreviations: Mapping[str, str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""
@@ -232,8 +233,6 @@ class Lexicon:
             self.auxiliaries,
             self.frequency_adverbs,
             self.time_nouns,
-            self.wondering,
-            self.looking_verbs,
             {w for p in self.idioms for w in p},
         )
 

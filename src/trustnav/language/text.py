@@ -19,6 +19,13 @@ could drop the very step that makes it unsafe."""
 _TOKEN = re.compile(r"->|=>|\u2192|>|[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
 ARROWS = frozenset({"->", "=>", "\u2192", ">"})
 """Operators type "sofa -> fridge": an arrow orders what it joins."""
+_DASH = re.compile(r"\s[-\u2013\u2014]+\s|\u2013|\u2014")
+_ABBREVIATION = re.compile(
+    r"(?<![\w.])("
+    + "|".join(re.escape(a) for a in sorted(ENGLISH.abbreviations, key=len, reverse=True))
+    + r")(?![\w])",
+    re.IGNORECASE,
+)
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
@@ -93,8 +100,12 @@ _UNCHANGED_S = frozenset(
 
 
 def normalize(text: str) -> str:
-    """Fold unicode, replace control characters by spaces, lower-case."""
+    """Fold unicode, replace control characters by spaces, lower-case; a dash between words
+    ("the fridge - the kitchen smells") breaks a clause as a comma does."""
     text = unicodedata.normalize("NFKC", text)
+    text = _DASH.sub(" , ", text)
+    if "." in text or "/" in text or "incl" in text or "approx" in text:
+        text = _ABBREVIATION.sub(lambda m: f" {ENGLISH.abbreviations[m.group(1).lower()]} ", text)
     if not text.isprintable():  # printable text has no character of a "C" category
         text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
