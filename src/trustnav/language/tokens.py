@@ -68,6 +68,8 @@ _PURPOSE_OPENERS = frozenset(
         ("order", "that"),
         ("purpose", "of"),
         ("such", "that"),
+        *(("as", w) for w in ("the", "per", "my", "a", "it", "he", "she", "they", "we", "i")),
+        *(("since", w) for w in ("the", "my", "it", "he", "she", "they", "we", "i")),
     }
 )
 _CUE_CONTEXT = frozenset({T.BUT, T.CONJUNCTION, T.PUNCT, T.SEQUENCE})
@@ -387,7 +389,7 @@ _PLACING = frozenset("in at inside".split())
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
 
 
-HEADER_WORDS = 3
+HEADER_WORDS = 5
 
 
 def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
@@ -467,10 +469,19 @@ def _asks_after(tokens: list[Token], j: int) -> bool:
 
 
 def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    bracket_open = False
     for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
-        opens = i == 0 or tokens[i - 1].cls is T.PUNCT or tokens[i - 1].cls is T.KIND
-        if number.cls is T.NUMBER and mark.text in {")", "."} and opens:
-            number.cls = T.FILLER  # "1) kettle", "2. fridge": a list's numbering
+        bracket_open = (bracket_open or number.text == "(") and number.text != ")"
+        before = tokens[i - 1].cls if i else T.PUNCT
+        opens = before in {T.PUNCT, T.KIND} or mark.text == ")"  # "3) ..." has no other use
+        marker = number.cls is T.NUMBER or (len(number.text) == 1 and number.text in _LIST_LETTERS)
+        if marker and mark.text in {")", "."} and opens and not bracket_open:
+            number.cls = T.FILLER  # "1) kettle", "2. fridge", "a) the bath": a list's numbering
+            if mark.text == ")":
+                mark.cls = T.FILLER
+
+
+_LIST_LETTERS = frozenset("abcdefgh")
 
 
 def _shade_of_colour(tokens: list[Token], vocabulary: Vocabulary) -> None:
@@ -551,7 +562,6 @@ _NEIGHBOUR_RULES = (
         "a list's numbering",
         _list_numbering,
         words=frozenset({")", "."}),
-        classes=frozenset({T.NUMBER}),
         creates=frozenset({T.FILLER}),
     ),
     _NeighbourRule(
