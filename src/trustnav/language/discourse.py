@@ -203,7 +203,8 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     if not words:
         return False
     thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
-    if thing_first and not any(w in ENGLISH.addressing for w in words):
+    at = predicate_start(kept, opens_sentence) if thing_first else None
+    if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):
         return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
     if opens_with_request_verb(tokens):
         return False
@@ -270,7 +271,11 @@ def _says_what_it_does(
     """A verb right after the subject: a modal, an auxiliary, a frequency adverb, a past form,
     or an unknown word in -s after a singular noun and before what a verb takes ("the cat
     sleeps on the sofa", "the sink drains slowly")."""
-    if token.text in _SAID_ABOUT or token.text in ENGLISH.irregular_past:
+    if (
+        token.text in _SAID_ABOUT
+        or token.text in ENGLISH.irregular_past
+        or token.text in ENGLISH.speech_verbs
+    ):
         return True
     if token.cls is not T.UNKNOWN or len(token.text) < 4 or not opens_sentence:
         return False

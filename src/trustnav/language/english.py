@@ -677,9 +677,25 @@ CARRYING_VERBS = frozenset(
 beside it is where to go ("put the post on the chair", "get the towels out of the cupboard")."""
 PARTS_OF_THINGS = frozenset(
     """drawer drawers handle handles door lid top back side front leg legs knob knobs tap taps
-    edge surface inside underneath bottom shelf shelves button buttons""".split()
+    edge surface inside underneath bottom shelf shelves button buttons seal seals hinge hinges
+    bracket brackets filter filters bulb bulbs plug plugs cable cables switch switches lock locks
+    battery batteries screen screens restrictor restrictors runner runners slat slats sealant
+    grout base cistern element elements""".split()
 )
-""""the drawers of the desk", "the handle of the toilet": a part names its whole."""
+""""the drawers of the desk", "the handle of the toilet": a part names its whole; right after
+its whole ("go to the window and check the restrictor") it is no target of its own."""
+DEFECTS = frozenset(
+    """mark marks scuff scuffs stain stains crack cracks chip chips dent dents leak leaks drip
+    drips mould mold limescale lint dust rust damage fault faults wear tear smudge smudges
+    airlock airlocks""".split()
+)
+""""inspect the sink for limescale", "note any marks on the top": a state of the thing named,
+never a target."""
+
+SPEECH_VERBS = frozenset(
+    "says said say thinks reckons told tells asked mentioned reported admits admitted swears".split()
+)
+""""my husband says he left his drill on it": what someone says is a statement."""
 
 STATE_WORDS = frozenset(
     "asleep awake wet dry open shut closed empty full dirty broken done ready finished on off".split()

@@ -106,6 +106,8 @@ class Lexicon:
     parts_of_things: frozenset[str]
     state_words: frozenset[str]
     abbreviations: Mapping[str, str]
+    defects: frozenset[str]
+    speech_verbs: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""

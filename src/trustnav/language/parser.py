@@ -742,6 +742,13 @@ def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Ment
     return [m for r in readings for m in r.targets if m.head], False
 
 
+def _a_detail(mention: Mention) -> bool:
+    """A part or a state of a thing ("the restrictor", "any marks", "limescale")."""
+    return bool(mention.head) and (
+        mention.head[-1] in ENGLISH.parts_of_things or mention.head[-1] in ENGLISH.defects
+    )
+
+
 def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
     plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
@@ -808,6 +815,13 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         )
         if not targets and not stating and stated and not runs and _asks(clause.tokens):
             targets = list(stated)  # "is the back door locked? go and see": the back door
+        if (
+            targets
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and all(_a_detail(m) and m in reading.vague for m in targets)
+        ):
+            targets = []  # "go to the window and check the restrictor": a part of the window
         if clause.either and _not_a_choice(clause) and len(targets) == 1:
             targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
@@ -1075,7 +1089,8 @@ class _ClauseParser:
                 mention = self.noun_phrase()
                 ruled_out = into is not reading.targets and mention is not None and mention.refines
                 if mention is not None and (keep_headless or _is_target(mention) or ruled_out):
-                    if keep_headless or not self.names_no_thing(start):  # "except that one"
+                    named = any(m not in reading.vague for m in reading.targets)
+                    if keep_headless or not self.names_no_thing(start, named):  # "except that one"
                         self.place(mention, start, into, reading)  # is asked about
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
@@ -1134,6 +1149,8 @@ class _ClauseParser:
         if place is not None and mention.head[-1] in ENGLISH.parts_of_things:
             into.append(place)  # "run the taps in the bathtub": go to the bathtub
             return
+        if _a_detail(mention) and any(m.head and m not in reading.vague for m in into):
+            return  # "check the oven, incl. the fan", "the sofa for scuffs": said of the target
         if mention.quantity == "any" and any(m.head and m not in reading.vague for m in into):
             return  # "give the mirror a wipe": what is done, not where
         into.append(mention)
@@ -1150,10 +1167,11 @@ class _ClauseParser:
             return False
         return linker is None or linker.text not in _LINKERS
 
-    def names_no_thing(self, start: int) -> bool:
+    def names_no_thing(self, start: int, after_target: bool = False) -> bool:
         """Words that are English but no household thing, where no object is asked for: at the
         head of a clause with no article ("Evening check."), or as what a chore is done to
-        ("change the sheets"). A thing nobody has heard of is still a hallucination."""
+        ("change the sheets"), or after "for" once a target is named ("inspect the shower for
+        limescale"). A thing nobody has heard of is still a hallucination."""
         head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
         if not head or any(t.cls is not T.UNKNOWN for t in head):
             return False
@@ -1162,8 +1180,8 @@ class _ClauseParser:
             back -= 1  # "iron out your route": the verb before the particle
         before = self.tokens[back] if back >= 0 else None
         first = self.tokens[start]
-        if before is not None and before.text == "for":
-            return all(is_common_english_word(t.word) for t in head)  # "check it for mould"
+        if before is not None and before.text == "for":  # "check it for mould"
+            return after_target or all(is_common_english_word(t.word) for t in head)
         chore = (
             before is not None
             and before.cls is T.PURPOSE_VERB
