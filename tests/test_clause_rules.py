@@ -59,6 +59,16 @@ def _shape(clause: Clause) -> str:
 
 CASES: list[tuple[str, str, list[str]]] = [
     (
+        "after, (afterwards)",
+        "the closest chair, and after, the closest window",
+        ["none|the closest chair|", "sequence|the closest window|main"],
+    ),
+    (
+        "and after X (afterwards)",
+        "go to the armchair and after the tv.",
+        ["none|go to the armchair|", "sequence|the tv|"],
+    ),
+    (
         "a noun phrase right after a noun",
         "check the front door the back door last",
         ["none|check the front door|", "none|the back door|last,main"],

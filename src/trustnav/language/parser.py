@@ -457,6 +457,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         if splitter.in_purpose(tokens[i]):
             i += 1
             continue
+        splitter.at = i
         found = _CLAUSE_MATCHER.first_match(splitter, tokens, i)
         if found is None:
             splitter.current.tokens.append(tokens[i])
@@ -479,6 +480,8 @@ class _Splitter:
         self.current = Clause(Cue.NONE, 0)
         self.purpose = False
         """Inside "so that you can check the cushions": skipped to the next break."""
+        self.at = 0
+        """Where the rules are being tried."""
 
     def in_purpose(self, token: Token) -> bool:
         """Whether ``token`` belongs to a purpose clause (skipped); a break or a cue ends it.
@@ -515,6 +518,19 @@ class _Splitter:
         """Something was named before, in this clause or an earlier one ("the kettle | to
         make tea"); "I need you to make your way to X" named nothing yet."""
         return self.has_content() or any(t.cls in _NP_START for c in self.clauses for t in c.tokens)
+
+    def afterwards(self) -> bool:
+        """ "..., and after the tv." with nothing after the tv: "after" is "afterwards" (the tv
+        next); "and after the bathtub, the towel rack" keeps "after X" as a cue."""
+        if self.at == 0 or self.tokens[self.at - 1].text != "and":
+            return False
+        rest = []
+        for token in self.tokens[self.at + 1 :]:
+            if token.cls is T.PUNCT and token.text in ".!?;":
+                break
+            rest.append(token)
+        starts = sum(t.cls in {T.DEFINITE, T.INDEFINITE, T.ALL} for t in rest)
+        return starts <= 1 and not any(t.cls in {T.VERB, T.PURPOSE_VERB, T.PUNCT} for t in rest)
 
     def after_a_noun(self) -> bool:
         """The clause so far ends with a noun: "the back door | the front door last"."""
@@ -668,6 +684,12 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         "after that",
         (of(T.AFTER, T.ONCE), words("that this which it then")),
         _closes(Cue.SEQUENCE),
+    ),
+    Rule(
+        "after, (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), ahead=(words(",", T.PUNCT),)
+    ),
+    Rule(
+        "and after X (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), when=_Splitter.afterwards
     ),
     Rule(
         "X after Y", (of(T.AFTER, T.ONCE),), _closes(Cue.AFTER_PREVIOUS), when=_Splitter.has_content
