@@ -716,3 +716,7 @@ ABBREVIATIONS: dict[str, str] = {
 }
 """Written shorthand, read as its words before the text is split (its full stop ends no
 sentence)."""
+
+DROPPING_VERBS = frozenset("scrap skip drop omit cancel forget ignore remove".split())
+LIST_ITEM_WORDS = frozenset("item number point step no".split())
+""""scrap item 3", "skip number 2": the third, the second target of the list as said."""

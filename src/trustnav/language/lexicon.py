@@ -108,6 +108,8 @@ class Lexicon:
     abbreviations: Mapping[str, str]
     defects: frozenset[str]
     speech_verbs: frozenset[str]
+    dropping_verbs: frozenset[str]
+    list_item_words: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""

@@ -316,8 +316,12 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     notes.extend(discourse.notes)
     if discourse.cancelled:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
-    read = _read(discourse.tokens)
-    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    tokens, dropped_items = _list_items_dropped(discourse.tokens)
+    read = _read(tokens)
+    items = [read.said[n - 1] for n in dropped_items if 0 < n <= len(read.said)]
+    if len(items) < len(dropped_items):  # "scrap item 5" of three: what to drop is unclear
+        read.excluded.append(Mention(text="that item", refines=True))
+    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped + items))
     if read.farthest_first:  # "both lamps, farthest one first"
         steps = [replace(s, farthest_first=True) if _is_set(s) else s for s in steps]
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
@@ -332,6 +336,28 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             notes=tuple(notes),
         )
     )
+
+
+def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:
+    """ "1) the sofa 2) the tv 3) the bookshelf. Scrap item 3": the numbers of the items the
+    person drops, and the tokens without those words."""
+    kept: list[Token] = []
+    numbers: list[int] = []
+    i = 0
+    while i < len(tokens):
+        window = tokens[i : i + 3]
+        if (
+            len(window) == 3
+            and window[0].text in ENGLISH.dropping_verbs
+            and window[1].text in ENGLISH.list_item_words
+            and window[2].number is not None
+        ):
+            numbers.append(window[2].number)
+            i += 3
+            continue
+        kept.append(tokens[i])
+        i += 1
+    return kept, numbers
 
 
 def _is_set(step: Step) -> bool:
@@ -867,12 +893,15 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
-            if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
+            one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1
+            if one_of_them_first:  # "check the desks, the white one first": it, then the rest
+                targets = [_another(previous, targets[0])]
+            elif cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
                 continue  # "the bed, the one in bedroom 2": says more about the bed
-            targets = [_another(previous, targets[0])] + targets[
-                1:
-            ]  # "then the one in the sunroom"
+            else:
+                targets = [_another(previous, targets[0])] + targets[1:]  # "then the one in
+                # the sunroom"
         named = {_identity(m) for run in runs for group in run.targets for m in group}
         if clause.first and len(targets) == 1 and _identity(targets[0]) in named:
             _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
