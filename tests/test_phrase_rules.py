@@ -93,6 +93,18 @@ CASES: list[tuple[str, str, dict[str, Any]]] = [
     ),
     ("a number that counts nothing", "the 3", {"text": "the"}),
     (
+        "after 'the one', a superlative qualifies what follows",
+        "the one nearest the fridge",
+        {
+            "text": "the one nearest the fridge",
+            "refines": True,
+            "relation": {
+                "kind": "nearest",
+                "reference": {"text": "the fridge", "head": ("fridge",)},
+            },
+        },
+    ),
+    (
         "one, ones",
         "the red ones",
         {"text": "the red ones", "modifiers": ("red",), "quantity": "all", "refines": True},

@@ -1609,6 +1609,14 @@ _PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
     Rule("one, a pronoun", (words("one", T.NUMBER),), _one),  # "the one in the kitchen"
     Rule("a number that counts nothing", (), _nothing, ahead=(of(T.NUMBER),), ends=True),
     Rule("one, ones", (words("one ones", T.PRONOUN),), _ones),
+    Rule(
+        "after 'the one', a superlative qualifies what follows",  # "the one nearest the fridge"
+        (),
+        _nothing,
+        ahead=(of(T.NEAREST, T.FARTHEST), of(T.DEFINITE, T.INDEFINITE)),
+        when=lambda w: w.pronoun and not w.has_head(),
+        ends=True,
+    ),
     # qualifiers before the head
     Rule("ordinal", (of(T.ORDINAL),), _ordinal),
     Rule("superlative", (of(T.NEAREST, T.FARTHEST),), _superlative),
