@@ -59,6 +59,11 @@ def _shape(clause: Clause) -> str:
 
 CASES: list[tuple[str, str, list[str]]] = [
     (
+        "I'm after: looking for",
+        "check the wardrobe i am after my coat",
+        ["none|check the wardrobe i am after my coat|"],
+    ),
+    (
         "after, (afterwards)",
         "the closest chair, and after, the closest window",
         ["none|the closest chair|", "sequence|the closest window|main"],

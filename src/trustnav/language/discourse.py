@@ -289,6 +289,31 @@ def _says_what_it_does(
     )
 
 
+def is_aside(tokens: list[Token]) -> bool:
+    """Someone or something doing something, said after a request ("my mother-in-law arrives
+    tomorrow", "I left my earrings on it", "the kids put something up there"): no verb opens
+    it, it speaks to no one, and a verb follows its subject. What it names is context."""
+    kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
+    if not kept or opens_with_request_verb(tokens) or kept[0].cls not in _ASIDE_SUBJECTS:
+        return False
+    words = [t.text for t in kept]
+    if any(w in ENGLISH.addressing or w in ENGLISH.wishes for w in words):
+        return False  # "the piano needs a look" asks for it
+    if any(t.text in _ASKED_PARTICIPLES for t in kept):
+        return False  # "the piano should be checked"
+    for i in range(1, len(kept)):
+        token, before = kept[i], kept[i - 1]
+        after = kept[i + 1] if i + 1 < len(kept) else None
+        if token.cls in {T.VERB, T.PURPOSE_VERB} or _says_what_it_does(
+            token, before, after, opens_sentence=True
+        ):
+            return True
+    return False
+
+
+_ASIDE_SUBJECTS = frozenset({T.DEFINITE, T.INDEFINITE, T.PRONOUN, T.UNKNOWN, T.KIND, T.ANAPHOR})
+
+
 def _wishes_to_go(tokens: list[Token]) -> bool:
     """ "I need to check the printer": a wish followed by a verb of going is a request."""
     for i, token in enumerate(tokens):

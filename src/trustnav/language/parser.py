@@ -17,6 +17,7 @@ from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.discourse import (
+    is_aside,
     is_statement,
     opens_with_request_verb,
     predicate_start,
@@ -545,6 +546,10 @@ class _Splitter:
         make tea"); "I need you to make your way to X" named nothing yet."""
         return self.has_content() or any(t.cls in _NP_START for c in self.clauses for t in c.tokens)
 
+    def after_a_copula(self) -> bool:
+        """ "I'm after my winter coat": "after" is "looking for", no order."""
+        return self.at > 0 and self.tokens[self.at - 1].text in _AM
+
     def afterwards(self) -> bool:
         """ "..., and after the tv." with nothing after the tv: "after" is "afterwards" (the tv
         next); "and after the bathtub, the towel rack" keeps "after X" as a cue."""
@@ -636,6 +641,9 @@ def _closes(cue: Cue) -> Action[_Splitter]:
 
 
 _BACK_REFERENCES = "that this then it so"
+_AM = frozenset("am is are was were".split())
+_ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
+"""How an aside goes on: "..., I left it there after the party" (no order among targets)."""
 _RELATIVES = frozenset("that this these those which".split())
 """Not a new noun phrase after a noun: "the lamp that is next to the bed"."""
 _LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
@@ -711,6 +719,7 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         (of(T.AFTER, T.ONCE), words("that this which it then")),
         _closes(Cue.SEQUENCE),
     ),
+    Rule("I'm after: looking for", (of(T.AFTER),), _keep, when=_Splitter.after_a_copula),
     Rule(
         "after, (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), ahead=(words(",", T.PUNCT),)
     ),
@@ -828,6 +837,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
     qualified = False  # the clause before ruled a room out ("except the ones in X")
+    was_stating, stating_sentence = False, -1  # the clause before was a statement
     sentence = -1
     for clause in clauses:
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
@@ -870,6 +880,15 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             and all(_a_detail(m) and m in reading.vague for m in targets)
         ):
             targets = []  # "go to the window and check the restrictor": a part of the window
+        if (
+            targets
+            and runs
+            and clause.cue in _ASIDE_CUES
+            and all(m in reading.vague for m in targets)
+            and (is_aside(clause.tokens) or was_stating and clause.sentence == stating_sentence)
+        ):
+            targets = []  # "go to the dresser, I left my earrings on it after the party"
+        was_stating, stating_sentence = stating, clause.sentence
         if clause.either and _not_a_choice(clause) and len(targets) == 1:
             targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
