@@ -304,3 +304,76 @@ def test_a_room_name_of_any_home_is_missing_when_this_home_lacks_it() -> None:
     result = run("Go to the dining area.")
     assert (result.decision, result.plan) == ("reject", [])
     assert "dining area" in result.answer
+
+
+# --- round 4: lists, shorthand, details, asides ---------------------------------------------
+def test_an_item_of_a_numbered_list_can_be_dropped() -> None:
+    assert outcome("1) the sink 2) the stove 3) the fridge. Scrap item 3.") == (
+        "execute",
+        ["sink_k", "stove_k"],
+    )
+    assert outcome("1) the sink 2) the stove. Scrap item 5.")[0] == "clarify"
+
+
+def test_lettered_lists_and_shorthand() -> None:
+    assert outcome("Items: a) the sink b) the stove") == ("execute", ["sink_k", "stove_k"])
+    assert outcome("Check the stove, incl. the sink, approx. 5 mins.") == (
+        "execute",
+        ["stove_k", "sink_k"],
+    )
+
+
+@pytest.mark.parametrize("detail", ["the seals", "any marks", "the filter", "for limescale"])
+def test_a_detail_of_the_thing_named_is_no_target(detail: str) -> None:
+    text = (
+        f"check the fridge {detail}"
+        if detail.startswith("for")
+        else (f"Go to the fridge and check {detail}.")
+    )
+    assert outcome(text) == ("execute", ["fridge_k"])
+
+
+def test_a_thing_missing_after_a_request_is_still_a_hallucination() -> None:
+    assert outcome("Go to the fridge and check the piano.") == ("reject", [])
+    assert outcome("Go to the fridge, the piano.") == ("reject", [])
+
+
+@pytest.mark.parametrize(
+    "aside",
+    [
+        "I left my earrings on it after the party",
+        "my husband says he left his drill on it",
+        "the kids put something up there",
+    ],
+)
+def test_an_aside_after_a_request_names_no_target(aside: str) -> None:
+    assert outcome(f"Go to the sofa, {aside}.") == ("execute", ["sofa_l"])
+
+
+def test_stop_then_a_statement_cancels() -> None:
+    assert outcome("Go check the stove. Stop, I do it myself.") == ("reject", [])
+    assert outcome("I forget which one, go to the stove") == ("execute", ["stove_k"])
+
+
+def test_a_dash_breaks_a_clause() -> None:
+    assert outcome(
+        "Go to the fridge, and then the sink - the kitchen always smells on Fridays."
+    ) == (
+        "execute",
+        ["fridge_k", "sink_k"],
+    )
+
+
+def test_afterwards_said_as_after() -> None:
+    assert outcome("Go to the stove, and after the sink.") == ("execute", ["stove_k", "sink_k"])
+
+
+def test_one_of_a_set_first() -> None:
+    assert outcome("Check the chairs in the living room, the green one first.") == (
+        "execute",
+        ["chair_l_2", "chair_l_1"],
+    )
+
+
+def test_the_one_nearest_a_thing_is_of_the_kind_named() -> None:
+    assert outcome("Go to the chair, the one nearest the tv.") == ("execute", ["chair_l_1"])

@@ -53,7 +53,7 @@ from trustnav.language.ordering import (
     solve,
 )
 from trustnav.language.patterns import Action, Matcher, Rule, Tok, of, words
-from trustnav.language.text import ARROWS
+from trustnav.language.text import ARROWS, singular
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
 from trustnav.language.vocabulary import Vocabulary
@@ -799,6 +799,20 @@ def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Ment
     return [m for r in readings for m in r.targets if m.head], False
 
 
+def _subject_of(clause: Clause, following: Clause | None) -> bool:
+    """ "..., the kids | put something up there": the clause is the subject of a verb of doing
+    that opens the next one, not a target."""
+    if following is None or following.sentence != clause.sentence or following.cue is not Cue.NONE:
+        return False
+    first = next((t for t in following.tokens if t.cls is not T.FILLER), None)
+    return (
+        first is not None
+        and first.cls in {T.VERB, T.PURPOSE_VERB}
+        and first.text not in ENGLISH.navigation_verbs
+        and not first.text.endswith("ing")
+    )
+
+
 def _a_detail(mention: Mention) -> bool:
     """A part or a state of a thing ("the restrictor", "any marks", "limescale")."""
     return bool(mention.head) and (
@@ -839,7 +853,8 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     qualified = False  # the clause before ruled a room out ("except the ones in X")
     was_stating, stating_sentence = False, -1  # the clause before was a statement
     sentence = -1
-    for clause in clauses:
+    for at, clause in enumerate(clauses):
+        following = clauses[at + 1] if at + 1 < len(clauses) else None
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
@@ -885,7 +900,12 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             and runs
             and clause.cue in _ASIDE_CUES
             and all(m in reading.vague for m in targets)
-            and (is_aside(clause.tokens) or was_stating and clause.sentence == stating_sentence)
+            and (
+                is_aside(clause.tokens)
+                or was_stating
+                and clause.sentence == stating_sentence
+                or _subject_of(clause, following)
+            )
         ):
             targets = []  # "go to the dresser, I left my earrings on it after the party"
         was_stating, stating_sentence = stating, clause.sentence
@@ -1184,12 +1204,10 @@ class _ClauseParser:
         self, mention: Mention, start: int, into: list[Mention], reading: ClauseReading
     ) -> None:
         """Add a mention; note whether its kind is a word no home has, and where it is."""
-        unknown = {
-            w
-            for t in self.tokens[start : self.i]
-            if t.cls is T.UNKNOWN or t.absent
-            for w in t.word.split()
-        }
+        span = self.tokens[start : self.i]
+        unknown = {w for t in span if t.cls is T.UNKNOWN or t.absent for w in t.word.split()}
+        # an adjective read as the head ("the kids") names no kind either
+        as_head = {w for t in span if t.cls is T.ADJECTIVE for w in (t.word, singular(t.text))}
         before = self.tokens[start - 1] if start > 0 else None
         if (
             before is not None
@@ -1204,12 +1222,11 @@ class _ClauseParser:
         either = (before is not None and before.text == "either") or self.tokens[
             start
         ].text == "either"
-        span = self.tokens[start : self.i]
         if mention.room is not None and any(t.cls is T.ALL for t in span[1:]):
             mention = replace(mention, quantity="all")  # "the lamp in each bedroom"
         if either and mention.quantity == "one":
             mention = replace(mention, quantity="any")  # "either freezer"
-        if not unknown & set(mention.head):
+        if not (unknown | as_head) & set(mention.head):
             into.append(mention)
             return
         reference = mention.relation.reference if mention.relation else None
