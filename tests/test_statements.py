@@ -377,3 +377,24 @@ def test_one_of_a_set_first() -> None:
 
 def test_the_one_nearest_a_thing_is_of_the_kind_named() -> None:
     assert outcome("Go to the chair, the one nearest the tv.") == ("execute", ["chair_l_1"])
+
+
+def test_it_before_its_target_is_the_target_said() -> None:
+    assert outcome("Check the tv, but before that the chair next to it.") == (
+        "execute",
+        ["chair_l_1", "tv_l"],
+    )
+
+
+def test_in_there_after_a_statement_is_the_room_it_named() -> None:
+    assert outcome("It's cold in bathroom 2. Is the mirror in there clean? Go and check.") == (
+        "execute",
+        ["mirror_b2"],
+    )
+
+
+def test_a_room_said_again_adds_nothing() -> None:
+    assert outcome("Go to the lamp in bedroom two, the second bedroom, yes.") == (
+        "execute",
+        ["lamp_b2"],
+    )

@@ -642,6 +642,7 @@ def _closes(cue: Cue) -> Action[_Splitter]:
 
 _BACK_REFERENCES = "that this then it so"
 _AM = frozenset("am is are was were".split())
+_BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
 _ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
 """How an aside goes on: "..., I left it there after the party" (no order among targets)."""
 _RELATIVES = frozenset("that this these those which".split())
@@ -820,17 +821,54 @@ def _a_detail(mention: Mention) -> bool:
     )
 
 
-def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
+def _said_references(
+    targets: list[Mention], said_last: Mention | None, visited_later: bool
+) -> list[Mention]:
+    """ "in there" is the room of the target said last; "it" of a target visited before what
+    it refers to is that target as said ("check the boiler, but before that the alarm next to
+    it": the alarm next to the boiler)."""
+    read: list[Mention] = []
+    for mention in targets:
+        before = read[-1] if read and read[-1].head else said_last
+        relation = mention.relation
+        if (
+            visited_later
+            and before is not None
+            and relation is not None
+            and relation.reference_is_previous
+        ):
+            mention = replace(
+                mention, relation=replace(relation, reference=before, reference_is_previous=False)
+            )
+        if before is not None and mention.room is not None and mention.room.anaphoric:
+            if before.room is not None and not before.room.anaphoric:
+                mention = replace(mention, room=before.room)  # "the desk and the shelf in there"
+        read.append(mention)
+    return read
+
+
+def _restates_room(mention: Mention, said_last: Mention) -> bool:
+    room = said_last.room
+    return (
+        mention.names_room_only
+        and room is not None
+        and mention.room is not None
+        and mention.room.number == room.number
+        and set(mention.room.words) == set(room.words)
+    )
+
+
+def _stated_referent(
+    mention: Mention, stated: list[Mention], stated_room: RoomRef | None = None
+) -> Mention:
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
     plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
-    if not stated:
-        return mention
-    if mention.anaphoric:
+    if mention.anaphoric and stated:
         return stated[-1]
     if mention.room is not None and mention.room.anaphoric:
         room = next((m.room for m in reversed(stated) if m.room and not m.room.anaphoric), None)
-        if room is not None:
-            return replace(mention, room=room)
+        if room is not None or stated_room is not None:
+            return replace(mention, room=room or stated_room)
     return mention
 
 
@@ -852,9 +890,13 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     stated_known = False  # whether that is a thing this home has
     qualified = False  # the clause before ruled a room out ("except the ones in X")
     was_stating, stating_sentence = False, -1  # the clause before was a statement
+    stated_room: RoomRef | None = None  # the room a statement named
+    said_last: Mention | None = None  # the last target said, whatever the order of visits
     sentence = -1
     for at, clause in enumerate(clauses):
         following = clauses[at + 1] if at + 1 < len(clauses) else None
+        if runs and runs[-1].targets and runs[-1].targets[-1]:
+            said_last = runs[-1].targets[-1][-1] if runs[-1].targets[-1][-1].head else said_last
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
@@ -878,16 +920,25 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             things, known = _stated_things(clause.tokens, opens_sentence)
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
+            stated_room = next(
+                (m.room for m in reversed(reading.targets) if m.room and not m.room.anaphoric),
+                stated_room,
+            )  # "It's freezing in the study. Is the window open in there?"
         targets = (
             []
             if stating
             else [
-                _stated_referent(m, stated) if not runs and i == 0 else m
+                _stated_referent(m, stated, stated_room) if not runs and i == 0 else m
                 for i, m in enumerate(reading.targets)
             ]
         )
+        visited_later = clause.cue in _BEFORE_CUES or clause.first
+        targets = _said_references(targets, said_last, visited_later)
+        if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
+            targets = []  # "the sink in bathroom two, the second bathroom, yes"
         if not targets and not stating and stated and not runs and _asks(clause.tokens):
-            targets = list(stated)  # "is the back door locked? go and see": the back door
+            targets = [_stated_referent(m, [], stated_room) for m in stated]  # "is the back
+            # door locked? go and see": the back door
         if (
             targets
             and runs
