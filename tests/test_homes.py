@@ -48,6 +48,146 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round3_speaker", "go to the sofa in the livin room"): (
         "'livin' is a common English word (slang), so it is not read as a typo of 'living'"
     ),
+    (
+        "blind_round4_learner",
+        "Make a control of the washing machine, please, I think it is finish.",
+    ): ("a literal translation ('make a control of') is read as a thing 'control'"),
+    ("blind_round4_learner", "In the dining room is a radiator. Give a look to it, please."): (
+        "a statement that opens with a room ('In the dining room is a radiator') is not read as one, so 'it' has nothing before it"
+    ),
+    ("blind_round4_learner", "Go to the kettle for make tea after."): (
+        "'for make tea' (for + a verb) is not read as a purpose"
+    ),
+    ("blind_round4_learner", "The cat is sleeping on the green armchair, go check her please."): (
+        "'her' for the armchair the cat sleeps on is not read as a reference"
+    ),
+    ("blind_round4_learner", "In the balcony you check the table and the two plant."): (
+        "a room before 'you' and a verb does not scope the list"
+    ),
+    (
+        "blind_round4_landlord",
+        "The new tenant mentioned a drip from the kitchen sink. Please inspect.",
+    ): ("'mentioned' after an unknown subject is not read as a statement"),
+    ("blind_round4_landlord", "Check the intercom handset by the front door works."): (
+        "'intercom handset' for the intercom: a part word the tables lack"
+    ),
+    ("blind_round4_landlord", "The bath - check the silicone sealant all round it."): (
+        "'silicone sealant' is a compound the parts table does not cover"
+    ),
+    ("blind_round4_landlord", "Bedroom 3: the desk. Note any marks on the top."): (
+        "a detail in the next sentence is not tied to the target of the one before"
+    ),
+    ("blind_round4_landlord", "Check the toilet in the en-suite flushes properly."): (
+        "'flushes' after the target is not read as what it does"
+    ),
+    ("blind_round4_landlord", "Test every smoke alarm in the property."): (
+        "'the property' (the whole home) is read as a thing"
+    ),
+    ("blind_round4_landlord", "Check the white goods in the utility."): (
+        "'white goods' (the appliances) is not a known collective name"
+    ),
+    ("blind_round4_landlord", "Check the window in the main bathroom, the seal has gone."): (
+        "'main bathroom' (the bathroom that is not the en-suite) is not read as a room qualifier"
+    ),
+    ("blind_round4_landlord", "Check the shower in the main bathroom."): (
+        "'main bathroom' is not read as a room qualifier"
+    ),
+    (
+        "blind_round4_storyteller",
+        "You know, my sister gave us that floor lamp, the one by the piano, and it's been flickering all week - honestly, she'll ask about it at Christmas. Well, go and check it.",
+    ): ("a story about the lamp ('my sister gave us') is read as targets"),
+    (
+        "blind_round4_storyteller",
+        "Where did I leave my phone? I had it when I was watching the telly with the kids last night... check the sofa, would you.",
+    ): (
+        "a question about a thing the home lacks ('where did I leave my phone') is read as a target"
+    ),
+    (
+        "blind_round4_storyteller",
+        "The dog has been on the rug again, honestly, the hall one is covered in mud. Go and have a look at it.",
+    ): ("'the hall one is covered in mud' (a statement that picks the rug) is not used for 'it'"),
+    (
+        "blind_round4_storyteller",
+        "Right, so the washing should be done by now, I think - go over to the washing machine and see if it's finished.",
+    ): ("'the washing' (laundry) before 'should' is read as a thing"),
+    (
+        "blind_round4_storyteller",
+        "All I want is five minutes of quiet. Anyway. Go to the workbench in the garage, my husband says he left his drill on it.",
+    ): ("'All I want is ...' is not read as a statement"),
+    (
+        "blind_round4_storyteller",
+        "The toy box! That's where the remote went last time, the kids hide everything in it. Go and look.",
+    ): (
+        "an exclamation naming the target, then asides, is not read as the scene for 'go and look'"
+    ),
+    (
+        "blind_round4_storyteller",
+        "Move over to the wardrobe in bedroom 2, my daughter says there's a spider on it and I'm not going anywhere near it.",
+    ): (
+        "'I'm not going anywhere near it' is read as an exclusion that names nothing (asked, not executed)"
+    ),
+    (
+        "blind_round4_storyteller",
+        "Plant yourself by the red door, the courier said he'd come around noon and I don't want to miss him again.",
+    ): (
+        "the aside's subject is split from 'said' by the clause rules, so 'courier' is read as a target"
+    ),
+    (
+        "blind_round4_storyteller",
+        "It's freezing in the study. Is the window open in there? Go and check.",
+    ): ("'it's freezing in the study' is not read as a statement, so 'in there' finds no room"),
+    (
+        "blind_round4_storyteller",
+        "Which plant was it... the one nearest the fridge, that's the one that's dropping leaves. Go to that one.",
+    ): (
+        "'the one nearest the fridge' after 'which plant' does not take the plant as its kind (asked, never the fridge)"
+    ),
+    (
+        "blind_round4_storyteller",
+        "Check the oven, then the fridge, and after that, go to the kitchen sink. I'm trying to remember if I turned everything off before the school run.",
+    ): ("'before the school run' inside a statement is read as an order cue with a target"),
+    (
+        "blind_round4_storyteller",
+        "First the piano, then the sofa - the piano because the lid was open, and the sofa because, well, the dog.",
+    ): ("reasons after 'because' around the targets are read as targets"),
+    (
+        "blind_round4_storyteller",
+        "Start with the toy box, then the blue rug, then the television in there - the kids are meant to be tidying up and I don't trust them one bit.",
+    ): ("'I don't trust them one bit' is read as an exclusion that names nothing (asked)"),
+    (
+        "blind_round4_storyteller",
+        "Check the study desk and the bookcase in there, whichever is closer first, I'm looking for the car insurance letter.",
+    ): ("'in there' after a compound that names the room ('the study desk') finds no room"),
+    (
+        "blind_round4_storyteller",
+        "Go to the lamp in the study. Then the filing cabinet. Hmm, actually, the filing cabinet first, and then the lamp.",
+    ): ("a correction that restates the whole order loses the room of 'the lamp'"),
+    (
+        "blind_round4_storyteller",
+        "Check all the mirrors, every single one, I'm convinced there's a smudge on one of them and it's driving me mad.",
+    ): ("'every single one' reads 'single' as a size"),
+    (
+        "blind_round4_storyteller",
+        "The kids were in the study all morning doing homework, heaven knows what state it's in. Go in there and check the desk and then the chair.",
+    ): ("a statement with a plural unknown subject ('the kids were') is not read as one"),
+    ("blind_round4_storyteller", "Check the single bed, the one my nephew slept in at Easter."): (
+        "a relative clause about a person ('the one my nephew slept in') is read as targets"
+    ),
+    (
+        "blind_round4_storyteller",
+        "My reading glasses... they're on a plant somewhere, don't ask. Go to the plant in the sunroom.",
+    ): ("a statement cut by an ellipsis ('My reading glasses...') is read as a target"),
+    (
+        "blind_round4_storyteller",
+        "Go to the bed in bedroom three, then the rug. The cat sheds on both, I swear.",
+    ): ("'the cat sheds' after a request is read as targets ('shed' as a room)"),
+    (
+        "blind_round4_storyteller",
+        "Check the armchair. The cat's gone missing again and she loves that thing.",
+    ): ("'the cat's gone missing' ('s + gone) is not read as a statement"),
+    ("blind_round4_storyteller", "In the living room, go to the window, the one that sticks."): (
+        "'the one that sticks' (a relative clause with a verb) is read as a thing 'stick'"
+    ),
 }
 
 
