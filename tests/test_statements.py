@@ -398,3 +398,7 @@ def test_a_room_said_again_adds_nothing() -> None:
         "execute",
         ["lamp_b2"],
     )
+
+
+def test_a_part_said_with_an_order_cue_is_a_target_of_its_own() -> None:
+    assert outcome("First go to the sofa, next the shelf.") == ("reject", [])

@@ -684,6 +684,13 @@ PARTS_OF_THINGS = frozenset(
 )
 """"the drawers of the desk", "the handle of the toilet": a part names its whole; right after
 its whole ("go to the window and check the restrictor") it is no target of its own."""
+SMALL_PARTS = frozenset(
+    """seal seals hinge hinges bracket brackets filter filters bulb bulbs plug plugs cable cables
+    restrictor restrictors runner runners slat slats sealant grout element elements lid lids knob
+    knobs handle handles leg legs button buttons base edge surface cistern tap taps""".split()
+)
+"""Parts never found on their own in a home: after a target, "check the seals" is its seals.
+(A shelf or a door may be a thing of its own, so they are not here.)"""
 DEFECTS = frozenset(
     """mark marks scuff scuffs stain stains crack cracks chip chips dent dents leak leaks drip
     drips mould mold limescale lint dust rust damage fault faults wear tear smudge smudges

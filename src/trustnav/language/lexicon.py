@@ -107,6 +107,7 @@ class Lexicon:
     state_words: frozenset[str]
     abbreviations: Mapping[str, str]
     defects: frozenset[str]
+    small_parts: frozenset[str]
     speech_verbs: frozenset[str]
     dropping_verbs: frozenset[str]
     list_item_words: frozenset[str]

@@ -817,16 +817,16 @@ def _subject_of(clause: Clause, following: Clause | None) -> bool:
 def _a_detail(mention: Mention) -> bool:
     """A part or a state of a thing ("the restrictor", "any marks", "limescale")."""
     return bool(mention.head) and (
-        mention.head[-1] in ENGLISH.parts_of_things or mention.head[-1] in ENGLISH.defects
+        mention.head[-1] in ENGLISH.small_parts or mention.head[-1] in ENGLISH.defects
     )
 
 
 def _said_references(
     targets: list[Mention], said_last: Mention | None, visited_later: bool
 ) -> list[Mention]:
-    """ "in there" is the room of the target said last; "it" of a target visited before what
-    it refers to is that target as said ("check the boiler, but before that the alarm next to
-    it": the alarm next to the boiler)."""
+    """ "it" and "in there" of a target visited before what they refer to are that target as
+    said ("check the boiler, but before that the alarm next to it": the alarm next to the
+    boiler); otherwise the engine takes the target visited just before."""
     read: list[Mention] = []
     for mention in targets:
         before = read[-1] if read and read[-1].head else said_last
@@ -840,8 +840,8 @@ def _said_references(
             mention = replace(
                 mention, relation=replace(relation, reference=before, reference_is_previous=False)
             )
-        if before is not None and mention.room is not None and mention.room.anaphoric:
-            if before.room is not None and not before.room.anaphoric:
+        if visited_later and before is not None and mention.room is not None:
+            if mention.room.anaphoric and before.room is not None and not before.room.anaphoric:
                 mention = replace(mention, room=before.room)  # "the desk and the shelf in there"
         read.append(mention)
     return read
@@ -943,6 +943,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             targets
             and runs
             and runs[-1].sentence == clause.sentence
+            and clause.cue is Cue.NONE
             and all(_a_detail(m) and m in reading.vague for m in targets)
         ):
             targets = []  # "go to the window and check the restrictor": a part of the window
@@ -1284,7 +1285,7 @@ class _ClauseParser:
         place = None
         if reference is not None and reference.head and unknown <= set(mention.head):
             place = replace(reference, room=reference.room or mention.room)
-        if place is not None and mention.head[-1] in ENGLISH.parts_of_things:
+        if place is not None and mention.head[-1] in ENGLISH.small_parts:
             into.append(place)  # "run the taps in the bathtub": go to the bathtub
             return
         if _a_detail(mention) and any(m.head and m not in reading.vague for m in into):
