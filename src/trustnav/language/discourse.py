@@ -134,8 +134,9 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
     """The end of a cancellation phrase starting at ``i``, and the phrase."""
     first = tokens[i].text
+    said_by_someone = i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU
     for phrase in ENGLISH.cancel_by_first.get(first, ()):
-        if _matches(tokens, i, phrase):
+        if _matches(tokens, i, phrase) and not said_by_someone:  # "I forget which one"
             return i + len(phrase), phrase
     at_end = ENGLISH.cancel_at_end_by_first.get(first, ())
     if not at_end or (i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU):
@@ -202,7 +203,8 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     if not words:
         return False
     thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
-    if thing_first and not any(w in ENGLISH.addressing for w in words):
+    at = predicate_start(kept, opens_sentence) if thing_first else None
+    if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):
         return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
     if opens_with_request_verb(tokens):
         return False
@@ -269,7 +271,11 @@ def _says_what_it_does(
     """A verb right after the subject: a modal, an auxiliary, a frequency adverb, a past form,
     or an unknown word in -s after a singular noun and before what a verb takes ("the cat
     sleeps on the sofa", "the sink drains slowly")."""
-    if token.text in _SAID_ABOUT or token.text in ENGLISH.irregular_past:
+    if (
+        token.text in _SAID_ABOUT
+        or token.text in ENGLISH.irregular_past
+        or token.text in ENGLISH.speech_verbs
+    ):
         return True
     if token.cls is not T.UNKNOWN or len(token.text) < 4 or not opens_sentence:
         return False
@@ -281,6 +287,31 @@ def _says_what_it_does(
         and not before.plural
         and (after is None or after.cls in _AFTER_A_VERB)
     )
+
+
+def is_aside(tokens: list[Token]) -> bool:
+    """Someone or something doing something, said after a request ("my mother-in-law arrives
+    tomorrow", "I left my earrings on it", "the kids put something up there"): no verb opens
+    it, it speaks to no one, and a verb follows its subject. What it names is context."""
+    kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
+    if not kept or opens_with_request_verb(tokens) or kept[0].cls not in _ASIDE_SUBJECTS:
+        return False
+    words = [t.text for t in kept]
+    if any(w in ENGLISH.addressing or w in ENGLISH.wishes for w in words):
+        return False  # "the piano needs a look" asks for it
+    if any(t.text in _ASKED_PARTICIPLES for t in kept):
+        return False  # "the piano should be checked"
+    for i in range(1, len(kept)):
+        token, before = kept[i], kept[i - 1]
+        after = kept[i + 1] if i + 1 < len(kept) else None
+        if token.cls in {T.VERB, T.PURPOSE_VERB} or _says_what_it_does(
+            token, before, after, opens_sentence=True
+        ):
+            return True
+    return False
+
+
+_ASIDE_SUBJECTS = frozenset({T.DEFINITE, T.INDEFINITE, T.PRONOUN, T.UNKNOWN, T.KIND, T.ANAPHOR})
 
 
 def _wishes_to_go(tokens: list[Token]) -> bool:

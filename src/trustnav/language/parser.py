@@ -17,6 +17,7 @@ from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.discourse import (
+    is_aside,
     is_statement,
     opens_with_request_verb,
     predicate_start,
@@ -52,7 +53,7 @@ from trustnav.language.ordering import (
     solve,
 )
 from trustnav.language.patterns import Action, Matcher, Rule, Tok, of, words
-from trustnav.language.text import ARROWS
+from trustnav.language.text import ARROWS, singular
 from trustnav.language.tokens import NOUNISH, T, Token, tokenize
 from trustnav.language.typos import is_common_english_word
 from trustnav.language.vocabulary import Vocabulary
@@ -316,8 +317,12 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     notes.extend(discourse.notes)
     if discourse.cancelled:
         return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))
-    read = _read(discourse.tokens)
-    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped))
+    tokens, dropped_items = _list_items_dropped(discourse.tokens)
+    read = _read(tokens)
+    items = [read.said[n - 1] for n in dropped_items if 0 < n <= len(read.said)]
+    if len(items) < len(dropped_items):  # "scrap item 5" of three: what to drop is unclear
+        read.excluded.append(Mention(text="that item", refines=True))
+    steps = _distribute_rooms(_without_skipped(read.steps, read.skipped + items))
     if read.farthest_first:  # "both lamps, farthest one first"
         steps = [replace(s, farthest_first=True) if _is_set(s) else s for s in steps]
     if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
@@ -332,6 +337,28 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             notes=tuple(notes),
         )
     )
+
+
+def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:
+    """ "1) the sofa 2) the tv 3) the bookshelf. Scrap item 3": the numbers of the items the
+    person drops, and the tokens without those words."""
+    kept: list[Token] = []
+    numbers: list[int] = []
+    i = 0
+    while i < len(tokens):
+        window = tokens[i : i + 3]
+        if (
+            len(window) == 3
+            and window[0].text in ENGLISH.dropping_verbs
+            and window[1].text in ENGLISH.list_item_words
+            and window[2].number is not None
+        ):
+            numbers.append(window[2].number)
+            i += 3
+            continue
+        kept.append(tokens[i])
+        i += 1
+    return kept, numbers
 
 
 def _is_set(step: Step) -> bool:
@@ -457,6 +484,7 @@ def _split_clauses(tokens: list[Token]) -> list[Clause]:
         if splitter.in_purpose(tokens[i]):
             i += 1
             continue
+        splitter.at = i
         found = _CLAUSE_MATCHER.first_match(splitter, tokens, i)
         if found is None:
             splitter.current.tokens.append(tokens[i])
@@ -479,6 +507,8 @@ class _Splitter:
         self.current = Clause(Cue.NONE, 0)
         self.purpose = False
         """Inside "so that you can check the cushions": skipped to the next break."""
+        self.at = 0
+        """Where the rules are being tried."""
 
     def in_purpose(self, token: Token) -> bool:
         """Whether ``token`` belongs to a purpose clause (skipped); a break or a cue ends it.
@@ -515,6 +545,23 @@ class _Splitter:
         """Something was named before, in this clause or an earlier one ("the kettle | to
         make tea"); "I need you to make your way to X" named nothing yet."""
         return self.has_content() or any(t.cls in _NP_START for c in self.clauses for t in c.tokens)
+
+    def after_a_copula(self) -> bool:
+        """ "I'm after my winter coat": "after" is "looking for", no order."""
+        return self.at > 0 and self.tokens[self.at - 1].text in _AM
+
+    def afterwards(self) -> bool:
+        """ "..., and after the tv." with nothing after the tv: "after" is "afterwards" (the tv
+        next); "and after the bathtub, the towel rack" keeps "after X" as a cue."""
+        if self.at == 0 or self.tokens[self.at - 1].text != "and":
+            return False
+        rest = []
+        for token in self.tokens[self.at + 1 :]:
+            if token.cls is T.PUNCT and token.text in ".!?;":
+                break
+            rest.append(token)
+        starts = sum(t.cls in {T.DEFINITE, T.INDEFINITE, T.ALL} for t in rest)
+        return starts <= 1 and not any(t.cls in {T.VERB, T.PURPOSE_VERB, T.PUNCT} for t in rest)
 
     def after_a_noun(self) -> bool:
         """The clause so far ends with a noun: "the back door | the front door last"."""
@@ -594,6 +641,10 @@ def _closes(cue: Cue) -> Action[_Splitter]:
 
 
 _BACK_REFERENCES = "that this then it so"
+_AM = frozenset("am is are was were".split())
+_BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
+_ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
+"""How an aside goes on: "..., I left it there after the party" (no order among targets)."""
 _RELATIVES = frozenset("that this these those which".split())
 """Not a new noun phrase after a noun: "the lamp that is next to the bed"."""
 _LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
@@ -669,6 +720,13 @@ _CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         (of(T.AFTER, T.ONCE), words("that this which it then")),
         _closes(Cue.SEQUENCE),
     ),
+    Rule("I'm after: looking for", (of(T.AFTER),), _keep, when=_Splitter.after_a_copula),
+    Rule(
+        "after, (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), ahead=(words(",", T.PUNCT),)
+    ),
+    Rule(
+        "and after X (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), when=_Splitter.afterwards
+    ),
     Rule(
         "X after Y", (of(T.AFTER, T.ONCE),), _closes(Cue.AFTER_PREVIOUS), when=_Splitter.has_content
     ),
@@ -742,17 +800,75 @@ def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Ment
     return [m for r in readings for m in r.targets if m.head], False
 
 
-def _stated_referent(mention: Mention, stated: list[Mention]) -> Mention:
+def _subject_of(clause: Clause, following: Clause | None) -> bool:
+    """ "..., the kids | put something up there": the clause is the subject of a verb of doing
+    that opens the next one, not a target."""
+    if following is None or following.sentence != clause.sentence or following.cue is not Cue.NONE:
+        return False
+    first = next((t for t in following.tokens if t.cls is not T.FILLER), None)
+    return (
+        first is not None
+        and first.cls in {T.VERB, T.PURPOSE_VERB}
+        and first.text not in ENGLISH.navigation_verbs
+        and not first.text.endswith("ing")
+    )
+
+
+def _a_detail(mention: Mention) -> bool:
+    """A part or a state of a thing ("the restrictor", "any marks", "limescale")."""
+    return bool(mention.head) and (
+        mention.head[-1] in ENGLISH.small_parts or mention.head[-1] in ENGLISH.defects
+    )
+
+
+def _said_references(
+    targets: list[Mention], said_last: Mention | None, visited_later: bool
+) -> list[Mention]:
+    """ "it" and "in there" of a target visited before what they refer to are that target as
+    said ("check the boiler, but before that the alarm next to it": the alarm next to the
+    boiler); otherwise the engine takes the target visited just before."""
+    read: list[Mention] = []
+    for mention in targets:
+        before = read[-1] if read and read[-1].head else said_last
+        relation = mention.relation
+        if (
+            visited_later
+            and before is not None
+            and relation is not None
+            and relation.reference_is_previous
+        ):
+            mention = replace(
+                mention, relation=replace(relation, reference=before, reference_is_previous=False)
+            )
+        if visited_later and before is not None and mention.room is not None:
+            if mention.room.anaphoric and before.room is not None and not before.room.anaphoric:
+                mention = replace(mention, room=before.room)  # "the desk and the shelf in there"
+        read.append(mention)
+    return read
+
+
+def _restates_room(mention: Mention, said_last: Mention) -> bool:
+    room = said_last.room
+    return (
+        mention.names_room_only
+        and room is not None
+        and mention.room is not None
+        and mention.room.number == room.number
+        and set(mention.room.words) == set(room.words)
+    )
+
+
+def _stated_referent(
+    mention: Mention, stated: list[Mention], stated_room: RoomRef | None = None
+) -> Mention:
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
     plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
-    if not stated:
-        return mention
-    if mention.anaphoric:
+    if mention.anaphoric and stated:
         return stated[-1]
     if mention.room is not None and mention.room.anaphoric:
         room = next((m.room for m in reversed(stated) if m.room and not m.room.anaphoric), None)
-        if room is not None:
-            return replace(mention, room=room)
+        if room is not None or stated_room is not None:
+            return replace(mention, room=room or stated_room)
     return mention
 
 
@@ -773,8 +889,14 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
     qualified = False  # the clause before ruled a room out ("except the ones in X")
+    was_stating, stating_sentence = False, -1  # the clause before was a statement
+    stated_room: RoomRef | None = None  # the room a statement named
+    said_last: Mention | None = None  # the last target said, whatever the order of visits
     sentence = -1
-    for clause in clauses:
+    for at, clause in enumerate(clauses):
+        following = clauses[at + 1] if at + 1 < len(clauses) else None
+        if runs and runs[-1].targets and runs[-1].targets[-1]:
+            said_last = runs[-1].targets[-1][-1] if runs[-1].targets[-1][-1].head else said_last
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = _ClauseParser(clause.tokens).parse()
         read.excluded.extend(reading.excluded)
@@ -798,16 +920,47 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             things, known = _stated_things(clause.tokens, opens_sentence)
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
+            stated_room = next(
+                (m.room for m in reversed(reading.targets) if m.room and not m.room.anaphoric),
+                stated_room,
+            )  # "It's freezing in the study. Is the window open in there?"
         targets = (
             []
             if stating
             else [
-                _stated_referent(m, stated) if not runs and i == 0 else m
+                _stated_referent(m, stated, stated_room) if not runs and i == 0 else m
                 for i, m in enumerate(reading.targets)
             ]
         )
+        visited_later = clause.cue in _BEFORE_CUES or clause.first
+        targets = _said_references(targets, said_last, visited_later)
+        if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
+            targets = []  # "the sink in bathroom two, the second bathroom, yes"
         if not targets and not stating and stated and not runs and _asks(clause.tokens):
-            targets = list(stated)  # "is the back door locked? go and see": the back door
+            targets = [_stated_referent(m, [], stated_room) for m in stated]  # "is the back
+            # door locked? go and see": the back door
+        if (
+            targets
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and clause.cue is Cue.NONE
+            and all(_a_detail(m) and m in reading.vague for m in targets)
+        ):
+            targets = []  # "go to the window and check the restrictor": a part of the window
+        if (
+            targets
+            and runs
+            and clause.cue in _ASIDE_CUES
+            and all(m in reading.vague for m in targets)
+            and (
+                is_aside(clause.tokens)
+                or was_stating
+                and clause.sentence == stating_sentence
+                or _subject_of(clause, following)
+            )
+        ):
+            targets = []  # "go to the dresser, I left my earrings on it after the party"
+        was_stating, stating_sentence = stating, clause.sentence
         if clause.either and _not_a_choice(clause) and len(targets) == 1:
             targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
@@ -831,12 +984,15 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
-            if cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
+            one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1
+            if one_of_them_first:  # "check the desks, the white one first": it, then the rest
+                targets = [_another(previous, targets[0])]
+            elif cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
                 continue  # "the bed, the one in bedroom 2": says more about the bed
-            targets = [_another(previous, targets[0])] + targets[
-                1:
-            ]  # "then the one in the sunroom"
+            else:
+                targets = [_another(previous, targets[0])] + targets[1:]  # "then the one in
+                # the sunroom"
         named = {_identity(m) for run in runs for group in run.targets for m in group}
         if clause.first and len(targets) == 1 and _identity(targets[0]) in named:
             _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
@@ -1075,7 +1231,8 @@ class _ClauseParser:
                 mention = self.noun_phrase()
                 ruled_out = into is not reading.targets and mention is not None and mention.refines
                 if mention is not None and (keep_headless or _is_target(mention) or ruled_out):
-                    if keep_headless or not self.names_no_thing(start):  # "except that one"
+                    named = any(m not in reading.vague for m in reading.targets)
+                    if keep_headless or not self.names_no_thing(start, named):  # "except that one"
                         self.place(mention, start, into, reading)  # is asked about
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
@@ -1099,12 +1256,10 @@ class _ClauseParser:
         self, mention: Mention, start: int, into: list[Mention], reading: ClauseReading
     ) -> None:
         """Add a mention; note whether its kind is a word no home has, and where it is."""
-        unknown = {
-            w
-            for t in self.tokens[start : self.i]
-            if t.cls is T.UNKNOWN or t.absent
-            for w in t.word.split()
-        }
+        span = self.tokens[start : self.i]
+        unknown = {w for t in span if t.cls is T.UNKNOWN or t.absent for w in t.word.split()}
+        # an adjective read as the head ("the kids") names no kind either
+        as_head = {w for t in span if t.cls is T.ADJECTIVE for w in (t.word, singular(t.text))}
         before = self.tokens[start - 1] if start > 0 else None
         if (
             before is not None
@@ -1119,21 +1274,22 @@ class _ClauseParser:
         either = (before is not None and before.text == "either") or self.tokens[
             start
         ].text == "either"
-        span = self.tokens[start : self.i]
         if mention.room is not None and any(t.cls is T.ALL for t in span[1:]):
             mention = replace(mention, quantity="all")  # "the lamp in each bedroom"
         if either and mention.quantity == "one":
             mention = replace(mention, quantity="any")  # "either freezer"
-        if not unknown & set(mention.head):
+        if not (unknown | as_head) & set(mention.head):
             into.append(mention)
             return
         reference = mention.relation.reference if mention.relation else None
         place = None
         if reference is not None and reference.head and unknown <= set(mention.head):
             place = replace(reference, room=reference.room or mention.room)
-        if place is not None and mention.head[-1] in ENGLISH.parts_of_things:
+        if place is not None and mention.head[-1] in ENGLISH.small_parts:
             into.append(place)  # "run the taps in the bathtub": go to the bathtub
             return
+        if _a_detail(mention) and any(m.head and m not in reading.vague for m in into):
+            return  # "check the oven, incl. the fan", "the sofa for scuffs": said of the target
         if mention.quantity == "any" and any(m.head and m not in reading.vague for m in into):
             return  # "give the mirror a wipe": what is done, not where
         into.append(mention)
@@ -1150,10 +1306,11 @@ class _ClauseParser:
             return False
         return linker is None or linker.text not in _LINKERS
 
-    def names_no_thing(self, start: int) -> bool:
+    def names_no_thing(self, start: int, after_target: bool = False) -> bool:
         """Words that are English but no household thing, where no object is asked for: at the
         head of a clause with no article ("Evening check."), or as what a chore is done to
-        ("change the sheets"). A thing nobody has heard of is still a hallucination."""
+        ("change the sheets"), or after "for" once a target is named ("inspect the shower for
+        limescale"). A thing nobody has heard of is still a hallucination."""
         head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
         if not head or any(t.cls is not T.UNKNOWN for t in head):
             return False
@@ -1162,8 +1319,8 @@ class _ClauseParser:
             back -= 1  # "iron out your route": the verb before the particle
         before = self.tokens[back] if back >= 0 else None
         first = self.tokens[start]
-        if before is not None and before.text == "for":
-            return all(is_common_english_word(t.word) for t in head)  # "check it for mould"
+        if before is not None and before.text == "for":  # "check it for mould"
+            return after_target or all(is_common_english_word(t.word) for t in head)
         chore = (
             before is not None
             and before.cls is T.PURPOSE_VERB
@@ -1540,6 +1697,14 @@ _PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
     Rule("one, a pronoun", (words("one", T.NUMBER),), _one),  # "the one in the kitchen"
     Rule("a number that counts nothing", (), _nothing, ahead=(of(T.NUMBER),), ends=True),
     Rule("one, ones", (words("one ones", T.PRONOUN),), _ones),
+    Rule(
+        "after 'the one', a superlative qualifies what follows",  # "the one nearest the fridge"
+        (),
+        _nothing,
+        ahead=(of(T.NEAREST, T.FARTHEST), of(T.DEFINITE, T.INDEFINITE)),
+        when=lambda w: w.pronoun and not w.has_head(),
+        ends=True,
+    ),
     # qualifiers before the head
     Rule("ordinal", (of(T.ORDINAL),), _ordinal),
     Rule("superlative", (of(T.NEAREST, T.FARTHEST),), _superlative),
