@@ -8,102 +8,80 @@ bathrooms, numbered bedrooms), so that a new phrasing is a row plus a test.
 
 from __future__ import annotations
 
-from typing import Any
-
 import pytest
+from home_support import Rooms, build_home, thing
 
 from trustnav import PlanResult, Point, build_navigator
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.parser import parse_instruction
 from trustnav.language.vocabulary import Vocabulary
-from trustnav.map import MapIndex, parse_map
 
-
-def _object(oid: str, kind: str, x: float, y: float, **props: Any) -> dict[str, Any]:
-    return {
-        "id": oid,
-        "type": kind,
-        "position": {"x": x, "y": y},
-        "properties": [{"name": k, "value": v} for k, v in props.items()],
-    }
-
-
-ROOMS: dict[str, tuple[str, list[dict[str, Any]]]] = {
+ROOMS: Rooms = {
     "garage": (
         "Garage",
         [
-            _object("freezer_g", "freezer", 1.0, 1.0),
-            _object("workbench_g", "workbench", 2.0, 1.0),
-            _object("tool_chest_g", "tool_chest", 3.0, 1.0, color="red"),
-            _object("shelf_g", "shelf", 1.5, 2.0),
+            thing("freezer_g", "freezer", 1.0, 1.0),
+            thing("workbench_g", "workbench", 2.0, 1.0),
+            thing("tool_chest_g", "tool_chest", 3.0, 1.0, color="red"),
+            thing("shelf_g", "shelf", 1.5, 2.0),
         ],
     ),
     "kitchen": (
         "Kitchen",
         [
-            _object("fridge_k", "refrigerator", 11.0, 1.0),
-            _object("sink_k", "sink", 12.0, 1.0, material="steel"),
-            _object("stove_k", "stove", 13.0, 1.0),
-            _object("chair_k", "chair", 12.0, 2.5, color="red"),
+            thing("fridge_k", "refrigerator", 11.0, 1.0),
+            thing("sink_k", "sink", 12.0, 1.0, material="steel"),
+            thing("stove_k", "stove", 13.0, 1.0),
+            thing("chair_k", "chair", 12.0, 2.5, color="red"),
         ],
     ),
     "den": (
         "Den",
         [
-            _object("floor_lamp_d", "floor_lamp", 1.0, 11.0),
-            _object("sofa_d", "sofa", 2.0, 11.0),
-            _object("rug_d", "rug", 3.0, 11.0),
-            _object("dog_bed_d", "dog_bed", 1.0, 12.5),
+            thing("floor_lamp_d", "floor_lamp", 1.0, 11.0),
+            thing("sofa_d", "sofa", 2.0, 11.0),
+            thing("rug_d", "rug", 3.0, 11.0),
+            thing("dog_bed_d", "dog_bed", 1.0, 12.5),
         ],
     ),
     "living_room": (
         "Living Room",
         [
-            _object("lamp_l", "lamp", 11.0, 11.0),
-            _object("tv_stand_l", "tv_stand", 12.0, 11.0),
-            _object("tv_l", "tv", 12.0, 11.5),
-            _object("chair_l_1", "chair", 13.0, 12.0, color="blue"),
-            _object("chair_l_2", "chair", 14.0, 12.0, color="green"),
-            _object("dresser_l", "dresser", 14.0, 10.0),
-            _object("bookcase_l", "bookcase", 11.0, 13.0),
+            thing("lamp_l", "lamp", 11.0, 11.0),
+            thing("tv_stand_l", "tv_stand", 12.0, 11.0),
+            thing("tv_l", "tv", 12.0, 11.5),
+            thing("chair_l_1", "chair", 13.0, 12.0, color="blue"),
+            thing("chair_l_2", "chair", 14.0, 12.0, color="green"),
+            thing("dresser_l", "dresser", 14.0, 10.0),
+            thing("bookcase_l", "bookcase", 11.0, 13.0),
         ],
     ),
     "bathroom_1": (
         "Bathroom",
         [
-            _object("bathtub_b1", "bathtub", 21.0, 1.0),
-            _object("mirror_b1", "mirror", 22.0, 1.0),
-            _object("towel_rail_b1", "towel_rail", 23.0, 1.0),
+            thing("bathtub_b1", "bathtub", 21.0, 1.0),
+            thing("mirror_b1", "mirror", 22.0, 1.0),
+            thing("towel_rail_b1", "towel_rail", 23.0, 1.0),
         ],
     ),
     "bathroom_2": (
         "Bathroom",
         [
-            _object("shower_b2", "shower", 21.0, 11.0),
-            _object("mirror_b2", "mirror", 22.0, 11.0),
-            _object("towel_rail_b2", "towel_rail", 23.0, 11.0),
+            thing("shower_b2", "shower", 21.0, 11.0),
+            thing("mirror_b2", "mirror", 22.0, 11.0),
+            thing("towel_rail_b2", "towel_rail", 23.0, 11.0),
         ],
     ),
     "bedroom_1": (
         "Bedroom",
-        [_object("bed_1", "bed", 31.0, 1.0), _object("lamp_b1", "lamp", 32.0, 1.0)],
+        [thing("bed_1", "bed", 31.0, 1.0), thing("lamp_b1", "lamp", 32.0, 1.0)],
     ),
     "bedroom_2": (
         "Bedroom",
-        [_object("bed_2", "bed", 31.0, 11.0), _object("bookcase_b2", "bookcase", 32.0, 11.0)],
+        [thing("bed_2", "bed", 31.0, 11.0), thing("bookcase_b2", "bookcase", 32.0, 11.0)],
     ),
 }
-HOME = MapIndex.build(
-    parse_map(
-        {
-            "rooms": [
-                {"id": rid, "type": kind, "objects": [o["id"] for o in objects]}
-                for rid, (kind, objects) in ROOMS.items()
-            ],
-            "objects": [o for _, objects in ROOMS.values() for o in objects],
-        }
-    )
-)
+HOME = build_home(ROOMS)
 GATE = build_navigator("ra-sgf", HOME)
 VOCABULARY = Vocabulary.build(HOME)
 START = Point(16.0, 6.0)
@@ -229,7 +207,7 @@ def test_a_condition_names_no_target(word: str) -> None:
         ("go and stand by the tv stand", ["tv_stand_l"]),
     ],
 )
-def test_a_word_in_a_verbs_place_is_never_an_object(instruction: str, plan: list[str]) -> None:
+def test_a_word_in_a_verbs_place_is_never_anthing(instruction: str, plan: list[str]) -> None:
     assert outcome(instruction) == ("execute", plan)
 
 
@@ -285,7 +263,7 @@ def test_parts_of_the_building_are_never_hallucinations(part: str) -> None:
     assert outcome(f"go to the workbench by the {part}") == ("execute", ["workbench_g"])
 
 
-def test_a_corner_by_an_object_is_that_object() -> None:
+def test_a_corner_by_an_object_is_thatthing() -> None:
     assert outcome("go to the corner of the kitchen by the stove") == ("execute", ["stove_k"])
 
 

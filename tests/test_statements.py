@@ -4,64 +4,42 @@ home made for these tests, so that a new phrasing is a row plus a test."""
 
 from __future__ import annotations
 
-from typing import Any
-
 import pytest
+from home_support import Rooms, build_home, thing
 
 from trustnav import PlanResult, Point, build_navigator
 from trustnav.language.lexicon import ENGLISH
-from trustnav.map import MapIndex, parse_map
 
-
-def _object(oid: str, kind: str, x: float, y: float, **props: Any) -> dict[str, Any]:
-    return {
-        "id": oid,
-        "type": kind,
-        "position": {"x": x, "y": y},
-        "properties": [{"name": k, "value": v} for k, v in props.items()],
-    }
-
-
-ROOMS: dict[str, tuple[str, list[dict[str, Any]]]] = {
+ROOMS: Rooms = {
     "garage": (
         "Garage",
-        [_object("freezer_g", "freezer", 1.0, 1.0), _object("workbench_g", "workbench", 3.0, 1.0)],
+        [thing("freezer_g", "freezer", 1.0, 1.0), thing("workbench_g", "workbench", 3.0, 1.0)],
     ),
-    "utility": ("Utility Room", [_object("freezer_u", "freezer", 9.0, 1.0)]),
+    "utility": ("Utility Room", [thing("freezer_u", "freezer", 9.0, 1.0)]),
     "kitchen": (
         "Kitchen",
         [
-            _object("sink_k", "sink", 12.0, 1.0),
-            _object("stove_k", "stove", 13.0, 1.0),
-            _object("fridge_k", "refrigerator", 14.0, 1.0),
-            _object("chair_k", "chair", 13.0, 2.0),
+            thing("sink_k", "sink", 12.0, 1.0),
+            thing("stove_k", "stove", 13.0, 1.0),
+            thing("fridge_k", "refrigerator", 14.0, 1.0),
+            thing("chair_k", "chair", 13.0, 2.0),
         ],
     ),
     "living_room": (
         "Living Room",
         [
-            _object("sofa_l", "sofa", 11.0, 11.0),
-            _object("tv_l", "tv", 12.0, 11.0),
-            _object("chair_l_1", "chair", 12.5, 11.5, color="blue"),
-            _object("chair_l_2", "chair", 16.0, 13.0, color="green"),
+            thing("sofa_l", "sofa", 11.0, 11.0),
+            thing("tv_l", "tv", 12.0, 11.0),
+            thing("chair_l_1", "chair", 12.5, 11.5, color="blue"),
+            thing("chair_l_2", "chair", 16.0, 13.0, color="green"),
         ],
     ),
-    "bathroom_1": ("Bathroom", [_object("mirror_b1", "mirror", 21.0, 1.0)]),
-    "bathroom_2": ("Bathroom", [_object("mirror_b2", "mirror", 21.0, 11.0)]),
-    "bedroom_1": ("Bedroom", [_object("lamp_b1", "lamp", 31.0, 1.0)]),
-    "bedroom_2": ("Bedroom", [_object("lamp_b2", "lamp", 31.0, 11.0)]),
+    "bathroom_1": ("Bathroom", [thing("mirror_b1", "mirror", 21.0, 1.0)]),
+    "bathroom_2": ("Bathroom", [thing("mirror_b2", "mirror", 21.0, 11.0)]),
+    "bedroom_1": ("Bedroom", [thing("lamp_b1", "lamp", 31.0, 1.0)]),
+    "bedroom_2": ("Bedroom", [thing("lamp_b2", "lamp", 31.0, 11.0)]),
 }
-HOME = MapIndex.build(
-    parse_map(
-        {
-            "rooms": [
-                {"id": rid, "type": kind, "objects": [o["id"] for o in objects]}
-                for rid, (kind, objects) in ROOMS.items()
-            ],
-            "objects": [o for _, objects in ROOMS.values() for o in objects],
-        }
-    )
-)
+HOME = build_home(ROOMS)
 GATE = build_navigator("ra-sgf", HOME)
 START = Point(10.0, 6.0)
 

@@ -8,6 +8,7 @@ or judge a clause (statements), from the phrase tables in :mod:`trustnav.languag
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from trustnav.language.lexicon import ENGLISH
@@ -58,19 +59,31 @@ def read_discourse(tokens: list[Token]) -> Discourse:
 
 def _read_idioms(tokens: list[Token]) -> list[Token]:
     """ "keep an eye on the tv" is "check the tv"; "a bit" says how much, not what."""
+
+    def as_one_word(phrase: tuple[str, ...]) -> Token:
+        meaning = ENGLISH.idioms[phrase]
+        said = meaning or " ".join(phrase)
+        return Token(text=said, word=said, cls=T.VERB if meaning else T.FILLER)
+
+    return _join_phrases(tokens, ENGLISH.idioms_by_first, as_one_word)
+
+
+def _join_phrases(
+    tokens: list[Token],
+    by_first: Mapping[str, tuple[tuple[str, ...], ...]],
+    joined: Callable[[tuple[str, ...]], Token],
+) -> list[Token]:
+    """Each phrase of a table (indexed by its first word) replaced by the one token it reads as."""
     read: list[Token] = []
     i = 0
     while i < len(tokens):
-        starting = ENGLISH.idioms_by_first.get(tokens[i].text, ())
+        starting = by_first.get(tokens[i].text, ())
         phrase = next((p for p in starting if _matches(tokens, i, p)), None)
         if phrase is None:
             read.append(tokens[i])
             i += 1
             continue
-        meaning = ENGLISH.idioms[phrase]
-        cls = T.VERB if meaning else T.FILLER
-        said = meaning or " ".join(phrase)
-        read.append(Token(text=said, word=said, cls=cls))
+        read.append(joined(phrase))
         i += len(phrase)
     return read
 
@@ -175,18 +188,11 @@ def _has_content(tokens: list[Token]) -> bool:
 
 def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     """Collapse "without going through" and friends into one AVOID token."""
-    marked: list[Token] = []
-    i = 0
-    while i < len(tokens):
-        starting = ENGLISH.avoid_by_first.get(tokens[i].text, ())
-        phrase = next((p for p in starting if _matches(tokens, i, p)), None)
-        if phrase is None:
-            marked.append(tokens[i])
-            i += 1
-            continue
-        marked.append(Token(text=" ".join(phrase), word="avoid", cls=T.AVOID))
-        i += len(phrase)
-    return marked
+    return _join_phrases(
+        tokens,
+        ENGLISH.avoid_by_first,
+        lambda phrase: Token(text=" ".join(phrase), word="avoid", cls=T.AVOID),
+    )
 
 
 def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
