@@ -380,3 +380,31 @@ def test_a_room_said_again_adds_nothing() -> None:
 
 def test_a_part_said_with_an_order_cue_is_a_target_of_its_own() -> None:
     assert outcome("First go to the sofa, next the shelf.") == ("reject", [])
+
+
+@pytest.mark.parametrize("word", sorted(ENGLISH.wh_words))
+def test_a_wh_question_names_no_target(word: str) -> None:
+    assert outcome(f"{word} did I leave my phone? Check the sofa.") == ("execute", ["sofa_l"])
+
+
+def test_there_after_a_statement_is_the_room_it_named() -> None:
+    assert outcome(
+        "The kids were in the garage all morning. Go in there and check the workbench."
+    ) == (
+        "execute",
+        ["workbench_g"],
+    )
+
+
+def test_every_single_one_is_every_one() -> None:
+    assert outcome("Check all the mirrors, every single one.") == (
+        "execute",
+        ["mirror_b1", "mirror_b2"],
+    )
+
+
+def test_what_someone_said_they_would_do_is_an_aside() -> None:
+    assert outcome("Go to the sofa, the courier said he'd come around noon.") == (
+        "execute",
+        ["sofa_l"],
+    )

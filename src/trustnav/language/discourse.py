@@ -214,7 +214,10 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
     if opens_with_request_verb(tokens):
         return False
-    if words[0] in ENGLISH.question_openers and len(words) > 1:  # "is the back door locked?"
+    asks_about = words[0] in ENGLISH.question_openers or (  # "is the back door locked?"
+        words[0] in ENGLISH.wh_words and len(words) > 1 and words[1] in _QUESTION_AUXILIARIES
+    )  # "where did I leave my phone?"
+    if asks_about and len(words) > 1:
         return not any(w in ENGLISH.request_markers for w in words)
     if words[0] not in ENGLISH.statement_subjects:
         return _describes(kept, opens_sentence)
@@ -317,6 +320,7 @@ def is_aside(tokens: list[Token]) -> bool:
     return False
 
 
+_QUESTION_AUXILIARIES = ENGLISH.question_openers | ENGLISH.auxiliaries
 _ASIDE_SUBJECTS = frozenset({T.DEFINITE, T.INDEFINITE, T.PRONOUN, T.UNKNOWN, T.KIND, T.ANAPHOR})
 
 

@@ -611,6 +611,8 @@ QUESTION_OPENERS = frozenset("is are was were did does has have".split())
 """"is the back door locked?": a question about the world, like a statement, names no target;
 a request for a look after it goes to what it asked about."""
 WHICH_WORDS = frozenset("which what".split())
+WH_WORDS = frozenset("where when why how who".split())
+""""Where did I leave my phone?": a question about the world, not a request."""
 """"Which bed is closest to the fish tank? Go to that one.": the question describes one thing."""
 
 SO_YOU_ASKS = frozenset("need needs should must have".split())
@@ -627,6 +629,7 @@ IDIOMS: dict[tuple[str, ...], str] = {
     ("a", "bit"): "",
     ("a", "little", "bit"): "",
     ("a", "lot"): "",
+    ("every", "single", "one"): "",
 }
 """Phrases read as one word: a verb (what it means), or "" for a filler ("a bit")."""
 
@@ -705,7 +708,8 @@ SPEECH_VERBS = frozenset(
 """"my husband says he left his drill on it": what someone says is a statement."""
 
 STATE_WORDS = frozenset(
-    "asleep awake wet dry open shut closed empty full dirty broken done ready finished on off".split()
+    """asleep awake wet dry open shut closed empty full dirty broken done ready finished on off
+    gone been got""".split()
 )
 """After "X's", these say how X is ("the floor's wet"), so the "'s" is "is", not "of X"."""
 

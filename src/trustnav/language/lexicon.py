@@ -88,6 +88,7 @@ class Lexicon:
     correction_phrases: tuple[tuple[str, ...], ...]
     question_openers: frozenset[str]
     which_words: frozenset[str]
+    wh_words: frozenset[str]
     so_you_asks: frozenset[str]
     so_you_fillers: frozenset[str]
     addressing: frozenset[str]

@@ -784,7 +784,9 @@ def _nearest_will_do(mention: Mention) -> Mention:
     return replace(mention, quantity="any")
 
 
-def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Mention], bool]:
+def _stated_things(
+    tokens: list[Token], opens_sentence: bool
+) -> tuple[list[Mention], bool, RoomRef | None]:
     """What a statement or question names: its subject apart from what is said about it, and
     the known things in preference to the words no home has ("my glasses | might be on the
     red chair": the red chair)."""
@@ -794,10 +796,12 @@ def _stated_things(tokens: list[Token], opens_sentence: bool) -> tuple[list[Ment
     cut = None if asks_which else predicate_start(tokens, opens_sentence)  # closest to ..."
     parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
     readings = [_ClauseParser(part).parse() for part in parts if part]
+    said = [m for r in readings for m in r.targets]
+    room = next((m.room for m in reversed(said) if m.room and not m.room.anaphoric), None)
     known = [m for r in readings for m in r.placed_targets() if m.head]
     if known:
-        return known, True
-    return [m for r in readings for m in r.targets if m.head], False
+        return known, True, room
+    return [m for m in said if m.head], False, room
 
 
 def _subject_of(clause: Clause, following: Clause | None) -> bool:
@@ -863,6 +867,10 @@ def _stated_referent(
 ) -> Mention:
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
     plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
+    if mention.anaphoric and mention.text == "there" and stated_room is not None:
+        return Mention(
+            text="there", room=stated_room
+        )  # "the kids were in the study ... go in there"
     if mention.anaphoric and stated:
         return stated[-1]
     if mention.room is not None and mention.room.anaphoric:
@@ -917,13 +925,10 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
-            things, known = _stated_things(clause.tokens, opens_sentence)
+            things, known, room = _stated_things(clause.tokens, opens_sentence)
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
-            stated_room = next(
-                (m.room for m in reversed(reading.targets) if m.room and not m.room.anaphoric),
-                stated_room,
-            )  # "It's freezing in the study. Is the window open in there?"
+            stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
         targets = (
             []
             if stating
@@ -937,8 +942,11 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
         if not targets and not stating and stated and not runs and _asks(clause.tokens):
-            targets = [_stated_referent(m, [], stated_room) for m in stated]  # "is the back
-            # door locked? go and see": the back door
+            there = any(t.text == "there" for t in clause.tokens)
+            if stated_room is not None and there:  # "the kids were in
+                targets = [Mention(text="there", room=stated_room)]  # the study; go in there"
+            else:  # "is the back door locked? go and see": the back door
+                targets = [_stated_referent(m, [], stated_room) for m in stated]
         if (
             targets
             and runs
