@@ -408,3 +408,22 @@ def test_what_someone_said_they_would_do_is_an_aside() -> None:
         "execute",
         ["sofa_l"],
     )
+
+
+@pytest.mark.parametrize(("texted", "meant"), sorted(ENGLISH.text_speak.items()))
+def test_text_speak_reads_as_its_words(texted: str, meant: str) -> None:
+    from trustnav.language.text import normalize
+
+    assert normalize(f"go {texted} now").split() == ["go", *meant.split(), "now"]
+
+
+def test_two_is_to_only_between_a_verb_and_a_noun_phrase() -> None:
+    assert outcome("go 2 the sofa b4 the tv") == ("execute", ["sofa_l", "tv_l"])
+    assert outcome("go to the lamp in bedroom 2") == ("execute", ["lamp_b2"])
+
+
+def test_a_label_room_holds_for_the_sets_of_its_sentence() -> None:
+    assert outcome("Living room: the tv first, then every chair.") == (
+        "execute",
+        ["tv_l", "chair_l_1", "chair_l_2"],
+    )

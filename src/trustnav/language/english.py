@@ -731,3 +731,34 @@ sentence)."""
 DROPPING_VERBS = frozenset("scrap skip drop omit cancel forget ignore remove".split())
 LIST_ITEM_WORDS = frozenset("item number point step no".split())
 """"scrap item 3", "skip number 2": the third, the second target of the list as said."""
+
+TEXT_SPEAK: dict[str, str] = {
+    "b4": "before",
+    "jk": "no",
+    "nvm": "never mind",
+    "rn": "",
+    "u": "you",
+    "ur": "your",
+    "pls": "please",
+    "plz": "please",
+    "thx": "thanks",
+    "ty": "thanks",
+    "cuz": "because",
+    "coz": "because",
+    "gonna": "going to",
+    "wanna": "want to",
+    "dont": "don't",
+    "cant": "can't",
+    "doesnt": "doesn't",
+    "didnt": "didn't",
+    "isnt": "isn't",
+    "im": "i'm",
+    "ive": "i've",
+    "thats": "that's",
+    "lol": "",
+    "tbh": "",
+    "ngl": "",
+}
+"""How people text, read as the words they stand for (before the text is split)."""
+TO_AFTER = frozenset("go come get next close up head walk move over back way run pop".split())
+""""go 2 the fridge", "next 2 the tv": after these, "2" before a noun phrase is "to"."""

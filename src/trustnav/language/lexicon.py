@@ -112,6 +112,8 @@ class Lexicon:
     speech_verbs: frozenset[str]
     dropping_verbs: frozenset[str]
     list_item_words: frozenset[str]
+    text_speak: Mapping[str, str]
+    to_after: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""

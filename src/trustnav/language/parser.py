@@ -900,6 +900,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     was_stating, stating_sentence = False, -1  # the clause before was a statement
     stated_room: RoomRef | None = None  # the room a statement named
     said_last: Mention | None = None  # the last target said, whatever the order of visits
+    label_room: tuple[RoomRef | None, int] | None = None  # "Dining room: ...", and its sentence
     sentence = -1
     for at, clause in enumerate(clauses):
         following = clauses[at + 1] if at + 1 < len(clauses) else None
@@ -990,6 +991,12 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             if not runs[-1].targets:
                 runs.pop()
             targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
+            label_room = (room, clause.sentence)
+        elif label_room is not None and label_room[1] == clause.sentence:
+            targets = [  # "Dining room: sideboard first, then every chair": the room's chairs
+                replace(t, room=label_room[0]) if t.quantity == "all" and not t.room else t
+                for t in targets
+            ]
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1

@@ -26,6 +26,13 @@ _ABBREVIATION = re.compile(
     + r")(?![\w])",
     re.IGNORECASE,
 )
+_TEXT_SPEAK = re.compile(
+    r"(?<![\w'])(" + "|".join(re.escape(w) for w in ENGLISH.text_speak) + r")(?![\w'])"
+)
+_TEXTED_TO = re.compile(
+    r"\b(" + "|".join(sorted(ENGLISH.to_after)) + r")\s+2\s+(?=(?:the|my|a|an|your|our|his|her|"
+    r"their|it|me|him|them)\b)"
+)
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
@@ -114,7 +121,13 @@ def normalize(text: str) -> str:
     if not text.isprintable():  # printable text has no character of a "C" category
         text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
-    return text.lower()
+    return _read_text_speak(text.lower())
+
+
+def _read_text_speak(text: str) -> str:
+    """ "go 2 the fridge b4 the tv pls": texting read as the words it stands for."""
+    text = _TEXTED_TO.sub(lambda m: f"{m.group(1)} to ", text)
+    return _TEXT_SPEAK.sub(lambda m: ENGLISH.text_speak[m.group(0)], text)
 
 
 def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str]:
