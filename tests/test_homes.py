@@ -32,12 +32,10 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         'a thing to fetch ("a glass of water") after "I need" is read as a place to go'
     ),
     ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
-        '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", '
-        "so it asks which bed"
+        '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'
     ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
-        "other plants record a size, so an unrecorded size on the living room's plant is a "
-        "conflict (the safer reading; writers disagree on this mixed case)"
+        "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
     ("blind_round2_family", "Sam's fish need checking, go to the fish tank will you"): (
         "the possessive 'Sam's fish' is read as an absent thing"
@@ -98,12 +96,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("a story about the lamp ('my sister gave us') is read as targets"),
     (
         "blind_round4_storyteller",
-        "Where did I leave my phone? I had it when I was watching the telly with the kids last night... check the sofa, would you.",
-    ): (
-        "a question about a thing the home lacks ('where did I leave my phone') is read as a target"
-    ),
-    (
-        "blind_round4_storyteller",
         "The dog has been on the rug again, honestly, the hall one is covered in mud. Go and have a look at it.",
     ): ("'the hall one is covered in mud' (a statement that picks the rug) is not used for 'it'"),
     (
@@ -125,12 +117,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "Move over to the wardrobe in bedroom 2, my daughter says there's a spider on it and I'm not going anywhere near it.",
     ): (
         "'I'm not going anywhere near it' is read as an exclusion that names nothing (asked, not executed)"
-    ),
-    (
-        "blind_round4_storyteller",
-        "Plant yourself by the red door, the courier said he'd come around noon and I don't want to miss him again.",
-    ): (
-        "the aside's subject is split from 'said' by the clause rules, so 'courier' is read as a target"
     ),
     (
         "blind_round4_storyteller",
@@ -162,14 +148,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round4_storyteller",
         "Go to the lamp in the study. Then the filing cabinet. Hmm, actually, the filing cabinet first, and then the lamp.",
     ): ("a correction that restates the whole order loses the room of 'the lamp'"),
-    (
-        "blind_round4_storyteller",
-        "Check all the mirrors, every single one, I'm convinced there's a smudge on one of them and it's driving me mad.",
-    ): ("'every single one' reads 'single' as a size"),
-    (
-        "blind_round4_storyteller",
-        "The kids were in the study all morning doing homework, heaven knows what state it's in. Go in there and check the desk and then the chair.",
-    ): ("a statement with a plural unknown subject ('the kids were') is not read as one"),
     ("blind_round4_storyteller", "Check the single bed, the one my nephew slept in at Easter."): (
         "a relative clause about a person ('the one my nephew slept in') is read as targets"
     ),
@@ -181,12 +159,36 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round4_storyteller",
         "Go to the bed in bedroom three, then the rug. The cat sheds on both, I swear.",
     ): ("'the cat sheds' after a request is read as targets ('shed' as a room)"),
-    (
-        "blind_round4_storyteller",
-        "Check the armchair. The cat's gone missing again and she loves that thing.",
-    ): ("'the cat's gone missing' ('s + gone) is not read as a statement"),
     ("blind_round4_storyteller", "In the living room, go to the window, the one that sticks."): (
         "'the one that sticks' (a relative clause with a verb) is read as a thing 'stick'"
+    ),
+    ("blind_round5_teen", "go 2 the RED couch pls my controller is prob under it lol"): (
+        "an aside with no break before it ('my controller is prob under it') is read as a target"
+    ),
+    ("blind_round5_teen", "go stand next 2 the small tv"): (
+        "'stand' after 'go' is read as the tv stand, which is not near the small tv (refused)"
+    ),
+    ("blind_round5_teen", "front door then coat rack then shoe rack k thx"): (
+        "'k' (okay) after the last target is read as part of its name"
+    ),
+    ("blind_round5_teen", "can u check if my laptop is on the desk"): (
+        "a thing sought on a place ('if my laptop is on the desk') is read as the target"
+    ),
+    ("blind_round5_poweruser", "Office: printer. That's the whole routine."): (
+        "'That's the whole routine' is read as a thing"
+    ),
+    ("blind_round5_poweruser", "Television, living room."): (
+        "a room after a comma ('Television, living room') is not read as the target's room"
+    ),
+    ("blind_round5_poweruser", "Garage routine: freezer, then the workbench; bin last."): (
+        "a label of a room and a word ('Garage routine:') is read as a thing"
+    ),
+    (
+        "blind_round5_poweruser",
+        "Lights-off sweep: every lamp except the bedroom 1 ones (leave the floor lamps alone too).",
+    ): ("'leave the floor lamps alone' in brackets is not read as an exclusion"),
+    ("blind_round5_poweruser", "Lock-up: both doors, front and garage, nearest first."): (
+        "'both doors, front and garage' (the kinds named after the set) is not read"
     ),
 }
 

@@ -756,6 +756,9 @@ TEXT_SPEAK: dict[str, str] = {
     "ive": "i've",
     "thats": "that's",
     "lol": "",
+    "urself": "yourself",
+    "idc": "",
+    "prob": "probably",
     "tbh": "",
     "ngl": "",
 }
