@@ -349,3 +349,14 @@ def test_refused_plan_requests_are_audited_too(store: Store) -> None:
     ]
     assert "longer than 0.3 s" in rows[0]["findings"]["detail"]
     assert rows[0]["instruction"] == "spin" and rows[3]["answers"] == ["chair_k"]
+
+
+def test_loading_a_map_leaves_the_collector_as_it_was(client: TestClient) -> None:
+    """Maps are built with the cyclic collector paused (half the time for a large map); a
+    worker whose collector stayed off would grow without bound."""
+    import gc
+
+    assert gc.isenabled()
+    plan = client.post("/v1/homes/garage/plan", json={"instruction": "go"}, headers=AUTH)
+    assert plan.json()["plan"] == ["bike_g"]  # the garage's map was built to answer this
+    assert gc.isenabled()

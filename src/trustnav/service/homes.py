@@ -21,7 +21,7 @@ from typing import Any, Protocol
 from trustnav.errors import MapError
 from trustnav.geometry import Point
 from trustnav.map.index import MapIndex
-from trustnav.map.loader import parse_map
+from trustnav.map.loader import collector_paused, parse_map
 from trustnav.results import PlanResult
 from trustnav.service.store import Store
 
@@ -120,7 +120,8 @@ class Homes:
 
     def _build(self, home: str, version: int, document: str) -> Loaded:
         data = json.loads(document)
-        index = MapIndex.build(parse_map(data))
+        with collector_paused():  # a large map builds in half the time (benchmarks/latency.py)
+            index = MapIndex.build(parse_map(data))
         gate = self.factory(index)
         return Loaded(home, version, document, index, gate, map_bounds(data), time.monotonic())
 

@@ -7,6 +7,7 @@ are imported inside the functions, so other commands never pay for them.
 
 from __future__ import annotations
 
+import gc
 import inspect
 import ipaddress
 import json
@@ -188,6 +189,7 @@ def build_app(settings: ServeSettings) -> FastAPI:
         default_home=settings.default_home,
         decision=config.decision,
     )
+    gc.freeze()  # what startup built lives as long as the worker: full collections skip it
     log.info(
         "worker ready",
         extra={"store": store.kind, "planner": settings.planner, "pid": os.getpid()},
