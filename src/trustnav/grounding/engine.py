@@ -804,12 +804,12 @@ class _Grounder:
         """Keep the candidates a modifier word fits: a property value, a room, or else fail."""
         vocabulary = self.vocabulary
         word = lexicon.canonical_adjective(word)
-        accepted = {word} | lexicon.VALUE_FAMILIES.get(word, frozenset())
+        valued = set(self.matching(word, candidates))
         named_as = {word} | lexicon.synonym_words(word)  # "television stand" for a "tv_stand"
         matched = [
             c
             for c in candidates
-            if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
+            if c in valued
             or named_as & set(vocabulary.object_kind[c].split())  # "double bed" for "bed_double"
         ]
         if matched:

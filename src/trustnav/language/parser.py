@@ -773,10 +773,6 @@ def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
 
 
-def _not_a_choice(clause: Clause) -> bool:
-    return clause.cue is not Cue.ALTERNATIVE
-
-
 def _nearest_will_do(mention: Mention) -> Mention:
     """ "either freezer": any one of them, so the nearest."""
     if mention.quantity != "one" or mention.anaphoric:
@@ -970,7 +966,7 @@ def _linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         ):
             targets = []  # "go to the dresser, I left my earrings on it after the party"
         was_stating, stating_sentence = stating, clause.sentence
-        if clause.either and _not_a_choice(clause) and len(targets) == 1:
+        if clause.either and clause.cue is not Cue.ALTERNATIVE and len(targets) == 1:
             targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
