@@ -1,5 +1,5 @@
 """Each row of the clause-splitting table has a sentence that makes it fire, and the clauses it
-cuts: a new phrasing is a row in ``parser._CLAUSE_RULES`` plus a case here.
+cuts: a new phrasing is a row in ``clauses.CLAUSE_RULES`` plus a case here.
 
 A clause is written ``cue|words|flags`` (flags: first, last, either, correction, main for a
 clause opened by a comma or a verb, colon); the rows of the matcher itself are tested at the end.
@@ -13,8 +13,8 @@ import pytest
 
 from trustnav import load_map
 from trustnav.data import bundled_map_path
-from trustnav.language import parser
-from trustnav.language.parser import _CLAUSE_RULES, Clause, _split_clauses
+from trustnav.language import clauses, order_phrases
+from trustnav.language.clauses import CLAUSE_RULES, Clause, split_clauses
 from trustnav.language.patterns import Matcher, Rule, of, words
 from trustnav.language.tokens import T, Token, tokenize
 from trustnav.language.vocabulary import Vocabulary
@@ -30,7 +30,7 @@ def vocabulary() -> Vocabulary:
 def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
     """The names of the clause rules that match, in the order they do."""
     names: list[str] = []
-    first_match = parser._CLAUSE_MATCHER.first_match
+    first_match = clauses.CLAUSE_MATCHER.first_match
 
     def recording(state: Any, tokens: Any, i: int) -> Any:
         found = first_match(state, tokens, i)
@@ -38,7 +38,7 @@ def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
             names.append(found[0].name)
         return found
 
-    monkeypatch.setattr(parser._CLAUSE_MATCHER, "first_match", recording)
+    monkeypatch.setattr(clauses.CLAUSE_MATCHER, "first_match", recording)
     return names
 
 
@@ -200,31 +200,31 @@ CASES: list[tuple[str, str, list[str]]] = [
 def test_each_clause_rule_fires_and_cuts_its_clauses(
     vocabulary: Vocabulary, fired: list[str], rule: str, text: str, clauses: list[str]
 ) -> None:
-    found = _split_clauses(tokenize(text, vocabulary)[0])
+    found = split_clauses(tokenize(text, vocabulary)[0])
     assert rule in fired
     assert [_shape(c) for c in found] == clauses
 
 
 def test_every_clause_rule_has_a_case() -> None:
-    assert sorted(r.name for r in _CLAUSE_RULES) == sorted(c[0] for c in CASES)
+    assert sorted(r.name for r in CLAUSE_RULES) == sorted(c[0] for c in CASES)
 
 
 def test_a_purpose_clause_is_skipped_up_to_the_next_break(vocabulary: Vocabulary) -> None:
     text = "go to the sofa so that you can check the cushions, then the fridge"
-    found = _split_clauses(tokenize(text, vocabulary)[0])
+    found = split_clauses(tokenize(text, vocabulary)[0])
     assert [_shape(c) for c in found] == ["none|go to the sofa|", "sequence|the fridge|main"]
 
 
 def test_a_named_thing_after_before_that_is_a_target_not_a_back_reference(
     vocabulary: Vocabulary, fired: list[str]
 ) -> None:
-    found = _split_clauses(tokenize("go to the sofa before that coffee table", vocabulary)[0])
+    found = split_clauses(tokenize("go to the sofa before that coffee table", vocabulary)[0])
     assert "before that" not in fired
     assert [_shape(c) for c in found][1] == "sequence|that coffee table|"
 
 
 def test_correction_needs_something_to_correct(vocabulary: Vocabulary, fired: list[str]) -> None:
-    _split_clauses(tokenize("wait by the sofa", vocabulary)[0])
+    split_clauses(tokenize("wait by the sofa", vocabulary)[0])
     assert not any(name.startswith("correction") for name in fired)
 
 
@@ -271,7 +271,7 @@ def test_each_order_phrase_rule_fires(
     sentences: set[int],
 ) -> None:
     names: list[str] = []
-    first_match = parser._ORDER_PHRASE_MATCHER.first_match
+    first_match = order_phrases.ORDER_PHRASE_MATCHER.first_match
 
     def recording(state: Any, tokens: Any, i: int) -> Any:
         found = first_match(state, tokens, i)
@@ -279,19 +279,21 @@ def test_each_order_phrase_rule_fires(
             names.append(found[0].name)
         return found
 
-    monkeypatch.setattr(parser._ORDER_PHRASE_MATCHER, "first_match", recording)
-    phrases = parser._drop_order_phrases(tokenize(text, vocabulary)[0])
+    monkeypatch.setattr(order_phrases.ORDER_PHRASE_MATCHER, "first_match", recording)
+    phrases = order_phrases.drop_order_phrases(tokenize(text, vocabulary)[0])
     assert rule in names
     assert (" ".join(t.text for t in phrases.kept), phrases.any_order) == (kept, sentences)
     assert phrases.farthest_first == (rule == "farthest first")
 
 
 def test_every_order_phrase_rule_has_a_case() -> None:
-    assert sorted(r.name for r in parser._ORDER_PHRASE_RULES) == sorted(c[0] for c in ORDER_CASES)
+    assert sorted(r.name for r in order_phrases.ORDER_PHRASE_RULES) == sorted(
+        c[0] for c in ORDER_CASES
+    )
 
 
 def test_the_order_given_is_dropped_without_marking_the_sentence(vocabulary: Vocabulary) -> None:
-    phrases = parser._drop_order_phrases(
+    phrases = order_phrases.drop_order_phrases(
         tokenize("visit the sofa and the fridge in the order given", vocabulary)[0]
     )
     assert " ".join(t.text for t in phrases.kept) == "visit the sofa and the fridge given"

@@ -1,4 +1,4 @@
-"""Each row of the noun-phrase table (``parser._PHRASE_RULES``) has a phrase that makes it fire
+"""Each row of the noun-phrase table (``noun_phrases.PHRASE_RULES``) has a phrase that makes it fire
 and the mention it reads; a new way of saying a thing is a row plus a case here."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ import pytest
 
 from trustnav import load_map
 from trustnav.data import bundled_map_path
-from trustnav.language import parser
+from trustnav.language import noun_phrases
 from trustnav.language.tokens import tokenize
 from trustnav.language.vocabulary import Vocabulary
 from trustnav.map import MapIndex
@@ -25,7 +25,7 @@ def vocabulary() -> Vocabulary:
 def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
     """The names of the phrase rules that match, in the order they do."""
     names: list[str] = []
-    first_match = parser._PHRASE_MATCHER.first_match
+    first_match = noun_phrases.PHRASE_MATCHER.first_match
 
     def recording(state: Any, tokens: Any, i: int) -> Any:
         found = first_match(state, tokens, i)
@@ -33,7 +33,7 @@ def fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
             names.append(found[0].name)
         return found
 
-    monkeypatch.setattr(parser._PHRASE_MATCHER, "first_match", recording)
+    monkeypatch.setattr(noun_phrases.PHRASE_MATCHER, "first_match", recording)
     return names
 
 
@@ -143,13 +143,13 @@ CASES: list[tuple[str, str, dict[str, Any]]] = [
 def test_each_phrase_rule_fires_and_reads_its_mention(
     vocabulary: Vocabulary, fired: list[str], rule: str, text: str, mention: dict[str, Any]
 ) -> None:
-    found = parser._ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
+    found = noun_phrases.ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
     assert rule in fired
     assert found is not None and _plain(found) == mention
 
 
 def test_every_phrase_rule_has_a_case() -> None:
-    assert sorted(r.name for r in parser._PHRASE_RULES) == sorted(c[0] for c in CASES)
+    assert sorted(r.name for r in noun_phrases.PHRASE_RULES) == sorted(c[0] for c in CASES)
 
 
 QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
@@ -224,7 +224,7 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
 def qualifiers_fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
     """The names of the qualifier rules that match, in the order they do."""
     names: list[str] = []
-    first_match = parser._QUALIFIER_MATCHER.first_match
+    first_match = noun_phrases.QUALIFIER_MATCHER.first_match
 
     def recording(state: Any, tokens: Any, i: int) -> Any:
         found = first_match(state, tokens, i)
@@ -232,7 +232,7 @@ def qualifiers_fired(monkeypatch: pytest.MonkeyPatch) -> list[str]:
             names.append(found[0].name)
         return found
 
-    monkeypatch.setattr(parser._QUALIFIER_MATCHER, "first_match", recording)
+    monkeypatch.setattr(noun_phrases.QUALIFIER_MATCHER, "first_match", recording)
     return names
 
 
@@ -246,23 +246,27 @@ def test_each_qualifier_rule_fires_and_qualifies_the_mention(
     text: str,
     mention: dict[str, Any],
 ) -> None:
-    found = parser._ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
+    found = noun_phrases.ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
     assert rule in qualifiers_fired
     assert found is not None
     assert _plain(found) == {"text": text, **mention}
 
 
 def test_every_qualifier_rule_has_a_case() -> None:
-    assert sorted(r.name for r in parser._QUALIFIER_RULES) == sorted(c[0] for c in QUALIFIER_CASES)
+    assert sorted(r.name for r in noun_phrases.QUALIFIER_RULES) == sorted(
+        c[0] for c in QUALIFIER_CASES
+    )
 
 
 def test_a_room_that_does_not_end_the_phrase_is_not_this_phrase_s(vocabulary: Vocabulary) -> None:
-    found = parser._ClauseParser(tokenize("the sink bathroom please", vocabulary)[0]).noun_phrase()
+    found = noun_phrases.ClauseParser(
+        tokenize("the sink bathroom please", vocabulary)[0]
+    ).noun_phrase()
     assert found is not None and found.room is None and found.text == "the sink"
 
 
 def test_a_relation_without_its_reference_keeps_only_its_kind(vocabulary: Vocabulary) -> None:
-    found = parser._ClauseParser(tokenize("the closest chair to", vocabulary)[0]).noun_phrase()
+    found = noun_phrases.ClauseParser(tokenize("the closest chair to", vocabulary)[0]).noun_phrase()
     assert found is not None and found.relation is not None
     assert (found.relation.kind, found.relation.reference, found.text) == (
         "nearest",
@@ -272,5 +276,5 @@ def test_a_relation_without_its_reference_keeps_only_its_kind(vocabulary: Vocabu
 
 
 def test_a_word_no_rule_takes_ends_the_phrase(vocabulary: Vocabulary) -> None:
-    found = parser._ClauseParser(tokenize("the sofa please", vocabulary)[0]).noun_phrase()
+    found = noun_phrases.ClauseParser(tokenize("the sofa please", vocabulary)[0]).noun_phrase()
     assert found is not None and found.text == "the sofa"

@@ -58,6 +58,19 @@ class T(Enum):
 
 
 NOUNISH = frozenset({T.KIND, T.UNKNOWN, T.OBJECT_ID})
+NP_START = NOUNISH | {
+    T.DEFINITE,
+    T.INDEFINITE,
+    T.ALL,
+    T.NUMBER,
+    T.ORDINAL,
+    T.NEAREST,
+    T.FARTHEST,
+    T.ADJECTIVE,
+    T.ROOM,
+    T.ROOM_GENERIC,
+}
+"""The classes a noun phrase can begin with."""
 _PURPOSE_OPENERS = frozenset(
     {
         ("so", "that"),

@@ -1,0 +1,590 @@
+"""From clauses to ordered steps: each clause's mentions read by what the person wants done
+with them (targets, statements, corrections, exclusions), and the ordering cues read into
+constraints for the solver."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field, replace
+
+from trustnav.language import lexicon
+from trustnav.language.clauses import Clause, Cue
+from trustnav.language.discourse import (
+    is_aside,
+    is_statement,
+    opens_with_request_verb,
+    predicate_start,
+)
+from trustnav.language.lexicon import ENGLISH
+from trustnav.language.model import (
+    Choice,
+    Mention,
+    OrderContradiction,
+    RoomRef,
+    Step,
+)
+from trustnav.language.noun_phrases import ClauseParser, ClauseReading, names_a_detail
+from trustnav.language.ordering import (
+    Anchored,
+    Before,
+    Constraint,
+    First,
+    Last,
+    OrderConflict,
+    Unordered,
+    nodes_of,
+    solve,
+)
+from trustnav.language.tokens import T, Token
+
+
+@dataclass
+class Run:
+    """Clauses joined with no cue ("A, B and C"): placed together, in order unless a set."""
+
+    cue: Cue
+    sentence: int
+    first: bool
+    as_set: bool
+    targets: list[list[Mention]] = field(default_factory=list)
+    last: bool = False
+    either: bool = False
+    choice: Choice | None = None
+
+
+@dataclass
+class Linearised:
+    steps: list[Step] = field(default_factory=list)
+    excluded: list[Mention] = field(default_factory=list)
+    skipped: list[Mention] = field(default_factory=list)
+    avoided: list[Mention] = field(default_factory=list)
+    said: list[Mention] = field(default_factory=list)
+    """The targets in the order they were said, before the ordering cues are applied."""
+    order: list[Constraint] = field(default_factory=list)
+    """What the ordering cues say, over ``said`` (by position)."""
+    order_conflict: OrderContradiction | None = None
+    farthest_first: bool = False
+    """ "farthest one first": the sets of the instruction are visited farthest first."""
+
+
+_BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
+_ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
+"""How an aside goes on: "..., I left it there after the party" (no order among targets)."""
+
+
+def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> bool:
+    """ "the plants, except the one in the hall", "all the mirrors but skip the one in the
+    hall": a qualifier the previous target must not have. Whether a room was ruled out so."""
+    ruled_out = False
+    for negated in [*reading.excluded, *reading.skipped]:
+        refines = negated.refines or negated.names_room_only  # "and not in the study"
+        if not refines or negated.head or not (negated.room or negated.modifiers):
+            continue
+        if reading.targets:
+            group, index = reading.targets, len(reading.targets) - 1
+        elif runs and runs[-1].targets:
+            group, index = runs[-1].targets[-1], len(runs[-1].targets[-1]) - 1
+        else:
+            continue
+        target = group[index]
+        group[index] = replace(
+            target,
+            not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
+            not_modifiers=target.not_modifiers + negated.modifiers,
+        )
+        for said in (reading.excluded, read.excluded, reading.skipped, read.skipped):
+            if negated in said:
+                said.remove(negated)
+        ruled_out = ruled_out or negated.room is not None
+    return ruled_out
+
+
+def _more_rooms_ruled_out(runs: list[Run], rooms: list[Mention]) -> None:
+    """ "every radiator except the ones in the bedrooms and the bathrooms": the rooms after
+    "and" are ruled out too, from the target just qualified."""
+    group = runs[-1].targets[-1]
+    target = group[-1]
+    group[-1] = replace(
+        target, not_rooms=target.not_rooms + tuple(m.room for m in rooms if m.room is not None)
+    )
+
+
+_SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
+
+
+def _nearest_will_do(mention: Mention) -> Mention:
+    """ "either freezer": any one of them, so the nearest."""
+    if mention.quantity != "one" or mention.anaphoric:
+        return mention
+    return replace(mention, quantity="any")
+
+
+def _stated_things(
+    tokens: list[Token], opens_sentence: bool
+) -> tuple[list[Mention], bool, RoomRef | None]:
+    """What a statement or question names: its subject apart from what is said about it, and
+    the known things in preference to the words no home has ("my glasses | might be on the
+    red chair": the red chair)."""
+    if tokens and tokens[0].text in ENGLISH.question_openers:
+        tokens = tokens[1:]
+    asks_which = bool(tokens) and tokens[0].text in ENGLISH.which_words  # "which bed is
+    cut = None if asks_which else predicate_start(tokens, opens_sentence)  # closest to ..."
+    parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
+    readings = [ClauseParser(part).parse() for part in parts if part]
+    said = [m for r in readings for m in r.targets]
+    room = next((m.room for m in reversed(said) if m.room and not m.room.anaphoric), None)
+    known = [m for r in readings for m in r.placed_targets() if m.head]
+    if known:
+        return known, True, room
+    return [m for m in said if m.head], False, room
+
+
+def _subject_of(clause: Clause, following: Clause | None) -> bool:
+    """ "..., the kids | put something up there": the clause is the subject of a verb of doing
+    that opens the next one, not a target."""
+    if following is None or following.sentence != clause.sentence or following.cue is not Cue.NONE:
+        return False
+    first = next((t for t in following.tokens if t.cls is not T.FILLER), None)
+    return (
+        first is not None
+        and first.cls in {T.VERB, T.PURPOSE_VERB}
+        and first.text not in ENGLISH.navigation_verbs
+        and not first.text.endswith("ing")
+    )
+
+
+def _said_references(
+    targets: list[Mention], said_last: Mention | None, visited_later: bool
+) -> list[Mention]:
+    """ "it" and "in there" of a target visited before what they refer to are that target as
+    said ("check the boiler, but before that the alarm next to it": the alarm next to the
+    boiler); otherwise the engine takes the target visited just before."""
+    read: list[Mention] = []
+    for mention in targets:
+        before = read[-1] if read and read[-1].head else said_last
+        relation = mention.relation
+        if (
+            visited_later
+            and before is not None
+            and relation is not None
+            and relation.reference_is_previous
+        ):
+            mention = replace(
+                mention, relation=replace(relation, reference=before, reference_is_previous=False)
+            )
+        if visited_later and before is not None and mention.room is not None:
+            if mention.room.anaphoric and before.room is not None and not before.room.anaphoric:
+                mention = replace(mention, room=before.room)  # "the desk and the shelf in there"
+        read.append(mention)
+    return read
+
+
+def _restates_room(mention: Mention, said_last: Mention) -> bool:
+    room = said_last.room
+    return (
+        mention.names_room_only
+        and room is not None
+        and mention.room is not None
+        and mention.room.number == room.number
+        and set(mention.room.words) == set(room.words)
+    )
+
+
+def _stated_referent(
+    mention: Mention, stated: list[Mention], stated_room: RoomRef | None = None
+) -> Mention:
+    """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
+    plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
+    if mention.anaphoric and mention.text == "there" and stated_room is not None:
+        return Mention(
+            text="there", room=stated_room
+        )  # "the kids were in the study ... go in there"
+    if mention.anaphoric and stated:
+        return stated[-1]
+    if mention.room is not None and mention.room.anaphoric:
+        room = next((m.room for m in reversed(stated) if m.room and not m.room.anaphoric), None)
+        if room is not None or stated_room is not None:
+            return replace(mention, room=room or stated_room)
+    return mention
+
+
+def _asks(tokens: list[Token]) -> bool:
+    """A request for a look with no object of its own ("go and see", "could you check?");
+    "don't worry about that" asks for nothing."""
+    return any(t.text in ENGLISH.looking_verbs for t in tokens) and not any(
+        t.cls is T.NEGATION for t in tokens
+    )
+
+
+def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
+    """Order the clauses' targets into steps according to the cues."""
+    runs: list[Run] = []
+    read = Linearised()
+    carried, carried_first, correcting = Cue.NONE, False, False
+    stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
+    stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
+    stated_known = False  # whether that is a thing this home has
+    qualified = False  # the clause before ruled a room out ("except the ones in X")
+    was_stating, stating_sentence = False, -1  # the clause before was a statement
+    stated_room: RoomRef | None = None  # the room a statement named
+    said_last: Mention | None = None  # the last target said, whatever the order of visits
+    label_room: tuple[RoomRef | None, int] | None = None  # "Dining room: ...", and its sentence
+    sentence = -1
+    for at, clause in enumerate(clauses):
+        following = clauses[at + 1] if at + 1 < len(clauses) else None
+        if runs and runs[-1].targets and runs[-1].targets[-1]:
+            said_last = runs[-1].targets[-1][-1] if runs[-1].targets[-1][-1].head else said_last
+        opens_sentence, sentence = clause.sentence != sentence, clause.sentence
+        reading = ClauseParser(clause.tokens).parse()
+        read.excluded.extend(reading.excluded)
+        read.avoided.extend(reading.avoided)
+        read.skipped.extend(reading.skipped)
+        qualified, ruling_out = _qualify_previous(reading, runs, read), qualified
+        if (
+            ruling_out
+            and clause.cue is Cue.NONE
+            and reading.targets
+            and all(m.names_room_only for m in reading.targets)
+            and runs
+            and runs[-1].targets
+        ):
+            _more_rooms_ruled_out(runs, reading.targets)
+            qualified, reading.targets = True, []
+        stating = is_statement(clause.tokens, opens_sentence) or (
+            stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
+        )
+        if stating:  # a statement names no target, but "it" may refer to what it names
+            things, known, room = _stated_things(clause.tokens, opens_sentence)
+            if things and (known or not stated_known):  # "the stove is | making a noise"
+                stated, stated_known = things, known
+            stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
+        targets = (
+            []
+            if stating
+            else [
+                _stated_referent(m, stated, stated_room) if not runs and i == 0 else m
+                for i, m in enumerate(reading.targets)
+            ]
+        )
+        visited_later = clause.cue in _BEFORE_CUES or clause.first
+        targets = _said_references(targets, said_last, visited_later)
+        if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
+            targets = []  # "the sink in bathroom two, the second bathroom, yes"
+        if not targets and not stating and stated and not runs and _asks(clause.tokens):
+            there = any(t.text == "there" for t in clause.tokens)
+            if stated_room is not None and there:  # "the kids were in
+                targets = [Mention(text="there", room=stated_room)]  # the study; go in there"
+            else:  # "is the back door locked? go and see": the back door
+                targets = [_stated_referent(m, [], stated_room) for m in stated]
+        if (
+            targets
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and clause.cue is Cue.NONE
+            and all(names_a_detail(m) and m in reading.vague for m in targets)
+        ):
+            targets = []  # "go to the window and check the restrictor": a part of the window
+        if (
+            targets
+            and runs
+            and clause.cue in _ASIDE_CUES
+            and all(m in reading.vague for m in targets)
+            and (
+                is_aside(clause.tokens)
+                or was_stating
+                and clause.sentence == stating_sentence
+                or _subject_of(clause, following)
+            )
+        ):
+            targets = []  # "go to the dresser, I left my earrings on it after the party"
+        was_stating, stating_sentence = stating, clause.sentence
+        if clause.either and clause.cue is not Cue.ALTERNATIVE and len(targets) == 1:
+            targets = [_nearest_will_do(targets[0])]  # "check either freezer"
+        cue = clause.cue if clause.cue is not Cue.NONE else carried
+        correcting = correcting or clause.correction
+        if not targets:
+            if clause.either and runs and runs[-1].choice is not None:
+                runs[-1].choice = "any"  # "the fridge or the oven, either is fine"
+            carried = cue
+            if clause.first and runs and cue is Cue.NONE and not clause.opens_main:
+                runs[-1].first = True  # "visit A and B first."
+            elif clause.first:
+                carried_first = True  # "But first, the ironing board"
+            continue
+        if cue is Cue.ALTERNATIVE and runs:  # "A or B": one choice among them
+            runs[-1].choice = "any" if clause.either or runs[-1].either else "ask"
+            cue = Cue.NONE
+        if clause.after_colon and runs and _room_alone(runs[-1].targets[-1]):
+            room = runs[-1].targets.pop()[0].room  # "kitchen: bed" is the bed in the kitchen
+            if not runs[-1].targets:
+                runs.pop()
+            targets = [t if t.room or t.anaphoric else replace(t, room=room) for t in targets]
+            label_room = (room, clause.sentence)
+        elif label_room is not None and label_room[1] == clause.sentence:
+            targets = [  # "Dining room: sideboard first, then every chair": the room's chairs
+                replace(t, room=label_room[0]) if t.quantity == "all" and not t.room else t
+                for t in targets
+            ]
+        if targets[0].refines and runs and runs[-1].targets and not correcting:
+            previous = runs[-1].targets[-1][-1]
+            one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1
+            if one_of_them_first:  # "check the desks, the white one first": it, then the rest
+                targets = [_another(previous, targets[0])]
+            elif cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
+                runs[-1].targets[-1][-1] = _refine(previous, targets[0])
+                continue  # "the bed, the one in bedroom 2": says more about the bed
+            else:
+                targets = [_another(previous, targets[0])] + targets[1:]  # "then the one in
+                # the sunroom"
+        named = {mention_identity(m) for run in runs for group in run.targets for m in group}
+        if clause.first and len(targets) == 1 and mention_identity(targets[0]) in named:
+            _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
+            runs.append(
+                Run(cue=cue, sentence=clause.sentence, first=True, as_set=False, targets=[targets])
+            )
+            carried, carried_first, correcting = Cue.NONE, False, False
+            continue
+        if cue in _ANCHOR_CUES and len(targets) > 1 and mention_identity(targets[0]) in named:
+            # "and after the dryer the shelf": the dryer is the anchor, the shelf the new visit
+            runs.append(
+                Run(
+                    cue=cue,
+                    sentence=clause.sentence,
+                    first=False,
+                    as_set=False,
+                    targets=[targets[:1]],
+                )
+            )
+            targets, cue = targets[1:], Cue.NONE
+            clause = replace(clause, opens_main=True)
+        if correcting and runs and runs[-1].targets:
+            previous = runs[-1].targets[-1].pop()  # "the hospital bed, no wait, Mary's chair"
+            if not runs[-1].targets[-1]:
+                runs[-1].targets.pop()
+            if len(targets) == 1 and previous.head and not targets[0].head:
+                # "the blue chair, sorry, the green one"; "the plant in the garage, no, I mean
+                # the conservatory": the correction replaces what it names, keeps the rest
+                targets = [_corrected(previous, targets[0])]
+            runs[-1].targets.append(targets)
+            correcting, carried = False, Cue.NONE
+            continue
+        correcting = False
+        # "the shelf, and the bike first": with a comma, "first" is the bike's alone; "make
+        # sure A and B are checked first" is a set
+        alone_first = (
+            clause.first_after_content
+            and clause.opens_main
+            and not any(t.text in lexicon.PARTICIPLES_OF_GOING for t in clause.tokens)
+        )
+        joins = (
+            not alone_first
+            and cue is Cue.NONE
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and not (clause.opens_main and runs[-1].cue in _SUBORDINATE)
+            and not (runs[-1].last or clause.last)
+            and not (clause.first and not clause.first_after_content and not runs[-1].first)
+        )
+        if joins:
+            runs[-1].targets.append(targets)
+        else:
+            runs.append(
+                Run(cue=cue, sentence=clause.sentence, first=False, as_set=False, targets=[targets])
+            )
+        run = runs[-1]
+        run.last = run.last or clause.last
+        run.either = run.either or clause.either
+        run.first = run.first or clause.first or carried_first
+        run.as_set = run.as_set or clause.first_after_content and not alone_first
+        carried, carried_first = Cue.NONE, False
+    ordering = _Ordering(any_order)
+    for run in runs:
+        ordering.add(run)
+    steps, read.order_conflict = ordering.steps()
+    read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
+    return read
+
+
+class _Ordering:
+    """The ordering cues of the runs, read into constraints over the runs' mentions.
+
+    Each cue is one rule (:meth:`place`); the only state is what a cue refers back to: the
+    run placed last ("but before that"), the sentence's runs ("but only after Y"), an anchor
+    waiting for the run it places ("after the bathtub, ...") and runs waiting for the next
+    ("before Y, X").
+    """
+
+    def __init__(self, any_order: set[int]) -> None:
+        self.any_order = any_order
+        self.mentions: list[Mention] = []
+        self.constraints: list[Constraint] = []
+        self.lasts: set[int] = set()
+        self.previous: tuple[int, ...] = ()
+        self.sentence = -1
+        self.in_sentence: list[int] = []
+        self.waiting_anchor: Anchored | None = None
+        self.deferred: list[tuple[int, ...]] = []
+        self.opened: tuple[int, ...] = ()
+
+    def add(self, run: Run) -> None:
+        if run.sentence != self.sentence:
+            self.sentence, self.in_sentence = run.sentence, []
+        anchor = self.anchor(run)
+        if anchor is not None and (run.last or run.cue in _ANCHOR_CUES):
+            self.anchored(run, anchor)
+            return
+        if anchor is not None and self.waiting_anchor is not None and not run.last:
+            self.place(run, (anchor,))  # "before the toilet, the bathtub": moved, not revisited
+            return
+        nodes = self.new_nodes(run)
+        if run.last:
+            self.lasts.update(nodes)
+            self.constraints.extend(Last(n) for n in nodes)
+        elif run.cue is Cue.SUBORDINATE_BEFORE:
+            self.deferred.append(nodes)  # "before Y, X": Y right after X
+        else:
+            self.place(run, nodes)
+
+    def anchored(self, run: Run, anchor: int) -> None:
+        """A run that names a target already placed is its anchor, not a second visit."""
+        if anchor in self.lasts:
+            return  # named last already: it stays last
+        if run.last:  # "..., but the printer last"
+            self.lasts.add(anchor)
+            self.constraints.append(Last(anchor))
+        elif run.cue is Cue.AFTER_PREVIOUS and self.previous and anchor not in self.previous:
+            moved = self.named_before(self.previous)  # "X after the bathtub"
+            self.constraints.append(Anchored(moved, anchor))
+        else:  # "before the bathtub, X" / "after the bathtub, X": X is placed next
+            after = run.cue is not Cue.SUBORDINATE_BEFORE
+            self.waiting_anchor = Anchored((), anchor, after)
+
+    def named_before(self, nodes: tuple[int, ...]) -> tuple[int, ...]:
+        """The run just read, or the target it names again: "Go to the tv after the sofa" when
+        the tv was named before is that tv being ordered, not a second visit to it."""
+        last = len(self.mentions) - 1
+        if nodes != (last,) or any(last in nodes_of(c) for c in self.constraints):
+            return nodes
+        earlier = self.naming(self.mentions[last], range(last))
+        if earlier is None:
+            return nodes
+        self.mentions.pop()
+        self.in_sentence = [n for n in self.in_sentence if n != last]
+        self.previous = (earlier,)
+        return self.previous
+
+    def place(self, run: Run, nodes: tuple[int, ...]) -> None:
+        """The constraint of a new run's cue; the first rule that applies wins."""
+        previous = self.previous
+        self.constraints.extend(Before(self.opened[-1], n) for n in nodes if self.opened)
+        self.opened = nodes if run.cue is Cue.SUBORDINATE_AFTER else ()  # "after Y, X"
+        if self.waiting_anchor is not None:
+            self.constraints.append(replace(self.waiting_anchor, nodes=nodes))
+        elif run.first:
+            self.constraints.extend(First(n) for n in nodes)
+        elif run.cue in {Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS} and previous:
+            self.constraints.extend(Before(n, previous[0]) for n in nodes)
+            if run.cue is Cue.AFTER_PREVIOUS:  # "X after Y": X stays the run referred back to
+                nodes = previous
+        elif run.cue is Cue.AFTER_SENTENCE:  # "X, but only after Y"
+            self.constraints.extend(Before(n, m) for n in nodes for m in self.in_sentence)
+        self.waiting_anchor = None
+        self.in_sentence.extend(n for n in nodes if n not in self.in_sentence)
+        for later in self.deferred:
+            self.constraints.append(Anchored(later, nodes[-1]))
+            self.in_sentence.extend(later)
+            nodes = later
+        self.deferred = []
+        self.previous = nodes
+
+    def new_nodes(self, run: Run) -> tuple[int, ...]:
+        mentions = [m for group in run.targets for m in group]
+        start = len(self.mentions)
+        self.mentions.extend(mentions)
+        nodes = tuple(range(start, len(self.mentions)))
+        if run.choice is not None:  # "the sofa or the armchair, whichever is closer"
+            choice: Choice = "any" if run.sentence in self.any_order else run.choice
+            self.constraints.append(Unordered(nodes, choice))
+        elif run.as_set or run.sentence in self.any_order:
+            self.constraints.append(Unordered(nodes))
+        return nodes
+
+    def anchor(self, run: Run) -> int | None:
+        """The target placed before that a run of one plain mention names again, if any."""
+        mentions = [m for group in run.targets for m in group]
+        if len(mentions) != 1:
+            return None
+        waiting = {n for group in self.deferred for n in group}
+        placed = (n for n in range(len(self.mentions)) if n not in waiting)
+        return self.naming(mentions[0], placed)
+
+    def naming(self, mention: Mention, among: Iterable[int]) -> int | None:
+        """The first of ``among`` that plain ``mention`` ("the sofa", not "a chair", not "the
+        closest chair") names again."""
+        if mention.quantity != "one" or mention.relation is not None:
+            return None
+        key = mention_identity(mention)
+        return next((n for n in among if mention_identity(self.mentions[n]) == key), None)
+
+    def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
+        """The steps, or the targets in the order said and how the cues contradict."""
+        try:
+            return solve(self.mentions, self.constraints), None
+        except OrderConflict as conflict:
+            return tuple(Step(targets=(m,)) for m in self.mentions), conflict.contradiction
+
+
+_ANCHOR_CUES = frozenset(
+    {Cue.SUBORDINATE_AFTER, Cue.SUBORDINATE_BEFORE, Cue.AFTER_SENTENCE, Cue.AFTER_PREVIOUS}
+)
+
+
+def mention_identity(mention: Mention) -> tuple[object, ...]:
+    return (mention.head, tuple(sorted(mention.modifiers)), mention.room, mention.anaphoric)
+
+
+def _forget(runs: list[Run], mention: Mention) -> None:
+    """Remove an earlier mention naming the same target (it is being moved)."""
+    key = mention_identity(mention)
+    for run in runs:
+        run.targets = [[m for m in group if mention_identity(m) != key] for group in run.targets]
+        run.targets = [group for group in run.targets if group]
+    runs[:] = [run for run in runs if run.targets]
+
+
+def _room_alone(group: list[Mention]) -> bool:
+    return len(group) == 1 and group[0].names_room_only
+
+
+def _another(mention: Mention, detail: Mention) -> Mention:
+    """ "Then the one in the sunroom": another object of the kind just named."""
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room,
+        relation=detail.relation,
+        modifiers=detail.modifiers,
+        quantity="one",
+        count=None,
+    )
+
+
+def _corrected(mention: Mention, detail: Mention) -> Mention:
+    """The mention with what the correction names put in place of what it said before."""
+    return replace(
+        mention,
+        text=detail.text,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=detail.modifiers or mention.modifiers,
+    )
+
+
+def _refine(mention: Mention, detail: Mention) -> Mention:
+    """Add the qualifiers of "the one in bedroom 2" to the mention it follows."""
+    return replace(
+        mention,
+        room=detail.room or mention.room,
+        relation=detail.relation or mention.relation,
+        modifiers=mention.modifiers + detail.modifiers,
+    )

@@ -1,0 +1,105 @@
+"""Phrasings that say how to order a list rather than what to visit ("in any order",
+"whichever is closer first", "farthest one first"): found and taken out before clauses are cut."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from trustnav.language.patterns import Matcher, Rule, Tok, of, words
+from trustnav.language.tokens import T, Token
+
+_ANY_ORDER_TRIGGERS = frozenset(
+    "any whatever whichever particular best efficient optimal convenient shortest quickest "
+    "fastest sensible smart".split()
+)
+_AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
+_COMPARING = frozenset("is are closer closest nearer nearest farther farthest further".split())
+
+
+def drop_order_phrases(tokens: list[Token]) -> OrderPhrases:
+    """Remove "in any order", "whichever is closer first" (the rules of
+    ``ORDER_PHRASE_RULES``): the kept tokens and the sentences those phrases mark."""
+    state = OrderPhrases(tokens)
+    i = 0
+    while i < len(tokens):
+        found = ORDER_PHRASE_MATCHER.first_match(state, tokens, i)
+        if found is None:
+            state.kept.append(tokens[i])
+            i += 1
+            continue
+        rule, end = found
+        rule.action(state, i, end)
+        i = end
+    return state
+
+
+@dataclass(slots=True)
+class OrderPhrases:
+    """The tokens kept so far and the sentences said to have no order."""
+
+    tokens: list[Token]
+    kept: list[Token] = field(default_factory=list)
+    any_order: set[int] = field(default_factory=set)
+    sentence: int = 0
+    farthest_first: bool = False
+
+
+def _count_sentence(s: OrderPhrases, i: int, end: int) -> None:
+    s.sentence += 1
+    s.kept.append(s.tokens[i])
+
+
+def _whichever_kind(s: OrderPhrases, i: int, end: int) -> None:
+    s.kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
+    s.kept.append(s.tokens[i + 1])  # "whichever sink is closer": the nearest sink
+
+
+def _no_order(s: OrderPhrases, i: int, end: int) -> None:
+    s.any_order.add(s.sentence)
+
+
+def _farthest_first(s: OrderPhrases, i: int, end: int) -> None:
+    s.any_order.add(s.sentence)
+    s.farthest_first = True
+
+
+_ORDER_WORDS_BEFORE = (
+    _ANY_ORDER_TRIGGERS | _AS_WRITTEN_TRIGGERS | {"in", "the", "no", "an", "a", "of"}
+)
+
+
+def _in_any_order(s: OrderPhrases, i: int, end: int) -> None:
+    """ "in any order" marks the sentence; "in the order given" only goes: a look back at the
+    words before "order", which are dropped with it."""
+    if any(t.text in _ANY_ORDER_TRIGGERS for t in s.kept[-3:]):
+        s.any_order.add(s.sentence)
+    while s.kept and s.kept[-1].text in _ORDER_WORDS_BEFORE:
+        s.kept.pop()
+
+
+_UP_TO_A_BREAK = Tok(not_classes=frozenset({T.PUNCT, T.FIRST}), star=True)
+
+ORDER_PHRASE_RULES: tuple[Rule[OrderPhrases], ...] = (
+    Rule("sentence end", (words(". ! ? ;", T.PUNCT),), _count_sentence),
+    Rule(
+        "whichever sink is closer",
+        (words("whichever"), of(T.KIND), Tok(texts=_COMPARING, star=True)),
+        _whichever_kind,
+    ),
+    Rule("whichever is closer first", (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)), _no_order),
+    Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _no_order),
+    Rule("nearest first", (of(T.NEAREST), words("one ones", star=True), of(T.FIRST)), _no_order),
+    Rule(
+        "farthest first",
+        (of(T.FARTHEST), words("one ones", star=True), of(T.FIRST)),
+        _farthest_first,
+    ),
+    Rule(
+        "in any order",
+        (Tok(texts=frozenset({"order", "sequence"}), not_classes=frozenset({T.PURPOSE})),),
+        _in_any_order,
+    ),
+)
+"""Phrasings that say how to order a list rather than what to visit, in the order tried."""
+
+ORDER_PHRASE_MATCHER = Matcher(ORDER_PHRASE_RULES)
