@@ -148,6 +148,11 @@ CASES: list[tuple[str, str, list[str]]] = [
         ["none|go to the sofa|", "before_previous|the fridge|main"],
     ),
     (
+        "before all of that",
+        "go to the sofa, and before any of that the fridge",
+        ["none|go to the sofa|", "none|the fridge|first,main"],
+    ),
+    (
         "before that, opening",
         "go to the sofa, but before that coffee table",
         ["none|go to the sofa|", "before_previous|coffee table|main"],
@@ -155,7 +160,7 @@ CASES: list[tuple[str, str, list[str]]] = [
     (
         "X before Y",
         "go to the sofa before the fridge",
-        ["none|go to the sofa|", "sequence|the fridge|"],
+        ["none|go to the sofa|", "before_next|the fridge|"],
     ),
     (
         "before Y, X",
@@ -220,7 +225,7 @@ def test_a_named_thing_after_before_that_is_a_target_not_a_back_reference(
 ) -> None:
     found = split_clauses(tokenize("go to the sofa before that coffee table", vocabulary)[0])
     assert "before that" not in fired
-    assert [_shape(c) for c in found][1] == "sequence|that coffee table|"
+    assert [_shape(c) for c in found][1] == "before_next|that coffee table|"
 
 
 def test_correction_needs_something_to_correct(vocabulary: Vocabulary, fired: list[str]) -> None:

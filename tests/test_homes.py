@@ -31,9 +31,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_assisted_flat", "I need my pill box and then a glass of water from the kitchen sink"): (
         'a thing to fetch ("a glass of water") after "I need" is read as a place to go'
     ),
-    ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
-        '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'
-    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
@@ -45,22 +42,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round3_speaker", "go to the sofa in the livin room"): (
         "'livin' is a common English word (slang), so it is not read as a typo of 'living'"
-    ),
-    (
-        "blind_round4_learner",
-        "Make a control of the washing machine, please, I think it is finish.",
-    ): ("a literal translation ('make a control of') is read as a thing 'control'"),
-    ("blind_round4_learner", "In the dining room is a radiator. Give a look to it, please."): (
-        "a statement that opens with a room ('In the dining room is a radiator') is not read as one, so 'it' has nothing before it"
-    ),
-    ("blind_round4_learner", "Go to the kettle for make tea after."): (
-        "'for make tea' (for + a verb) is not read as a purpose"
-    ),
-    ("blind_round4_learner", "The cat is sleeping on the green armchair, go check her please."): (
-        "'her' for the armchair the cat sleeps on is not read as a reference"
-    ),
-    ("blind_round4_learner", "In the balcony you check the table and the two plant."): (
-        "a room before 'you' and a verb does not scope the list"
     ),
     (
         "blind_round4_landlord",
@@ -91,6 +72,22 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "'main bathroom' is not read as a room qualifier"
     ),
     (
+        "blind_round4_learner",
+        "Make a control of the washing machine, please, I think it is finish.",
+    ): ("a literal translation ('make a control of') is read as a thing 'control'"),
+    ("blind_round4_learner", "In the dining room is a radiator. Give a look to it, please."): (
+        "a statement that opens with a room ('In the dining room is a radiator') is not read as one, so 'it' has nothing before it"
+    ),
+    ("blind_round4_learner", "Go to the kettle for make tea after."): (
+        "'for make tea' (for + a verb) is not read as a purpose"
+    ),
+    ("blind_round4_learner", "The cat is sleeping on the green armchair, go check her please."): (
+        "'her' for the armchair the cat sleeps on is not read as a reference"
+    ),
+    ("blind_round4_learner", "In the balcony you check the table and the two plant."): (
+        "a room before 'you' and a verb does not scope the list"
+    ),
+    (
         "blind_round4_storyteller",
         "You know, my sister gave us that floor lamp, the one by the piano, and it's been flickering all week - honestly, she'll ask about it at Christmas. Well, go and check it.",
     ): ("a story about the lamp ('my sister gave us') is read as targets"),
@@ -111,12 +108,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "The toy box! That's where the remote went last time, the kids hide everything in it. Go and look.",
     ): (
         "an exclamation naming the target, then asides, is not read as the scene for 'go and look'"
-    ),
-    (
-        "blind_round4_storyteller",
-        "Move over to the wardrobe in bedroom 2, my daughter says there's a spider on it and I'm not going anywhere near it.",
-    ): (
-        "'I'm not going anywhere near it' is read as an exclusion that names nothing (asked, not executed)"
     ),
     (
         "blind_round4_storyteller",
@@ -162,18 +153,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round4_storyteller", "In the living room, go to the window, the one that sticks."): (
         "'the one that sticks' (a relative clause with a verb) is read as a thing 'stick'"
     ),
-    ("blind_round5_teen", "go 2 the RED couch pls my controller is prob under it lol"): (
-        "an aside with no break before it ('my controller is prob under it') is read as a target"
-    ),
-    ("blind_round5_teen", "go stand next 2 the small tv"): (
-        "'stand' after 'go' is read as the tv stand, which is not near the small tv (refused)"
-    ),
-    ("blind_round5_teen", "front door then coat rack then shoe rack k thx"): (
-        "'k' (okay) after the last target is read as part of its name"
-    ),
-    ("blind_round5_teen", "can u check if my laptop is on the desk"): (
-        "a thing sought on a place ('if my laptop is on the desk') is read as the target"
-    ),
     ("blind_round5_poweruser", "Office: printer. That's the whole routine."): (
         "'That's the whole routine' is read as a thing"
     ),
@@ -189,6 +168,21 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("'leave the floor lamps alone' in brackets is not read as an exclusion"),
     ("blind_round5_poweruser", "Lock-up: both doors, front and garage, nearest first."): (
         "'both doors, front and garage' (the kinds named after the set) is not read"
+    ),
+    ("blind_round5_teen", "go 2 the RED couch pls my controller is prob under it lol"): (
+        "an aside with no break before it ('my controller is prob under it') is read as a target"
+    ),
+    ("blind_round5_teen", "go stand next 2 the small tv"): (
+        "'stand' after 'go' is read as the tv stand, which is not near the small tv (refused)"
+    ),
+    ("blind_round5_teen", "front door then coat rack then shoe rack k thx"): (
+        "'k' (okay) after the last target is read as part of its name"
+    ),
+    ("blind_round5_teen", "can u check if my laptop is on the desk"): (
+        "a thing sought on a place ('if my laptop is on the desk') is read as the target"
+    ),
+    ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
+        '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'
     ),
 }
 

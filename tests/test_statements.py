@@ -190,7 +190,9 @@ def test_till_last_is_last() -> None:
 @pytest.mark.parametrize(("phrase", "meaning"), sorted(ENGLISH.idioms.items()))
 def test_idioms_read_as_one_word(phrase: tuple[str, ...], meaning: str) -> None:
     if meaning:
-        assert outcome(f"{' '.join(phrase)} the stove") == ("execute", ["stove_k"])
+        linked = phrase[-1] in {"on", "for", "after"}  # "keep an eye on", "have a look at"
+        said = f"{' '.join(phrase)} {'' if linked else 'at '}the stove"
+        assert outcome(said) == ("execute", ["stove_k"])
     else:
         assert outcome(f"The sink was leaking {' '.join(phrase)}, check it.") == (
             "execute",

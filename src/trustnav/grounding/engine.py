@@ -917,6 +917,10 @@ class _Grounder:
                 raise _fail(Code.IN_NO_ROOM, Status.UNRESOLVED, mention=ref.containing.text)
             return rooms
         if ref.anaphoric:
+            scope = context.scope
+            if context.previous is None and scope is not None and scope.named:
+                if len(scope.rooms) == 1:  # "Kids' room - could you go to the lamp in there?"
+                    return scope.rooms
             if context.previous is None:
                 raise _fail(Code.WHICH_ROOM, Status.UNRESOLVED, mention=mention.text)
             room_id = self.index.objects[context.previous].room_id

@@ -22,6 +22,7 @@ class Cue(Enum):
     SUBORDINATE_AFTER = "subordinate_after"  # "After Y, X" / "Once Y, X": Y, then X
     AFTER_SENTENCE = "after_sentence"  # "X, but only after Y": Y before the whole sentence
     ALTERNATIVE = "alternative"  # "A or B": one of them
+    BEFORE_NEXT = "before_next"  # "X before Y": Y after X; X just before Y if Y was named before
 
 
 @dataclass
@@ -218,10 +219,11 @@ def _closes(cue: Cue) -> Action[_Splitter]:
 
 
 _BACK_REFERENCES = "that this then it so"
+_BACK_REFERENCES_ALL = "that this these those it them"
 _AM = frozenset("am is are was were".split())
 _RELATIVES = frozenset("that this these those which".split())
 """Not a new noun phrase after a noun: "the lamp that is next to the bed"."""
-_LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER)
+_LAST_FOLLOWERS = (T.PUNCT, T.CONJUNCTION, T.BUT, T.SEQUENCE, T.FIRST, T.BEFORE, T.AFTER, T.FILLER)
 _ON_THE_WAY = of(T.FILLER, T.VERB, T.PRONOUN, star=True)
 """Between "before" and "that": "before doing that", "before you do that"."""
 
@@ -276,6 +278,12 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule("first", (of(T.FIRST),), _first),
     Rule("but", (of(T.BUT),), _closes(Cue.CONTRAST)),
     Rule(
+        "before all of that",  # "..., and before any of that, the kettle": the kettle first
+        (of(T.BEFORE), words("any all"), words("of", star=True), words(_BACK_REFERENCES_ALL)),
+        _start_with,
+        ahead=(Tok(not_classes=_NAMING, end_ok=True),),
+    ),
+    Rule(
         "before that",  # "go to X before that chair" names a chair: not this rule
         (of(T.BEFORE), _ON_THE_WAY, words(_BACK_REFERENCES)),
         _closes(Cue.BEFORE_PREVIOUS),
@@ -287,7 +295,7 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         _closes(Cue.BEFORE_PREVIOUS),
         when=lambda s: not s.has_content(),
     ),
-    Rule("X before Y", (of(T.BEFORE),), _closes(Cue.SEQUENCE), when=_Splitter.has_content),
+    Rule("X before Y", (of(T.BEFORE),), _closes(Cue.BEFORE_NEXT), when=_Splitter.has_content),
     Rule("before Y, X", (of(T.BEFORE),), _closes(Cue.SUBORDINATE_BEFORE)),
     Rule(
         "after that",

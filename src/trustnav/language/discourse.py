@@ -89,6 +89,7 @@ def _join_phrases(
 
 
 _NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
+_BARE_TIME_LEADS = frozenset("before after till until by".split())
 
 
 def _mark_times(tokens: list[Token]) -> list[Token]:
@@ -101,6 +102,9 @@ def _mark_times(tokens: list[Token]) -> list[Token]:
             and tokens[i + 1].text == "last"
         ):
             token.cls = T.FILLER  # "leave the oven till last"
+            continue
+        if token.text in ENGLISH.times_when_bare and i and tokens[i - 1].text in _BARE_TIME_LEADS:
+            token.cls = tokens[i - 1].cls = T.FILLER  # "she'd like a new one before bed"
             continue
         if token.text not in ENGLISH.time_nouns or token.cls in _NOT_TIME:
             continue

@@ -62,7 +62,8 @@ CONJUNCTIONS = frozenset("and or plus also as well including".split())
 PRONOUNS_ANAPHORIC = frozenset("it there them".split())
 PRONOUNS_OTHER = frozenset(
     "i me you we us he she they one ones yourself itself myself here somewhere something "
-    "thing things what which who whose whatever whichever where when how why".split()
+    "thing things what which who whose whatever whichever where when how why nobody somebody "
+    "someone anyone anybody everyone everybody noone".split()
 )
 ROBOT_WORDS = frozenset("me you robot yourself here".split())
 
@@ -80,7 +81,8 @@ FILLER = frozenset(
     possible able help assist asap today tonight house home apartment flat building everywhere
     anywhere fine good great alright dear darling honey love sweetie sweetheart cheers pal erm
     um umm uh uhm hmm hm ah oh er eh think guess believe suppose reckon probably possibly place
-    places spot spots location locations following however moreover furthermore kind""".split()
+    places spot spots location locations following however moreover furthermore kind anyway
+    anyways yeah yep yup innit abeg hiya howdy""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -120,7 +122,7 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("tv", "television", "telly", "tv set", "television set", "smart tv"),
     ("sofa", "couch", "settee"),
     ("refrigerator", "fridge", "icebox", "fridge freezer"),
-    ("wardrobe", "closet", "armoire", "clothes closet"),
+    ("wardrobe", "closet", "armoire", "clothes closet", "almirah"),
     ("sink", "wash basin", "washbasin", "basin", "hand basin"),
     ("bookshelf", "bookcase", "book shelf", "book case", "bookshelves"),
     ("toilet", "wc", "loo", "lavatory", "water closet"),
@@ -313,7 +315,7 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
     ),
     "size": frozenset(
         """big large small little tiny huge giant tall short long wide narrow medium double
-        single king queen twin mini compact massive enormous high low""".split()
+        single king queen twin mini compact massive enormous high low wee""".split()
     ),
     "shape": frozenset("round square rectangular oval circular triangular curved straight".split()),
     "position": frozenset(
@@ -344,6 +346,7 @@ ADJECTIVE_CANONICAL = {
     "enormous": "large",
     "little": "small",
     "tiny": "small",
+    "wee": "small",
     "mini": "small",
     "compact": "small",
     "circular": "round",
@@ -490,12 +493,22 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
 )
 """Phrases after which a room (or object) is to be kept clear of, not visited."""
 
-STATEMENT_SUBJECTS = frozenset("i we it he she they".split())
+STATEMENT_SUBJECTS = frozenset(
+    "i we it he she they someone somebody nobody noone anyone anybody everyone everybody".split()
+)
 HEDGES = frozenset("guess think suppose reckon believe".split())
 """"and then I guess the sofa": a hedge before a target, not a statement, unless a verb of
 being follows ("I think the kettle is in the kitchen")."""
 COPULAS = frozenset("is are was were".split())
-STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (("you", "are"), ("you", "were"), ("i", "know"))
+STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (
+    ("you", "are"),
+    ("you", "were"),
+    ("i", "know"),
+    ("there", "is"),
+    ("there", "are"),
+    ("there", "was"),
+    ("there", "were"),
+)
 """Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
 """A clause opened by one of these is about the speaker or the world, unless it asks for something."""
 
@@ -519,7 +532,7 @@ CHORE_PARTICLES = frozenset("in out off on away back down up".split())
 """Particles of phrasal verbs ("push in the chair", "sweep out the fireplace", "iron out"): an
 unknown word at the head of a clause before one is a verb, and what follows is its object."""
 
-SUBORDINATORS = frozenset("if whether until unless while".split())
+SUBORDINATORS = frozenset("if whether until till unless while".split())
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
 
 PREDICATE_STARTS = frozenset(
@@ -624,12 +637,19 @@ ADDRESSING = frozenset("you your yourself robot please let lets".split())
 IDIOMS: dict[tuple[str, ...], str] = {
     ("keep", "an", "eye", "on"): "check",
     ("keep", "an", "eye", "out", "for"): "check",
+    **{
+        (verb, "a", *quick, look): "check"
+        for verb in ("have", "take")
+        for quick in ((), ("quick",), ("little",))
+        for look in ("look", "peek", "glance", "gander", "squiz")
+    },
     ("look", "after"): "tend",
     ("looks", "after"): "tend",
     ("a", "bit"): "",
     ("a", "little", "bit"): "",
     ("a", "lot"): "",
     ("every", "single", "one"): "",
+    ("do", "one", "thing"): "",
 }
 """Phrases read as one word: a verb (what it means), or "" for a filler ("a bit")."""
 
@@ -660,6 +680,7 @@ IRREGULAR_PAST = frozenset("left fell broke ran sat lay spilt spilled lost forgo
 TIME_NOUNS = frozenset(
     """morning mornings afternoon afternoons evening evenings night nights tomorrow
     yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
+    nap naps breakfast brunch lunch dinner supper
     weekends week weeks month months year years minute minutes mins hour hours hrs moment oclock
     time seconds secs
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
@@ -670,11 +691,13 @@ TIME_LEAD_INS = frozenset(
     "at in on for from by till until during over this last next every each most one a an the".split()
 )
 """Words that lead into a time ("at dusk", "first thing in the morning", "for a minute")."""
+TIMES_WHEN_BARE = frozenset("bed school work church class".split())
+""""before bed", "after school": with no article after a word of time, a time, not the bed."""
 UNTIL_LAST = frozenset("till until".split())
 """"leave the oven till last": the oven last."""
 
 CARRYING_VERBS = frozenset(
-    "put place leave drop set lay hang get take fetch grab bring collect pick".split()
+    "put place leave drop set lay hang get take fetch grab bring collect pick pop".split()
 )
 """Verbs of carrying: with one, a thing this home lacks is what is carried and the known thing
 beside it is where to go ("put the post on the chair", "get the towels out of the cupboard")."""
@@ -683,14 +706,15 @@ PARTS_OF_THINGS = frozenset(
     edge surface inside underneath bottom shelf shelves button buttons seal seals hinge hinges
     bracket brackets filter filters bulb bulbs plug plugs cable cables switch switches lock locks
     battery batteries screen screens restrictor restrictors runner runners slat slats sealant
-    grout base cistern element elements""".split()
+    grout base cistern element elements cushion cushions""".split()
 )
 """"the drawers of the desk", "the handle of the toilet": a part names its whole; right after
 its whole ("go to the window and check the restrictor") it is no target of its own."""
 SMALL_PARTS = frozenset(
     """seal seals hinge hinges bracket brackets filter filters bulb bulbs plug plugs cable cables
     restrictor restrictors runner runners slat slats sealant grout element elements lid lids knob
-    knobs handle handles leg legs button buttons base edge surface cistern tap taps""".split()
+    knobs handle handles leg legs button buttons base edge surface cistern tap taps cushion
+    cushions""".split()
 )
 """Parts never found on their own in a home: after a target, "check the seals" is its seals.
 (A shelf or a door may be a thing of its own, so they are not here.)"""
@@ -709,7 +733,7 @@ SPEECH_VERBS = frozenset(
 
 STATE_WORDS = frozenset(
     """asleep awake wet dry open shut closed empty full dirty broken done ready finished on off
-    gone been got""".split()
+    gone been got come arrived""".split()
 )
 """After "X's", these say how X is ("the floor's wet"), so the "'s" is "is", not "of X"."""
 
@@ -724,6 +748,8 @@ ABBREVIATIONS: dict[str, str] = {
     "w/": "with",
     "etc.": "",
     "no.": "number",
+    "p.p.s.": "",
+    "p.s.": "",
 }
 """Written shorthand, read as its words before the text is split (its full stop ends no
 sentence)."""
@@ -761,7 +787,45 @@ TEXT_SPEAK: dict[str, str] = {
     "prob": "probably",
     "tbh": "",
     "ngl": "",
+    "ps": "",
+    "pps": "",
 }
 """How people text, read as the words they stand for (before the text is split)."""
+ITS_BEFORE = frozenset("getting going gone got been not raining snowing coming starting".split())
+""""its getting dark": "its" before these is "it's" typed without its apostrophe."""
 TO_AFTER = frozenset("go come get next close up head walk move over back way run pop".split())
 """"go 2 the fridge", "next 2 the tv": after these, "2" before a noun phrase is "to"."""
+
+# --- letters: greetings and sign-offs ----------------------------------------------------
+SIGN_OFF_CLOSINGS: tuple[str, ...] = (
+    "thanks so much",
+    "thanks a lot",
+    "thank you",
+    "many thanks",
+    "lots of love",
+    "kind regards",
+    "best wishes",
+    "all the best",
+    "take care",
+    "thanks",
+    "cheers",
+    "ta",
+    "love",
+    "regards",
+    "best",
+    "bye",
+    "xoxo",
+    "xx",
+    "x",
+)
+"""Words that close a message ("Thanks, Sam", "Cheers - J", "Love, Mum"): with the names after
+them, they end the message and ask for nothing."""
+SIGN_OFF_LINES: tuple[str, ...] = ("sent from my",)
+""""Sent from my phone": a line the sender's device adds; the rest of the message is its."""
+FAMILY_WORDS = frozenset(
+    """mum mom mummy mommy mam dad daddy nan nana nanna gran granny grandma grandmother
+    grandpa grandad granddad grandfather papa mama auntie aunt uncle""".split()
+)
+"""Names a message is signed with that are also English words ("Love, Mum")."""
+SUBJECT_LINES = frozenset("re fwd fw subject".split())
+""""Re: lamps - go to the desk lamp": the subject line says what about, not what to do."""

@@ -103,6 +103,7 @@ class Lexicon:
     time_nouns: frozenset[str]
     time_lead_ins: frozenset[str]
     until_last: frozenset[str]
+    times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     parts_of_things: frozenset[str]
     state_words: frozenset[str]
@@ -114,6 +115,11 @@ class Lexicon:
     list_item_words: frozenset[str]
     text_speak: Mapping[str, str]
     to_after: frozenset[str]
+    its_before: frozenset[str]
+    sign_off_closings: tuple[str, ...]
+    sign_off_lines: tuple[str, ...]
+    family_words: frozenset[str]
+    subject_lines: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""

@@ -35,6 +35,7 @@ from trustnav.language.ordering import (
     nodes_of,
     solve,
 )
+from trustnav.language.text import singular
 from trustnav.language.tokens import T, Token
 
 
@@ -127,6 +128,11 @@ def _stated_things(
     red chair": the red chair)."""
     if tokens and tokens[0].text in ENGLISH.question_openers:
         tokens = tokens[1:]
+    words = tuple(t.text for t in tokens)
+    opener = next((p for p in ENGLISH.statement_openers if words[: len(p)] == p), ())
+    tokens = tokens[len(opener) :]  # "there's a blanket on the footstool": the footstool
+    if not tokens:
+        return [], False, None  # "..., I know"
     asks_which = bool(tokens) and tokens[0].text in ENGLISH.which_words  # "which bed is
     cut = None if asks_which else predicate_start(tokens, opens_sentence)  # closest to ..."
     parts = [tokens] if cut is None else [tokens[:cut], tokens[cut + 1 :]]
@@ -177,6 +183,18 @@ def _said_references(
                 mention = replace(mention, room=before.room)  # "the desk and the shelf in there"
         read.append(mention)
     return read
+
+
+def _both_of_one(group: list[Mention]) -> bool:
+    """ "both the armchair": "both" before one thing, and another thing follows."""
+    words = group[-1].text.split() if group else []
+    return (
+        group[-1].count == 2 and words[:2] == ["both", "the"] and singular(words[-1]) == words[-1]
+    )
+
+
+def _restates_set(mention: Mention, said_last: Mention) -> bool:
+    return mention.anaphoric and mention.text == "them" and said_last.quantity == "all"
 
 
 def _restates_room(mention: Mention, said_last: Mention) -> bool:
@@ -270,6 +288,8 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         targets = _said_references(targets, said_last, visited_later)
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
+        if said_last and targets and all(_restates_set(m, said_last) for m in targets):
+            targets = []  # "check the sinks - all of them": the same set
         if not targets and not stating and stated and not runs and _asks(clause.tokens):
             there = any(t.text == "there" for t in clause.tokens)
             if stated_room is not None and there:  # "the kids were in
@@ -386,6 +406,9 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             and not (clause.first and not clause.first_after_content and not runs[-1].first)
         )
         if joins:
+            if len(targets) == 1 and targets[0].head and _both_of_one(runs[-1].targets[-1]):
+                both = runs[-1].targets[-1][-1]  # "both the armchair and the recliner": one each
+                runs[-1].targets[-1][-1] = replace(both, quantity="one", count=None)
             runs[-1].targets.append(targets)
         else:
             runs.append(
@@ -430,6 +453,11 @@ class _Ordering:
         if run.sentence != self.sentence:
             self.sentence, self.in_sentence = run.sentence, []
         anchor = self.anchor(run)
+        if anchor is not None and run.cue is Cue.BEFORE_NEXT and self.previous:
+            if anchor not in self.previous:  # "the umbrella stand before the dog bed" when the
+                moved = self.named_before(self.previous)  # dog bed was named: no second visit
+                self.constraints.append(Anchored(moved, anchor, after=False))
+            return
         if anchor is not None and (run.last or run.cue in _ANCHOR_CUES):
             self.anchored(run, anchor)
             return
@@ -523,8 +551,13 @@ class _Ordering:
         closest chair") names again."""
         if mention.quantity != "one" or mention.relation is not None:
             return None
-        key = mention_identity(mention)
-        return next((n for n in among if mention_identity(self.mentions[n]) == key), None)
+        key, among = mention_identity(mention), list(among)
+        same = next((n for n in among if mention_identity(self.mentions[n]) == key), None)
+        if same is not None or mention.room or mention.modifiers or not mention.head:
+            return same
+        # "the window there ..., after the window": the only window said, however qualified
+        kind = [n for n in among if self.mentions[n].head == mention.head]
+        return kind[0] if len(kind) == 1 and self.mentions[kind[0]].quantity == "one" else None
 
     def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
         """The steps, or the targets in the order said and how the cues contradict."""

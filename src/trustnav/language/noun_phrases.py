@@ -86,6 +86,9 @@ class _After:
 
 _PLACE_ADVERBS = frozenset("down up over out back".split())
 
+_DESCRIBED = frozenset({T.KIND, T.UNKNOWN, T.ADJECTIVE, T.OBJECT_ID})
+_ONES = frozenset({"one", "ones"})
+_NEGATED_STARTS = NP_START | {T.PREPOSITION, T.NEAR, T.ANAPHOR, T.NEGATION, T.PUNCT}
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
 
 _LINKERS = frozenset(
@@ -119,7 +122,7 @@ class ClauseParser:
         reading = ClauseReading()
         into = reading.targets  # where the next mention goes: negation, skip or avoid switch it
         while (token := self.peek()) is not None:
-            if token.cls in _SWITCHES:
+            if token.cls in _SWITCHES and (token.cls is not T.NEGATION or self.negates_a_phrase()):
                 into = getattr(reading, _SWITCHES[token.cls])
                 self.i += 1
             elif token.cls is T.PURPOSE or (
@@ -146,6 +149,23 @@ class ClauseParser:
         if self.verb in ENGLISH.carrying_verbs and not keep_headless:
             reading.targets = reading.carried_away()
         return reading
+
+    def negates_a_phrase(self) -> bool:
+        """ "not the red one", "except in the den", "I don't like the red one": what follows
+        is ruled out. "I'm not sure she turned it off", "something's not right in there": the
+        negation is of a verb or a state, and what follows is no exclusion."""
+        j = self.i + 1
+        while j < len(self.tokens) and self.tokens[j].cls is T.FILLER:
+            j += 1
+        if j >= len(self.tokens):
+            return False
+        token = self.tokens[j]
+        following = self.tokens[j + 1] if j + 1 < len(self.tokens) else None
+        if token.cls is T.ADJECTIVE and (
+            following is None or following.cls not in _DESCRIBED and following.text not in _ONES
+        ):
+            return False  # "not right in there": a state
+        return token.cls in _NEGATED_STARTS
 
     def takes_the_robot(self) -> bool:
         """ "take me to the X", "bring yourself to the X": a verb of going, nothing carried."""

@@ -13,7 +13,9 @@ _ANY_ORDER_TRIGGERS = frozenset(
     "fastest sensible smart".split()
 )
 _AS_WRITTEN_TRIGGERS = frozenset("this that same given listed mentioned".split())
-_COMPARING = frozenset("is are closer closest nearer nearest farther farthest further".split())
+_COMPARING = frozenset(
+    "is are closer closest nearer nearest farther farthest further furthest".split()
+)
 
 
 def drop_order_phrases(tokens: list[Token]) -> OrderPhrases:
@@ -50,8 +52,15 @@ def _count_sentence(s: OrderPhrases, i: int, end: int) -> None:
 
 
 def _whichever_kind(s: OrderPhrases, i: int, end: int) -> None:
-    s.kept.append(Token(text="nearest", word="nearest", cls=T.NEAREST))
-    s.kept.append(s.tokens[i + 1])  # "whichever sink is closer": the nearest sink
+    """ "whichever sink is closer": the nearest sink; "whichever window is farthest away": the
+    farthest window."""
+    far = any(t.text in _FARTHER for t in s.tokens[i + 2 : end])
+    word, cls = ("farthest", T.FARTHEST) if far else ("nearest", T.NEAREST)
+    s.kept.append(Token(text=word, word=word, cls=cls))
+    s.kept.append(s.tokens[i + 1])
+
+
+_FARTHER = frozenset("farther farthest further furthest".split())
 
 
 def _no_order(s: OrderPhrases, i: int, end: int) -> None:

@@ -105,8 +105,11 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
     steps = _distribute_rooms(_without_skipped(read.steps, read.skipped + items))
     if read.farthest_first:  # "both lamps, farthest one first"
         steps = [replace(s, farthest_first=True) if _is_set(s) else s for s in steps]
-    if discourse.taken_back and not any(step.targets for step in steps):  # "Forget it, I'll
-        return ParsedInstruction(cancelled_by=discourse.taken_back, notes=tuple(notes))  # do it"
+    named = any(m.head or m.room for step in steps for m in step.targets)
+    if discourse.taken_back and not named:  # "Forget it, I'll do it", "never mind, Dad's
+        return ParsedInstruction(
+            cancelled_by=discourse.taken_back, notes=tuple(notes)
+        )  # found them"
     return normalised(
         ParsedInstruction(
             steps=tuple(step for step in steps if step.targets),

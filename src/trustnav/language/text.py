@@ -33,6 +33,7 @@ _TEXTED_TO = re.compile(
     r"\b(" + "|".join(sorted(ENGLISH.to_after)) + r")\s+2\s+(?=(?:the|my|a|an|your|our|his|her|"
     r"their|it|me|him|them)\b)"
 )
+_ITS = re.compile(r"\bits(?=\s+(?:" + "|".join(sorted(ENGLISH.its_before)) + r")\b)")
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
@@ -127,6 +128,7 @@ def normalize(text: str) -> str:
 def _read_text_speak(text: str) -> str:
     """ "go 2 the fridge b4 the tv pls": texting read as the words it stands for."""
     text = _TEXTED_TO.sub(lambda m: f"{m.group(1)} to ", text)
+    text = _ITS.sub("it's", text)
     return _TEXT_SPEAK.sub(lambda m: ENGLISH.text_speak[m.group(0)], text)
 
 

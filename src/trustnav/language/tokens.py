@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 from trustnav.language.lexicon import ENGLISH
+from trustnav.language.sign_offs import without_sign_off
 from trustnav.language.text import ARROWS, normalize, singular, split_words
 from trustnav.language.typos import correct_in_compound, correct_typo
 from trustnav.language.vocabulary import Phrase, Vocabulary
@@ -109,6 +110,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
     typos = ENGLISH.common_typos
     words: list[str] = []
+    text = without_sign_off(text, vocabulary.known_words)
     for word in split_words(normalize(text), vocabulary.object_ids):
         if word in typos:
             words.extend(typos[word].split())
@@ -491,7 +493,7 @@ def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
         if marker and mark.text in {")", "."} and opens and not bracket_open:
             number.cls = T.FILLER  # "1) kettle", "2. fridge", "a) the bath": a list's numbering
             if mark.text == ")":
-                mark.cls = T.FILLER
+                mark.cls = T.SEQUENCE  # "1) the blue armchair 2) the red one": in that order
 
 
 _LIST_LETTERS = frozenset("abcdefgh")
@@ -575,7 +577,7 @@ _NEIGHBOUR_RULES = (
         "a list's numbering",
         _list_numbering,
         words=frozenset({")", "."}),
-        creates=frozenset({T.FILLER}),
+        creates=frozenset({T.FILLER, T.SEQUENCE}),
     ),
     _NeighbourRule(
         "a shade before a colour",

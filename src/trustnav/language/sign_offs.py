@@ -1,0 +1,65 @@
+"""Messages written as letters: emoticons and the sign-off at the end
+("Thanks :) Priya", "Cheers - J", "Sent from my phone") ask for nothing and name no thing, so
+they are taken off before the text is read; a subject line ("Re: printer -") becomes a
+statement of what the message is about. A word the map or the lexicon knows is never taken
+for a name: "Go to the fridge. Sofa." keeps the sofa."""
+
+from __future__ import annotations
+
+import re
+
+from trustnav.language.lexicon import ENGLISH
+
+_NAME = r"(?:[A-Z][a-z'\-]*\.?)"
+_EMOTICON = re.compile(r"(?<!\w)(?:[:;=]-?[)(DPp]|<3|\^\^|\^_\^)(?!\w)")
+_CLOSING = re.compile(
+    r"(?:^|(?<=[.!?,;:\-\u2013\u2014(])\s*|(?<=\s))("
+    + "|".join(re.escape(c) for c in ENGLISH.sign_off_closings)
+    + r")\b[\s,.!:\-\u2013\u2014]*"
+    + rf"((?:{_NAME}[\s,]*){{0,3}})[\s.!]*$",
+    re.IGNORECASE,
+)
+_LINE = re.compile(
+    r"[\s.,!-]*\b(?:"
+    + "|".join(re.escape(s) for s in ENGLISH.sign_off_lines)
+    + r")(?:\s+[\w'\-]+){1,3}[\s.!]*$",
+    re.IGNORECASE,
+)
+_SUBJECT = re.compile(
+    r"^\s*(?:" + "|".join(sorted(ENGLISH.subject_lines)) + r")\s*:\s*([^:\-\u2013\u2014]{0,40}?)\s*"
+    r"(?:\s[-\u2013\u2014]+\s|[:\u2013\u2014])",
+    re.IGNORECASE,
+)
+_LAST_SENTENCE = re.compile(rf"(?<=[.!?])\s+((?:{_NAME}\s*){{1,3}})[.!]*\s*$")
+
+
+def without_sign_off(text: str, map_words: frozenset[str]) -> str:
+    """``text`` without its emoticons and sign-off; its subject line said as what the message
+    is about ("Re: printer - it's jammed, take a look": it is the printer)."""
+    text = _SUBJECT.sub(lambda m: f"It is about the {m.group(1)}. " if m.group(1) else "", text, 1)
+    text = _EMOTICON.sub(" ", text)
+    text = _LINE.sub("", text)
+    for pattern in (_CLOSING, _LAST_SENTENCE):
+        found = pattern.search(text)
+        if found is None:
+            continue
+        names = found.group(found.lastindex or 0)
+        if all(_is_a_name(w, map_words) for w in re.findall(r"[A-Za-z'\-]+", names)):
+            closing = found.group(1).lower() if pattern is _CLOSING else ""
+            if closing and names.strip() == "" and closing not in _CLOSES_ALONE:
+                continue  # "go to the best one" ends in no name: "best" is no closing there
+            text = text[: found.start()].rstrip() + (" ." if text[: found.start()].strip() else "")
+    return text
+
+
+_CLOSES_ALONE = frozenset(
+    c for c in ENGLISH.sign_off_closings if c.startswith(("thank", "cheers", "ta", "x"))
+)
+"""Closings that end a message with no name after them ("..., thanks!")."""
+
+
+def _is_a_name(word: str, map_words: frozenset[str]) -> bool:
+    lower = word.lower().strip(".'")
+    if lower in ENGLISH.family_words:
+        return True
+    return word[:1].isupper() and lower not in ENGLISH.known_words and lower not in map_words
