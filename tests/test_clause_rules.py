@@ -148,6 +148,11 @@ CASES: list[tuple[str, str, list[str]]] = [
         ["none|go to the sofa|", "before_previous|the fridge|main"],
     ),
     (
+        "there is, after something named",
+        "go to the sofa there is a cat on it",
+        ["none|go to the sofa|", "none|there is a cat on it|main"],
+    ),
+    (
         "before all of that",
         "go to the sofa, and before any of that the fridge",
         ["none|go to the sofa|", "none|the fridge|first,main"],

@@ -109,6 +109,7 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
     Code.EXCLUSION_UNCLEAR: lambda d: f'"{d["mention"]}": which one should be left out?',
     Code.IT_REFERS_TO_NOTHING: lambda d: f'"{d["mention"]}": "it" refers to nothing before it',
     Code.WHICH_ROOM: lambda d: f'"{d["mention"]}": which room is "that room"?',
+    Code.UNNAMED_ROOM: lambda d: f'"{d["mention"]}": which room do you mean?',
     Code.IN_NO_ROOM: lambda d: f'"{d["mention"]}" is in no room',
     Code.PREVIOUS_IN_NO_ROOM: lambda d: f"{d['object']} is in no room",
     Code.ROOM_ONLY: lambda d: (

@@ -59,6 +59,7 @@ class Code(StrEnum):
     EXCLUSION_UNCLEAR = "exclusion_unclear"
     IT_REFERS_TO_NOTHING = "it_refers_to_nothing"
     WHICH_ROOM = "which_room"
+    UNNAMED_ROOM = "unnamed_room"
     IN_NO_ROOM = "in_no_room"
     PREVIOUS_IN_NO_ROOM = "previous_in_no_room"
     ROOM_ONLY = "room_only"

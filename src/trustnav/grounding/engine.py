@@ -913,6 +913,9 @@ class _Grounder:
         if ref.containing is not None:  # "the room with the printer"
             inside = self.candidates(ref.containing, context, [])
             rooms = tuple(dict.fromkeys(r for i in inside if (r := self.index.objects[i].room_id)))
+            if any(w not in lexicon.ROOM_GENERIC for w in ref.words):  # "the bedroom with ..."
+                named = set(self.rooms(replace(ref, containing=None), context, mention))
+                rooms = tuple(r for r in rooms if r in named)
             if not rooms:
                 raise _fail(Code.IN_NO_ROOM, Status.UNRESOLVED, mention=ref.containing.text)
             return rooms
@@ -932,7 +935,9 @@ class _Grounder:
                     objects=(context.previous,),
                 )
             return (room_id,)
-        words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC) or ref.words
+        words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC)
+        if not words:  # "the one in my room": a word for any room picks none
+            raise _fail(Code.UNNAMED_ROOM, Status.UNRESOLVED, mention=mention.text)
         wanted = set(phrase_of(" ".join(words))) or set(words)
         matching = self.vocabulary.rooms_named(wanted)
         spoken = " ".join(ref.words)

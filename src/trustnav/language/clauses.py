@@ -272,6 +272,12 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         _next_phrase,
         when=_Splitter.after_a_noun,
     ),
+    Rule(
+        "there is, after something named",  # "In the room with the piano there's a bookshelf"
+        (words("there"), words("is are was were")),
+        _next_phrase,
+        when=_Splitter.has_content,
+    ),
     # ordering cues
     Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
     Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),

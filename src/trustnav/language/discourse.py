@@ -160,9 +160,28 @@ def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | Non
         return None  # "if you don't mind"
     for phrase in at_end:
         end = i + len(phrase)
-        if _matches(tokens, i, phrase) and all(t.cls in _QUIET for t in tokens[end:]):
+        if _matches(tokens, i, phrase) and _nothing_asked_after(tokens[end:]):
             return end, phrase
     return None
+
+
+def _nothing_asked_after(tokens: list[Token]) -> bool:
+    """Only punctuation and fillers follow, or statements that name nothing ("..., or actually
+    don't, I'll go myself in a minute")."""
+    clause: list[Token] = []
+    for token in [*tokens, Token(text=".", word=".", cls=T.PUNCT)]:
+        if token.cls is not T.PUNCT:
+            clause.append(token)
+            continue
+        said = [t for t in clause if t.cls not in _QUIET]
+        if said and (_names_a_thing(said) or not is_statement(clause)):
+            return False
+        clause = []
+    return True
+
+
+def _names_a_thing(tokens: list[Token]) -> bool:
+    return any(t.cls in {T.KIND, T.ROOM, T.OBJECT_ID} for t in tokens)
 
 
 def _refinement_follows(tokens: list[Token], j: int) -> bool:

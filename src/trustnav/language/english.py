@@ -114,7 +114,7 @@ ANY_ORDER_WORDS = frozenset("order sequence".split())
 NEAREST_WORDS = frozenset("nearest closest".split())
 FARTHEST_WORDS = frozenset("farthest furthest".split())
 NEAR_WORDS = frozenset(
-    "near beside by next close adjacent alongside at behind under beneath on opposite".split()
+    "near beside by next close adjacent alongside at behind under beneath on opposite around".split()
 )
 
 # --- synonyms: the first phrase of each group is its canonical name ------------------------

@@ -194,7 +194,19 @@ def _both_of_one(group: list[Mention]) -> bool:
 
 
 def _restates_set(mention: Mention, said_last: Mention) -> bool:
-    return mention.anaphoric and mention.text == "them" and said_last.quantity == "all"
+    """ "the sinks - all of them", "all the mirrors, every mirror in the house": the set just
+    said, said again."""
+    if said_last.quantity != "all":
+        return False
+    if mention.anaphoric:
+        return mention.text == "them"
+    return (
+        mention.quantity == "all"
+        and mention.head == said_last.head
+        and mention.room in (None, said_last.room)
+        and set(mention.modifiers) <= set(said_last.modifiers)
+        and mention.relation is None
+    )
 
 
 def _restates_room(mention: Mention, said_last: Mention) -> bool:
@@ -276,11 +288,12 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
             stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
+        first_target = all(m.names_room_only for r in runs for g in r.targets for m in g)
         targets = (
             []
             if stating
             else [
-                _stated_referent(m, stated, stated_room) if not runs and i == 0 else m
+                _stated_referent(m, stated, stated_room) if first_target and i == 0 else m
                 for i, m in enumerate(reading.targets)
             ]
         )
@@ -288,9 +301,15 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         targets = _said_references(targets, said_last, visited_later)
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
-        if said_last and targets and all(_restates_set(m, said_last) for m in targets):
+        if (
+            said_last is not None
+            and clause.cue is Cue.NONE
+            and not (correcting or clause.correction)
+            and targets
+            and all(_restates_set(m, said_last) for m in targets)
+        ):
             targets = []  # "check the sinks - all of them": the same set
-        if not targets and not stating and stated and not runs and _asks(clause.tokens):
+        if not targets and not stating and stated and first_target and _asks(clause.tokens):
             there = any(t.text == "there" for t in clause.tokens)
             if stated_room is not None and there:  # "the kids were in
                 targets = [Mention(text="there", room=stated_room)]  # the study; go in there"
@@ -590,13 +609,20 @@ def _room_alone(group: list[Mention]) -> bool:
 
 
 def _another(mention: Mention, detail: Mention) -> Mention:
-    """ "Then the one in the sunroom": another object of the kind just named."""
+    """ "Then the one in the sunroom": another object of the kind just named; "the back door,
+    then the front one": a word of the kind's name swapped for the one said."""
+    head, modifiers = mention.head, detail.modifiers
+    for word in modifiers:
+        kind = lexicon.adjective_class(word)
+        if len(head) > 1 and kind is not None and lexicon.adjective_class(head[0]) == kind:
+            head, modifiers = (word, *head[1:]), tuple(m for m in modifiers if m != word)
     return replace(
         mention,
         text=detail.text,
+        head=head,
         room=detail.room,
         relation=detail.relation,
-        modifiers=detail.modifiers,
+        modifiers=modifiers,
         quantity="one",
         count=None,
     )

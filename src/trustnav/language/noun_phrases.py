@@ -291,6 +291,8 @@ class ClauseParser:
         room = _room_ref(w.room_words, number)
         if w.ordinal is not None and not w.room_words and not head:
             return None
+        if room is not None and not head and with_relations:
+            room = self.room_containing(room)  # "In the room with the piano, check ..."
         relation: Relation | None = None
         other_rooms: list[RoomRef] = []
         not_rooms: list[RoomRef] = []
@@ -460,15 +462,29 @@ class ClauseParser:
             return None  # "in the kitchen sink": a kind follows, this is not a room phrase
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
-        if (
-            all(w in ENGLISH.room_generic for w in words)
-            and nxt is not None
-            and nxt.text in _CONTAINING
-        ):
+        if nxt is not None and nxt.text in _CONTAINING:
             found = self.containing_object(k + 1)
-            if found is not None:
-                return RoomRef(words=tuple(words), containing=found[0]), found[1]
+            generic = all(w in ENGLISH.room_generic for w in words)
+            if found is not None and (generic or self.names_a_kind(k + 1, found[1])):
+                # "the room with the printer", "the bedroom with the single bed"
+                return RoomRef(words=tuple(words), number=number, containing=found[0]), found[1]
         return RoomRef(words=tuple(words), number=number), k
+
+    def room_containing(self, room: RoomRef) -> RoomRef:
+        """A room named by what it holds, read on from here: "the room with the piano"."""
+        nxt = self.peek()
+        if nxt is None or nxt.text not in _CONTAINING:
+            return room
+        found = self.containing_object(self.i + 1)
+        generic = all(w in ENGLISH.room_generic for w in room.words)
+        if found is None or not (generic or self.names_a_kind(self.i + 1, found[1])):
+            return room
+        self.i = found[1]
+        return replace(room, containing=found[0])
+
+    def names_a_kind(self, start: int, end: int) -> bool:
+        """Whether the words name a kind of thing this home has."""
+        return any(t.cls is T.KIND and not t.absent for t in self.tokens[start:end])
 
     def containing_object(self, j: int) -> tuple[Mention, int] | None:
         """The object of "the room with the printer" / "the room where the bed is"."""
