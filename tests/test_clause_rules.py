@@ -60,8 +60,8 @@ def _shape(clause: Clause) -> str:
 CASES: list[tuple[str, str, list[str]]] = [
     (
         "I'm after: looking for",
-        "check the wardrobe i am after my coat",
-        ["none|check the wardrobe i am after my coat|"],
+        "i am after my coat in the wardrobe",
+        ["none|i am after my coat in the wardrobe|"],
     ),
     (
         "after, (afterwards)",
@@ -146,6 +146,21 @@ CASES: list[tuple[str, str, list[str]]] = [
         "before that",
         "go to the sofa. before doing that, the fridge",
         ["none|go to the sofa|", "before_previous|the fridge|main"],
+    ),
+    (
+        "I mean, before an order word",
+        "go to the bed, then, i mean after that, the wardrobe",
+        ["none|go to the bed|", "sequence|the wardrobe|main"],
+    ),
+    (
+        "X, I mean",
+        "go to the sofa, the blue armchair i mean",
+        ["none|go to the sofa|", "none|the blue armchair|correction,main"],
+    ),
+    (
+        "a subject right after a noun",
+        "go to the kids desk i left my pens",
+        ["none|go to the kids desk|", "none|i left my pens|main"],
     ),
     (
         "there is, after something named",

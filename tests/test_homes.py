@@ -97,10 +97,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("'the hall one is covered in mud' (a statement that picks the rug) is not used for 'it'"),
     (
         "blind_round4_storyteller",
-        "Right, so the washing should be done by now, I think - go over to the washing machine and see if it's finished.",
-    ): ("'the washing' (laundry) before 'should' is read as a thing"),
-    (
-        "blind_round4_storyteller",
         "All I want is five minutes of quiet. Anyway. Go to the workbench in the garage, my husband says he left his drill on it.",
     ): ("'All I want is ...' is not read as a statement"),
     (
@@ -180,6 +176,119 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round5_teen", "can u check if my laptop is on the desk"): (
         "a thing sought on a place ('if my laptop is on the desk') is read as the target"
+    ),
+    (
+        "blind_round6_carer",
+        "Go to the bed in bedroom 1, no sorry, the other bedroom, and then the wardrobe.",
+    ): (
+        "'the other bedroom' (the one of two not named before) is read as a room called 'other bedroom'"
+    ),
+    ("blind_round7_guest", "go to the lamp between the bunk beds"): (
+        "'between' two things is no relation the parser reads, so it asks which lamp"
+    ),
+    ("blind_round7_guest", "the host said to check the bedroom window, can you do that"): (
+        "a reported request ('the host said to check ...') is read as a statement, and 'host' as a thing the home lacks"
+    ),
+    ("blind_round7_guest", "put my passport in the safe in the wardrobe"): (
+        "a thing carried to a place the home lacks ('the safe in the wardrobe') is read as the wardrobe, so it asks which wardrobe instead of saying there is no safe"
+    ),
+    ("blind_round7_kids", "GO TO THE SOFER!!! pleeeease"): (
+        "a child's spelling two letters away ('sofer') is not read as 'sofa' (typos of short words are fixed only one letter away)"
+    ),
+    ("blind_round7_kids", "go to a mirror, any mirror, i want to see my funny face"): (
+        "a wish to see something the home lacks ('i want to see my funny face') is read as a request to go to it"
+    ),
+    ("blind_round7_kids", "robot do you know where the trampoline is? the little one. go there"): (
+        "a question about where a thing is ('do you know where the trampoline is?') is not read as naming it, so 'the little one' and 'there' lose it"
+    ),
+    ("blind_round7_kids", "race to the sofer then hide behind the curtain!!"): (
+        "a child's spelling two letters away ('sofer') is not read as 'sofa'"
+    ),
+    ("blind_round7_kids", "go to the chair Lily is sitting on and tickle her"): (
+        "a relative clause without 'that' ('the chair Lily is sitting on') is read as one name"
+    ),
+    ("blind_round7_kids", "go to the window and look outside for the ice cream man"): (
+        "what is looked for outside ('the ice cream man') is read as a target the home lacks"
+    ),
+    ("blind_round7_kids", "go to the bookshelf with my sticker books"): (
+        "a thing the home lacks after 'with' ('my sticker books') is read as a second target"
+    ),
+    (
+        "blind_round7_vague",
+        "Could you go to the, oh what's it called, the cold thing, the fridge, that's it, the fridge.",
+    ): ("a description by a word ('the cold thing') before the name is read as a thing of its own"),
+    (
+        "blind_round7_vague",
+        "My reading glasses, I mean, I think they're on the red chair, the red armchair, would you check for me?",
+    ): (
+        "'I mean' after a thing sought, then a repaired name ('the red chair, the red armchair'), is not read as one place"
+    ),
+    (
+        "blind_round7_vague",
+        "You know the whatsit in the little bedroom, bedroom two, the desk, that's it, go to the desk.",
+    ): (
+        "an adjective inside a room name ('the little bedroom') ends the room phrase, so the room stands alone"
+    ),
+    (
+        "blind_round7_vague",
+        "Our Susan brought me a little plant last Christmas, the small one, it's in the sunroom, the conservatory I mean. Go and see if it needs a drink.",
+    ): (
+        "'Our Susan brought' (a name after 'our') is not read as a subject, and 'last Christmas' is no time word"
+    ),
+    (
+        "blind_round7_vague",
+        "What's the name of it... the thing you do the ironing on, the ironing board, can you go to that?",
+    ): (
+        "a description by what is done with it ('the thing you do the ironing on') is read as naming 'ironing'"
+    ),
+    (
+        "blind_round7_vague",
+        "The thingy that keeps the peas, the freezer, that's the word, go to the freezer.",
+    ): ("a relative clause on a placeholder ('that keeps the peas') is read as a second target"),
+    (
+        "blind_round7_vague",
+        "In the dining room, the, what do you call it, the long cupboard, the sideboard, go there.",
+    ): (
+        "a description by a kind the home lacks ('the long cupboard') before the name is read as a thing of its own"
+    ),
+    (
+        "blind_round7_vague",
+        "The wardrobe that isn't in my room, I mean not bedroom one, the other one, go to that.",
+    ): (
+        "'my room' is asked about; the correction after it ('I mean not bedroom one') is not read as naming that room"
+    ),
+    (
+        "blind_round7_vague",
+        "The pine wardrobe, go to the, what is it, the pine wardrobe, my father made it, you know.",
+    ): (
+        "'my father made it' is not read as an aside (a family word as subject), so 'father' is a thing the home lacks"
+    ),
+    ("blind_round7_vague", "Go to the thingy in the bathroom, the one you flush, you know."): (
+        "a placeholder named by what is done with it ('the one you flush') needs knowledge of things the parser does not have"
+    ),
+    (
+        "blind_round7_vague",
+        "I left my cardigan in the bedroom, the second one, bedroom two. Go in there and check the wardrobe.",
+    ): (
+        "a room named in a statement and repaired ('the bedroom, the second one, bedroom two') is not carried to 'in there'"
+    ),
+    (
+        "blind_round7_vague",
+        "Go to the microwave, the, er, the micro... microwave, and then to the coffee machine, and the bin.",
+    ): (
+        "an ellipsis ('micro...') ends a sentence, so the false start is not joined to the word after it"
+    ),
+    (
+        "blind_round7_vague",
+        "Every lamp, every one, except the one in my room, bedroom one, I mean.",
+    ): (
+        "'my room' is asked about; the room named after it ('bedroom one, I mean') is not read as its correction"
+    ),
+    ("blind_round7_vague", "The mirror, the mirror, where I do my hair in the mornings."): (
+        "'where I do my hair' (a clause about the place) is read as naming 'hair'"
+    ),
+    ("blind_round7_vague", "Go to the armchair, the comfy one, you know."): (
+        "an adjective no table knows ('comfy') is read as a kind the home lacks instead of a word that cannot narrow"
     ),
     ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
         '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'

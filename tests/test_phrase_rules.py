@@ -193,6 +193,11 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         {"head": ("sink",), "room": {"words": ("bathroom",)}},
     ),
     (
+        "is the closest one",
+        "the chair that is the farthest one",
+        {"head": ("chair",), "relation": {"kind": "farthest"}},
+    ),
+    (
         "closest to, farthest from",
         "the chair farthest from the door",
         {

@@ -45,7 +45,8 @@ def vocabulary() -> Vocabulary:
     return Vocabulary.build(MapIndex.build(parse_map(HOME)))
 
 
-CASES: list[tuple[str, str, str, T]] = [
+CASES: list[tuple[str, str, str, T | None]] = [
+    # the class the rule gives the word (None: the rule drops it)
     ("a number before a unit qualifies", "go to the 42 inch tv", "42", T.ADJECTIVE),
     ("purpose openers, prior to", "go to the sofa because it is late", "because", T.PURPOSE),
     ("a list's numbering", "1) kettle 2) sofa", "1", T.FILLER),
@@ -53,6 +54,7 @@ CASES: list[tuple[str, str, str, T]] = [
     ("a label before a colon", "spring round: the sofa", "spring", T.FILLER),
     ("a verb-noun in the verb slot", "stand next to the sofa", "stand", T.VERB),
     ("an unknown word used as a verb", "scoot over to the sofa", "scoot", T.VERB),
+    ("an intensifier before a relation", "the lamp right by the sofa", "right", None),
     ("a room's own name after a room preposition", "the bed in the wc", "wc", T.ROOM),
     ("a letter after a room names it", "the desk in bedroom b", "b", T.ROOM),
 ]
@@ -64,9 +66,14 @@ def _classes(tokens: list[Token]) -> dict[str, T]:
 
 @pytest.mark.parametrize(("rule", "text", "word", "cls"), CASES, ids=[c[0] for c in CASES])
 def test_each_neighbour_rule_changes_its_word(
-    monkeypatch: pytest.MonkeyPatch, vocabulary: Vocabulary, rule: str, text: str, word: str, cls: T
+    monkeypatch: pytest.MonkeyPatch,
+    vocabulary: Vocabulary,
+    rule: str,
+    text: str,
+    word: str,
+    cls: T | None,
 ) -> None:
-    assert _classes(tokenize(text, vocabulary)[0])[word] is cls
+    assert _classes(tokenize(text, vocabulary)[0]).get(word) is cls
     without = tuple(r for r in tokens_module._NEIGHBOUR_RULES if r.name != rule)
     monkeypatch.setattr(tokens_module, "_NEIGHBOUR_RULES", without)
     assert _classes(tokenize(text, vocabulary)[0]).get(word) is not cls  # the row does it

@@ -266,7 +266,7 @@ class _Grounder:
         before = before or (self.sub_kinds_in(mention, scope.rooms) if scope else [])
         if scope is not None and scope.named and before:
             return self.favour(mention, candidates, before, "room_named_before", notes)
-        after_rooms = self.next_rooms(context)
+        after_rooms = self.next_rooms(context, mention)
         after = self.in_rooms_of(others, set(after_rooms)) if after_rooms else []
         after = after or (self.sub_kinds_in(mention, after_rooms) if after_rooms else [])
         if len(before) == 1 and len(after) == 1 and before != after:
@@ -325,12 +325,13 @@ class _Grounder:
             c for c in candidates if any(c in vocabulary.value_objects.get(w, ()) for w in accepted)
         ]
 
-    def next_rooms(self, context: Context) -> tuple[str, ...]:
-        """The room of the next target that names one or is grounded to one object."""
+    def next_rooms(self, context: Context, mention: Mention) -> tuple[str, ...]:
+        """The room of the next target that names one or is grounded to one object; never one
+        of the same kind ("the sink, then the one in the kitchen" is another sink)."""
         if not context.looks_ahead:
             return ()
         for upcoming in context.upcoming:
-            if upcoming.anaphoric or upcoming.refines:
+            if upcoming.anaphoric or upcoming.refines or upcoming.head == mention.head:
                 return ()
             if upcoming.room is not None:
                 return self.room_hint(upcoming) or ()

@@ -167,6 +167,10 @@ def _correct(s: _Splitter, i: int, end: int) -> None:
     s.current.correction = True  # "the chair, no sorry, the recliner"
 
 
+def _corrects_the_one_before(s: _Splitter, i: int, end: int) -> None:
+    s.current.correction = True
+
+
 def _end_sentence(s: _Splitter, i: int, end: int) -> None:
     s.sentence += 1
     s.close(Cue.SEQUENCE)
@@ -240,6 +244,19 @@ _A_WAY_OF_GOING = frozenset("sure your my way".split())
 
 CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     # corrections: the person takes back the target just named
+    Rule(
+        "I mean, before an order word",  # "then, I mean after that, the wardrobe": the order
+        (words("i"), words("mean meant")),  # word is corrected, not the target
+        _drop,
+        ahead=(of(T.AFTER, T.SEQUENCE, T.BEFORE, T.FIRST, T.ONCE),),
+    ),
+    Rule(
+        "X, I mean",  # "the blue one, the blue armchair I mean": it replaces the one before
+        (words("i"), words("mean meant")),
+        _corrects_the_one_before,
+        ahead=(of(T.PUNCT, T.CONJUNCTION, end_ok=True),),
+        when=_Splitter.has_content,
+    ),
     *(  # "sorry, I mean the floor lamp", "no, not that one, the one in the sunroom"
         Rule(
             f"correction: {' '.join(p)}",
@@ -269,6 +286,12 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule(
         "a noun phrase right after a noun",  # spoken lists without commas
         (Tok(classes=frozenset({T.DEFINITE, T.INDEFINITE, T.ALL}), not_texts=_RELATIVES),),
+        _next_phrase,
+        when=_Splitter.after_a_noun,
+    ),
+    Rule(
+        "a subject right after a noun",  # "go to the kids desk i left my pens"
+        (words("i we he she they"),),
         _next_phrase,
         when=_Splitter.after_a_noun,
     ),

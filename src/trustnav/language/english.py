@@ -82,7 +82,7 @@ FILLER = frozenset(
     anywhere fine good great alright dear darling honey love sweetie sweetheart cheers pal erm
     um umm uh uhm hmm hm ah oh er eh think guess believe suppose reckon probably possibly place
     places spot spots location locations following however moreover furthermore kind anyway
-    anyways yeah yep yup innit abeg hiya howdy""".split()
+    anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -650,6 +650,21 @@ IDIOMS: dict[tuple[str, ...], str] = {
     ("a", "lot"): "",
     ("every", "single", "one"): "",
     ("do", "one", "thing"): "",
+    # searching for a word: "the, oh what's it called, the fridge"
+    ("what", "is", "it", "called"): "",
+    ("what", "do", "you", "call", "it"): "",
+    ("what", "is", "the", "name", "of", "it"): "",
+    ("what", "is", "the", "word"): "",
+    ("that", "is", "the", "word"): "",
+    ("that", "is", "it"): "",
+    ("you", "know"): "",
+    # tag questions: "the kitchen's a mess, isn't it?"
+    **{
+        (verb, "not", pronoun): ""
+        for verb in ("is", "are", "was", "were", "do", "does", "did", "has", "have")
+        for pronoun in ("it", "they", "you", "he", "she", "we", "there")
+    },
+    ("of", "course"): "",
 }
 """Phrases read as one word: a verb (what it means), or "" for a filler ("a bit")."""
 
@@ -674,7 +689,10 @@ AUXILIARIES = frozenset(
 ("the fridge doesn't close", "my glasses might be on the chair"): a statement."""
 FREQUENCY_ADVERBS = frozenset("sometimes always often never usually still already normally".split())
 """"The fridge sometimes doesn't close", "my niece always forgets": a statement."""
-IRREGULAR_PAST = frozenset("left fell broke ran sat lay spilt spilled lost forgot".split())
+IRREGULAR_PAST = frozenset(
+    """left fell broke ran sat lay spilt spilled lost forgot drew brought bought took threw hid
+    tore wrote came caught stole woke wore hung stuck""".split()
+)
 """Past forms without -ed ("the window cleaner left smudges on it"): a statement."""
 
 TIME_NOUNS = frozenset(
@@ -795,6 +813,14 @@ ITS_BEFORE = frozenset("getting going gone got been not raining snowing coming s
 """"its getting dark": "its" before these is "it's" typed without its apostrophe."""
 TO_AFTER = frozenset("go come get next close up head walk move over back way run pop".split())
 """"go 2 the fridge", "next 2 the tv": after these, "2" before a noun phrase is "to"."""
+
+PLACEHOLDERS = frozenset(
+    """thingy thingie thingummy thingamajig thingamabob thingumajig thingummyjig
+    whatsit whatsitsname doodah doodad doohickey whatchamacallit
+    whatnot oojamaflip""".split()
+)
+""""the thingy in the kitchen": a word said for a name that will not come; the name said
+next in the same sentence takes its place, and one never named is asked about."""
 
 # --- letters: greetings and sign-offs ----------------------------------------------------
 SIGN_OFF_CLOSINGS: tuple[str, ...] = (

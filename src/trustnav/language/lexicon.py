@@ -120,6 +120,7 @@ class Lexicon:
     sign_off_lines: tuple[str, ...]
     family_words: frozenset[str]
     subject_lines: frozenset[str]
+    placeholders: frozenset[str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""
@@ -248,6 +249,7 @@ class Lexicon:
             self.frequency_adverbs,
             self.time_nouns,
             {w for p in self.idioms for w in p},
+            self.placeholders,
         )
 
 

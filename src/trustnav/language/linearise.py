@@ -139,10 +139,27 @@ def _stated_things(
     readings = [ClauseParser(part).parse() for part in parts if part]
     said = [m for r in readings for m in r.targets]
     room = next((m.room for m in reversed(said) if m.room and not m.room.anaphoric), None)
-    known = [m for r in readings for m in r.placed_targets() if m.head]
+    known = [m for r in readings for m in r.placed_targets() if m.head or _another_one(m)]
     if known:
         return known, True, room
     return [m for m in said if m.head], False, room
+
+
+def _others_of_kind(things: list[Mention]) -> list[Mention]:
+    """Each "the one in ..." of a statement read as another of the kind said before it; with
+    none said before, it names nothing."""
+    read: list[Mention] = []
+    for thing in things:
+        if thing.head:
+            read.append(thing)
+        elif read:
+            read.append(_another(read[-1], thing))
+    return read
+
+
+def _another_one(mention: Mention) -> bool:
+    """ "the one in the bathroom": another of the kind just named."""
+    return mention.refines and bool(mention.room or mention.modifiers or mention.relation)
 
 
 def _subject_of(clause: Clause, following: Clause | None) -> bool:
@@ -190,6 +207,24 @@ def _both_of_one(group: list[Mention]) -> bool:
     words = group[-1].text.split() if group else []
     return (
         group[-1].count == 2 and words[:2] == ["both", "the"] and singular(words[-1]) == words[-1]
+    )
+
+
+def _says_again(said: Mention, again: Mention) -> bool:
+    """The same one thing named again, perhaps with more said of it ("the sink, the sink in
+    the kitchen"); never two things of a kind with different qualifiers ("the chair in the
+    kitchen, the chair in the den")."""
+
+    def agree(a: object, b: object) -> bool:
+        return not a or not b or a == b
+
+    return (
+        bool(again.head)
+        and said.head == again.head
+        and said.quantity == again.quantity == "one"
+        and agree(said.room, again.room)
+        and agree(frozenset(said.modifiers), frozenset(again.modifiers))
+        and agree(said.relation, again.relation)
     )
 
 
@@ -259,6 +294,7 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     stated_room: RoomRef | None = None  # the room a statement named
     said_last: Mention | None = None  # the last target said, whatever the order of visits
     label_room: tuple[RoomRef | None, int] | None = None  # "Dining room: ...", and its sentence
+    vague: set[int] = set()  # the targets of kinds this home lacks, by id
     sentence = -1
     for at, clause in enumerate(clauses):
         following = clauses[at + 1] if at + 1 < len(clauses) else None
@@ -266,6 +302,7 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             said_last = runs[-1].targets[-1][-1] if runs[-1].targets[-1][-1].head else said_last
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = ClauseParser(clause.tokens).parse()
+        vague.update(id(m) for m in reading.vague)
         read.excluded.extend(reading.excluded)
         read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
@@ -285,6 +322,10 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             things, known, room = _stated_things(clause.tokens, opens_sentence)
+            goes_on = was_stating and clause.cue is Cue.NONE and clause.sentence == stating_sentence
+            if goes_on and known and stated and stated_known:  # "Lily drew on the mirror in the
+                things = stated + things  # parents' room and the one in the bathroom"
+            things = _others_of_kind(things)
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
             stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
@@ -315,6 +356,8 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
                 targets = [Mention(text="there", room=stated_room)]  # the study; go in there"
             else:  # "is the back door locked? go and see": the back door
                 targets = [_stated_referent(m, [], stated_room) for m in stated]
+            if any(t.text == "both" for t in clause.tokens) and len(stated) != 2:
+                targets = [Mention(text="both", refines=True)]  # "both" of one thing: ask
         if (
             targets
             and runs
@@ -364,6 +407,22 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
                 replace(t, room=label_room[0]) if t.quantity == "all" and not t.room else t
                 for t in targets
             ]
+        placeholder = _placeholder_said_last(runs, clause, targets, vague)
+        if placeholder is not None and cue is Cue.NONE:  # "the thingy in the kitchen, the
+            correcting = True  # kettle I mean": the words found replace the placeholder
+            targets = [_in_place_of(placeholder, t) for t in targets]
+        if (
+            runs
+            and runs[-1].targets
+            and cue is Cue.NONE
+            and clause.opens_main
+            and not (correcting or clause.first or clause.last)
+            and len(targets) == 1
+            and runs[-1].sentence == clause.sentence
+            and _says_again(runs[-1].targets[-1][-1], targets[0])
+        ):  # "the pine wardrobe, go to the, what is it, the pine wardrobe": one wardrobe
+            runs[-1].targets[-1][-1] = _refine(runs[-1].targets[-1][-1], targets[0])
+            continue
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1
@@ -444,7 +503,44 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
     read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
+    read.steps = [replace(s, targets=tuple(map(_unnamed, s.targets))) for s in read.steps]
     return read
+
+
+def _is_placeholder(mention: Mention) -> bool:
+    """ "the thingy", "that whatsit": a word said for a name that did not come."""
+    return len(mention.head) == 1 and mention.head[0] in ENGLISH.placeholders
+
+
+def _placeholder_said_last(
+    runs: list[Run], clause: Clause, targets: list[Mention], vague: set[int]
+) -> Mention | None:
+    """The target said just before, if it was a placeholder, or a false start of the name
+    said now that names nothing in this home ("the washing, the washing machine")."""
+    if not runs or not runs[-1].targets or runs[-1].sentence != clause.sentence:
+        return None
+    last = runs[-1].targets[-1][-1]
+    false_start = id(last) in vague and _starts(last.head, targets[0].head)
+    return last if _is_placeholder(last) or false_start else None
+
+
+def _starts(said: tuple[str, ...], now: tuple[str, ...]) -> bool:
+    return bool(said) and len(now) > len(said) and now[: len(said)] == said
+
+
+def _in_place_of(placeholder: Mention, found: Mention) -> Mention:
+    """The name found for a placeholder keeps where the placeholder was said to be ("the
+    whatsit in bedroom two, the desk": the desk in bedroom two)."""
+    if not found.head or found.room or found.relation:
+        return found
+    return replace(found, room=placeholder.room, relation=placeholder.relation)
+
+
+def _unnamed(mention: Mention) -> Mention:
+    """A placeholder never repaired names no kind: the person is asked what it is."""
+    if not _is_placeholder(mention):
+        return mention
+    return replace(mention, head=(), refines=True)
 
 
 class _Ordering:

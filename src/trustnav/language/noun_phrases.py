@@ -739,6 +739,11 @@ def _superlative_after(q: _Qualifiers, i: int, end: int) -> None:
     q.after.relation = q.parser.reference(kind) or Relation(kind=kind)
 
 
+def _linked_superlative(q: _Qualifiers, i: int, end: int) -> None:
+    kind: RelationKind = "nearest" if q.parser.tokens[i + 1].cls is T.NEAREST else "farthest"
+    q.after.relation = q.parser.reference(kind) or Relation(kind=kind)
+
+
 def _reference(q: _Qualifiers, i: int, end: int) -> None:
     q.parser.i = i  # ``reference`` reads the "to" / "from" itself
     relation = q.after.relation
@@ -813,6 +818,12 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         when=lambda q: not q.after.rooms,
     ),
     Rule("closest to, farthest from", (of(T.NEAREST, T.FARTHEST),), _superlative_after),
+    Rule(
+        "is the closest one",  # "which chair is the closest one?", "the window that is the
+        (words("the"), of(T.NEAREST, T.FARTHEST), words("one away", star=True)),  # farthest away"
+        _linked_superlative,
+        when=lambda q: q.after_linker,
+    ),
     Rule(
         "the reference of a relation",
         (words("to from"),),

@@ -37,7 +37,7 @@ def without_sign_off(text: str, map_words: frozenset[str]) -> str:
     """``text`` without its emoticons and sign-off; its subject line said as what the message
     is about ("Re: printer - it's jammed, take a look": it is the printer)."""
     text = _SUBJECT.sub(lambda m: f"It is about the {m.group(1)}. " if m.group(1) else "", text, 1)
-    text = _EMOTICON.sub(" ", text)
+    text = _EMOTICON.sub(" . ", text)  # a smiley ends what it follows
     text = _LINE.sub("", text)
     for pattern in (_CLOSING, _LAST_SENTENCE):
         found = pattern.search(text)

@@ -34,6 +34,8 @@ _TEXTED_TO = re.compile(
     r"their|it|me|him|them)\b)"
 )
 _ITS = re.compile(r"\bits(?=\s+(?:" + "|".join(sorted(ENGLISH.its_before)) + r")\b)")
+_ITS_OPENING = re.compile(r"(^|[,.;:!?]\s*|\b(?:and|but|so|because|cause|cos)\s+)its\b")
+""""..., its yucky in there": "its" opening a clause is "it's" (a possessive opens none)."""
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
@@ -128,7 +130,7 @@ def normalize(text: str) -> str:
 def _read_text_speak(text: str) -> str:
     """ "go 2 the fridge b4 the tv pls": texting read as the words it stands for."""
     text = _TEXTED_TO.sub(lambda m: f"{m.group(1)} to ", text)
-    text = _ITS.sub("it's", text)
+    text = _ITS_OPENING.sub(r"\1it's", _ITS.sub("it's", text))
     return _TEXT_SPEAK.sub(lambda m: ENGLISH.text_speak[m.group(0)], text)
 
 
@@ -162,7 +164,11 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
 
 def _says_a_state(word: str) -> bool:
     """After "X's", a word that says how X is ("the floor's wet"): the "'s" is "is"."""
-    return word in ENGLISH.state_words or (len(word) > 4 and word.endswith(("ing", "ed")))
+    return (
+        word in ENGLISH.state_words
+        or word in ENGLISH.determiners_indefinite  # "the kitchen's a mess": never "of"
+        or (len(word) > 4 and word.endswith(("ing", "ed")))
+    )
 
 
 @lru_cache(maxsize=65536)

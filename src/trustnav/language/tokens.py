@@ -7,6 +7,7 @@ word in *this* home) and the lexicon (so that absent things, verbs and cues are 
 from __future__ import annotations
 
 import itertools
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
@@ -112,6 +113,8 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     words: list[str] = []
     text = without_sign_off(text, vocabulary.known_words)
     for word in split_words(normalize(text), vocabulary.object_ids):
+        if _STRETCHED.search(word):
+            word = _unstretched(word, vocabulary)
         if word in typos:
             words.extend(typos[word].split())
         else:
@@ -205,8 +208,27 @@ def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str])
     return meant
 
 
+_STRETCHED = re.compile(r"([a-z])\1{2,}")
+
+
+def _unstretched(word: str, vocabulary: Vocabulary) -> str:
+    """ "pleeease", "GOOO", "sooo": a letter held for emphasis, read as the word it stretches
+    (each held letter kept twice, else once, whichever makes a word)."""
+    for times in (2, 1):
+        form = _STRETCHED.sub(r"\1" * times, word)
+        if _is_word(form, vocabulary) or _is_word(singular(form), vocabulary):
+            return form
+    return word
+
+
+def _adverb(word: str) -> bool:
+    """ "quickly", "gently": read as adverbs; a short word in -ly is a name ("Lily", "Emily")
+    as often as not, and the short adverbs ("only", "early") are in the word tables."""
+    return word.endswith("ly") and len(word) > 5
+
+
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
-    if not word.isalpha() or word in vocabulary.object_ids or word.endswith("ly"):
+    if not word.isalpha() or word in vocabulary.object_ids or _adverb(word):
         return False
     return not (_is_word(word, vocabulary) or form != word and _is_word(form, vocabulary))
 
@@ -299,10 +321,10 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.VERB)
     if word in ENGLISH.purpose_verbs:
         return token(T.PURPOSE_VERB)
-    if word in ENGLISH.filler or word in ENGLISH.pronouns_other or word.endswith("ly"):
+    if word in ENGLISH.filler or word in ENGLISH.pronouns_other or _adverb(word):
         return token(T.PRONOUN if word in ENGLISH.pronouns_other else T.FILLER)
-    if word in ENGLISH.known_words and form not in ENGLISH.noun_parts:
-        return token(T.FILLER)
+    if word in ENGLISH.known_words and form not in ENGLISH.noun_parts | ENGLISH.placeholders:
+        return token(T.FILLER)  # a placeholder ("the thingy") stays a noun, of no known kind
     return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
 
 
@@ -393,6 +415,8 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
         return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
+    if after.cls in {T.NEAR, T.ANAPHOR}:  # "hide behind the curtain", "and squish them"
+        return before is None or before.cls in _VERB_SLOT_AFTER
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -522,6 +546,23 @@ def _unknown_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
 
 
+def _intensifier_before_near(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "the one right by it", "directly behind the sofa": the relation, said more strongly."""
+    return [
+        word
+        for word, near in itertools.zip_longest(tokens, tokens[1:])
+        if not (
+            word.text in _INTENSIFIERS
+            and near is not None
+            and (near.cls is T.NEAR or near.text in _NEAR_WORDS)
+        )
+    ]
+
+
+_INTENSIFIERS = frozenset("right directly straight just".split())
+_NEAR_WORDS = ENGLISH.near_words | {"in", "inside", "under", "underneath", "above", "over"}
+
+
 def _room_name_after_in(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for i, token in enumerate(tokens):
         if (
@@ -597,6 +638,11 @@ _NEIGHBOUR_RULES = (
         _unknown_as_verb,
         classes=frozenset({T.UNKNOWN}),
         creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "an intensifier before a relation",
+        _intensifier_before_near,
+        words=_INTENSIFIERS,
     ),
     _NeighbourRule(
         "a room's own name after a room preposition",

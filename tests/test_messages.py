@@ -1,0 +1,412 @@
+"""Messages as people write them: letters with greetings and sign-offs, asides about the house,
+restated sets, self-repairs and the order words around them. Each table row has its case here,
+on a home made for these tests, so that a new phrasing is a row plus a test."""
+
+from __future__ import annotations
+
+import pytest
+from home_support import Rooms, build_home, thing
+
+from trustnav import Point, build_navigator
+from trustnav.language.lexicon import ENGLISH
+from trustnav.language.parser import parse_instruction
+from trustnav.language.vocabulary import Vocabulary
+
+ROOMS: Rooms = {
+    "hallway": (
+        "Hallway",
+        [
+            thing("front_door_h", "front_door", 1.0, 1.0),
+            thing("umbrella_stand_h", "umbrella_stand", 2.0, 1.0),
+            thing("dog_bed_h", "dog_bed", 3.0, 1.0),
+            thing("coat_rack_h", "coat_rack", 4.0, 1.0),
+        ],
+    ),
+    "kitchen": (
+        "Kitchen",
+        [
+            thing("fridge_k", "fridge", 10.0, 1.0),
+            thing("oven_k", "oven", 11.0, 1.0),
+            thing("kettle_k", "kettle", 12.0, 1.0),
+            thing("sink_k", "sink", 13.0, 1.0),
+            thing("window_k", "window", 14.0, 1.0),
+        ],
+    ),
+    "utility": (
+        "Utility Room",
+        [
+            thing("freezer_u", "freezer", 20.0, 1.0),
+            thing("back_door_u", "back_door", 21.0, 1.0),
+            thing("sink_u", "sink", 22.0, 1.0),
+        ],
+    ),
+    "living_room": (
+        "Living Room",
+        [
+            thing("sofa_l", "sofa", 1.0, 10.0, color="grey"),
+            thing("armchair_l_1", "armchair", 2.0, 10.0, color="blue"),
+            thing("armchair_l_2", "armchair", 3.0, 10.0, color="red"),
+            thing("piano_l", "piano", 4.0, 10.0),
+            thing("bookshelf_l", "bookshelf", 5.0, 10.0),
+            thing("window_l", "window", 6.0, 10.0),
+        ],
+    ),
+    "dining": (
+        "Dining Room",
+        [
+            thing("dining_table_d", "dining_table", 10.0, 10.0),
+            thing("chair_d_1", "chair", 9.0, 10.0),
+            thing("chair_d_2", "chair", 11.0, 10.0),
+            thing("sideboard_d", "sideboard", 12.0, 11.0),
+            thing("window_d", "window", 13.0, 10.0),
+        ],
+    ),
+    "kids_room": (
+        "Kids Room",
+        [thing("desk_lamp_kr", "desk_lamp", 20.0, 10.0), thing("window_kr", "window", 30.0, 30.0)],
+    ),
+    "bathroom": (
+        "Bathroom",
+        [
+            thing("bathtub_b", "bathtub", 1.0, 20.0),
+            thing("toilet_b", "toilet", 2.0, 20.0),
+            thing("mirror_b", "mirror", 3.0, 20.0),
+            thing("sink_b", "sink", 4.0, 20.0),
+        ],
+    ),
+    "wet_room": (
+        "Wet Room",
+        [thing("toilet_w", "toilet", 10.0, 20.0), thing("mirror_w", "mirror", 11.0, 20.0)],
+    ),
+    "bedroom_1": (
+        "Bedroom",
+        [thing("bed_b1", "bed", 20.0, 20.0, size="double"), thing("lamp_b1", "lamp", 21.0, 20.0)],
+    ),
+    "bedroom_2": (
+        "Bedroom",
+        [thing("bed_b2", "bed", 20.0, 25.0, size="single"), thing("lamp_b2", "lamp", 21.0, 25.0)],
+    ),
+}
+HOME = build_home(ROOMS)
+GATE = build_navigator("ra-sgf", HOME)
+VOCABULARY = Vocabulary.build(HOME)
+START = Point(0.0, 0.0)
+
+
+def outcome(instruction: str) -> tuple[str, list[str]]:
+    result = GATE.handle(instruction, START)
+    return result.decision, result.plan
+
+
+# --- letters: greetings, subject lines, sign-offs ------------------------------------------
+@pytest.mark.parametrize("closing", ENGLISH.sign_off_closings)
+def test_a_sign_off_and_the_name_after_it_name_nothing(closing: str) -> None:
+    assert outcome(f"Hi robot, go to the fridge please. {closing.title()}, Priya") == (
+        "execute",
+        ["fridge_k"],
+    )
+
+
+@pytest.mark.parametrize("name", sorted(ENGLISH.family_words))
+def test_a_message_signed_by_family_names_nothing(name: str) -> None:
+    assert outcome(f"Could you check the kettle? Love, {name.title()}") == ("execute", ["kettle_k"])
+
+
+@pytest.mark.parametrize("line", ENGLISH.sign_off_lines)
+def test_a_line_the_device_adds_names_nothing(line: str) -> None:
+    assert outcome(f"go to the oven pls. {line.capitalize()} phone") == ("execute", ["oven_k"])
+
+
+def test_a_last_sentence_of_names_alone_is_a_signature() -> None:
+    assert outcome("Go to the oven, then the fridge. Priya") == ("execute", ["oven_k", "fridge_k"])
+
+
+def test_a_word_of_the_map_is_never_taken_for_a_name() -> None:
+    assert outcome("Go to the fridge. Sofa.") == ("execute", ["fridge_k", "sofa_l"])
+
+
+@pytest.mark.parametrize("subject", sorted(ENGLISH.subject_lines))
+def test_a_subject_line_says_what_the_message_is_about(subject: str) -> None:
+    said = f"{subject.title()}: kettle - it's making a noise again :( could you take a look?"
+    assert outcome(said) == ("execute", ["kettle_k"])
+
+
+def test_a_subject_line_is_no_target_of_its_own() -> None:
+    assert outcome("Re: lamps - go to the lamp in bedroom 2 please.") == ("execute", ["lamp_b2"])
+
+
+@pytest.mark.parametrize("ps", ["P.S.", "PS", "p.s."])
+def test_a_postscript_orders_against_what_was_named(ps: str) -> None:
+    said = f"Go to the dog bed, then the coat rack. {ps} could you do the umbrella stand before the dog bed?"
+    assert outcome(said) == ("execute", ["umbrella_stand_h", "dog_bed_h", "coat_rack_h"])
+
+
+# --- order words ---------------------------------------------------------------------------
+def test_before_any_of_that_is_first() -> None:
+    said = "Go to the freezer, and before any of that have a look at the kettle, if you don't mind."
+    assert outcome(said) == ("execute", ["kettle_k", "freezer_u"])
+
+
+@pytest.mark.parametrize(
+    ("said", "window"),
+    [
+        ("Head to whichever window is farthest away.", "window_kr"),
+        ("Head to whichever window is closer.", "window_l"),
+    ],
+)
+def test_whichever_takes_the_comparison_said(said: str, window: str) -> None:
+    assert outcome(said) == ("execute", [window])
+
+
+def test_a_list_numbering_orders_its_items() -> None:
+    assert outcome("Hi robot: 1) the blue armchair 2) the red one.") == (
+        "execute",
+        ["armchair_l_1", "armchair_l_2"],
+    )
+
+
+def test_the_only_window_said_is_the_anchor_of_after_the_window() -> None:
+    said = "Go to the dining table and then to the window there. The sideboard as well, after the window."
+    assert outcome(said) == ("execute", ["dining_table_d", "window_d", "sideboard_d"])
+
+
+def test_the_front_one_after_the_back_door_is_the_front_door() -> None:
+    said = "The front door, and then, you know, the back door. Front one first, I mean."
+    assert outcome(said) == ("execute", ["front_door_h", "back_door_u"])
+
+
+# --- negation of a state or a verb ---------------------------------------------------------
+def test_a_state_negated_in_an_aside_rules_nothing_out() -> None:
+    said = "Check the toilet in the bathroom, then the mirror, Dad says something's not right in there."
+    assert outcome(said) == ("execute", ["toilet_b", "mirror_b"])
+
+
+def test_a_verb_negated_in_an_aside_rules_nothing_out() -> None:
+    said = "Check the oven, Mum left a pie in and I'm not sure she turned it off."
+    assert outcome(said) == ("execute", ["oven_k"])
+
+
+def test_a_dislike_still_rules_out() -> None:
+    assert outcome("Go to an armchair, I don't like the red one.") == ("execute", ["armchair_l_1"])
+
+
+# --- statements and what they name ---------------------------------------------------------
+@pytest.mark.parametrize(
+    "opener", [" ".join(p) for p in ENGLISH.statement_openers if p[0] == "there"]
+)
+def test_there_is_a_thing_on_a_place_names_the_place(opener: str) -> None:
+    said = f"{opener.capitalize()} a blanket on the sofa, could you go to it?"
+    assert outcome(said) == ("execute", ["sofa_l"])
+
+
+def test_a_statement_after_a_room_names_what_it_is() -> None:
+    said = "In the room with the piano there's a bookshelf I think, go to it"
+    assert outcome(said) == ("execute", ["bookshelf_l"])
+
+
+@pytest.mark.parametrize(
+    "someone", sorted(ENGLISH.statement_subjects - {"i", "we", "it", "he", "she", "they"})
+)
+def test_someone_is_a_subject(someone: str) -> None:
+    said = f"Go to the bathtub, just to check {someone}'s left the plug in again."
+    assert outcome(said) == ("execute", ["bathtub_b"])
+
+
+@pytest.mark.parametrize("word", sorted(ENGLISH.its_before))
+def test_its_before_a_verb_is_it_is(word: str) -> None:
+    assert outcome(f"could you go to the sofa please its {word} dark") == ("execute", ["sofa_l"])
+
+
+def test_parts_of_the_things_named_are_no_targets() -> None:
+    assert outcome("Check every armchair, the cushions need plumping.") == (
+        "execute",
+        ["armchair_l_1", "armchair_l_2"],
+    )
+
+
+@pytest.mark.parametrize("time", sorted(ENGLISH.times_when_bare))
+def test_a_bare_time_word_is_a_time(time: str) -> None:
+    assert outcome(f"Go to the sofa, she'd like a new book before {time}.") == (
+        "execute",
+        ["sofa_l"],
+    )
+
+
+def test_a_cancellation_then_what_the_speaker_will_do_cancels() -> None:
+    said = "Go to the, um, the toilet, or actually don't, I'll go myself in a minute."
+    assert outcome(said)[0] == "reject"
+
+
+def test_a_cancellation_then_only_references_cancels() -> None:
+    said = "Could you check the kettle? Actually never mind, Dad's found them, they were in his pocket."
+    assert outcome(said)[0] == "reject"
+
+
+# --- rooms named by reference or by what they hold -----------------------------------------
+def test_a_room_named_first_is_what_in_there_means() -> None:
+    assert outcome("Hi! Kids' room - could you go to the lamp in there?") == (
+        "execute",
+        ["desk_lamp_kr"],
+    )
+
+
+@pytest.mark.parametrize(
+    ("said", "plan"),
+    [
+        ("go to the lamp in the bedroom with the single bed", ["lamp_b2"]),
+        ("In the room with the piano, check the window", ["window_l"]),
+    ],
+)
+def test_a_room_named_by_what_it_holds(said: str, plan: list[str]) -> None:
+    assert outcome(said) == ("execute", plan)
+
+
+def test_a_word_for_any_room_is_asked_about() -> None:
+    assert outcome("Go to the lamp in my room.")[0] == "clarify"
+
+
+def test_around_is_near() -> None:
+    decision, plan = outcome("check every chair around the dining table")
+    assert (decision, sorted(plan)) == ("execute", ["chair_d_1", "chair_d_2"])
+
+
+# --- sets said again -----------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "said",
+    [
+        "check the sinks - all of them, any order",
+        "All the sinks, every sink in the house.",
+        "Both sinks, no, all three sinks, yes, all the sinks, go to all of them.",
+    ],
+)
+def test_a_set_said_again_is_visited_once(said: str) -> None:
+    decision, plan = outcome(said)
+    assert (decision, sorted(plan)) == ("execute", ["sink_b", "sink_k", "sink_u"])
+
+
+def test_both_the_one_and_the_other_is_each_once() -> None:
+    decision, plan = outcome(
+        "In the living room, check both the armchair and the sofa, in any order."
+    )
+    assert decision == "clarify"  # two armchairs: which one
+    decision, plan = outcome("check both the piano and the sofa, in any order")
+    assert (decision, sorted(plan)) == ("execute", ["piano_l", "sofa_l"])
+
+
+def test_both_with_one_kind_is_still_both() -> None:
+    decision, plan = outcome("both toilet please")
+    assert (decision, sorted(plan)) == ("execute", ["toilet_b", "toilet_w"])
+
+
+# --- self-repairs: placeholders, a name found, a word searched for --------------------------
+@pytest.mark.parametrize("placeholder", sorted(ENGLISH.placeholders))
+def test_a_placeholder_never_named_is_asked_about(placeholder: str) -> None:
+    assert outcome(f"Go to the kettle and then the {placeholder}.")[0] == "clarify"
+
+
+@pytest.mark.parametrize("placeholder", sorted(ENGLISH.placeholders))
+def test_the_name_said_after_a_placeholder_takes_its_place(placeholder: str) -> None:
+    said = f"The {placeholder} in the kitchen, the kettle I mean, can you pop over to it?"
+    assert outcome(said) == ("execute", ["kettle_k"])
+
+
+def test_a_placeholder_keeps_where_it_was_said_to_be() -> None:
+    assert outcome("The whatsit in bedroom 2, the lamp, that's it, go to the lamp.") == (
+        "execute",
+        ["lamp_b2"],
+    )
+
+
+def test_a_name_said_again_is_one_target() -> None:
+    said = "The oven, go to the, what is it, the oven, you know."
+    assert outcome(said) == ("execute", ["oven_k"])
+
+
+def test_two_things_of_a_kind_with_different_rooms_stay_two() -> None:
+    assert outcome("go to the lamp in bedroom 1, the lamp in bedroom 2") == (
+        "execute",
+        ["lamp_b1", "lamp_b2"],
+    )
+
+
+def test_i_mean_after_a_name_replaces_the_one_before() -> None:
+    said = "Go to the sofa. Then the blue one, the blue armchair I mean. Then the piano."
+    assert outcome(said) == ("execute", ["sofa_l", "armchair_l_1", "piano_l"])
+
+
+def test_i_mean_before_an_order_word_corrects_the_order() -> None:
+    said = "First the bed in bedroom 1, then, I mean after that, the lamp there."
+    assert outcome(said) == ("execute", ["bed_b1", "lamp_b1"])
+
+
+def test_another_of_a_kind_is_never_the_context_of_the_first() -> None:
+    assert outcome("go to the sink, then the one in the kitchen")[0] == "clarify"
+
+
+# --- children's speech ----------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "said", ["GO TO THE SOFA!!! pleeeease", "sooo go to the sofa", "goooo to the sofa"]
+)
+def test_a_held_letter_is_read_as_the_word(said: str) -> None:
+    assert outcome(said) == ("execute", ["sofa_l"])
+
+
+@pytest.mark.parametrize(
+    ("said", "plan"),
+    [
+        ("hide behind the piano then go to the sofa", ["piano_l", "sofa_l"]),
+        ("go to the piano and squish it", ["piano_l"]),
+    ],
+)
+def test_an_unknown_word_in_a_verb_slot_is_a_verb(said: str, plan: list[str]) -> None:
+    assert outcome(said) == ("execute", plan)
+
+
+@pytest.mark.parametrize("opening", ["", "and ", "but "])
+def test_its_opening_a_clause_is_it_is(opening: str) -> None:
+    assert outcome(f"go to the sofa, {opening}its yucky in the kitchen") == ("execute", ["sofa_l"])
+
+
+def test_a_subject_after_a_noun_opens_a_statement() -> None:
+    assert outcome("go to the piano i left my pens") == ("execute", ["piano_l"])
+
+
+@pytest.mark.parametrize(
+    "said",
+    ["which armchair is the closest one? go to it", "go to the armchair that is the closest one"],
+)
+def test_is_the_closest_one_is_a_superlative(said: str) -> None:
+    assert outcome(said) == ("execute", ["armchair_l_1"])
+
+
+def test_a_statement_naming_two_things_of_a_kind_gives_both() -> None:
+    said = "Max drew on the mirror in the bathroom and the one in the wet room, go check both"
+    assert outcome(said) == ("execute", ["mirror_b", "mirror_w"])
+
+
+def test_both_of_one_thing_said_is_asked_about() -> None:
+    assert outcome("Max drew on the mirror in the bathroom, go check both")[0] == "clarify"
+
+
+@pytest.mark.parametrize("intensifier", ["right", "directly", "just"])
+def test_an_intensifier_before_a_relation_is_no_word_of_it(intensifier: str) -> None:
+    assert outcome(f"go to the armchair {intensifier} next to the sofa") == (
+        "execute",
+        ["armchair_l_1"],
+    )
+
+
+def test_a_false_start_of_a_name_gives_way_to_the_name() -> None:
+    said = "Now where was I... the umbrella, the umbrella stand, yes, go over to it would you?"
+    assert outcome(said) == ("execute", ["umbrella_stand_h"])
+
+
+def test_a_thing_of_this_home_is_no_false_start() -> None:
+    parsed = parse_instruction("go to the sofa, the sofa table", VOCABULARY)
+    heads = [m.head for step in parsed.steps for m in step.targets]
+    assert heads == [("sofa",), ("sofa", "table")]  # the sofa is this home's: still asked for
+
+
+def test_a_room_said_to_be_a_thing_is_a_statement() -> None:
+    said = "The kitchen's a right mess, isn't it? Go to the kettle in there."
+    assert outcome(said) == ("execute", ["kettle_k"])
