@@ -16,6 +16,8 @@ import typer
 import typer.main
 from typer.core import TyperCommand, TyperGroup
 
+from trustnav.cli.values import convert_plainly
+
 if TYPE_CHECKING:
     from trustnav.geometry import Point
     from trustnav.map.index import MapIndex
@@ -33,7 +35,11 @@ class _FlagHelp:
 
 
 class FlagCommand(_FlagHelp, TyperCommand):
-    pass
+    """A command whose plain values (text, paths) are converted without pydantic (cli/values.py)."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        convert_plainly(self.params)
 
 
 class FlagGroup(_FlagHelp, TyperGroup):
