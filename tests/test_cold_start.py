@@ -50,6 +50,7 @@ def test_plan_loads_no_other_command_and_no_rich_when_piped(extra: list[str]) ->
     assert not {m for m in loaded if m.startswith("trustnav.cli.")} - {
         "trustnav.cli.common",
         "trustnav.cli.plan",
+        "trustnav.cli.values",
     }
     for heavy in ("rich", "trustnav.service", "trustnav.bench", "trustnav.llm", "rapidfuzz"):
         assert not {m for m in loaded if m == heavy or m.startswith(heavy + ".")}, heavy

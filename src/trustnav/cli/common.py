@@ -23,26 +23,25 @@ if TYPE_CHECKING:
     from trustnav.map.index import MapIndex
 
 
-class _FlagHelp:
-    """Help that shows an on/off flag as ``--json``, not ``--json <bool>``: it takes no value."""
+class _Params:
+    """What every command and group does with its parameters: help shows an on/off flag as
+    ``--json``, not ``--json <bool>`` (it takes no value), and plain values (flags, text, paths)
+    are converted without pydantic (cli/values.py)."""
 
     def get_params(self, ctx: Any) -> list[Any]:
         params: list[Any] = super().get_params(ctx)  # type: ignore[misc]
+        convert_plainly(params)
         for param in params:
             if getattr(param, "is_bool_flag", False):
                 param.metavar = ""
         return params
 
 
-class FlagCommand(_FlagHelp, TyperCommand):
-    """A command whose plain values (text, paths) are converted without pydantic (cli/values.py)."""
-
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
-        super().__init__(*args, **kwargs)
-        convert_plainly(self.params)
+class FlagCommand(_Params, TyperCommand):
+    pass
 
 
-class FlagGroup(_FlagHelp, TyperGroup):
+class FlagGroup(_Params, TyperGroup):
     pass
 
 

@@ -1,4 +1,4 @@
-"""Command-line values of the plain kinds (text, lists of text, paths) converted without pydantic.
+"""Command-line values of the plain kinds (flags, text, lists of text, paths) without pydantic.
 
 typer converts every value that is not an on/off flag with a pydantic ``TypeAdapter``, built the
 first time the option is used: a cold ``trustnav plan`` then imports pydantic's model machinery
@@ -20,16 +20,17 @@ from typer._coercion import RuntimeParam, build_runtime_param
 from typer._param_types import coerce_cli_path
 from typer.core import _TyperParameter
 
-PLAIN_KINDS: tuple[Any, ...] = (str, list[str], Path)
+PLAIN_KINDS: tuple[Any, ...] = (bool, str, list[str], Path)
 
 
 @dataclass(frozen=True)
 class PlainValue(RuntimeParam):
-    """Text as itself, a list of texts as a list, a path as ``Path`` (checked as typer would)."""
+    """A flag or a text as itself, a list of texts as a list, a path as ``Path`` (checked as
+    typer checks it)."""
 
     def _coerce_value(self, value: Any, param: _TyperParameter, ctx: Context) -> Any:
         kind = self.annotation
-        if kind is str and isinstance(value, str):
+        if (kind is str and isinstance(value, str)) or (kind is bool and isinstance(value, bool)):
             return value
         if kind is Path and isinstance(value, str):
             info = self.parameter_info
