@@ -46,7 +46,7 @@ from trustnav.llm.baselines import SllmpNavigator, TaLlmpaNavigator
 from trustnav.llm.client import LlmClient
 from trustnav.llm.parse_schema import from_parsed
 from trustnav.map.index import MapIndex
-from trustnav.map.model import SemanticMap
+from trustnav.map.loader import parse_map
 from trustnav.navigator import Navigator
 from trustnav.registry import build_navigator
 from trustnav.risk.grounding import GroundingRiskAssessor
@@ -74,7 +74,7 @@ MATERIALS = ("plastic", "wood", "metal", "glass", "fabric", "ceramic", "paper")
 def grown_map(size: int, seed: int = 7) -> MapIndex:
     """The bundled home with household items added until it holds ``size`` objects."""
     base = open_map()
-    data = base.source.model_dump(mode="json", exclude_none=True)
+    data = base.source.to_data()
     rng = random.Random(seed)
     rooms = data["rooms"]
     for n in range(max(0, size - len(data["objects"]))):
@@ -97,7 +97,7 @@ def grown_map(size: int, seed: int = 7) -> MapIndex:
             }
         )
         room["objects"].append(object_id)
-    return MapIndex.build(SemanticMap.model_validate(data))
+    return MapIndex.build(parse_map(data))
 
 
 def token_counter() -> tuple[Callable[[str], int], str]:

@@ -29,6 +29,7 @@ from trustnav.llm.assembly import hybrid, hybrid_llm_first, ra_sgf_llm
 from trustnav.llm.client import LlmClient
 from trustnav.llm.parse_schema import from_parsed
 from trustnav.map.index import MapIndex
+from trustnav.map.loader import parse_map
 from trustnav.map.model import SemanticMap
 from trustnav.pipeline import Pipeline
 from trustnav.registry import build_navigator
@@ -305,7 +306,7 @@ def test_the_parser_prompt_holds_the_vocabulary_not_the_map(index: MapIndex) -> 
 
 def tiled(index: MapIndex, copies: int) -> SemanticMap:
     """The home repeated ``copies`` times side by side (rooms and ids suffixed)."""
-    data = index.source.model_dump(mode="json", exclude_none=True)
+    data = index.source.to_data()
     rooms, objects = [], []
     for k in range(copies):
         suffix = f"_f{k}"
@@ -317,7 +318,7 @@ def tiled(index: MapIndex, copies: int) -> SemanticMap:
         for obj in data["objects"]:
             position = {"x": obj["position"]["x"] + 20 * k, "y": obj["position"]["y"]}
             objects.append({**obj, "id": obj["id"] + suffix, "position": position})
-    return SemanticMap.model_validate({"rooms": rooms, "objects": objects})
+    return parse_map({"rooms": rooms, "objects": objects})
 
 
 # --- ra-sgf-llm and the registry --------------------------------------------------------------

@@ -66,6 +66,17 @@ def test_optional_extensions_and_unknown_keys_are_accepted(tmp_path: Path) -> No
     assert index.objects["sink_k_1"].aliases == ("basin",)
 
 
+def test_a_map_keeps_its_extra_keys_and_reads_back_as_itself(tmp_path: Path) -> None:
+    data = json.loads(json.dumps(SMALL))
+    data["objects"][1]["note"] = "by the window"
+    data["floor"] = 2
+    semantic_map = load_map(write(tmp_path, data))
+    written = semantic_map.to_data()
+    assert written["objects"][1]["note"] == "by the window" and written["floor"] == 2
+    assert written["objects"][1]["position"] == {"x": 7.0, "y": 5.0}
+    assert parse_map(written) == semantic_map
+
+
 def broken(change) -> dict:  # type: ignore[no-untyped-def]
     data = json.loads(json.dumps(SMALL))
     change(data)
@@ -104,6 +115,20 @@ def broken(change) -> dict:  # type: ignore[no-untyped-def]
             "objects[0].position.x: Input should be a finite number",
         ),
         (broken(lambda d: d["objects"][0].update(id="")), "objects[0].id"),
+        (
+            broken(lambda d: d["objects"][2]["properties"][0].update(value=None)),
+            "objects[2].properties[0].value: Input should be a string, a number or true/false",
+        ),
+        (
+            broken(lambda d: d["rooms"][0].update(polygon=[[0, 0], [4, 0, 1]])),
+            "rooms[0].polygon[1]: Input should be a point [x, y]",
+        ),
+        (
+            broken(lambda d: d["rooms"][0].update(polygon=[[0, True]])),
+            "rooms[0].polygon[0][1]: Input should be a valid number",
+        ),
+        (broken(lambda d: d["rooms"][1].update(objects="chair_o_1")), "rooms[1].objects: Input"),
+        (broken(lambda d: d.update(start={"x": 1})), "start.y: required field is missing"),
     ],
 )
 def test_an_invalid_map_is_refused_with_the_file_and_the_problem(

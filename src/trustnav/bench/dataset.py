@@ -15,7 +15,6 @@ from trustnav.errors import DatasetError
 from trustnav.geometry import Point
 from trustnav.jsonio import describe_validation_error, read_json
 from trustnav.map.index import MapIndex
-from trustnav.map.model import Position
 from trustnav.results import DECISIONS, Decision
 
 Category = Literal["single_step", "multi_step", "ambiguous", "hallucination", "semantic_conflict"]
@@ -68,6 +67,18 @@ class Entry(BaseModel):
                 f"unknown {info.field_name} {value!r}; expected one of: {', '.join(known)}"
             )
         return value
+
+
+class Position(BaseModel):
+    """The dataset's robot start, checked as a map's positions are."""
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+
+    x: float = Field(strict=True, allow_inf_nan=False)
+    y: float = Field(strict=True, allow_inf_nan=False)
+
+    def point(self) -> Point:
+        return Point(self.x, self.y)
 
 
 class Dataset(BaseModel):

@@ -81,7 +81,7 @@ def fingerprint(homes: list[Home]) -> str:
     for home in homes:
         payload = {
             "name": home.name,
-            "map": home.index.source.model_dump(mode="json"),
+            "map": home.index.source.to_data(),
             "dataset": home.dataset.model_dump(mode="json"),
             "start": [home.start.x, home.start.y],
         }

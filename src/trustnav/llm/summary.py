@@ -8,6 +8,7 @@ kinds, rooms and property values a home has, not on how many objects.
 from __future__ import annotations
 
 import hashlib
+import json
 
 from trustnav.map.index import MapIndex, ObjectEntry
 
@@ -58,4 +59,5 @@ def vocabulary_summary(kinds: list[str], rooms: list[str], values: list[str]) ->
 
 def map_fingerprint(index: MapIndex) -> str:
     """A digest of the map's content: what tool answers depend on, for the response cache."""
-    return hashlib.sha256(index.source.model_dump_json().encode("utf-8")).hexdigest()[:16]
+    document = json.dumps(index.source.to_data(), separators=(",", ":"), ensure_ascii=False)
+    return hashlib.sha256(document.encode("utf-8")).hexdigest()[:16]

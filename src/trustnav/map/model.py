@@ -1,89 +1,101 @@
-"""The paper's semantic-map JSON format as pydantic models.
+"""The paper's semantic-map JSON format as frozen slotted dataclasses.
 
 The format is loaded exactly as written (``rooms`` with ``id``, ``type``, ``objects``; ``objects``
 with ``id``, ``type``, ``position``, ``properties``). Optional extensions: a top-level ``start``,
-a room ``polygon`` and object ``aliases``. Unknown extra keys are kept, never rejected, so that a
-map written for another tool still loads.
+a room ``polygon`` and object ``aliases``. Unknown extra keys are kept (``extra``), never
+rejected, so that a map written for another tool still loads. Checking JSON against this format
+is :mod:`trustnav.map.validate`'s job; these classes hold what passed.
 """
 
 from __future__ import annotations
 
-from typing import Annotated
-
-from pydantic import (
-    BaseModel,
-    ConfigDict,
-    Field,
-    StrictBool,
-    StrictInt,
-    StrictStr,
-    model_validator,
-)
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
 
 from trustnav.geometry import Point
 
-FiniteFloat = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+PropertyValue = str | bool | int | float
+
+NO_EXTRA: Mapping[str, Any] = MappingProxyType({})
+"""The ``extra`` of a record without unknown keys: one shared empty mapping, not one per record."""
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="allow", frozen=True)
-
-
-class Position(_Model):
-    x: float = Field(strict=True, allow_inf_nan=False)
-    y: float = Field(strict=True, allow_inf_nan=False)
+@dataclass(frozen=True, slots=True)
+class Position:
+    x: float
+    y: float
+    extra: Mapping[str, Any] = field(default_factory=lambda: NO_EXTRA)
 
     def point(self) -> Point:
         return Point(self.x, self.y)
 
+    def to_data(self) -> dict[str, Any]:
+        return {"x": self.x, "y": self.y, **self.extra}
 
-class Property(_Model):
+
+@dataclass(frozen=True, slots=True)
+class Property:
     name: str
-    value: StrictStr | StrictBool | StrictInt | FiniteFloat
+    value: PropertyValue
+    extra: Mapping[str, Any] = field(default_factory=lambda: NO_EXTRA)
+
+    def to_data(self) -> dict[str, Any]:
+        return {"name": self.name, "value": self.value, **self.extra}
 
 
-class MapObject(_Model):
-    id: str = Field(min_length=1)
-    type: str = Field(min_length=1)
+@dataclass(frozen=True, slots=True)
+class MapObject:
+    id: str
+    type: str
     position: Position
-    properties: list[Property] = Field(default_factory=list)
-    aliases: list[str] = Field(default_factory=list)
+    properties: tuple[Property, ...] = ()
+    aliases: tuple[str, ...] = ()
+    extra: Mapping[str, Any] = field(default_factory=lambda: NO_EXTRA)
+
+    def to_data(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "type": self.type,
+            "position": self.position.to_data(),
+            "properties": [p.to_data() for p in self.properties],
+            "aliases": list(self.aliases),
+            **self.extra,
+        }
 
 
-class Room(_Model):
-    id: str = Field(min_length=1)
-    type: str = Field(min_length=1)
-    objects: list[str] = Field(default_factory=list)
-    polygon: list[tuple[float, float]] | None = Field(default=None, strict=True)
+@dataclass(frozen=True, slots=True)
+class Room:
+    id: str
+    type: str
+    objects: tuple[str, ...] = ()
+    polygon: tuple[tuple[float, float], ...] | None = None
+    extra: Mapping[str, Any] = field(default_factory=lambda: NO_EXTRA)
+
+    def to_data(self) -> dict[str, Any]:
+        polygon = None if self.polygon is None else [list(point) for point in self.polygon]
+        return {
+            "id": self.id,
+            "type": self.type,
+            "objects": list(self.objects),
+            "polygon": polygon,
+            **self.extra,
+        }
 
 
-class SemanticMap(_Model):
-    rooms: list[Room]
-    objects: list[MapObject]
+@dataclass(frozen=True, slots=True)
+class SemanticMap:
+    rooms: tuple[Room, ...]
+    objects: tuple[MapObject, ...]
     start: Position | None = None
+    extra: Mapping[str, Any] = field(default_factory=lambda: NO_EXTRA)
 
-    @model_validator(mode="after")
-    def _consistent(self) -> SemanticMap:
-        seen_objects: set[str] = set()
-        for obj in self.objects:
-            if obj.id in seen_objects:
-                raise ValueError(f"duplicate object id {obj.id!r}")
-            seen_objects.add(obj.id)
-        seen_rooms: set[str] = set()
-        owner: dict[str, str] = {}
-        for room in self.rooms:
-            if room.id in seen_rooms:
-                raise ValueError(f"duplicate room id {room.id!r}")
-            seen_rooms.add(room.id)
-            for object_id in room.objects:
-                if object_id not in seen_objects:
-                    raise ValueError(f"room {room.id!r} lists unknown object {object_id!r}")
-                if object_id in owner:
-                    where = (
-                        f"twice in room {room.id!r}"
-                        if owner[object_id] == room.id
-                        else f"in two rooms, {owner[object_id]!r} and {room.id!r}"
-                    )
-                    raise ValueError(f"object {object_id!r} is listed {where}")
-                owner[object_id] = room.id
-        return self
+    def to_data(self) -> dict[str, Any]:
+        """The map as JSON data: every field (absent options as null), extra keys after them."""
+        return {
+            "rooms": [room.to_data() for room in self.rooms],
+            "objects": [obj.to_data() for obj in self.objects],
+            "start": self.start.to_data() if self.start else None,
+            **self.extra,
+        }
