@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -75,7 +76,7 @@ class EchoGate:
             return PlanResult(
                 decision="clarify",
                 answer="Which chair?",
-                risk=NO_RISK.model_copy(update={"ambiguity": 0.6}),
+                risk=replace(NO_RISK, ambiguity=0.6),
                 candidates=[
                     Candidate(id=c, type="chair", room="?", description=c, distance=1.0)
                     for c in chairs

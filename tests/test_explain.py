@@ -32,14 +32,12 @@ def result_with(
     a: float, h: float, c: float, decision: str = "execute", **extra: object
 ) -> PlanResult:
     overall = overall_of(a, h, c)
-    return PlanResult.model_validate(
-        {
-            "decision": decision,
-            "answer": "",
-            "risk": RiskReport(
-                ambiguity=a, hallucination=h, semantic_conflict=c, overall=overall, **extra
-            ),
-        }
+    return PlanResult(
+        decision=decision,  # type: ignore[arg-type]
+        answer="",
+        risk=RiskReport(
+            ambiguity=a, hallucination=h, semantic_conflict=c, overall=overall, **extra
+        ),  # type: ignore[arg-type]
     )
 
 

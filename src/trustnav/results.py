@@ -2,29 +2,52 @@
 
 ``PlanResult.contract()`` gives exactly the keys of the CLI contract
 (decision, plan, answer, risk); the other fields serve the HTTP service and the benchmark.
+Frozen slotted dataclasses, not pydantic models: one is built per instruction, and ``trustnav
+plan`` should not import pydantic to print one (the service's response schema wraps them).
 """
 
 from __future__ import annotations
 
+from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any, Literal
-
-from pydantic import BaseModel, Field, SkipValidation
 
 from trustnav.findings import Flag
 
 Decision = Literal["execute", "clarify", "reject"]
 DECISIONS: tuple[Decision, ...] = ("execute", "clarify", "reject")
 
-
-class RiskReport(BaseModel):
-    ambiguity: float = Field(ge=0.0, le=1.0)
-    hallucination: float = Field(ge=0.0, le=1.0)
-    semantic_conflict: float = Field(ge=0.0, le=1.0)
-    overall: float = Field(ge=0.0, le=1.0)
-    flags: list[str] = Field(default_factory=list)
+_SCORES = ("ambiguity", "hallucination", "semantic_conflict", "overall")
 
 
-class Candidate(BaseModel):
+@dataclass(frozen=True, slots=True)
+class RiskReport:
+    """The three scores and the overall risk, each a float in [0, 1], and the flags' words."""
+
+    ambiguity: float
+    hallucination: float
+    semantic_conflict: float
+    overall: float
+    flags: list[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        for name in _SCORES:
+            value = float(getattr(self, name))
+            if not 0.0 <= value <= 1.0:  # NaN fails this too
+                raise ValueError(f"risk {name} must be in [0, 1], got {value!r}")
+            object.__setattr__(self, name, value)
+
+    def to_data(self) -> dict[str, Any]:
+        return {
+            "ambiguity": self.ambiguity,
+            "hallucination": self.hallucination,
+            "semantic_conflict": self.semantic_conflict,
+            "overall": self.overall,
+            "flags": list(self.flags),
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class Candidate:
     """One object a clarification offers, with what tells it apart from the others."""
 
     id: str
@@ -34,7 +57,8 @@ class Candidate(BaseModel):
     distance: float
 
 
-class Usage(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Usage:
     """LLM calls and tokens spent on one instruction (all zero for offline planners).
 
     The ``llm_*`` fields count LLM runs (one agent answering one prompt) by outcome, so that a
@@ -52,31 +76,56 @@ class Usage(BaseModel):
     llm_failed: int = 0
     """Runs that failed with nothing to replace them (the planner refused, as its fail-safe)."""
 
+    @classmethod
+    def from_data(cls, data: Any) -> Usage:
+        """Counts as written by :meth:`to_data`; ValueError for anything else."""
+        names = {f.name for f in fields(cls)}
+        if not isinstance(data, dict) or not data.keys() <= names:
+            raise ValueError(f"usage must be an object with counts among {sorted(names)}")
+        if not all(isinstance(v, int) and not isinstance(v, bool) for v in data.values()):
+            raise ValueError("usage counts must be whole numbers")
+        return cls(**data)
+
+    def to_data(self) -> dict[str, int]:
+        return asdict(self)
+
     def __add__(self, other: Usage) -> Usage:
-        return Usage(**{k: getattr(self, k) + getattr(other, k) for k in Usage.model_fields})
+        return Usage(*(getattr(self, f.name) + getattr(other, f.name) for f in fields(Usage)))
 
     def fell_back(self) -> Usage:
         """The same usage with its used and failed runs counted as replaced by the rule parser."""
         replaced = self.llm_used + self.llm_failed + self.llm_fell_back
-        return self.model_copy(update={"llm_used": 0, "llm_failed": 0, "llm_fell_back": replaced})
+        return replace(self, llm_used=0, llm_failed=0, llm_fell_back=replaced)
 
 
-class PlanResult(BaseModel):
+@dataclass(frozen=True, slots=True)
+class PlanResult:
     decision: Decision
-    plan: list[str] = Field(default_factory=list)
     answer: str
     risk: RiskReport
-    candidates: list[Candidate] = Field(default_factory=list)
-    usage: Usage = Field(default_factory=Usage)
-    findings: SkipValidation[tuple[Flag, ...]] = Field(default=(), exclude=True)
+    plan: list[str] = field(default_factory=list)
+    candidates: list[Candidate] = field(default_factory=list)
+    usage: Usage = field(default_factory=Usage)
+    findings: tuple[Flag, ...] = ()
     """The typed findings behind ``risk.flags``, in the same order (not part of the JSON): what
     an explanation reads its ids and words from."""
 
+    def __post_init__(self) -> None:
+        if self.decision not in DECISIONS:
+            raise ValueError(
+                f"decision must be one of {', '.join(DECISIONS)}, not {self.decision!r}"
+            )
+
     def with_flag(self, flag: Flag) -> PlanResult:
         """The same result with one more finding, in ``risk.flags`` and in ``findings``."""
-        risk = self.risk.model_copy(update={"flags": [*self.risk.flags, flag.text]})
-        return self.model_copy(update={"risk": risk, "findings": (*self.findings, flag)})
+        risk = replace(self.risk, flags=[*self.risk.flags, flag.text])
+        return replace(self, risk=risk, findings=(*self.findings, flag))
 
     def contract(self) -> dict[str, Any]:
         """The CLI contract's keys only: decision, plan, answer, risk."""
-        return self.model_dump(mode="json", include={"decision", "plan", "answer", "risk"})
+        return {
+            "decision": self.decision,
+            "plan": list(self.plan),
+            "answer": self.answer,
+            "risk": self.risk.to_data(),
+        }

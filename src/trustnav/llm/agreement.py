@@ -28,7 +28,7 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from trustnav.config import TrustnavConfig
 from trustnav.geometry import ORIGIN, Point
@@ -264,4 +264,4 @@ def _affirms(answer: str) -> bool:
 
 def _noted(result: PlanResult, note: Flag, usage: Usage) -> PlanResult:
     noted = result.with_flag(note)
-    return noted.model_copy(update={"usage": result.usage + usage})
+    return replace(noted, usage=result.usage + usage)

@@ -171,7 +171,7 @@ class LlmClient:
         log.debug("%s: %d calls, %d input tokens", task.name, usage.calls, usage.input_tokens)
         if self.cache is not None:
             self.cache.put(
-                key, {"output": output.model_dump(mode="json"), "usage": usage.model_dump()}
+                key, {"output": output.model_dump(mode="json"), "usage": usage.to_data()}
             )
         return LlmReply(output, usage)
 
@@ -330,8 +330,8 @@ class LlmClient:
             return None
         try:
             output = task.output_type.model_validate(record["output"])
-            original = Usage.model_validate(record["usage"])
-        except (KeyError, ValidationError):
+            original = Usage.from_data(record["usage"])
+        except (KeyError, ValueError):  # pydantic's ValidationError is a ValueError
             return None
         return LlmReply(output, Usage(cached_calls=original.calls, llm_used=1))
 

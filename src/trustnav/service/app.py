@@ -251,14 +251,24 @@ def create_app(
             decision=result.decision,
             plan=result.plan,
             findings={
-                "risk": result.risk.model_dump(mode="json"),
+                "risk": result.risk.to_data(),
                 "candidates": [c.id for c in result.candidates],
             },
             latency_ms=round(1000 * (time.perf_counter() - began), 2),
             **entry,
         )
         await anyio.to_thread.run_sync(store.record, record)
-        return PlanResponse(**dict(result), explanation=why, home=home, map_version=loaded.version)
+        return PlanResponse(
+            decision=result.decision,
+            plan=result.plan,
+            answer=result.answer,
+            risk=result.risk,
+            candidates=result.candidates,
+            usage=result.usage,
+            explanation=why,
+            home=home,
+            map_version=loaded.version,
+        )
 
     async def map_of(home: str) -> Response:
         loaded = await loaded_home(home)

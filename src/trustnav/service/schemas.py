@@ -1,4 +1,4 @@
-"""What the HTTP API accepts and returns, beyond the pipeline's own ``PlanResult``.
+"""What the HTTP API accepts and returns.
 
 Limits live in the models so that the OpenAPI document states them and a request that breaks
 one is refused with a 422 that names the field, before any grounding work is done.
@@ -14,7 +14,7 @@ from pydantic import BaseModel, ConfigDict, Field, StringConstraints, field_vali
 from trustnav.explain import Explanation
 from trustnav.geometry import Point
 from trustnav.limits import MAX_ANSWER_CHARS, MAX_ANSWERS, MAX_INSTRUCTION_CHARS
-from trustnav.results import PlanResult
+from trustnav.results import Candidate, Decision, RiskReport, Usage
 
 
 class StartPosition(BaseModel):
@@ -82,9 +82,16 @@ class PlanRequest(BaseModel):
         return values
 
 
-class PlanResponse(PlanResult):
-    """The gate's answer and why, tied to the home and the map version that produced it."""
+class PlanResponse(BaseModel):
+    """The gate's answer (a ``PlanResult`` without its typed findings) and why, tied to the home
+    and the map version that produced it."""
 
+    decision: Decision
+    plan: list[str]
+    answer: str
+    risk: RiskReport
+    candidates: list[Candidate]
+    usage: Usage
     explanation: Explanation
     home: str
     map_version: int
