@@ -15,10 +15,8 @@ Findings are read from the result's typed findings (codes and data, never the En
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Literal
-
-from pydantic import BaseModel, Field
 
 from trustnav.config import DecisionConfig
 from trustnav.decision import RiskScores, overall_risk
@@ -66,7 +64,8 @@ RULES: tuple[Rule, ...] = (
 """In the paper's order; the first that holds decides (the last always holds when reached)."""
 
 
-class Check(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Check:
     """A rule as applied to one result: the numbers, and whether it decided."""
 
     score: Score
@@ -79,7 +78,8 @@ class Check(BaseModel):
     text: str
 
 
-class Mark(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Mark:
     """A threshold to draw on a risk bar, and the decision past it."""
 
     threshold: Threshold
@@ -88,36 +88,40 @@ class Mark(BaseModel):
     decision: Decision
 
 
-class Finding(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Finding:
     """One finding about one mention, with the objects it concerns."""
 
     kind: FindingKind
-    mention: str | None = Field(description="The mention's words, when the finding names them.")
+    mention: str | None
+    """The mention's words, when the finding names them."""
     text: str
-    objects: list[str] = Field(
-        default_factory=list,
-        description="Ids the finding is about: the candidates, or the objects in conflict.",
-    )
-    suggestion: str | None = Field(None, description='For a missing name: "there is an oven".')
-    suggested: list[str] = Field(default_factory=list, description="Ids of the suggested kind.")
+    objects: list[str] = field(default_factory=list)
+    """Ids the finding is about: the candidates, or the objects in conflict."""
+    suggestion: str | None = None
+    """For a missing name: "there is an oven"."""
+    suggested: list[str] = field(default_factory=list)
+    """Ids of the suggested kind."""
 
 
-class Choice(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Choice:
     """A clarification candidate and what tells it apart from the others."""
 
     id: str
     label: str
 
 
-class Explanation(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Explanation:
     """Why: the deciding rule, the rules before it, the bar marks, the findings, the choices."""
 
     decision: Decision
-    rule: str = Field(description='e.g. "semantic conflict 1.00 > 0.85 (δc): reject".')
+    rule: str
+    """e.g. "semantic conflict 1.00 > 0.85 (δc): reject"."""
     checks: list[Check]
-    overridden: str | None = Field(
-        None, description="Set when the planner or the plan check changed the rules' decision."
-    )
+    overridden: str | None
+    """Set when the planner or the plan check changed the rules' decision."""
     marks: dict[Score, list[Mark]]
     findings: list[Finding]
     choices: list[Choice]
@@ -232,14 +236,18 @@ def read_findings(result: PlanResult, index: MapIndex) -> list[Finding]:
         objects = [i for i in dict.fromkeys(found.objects) if i in index.objects]
         finding = Finding(kind=kind, mention=words, text=flag.text, objects=objects)
         if kind == "semantic_conflict" and words:
-            finding.objects = objects_named(found.data.get("kind") or words, index) or objects
+            named = objects_named(found.data.get("kind") or words, index)
+            finding = replace(finding, objects=named or objects)
         if found.code in _ABSENT_OBJECTS and words:
             nearest = nearest_kind(words, index)
             if nearest is not None:
-                finding.suggestion = f"there is {_article(nearest)} {nearest}"
-                finding.suggested = objects_named(nearest, index)
+                finding = replace(
+                    finding,
+                    suggestion=f"there is {_article(nearest)} {nearest}",
+                    suggested=objects_named(nearest, index),
+                )
         if kind == "ambiguity" and not objects:
-            finding.objects = [c.id for c in result.candidates]
+            finding = replace(finding, objects=[c.id for c in result.candidates])
         findings.append(finding)
     return findings
 
