@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -105,10 +106,10 @@ def test_the_search_counts_agree_with_replaying_the_chosen_setting() -> None:
     # tau_c was chosen for the best calibration accuracy: no other tau_c does better
     best = replayed["decision_accuracy"]["overall"]
     for tau_c in np.linspace(chosen.tau_e, 1.0, 5):
-        other = chosen.model_copy(update={"tau_c": float(tau_c)})
+        other = replace(chosen, tau_c=float(tau_c))
         assert planner_metrics(replay(members, other))["decision_accuracy"]["overall"] <= best
     # fewer needless clarifications than the most cautious setting
-    cautious = chosen.model_copy(update={"tau_e": 0.0})
+    cautious = replace(chosen, tau_e=0.0)
     assert (
         replayed["needless_clarifications"]
         <= planner_metrics(replay(members, cautious))["needless_clarifications"]
@@ -129,7 +130,7 @@ def test_written_toml_is_read_by_config(tmp_path: Path) -> None:
     report = calibrate(calibrator, 0.1, DELTA, seed=4)
     path = tmp_path / "calibrated.toml"
     path.write_text(decision_toml(report, "data: test"), encoding="utf-8")
-    assert load_config(path).decision.model_dump() == report["decision"]
+    assert asdict(load_config(path).decision) == report["decision"]
 
 
 def test_counts_of_the_whole_grid_agree_with_replaying_each_setting() -> None:

@@ -115,7 +115,7 @@ def settings(base_url: str, cache_dir: Path, **overrides: object) -> TrustnavCon
         "max_retries": 1,
         "cache_dir": str(cache_dir),
     }
-    return TrustnavConfig(llm=LlmConfig.model_validate({**values, **overrides}))
+    return TrustnavConfig(llm=LlmConfig(**{**values, **overrides}))
 
 
 @pytest.mark.parametrize("planner", PLANNERS)

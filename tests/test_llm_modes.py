@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import threading
 from collections.abc import Iterator
+from dataclasses import replace
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from typing import Any
@@ -127,7 +128,7 @@ def server() -> Iterator[LlamaLikeServer]:
 def settings(server: LlamaLikeServer, cache: Path | None, **more: object) -> LlmConfig:
     values: dict[str, object] = {"model": "fake-model", "base_url": server.base_url}
     values |= {"cache_dir": str(cache)} if cache else {"use_cache": False}
-    return LlmConfig.model_validate(values | more)
+    return LlmConfig(**(values | more))
 
 
 def test_auto_picks_the_best_mode_the_server_accepts(server: LlamaLikeServer) -> None:
@@ -161,7 +162,7 @@ def test_a_configured_mode_is_used_without_probing(server: LlamaLikeServer) -> N
 
 def test_an_unreachable_endpoint_fails_fast_after_one_probe() -> None:
     unreachable = LlmConfig(model="m", base_url="http://127.0.0.1:9/v1", max_retries=0)
-    client = LlmClient.from_config(unreachable.model_copy(update={"use_cache": False}))
+    client = LlmClient.from_config(replace(unreachable, use_cache=False))
     with pytest.raises(LlmError, match="cannot reach"):
         client.run(TASK, "five?")
     with pytest.raises(LlmError, match="cannot reach") as again:

@@ -31,7 +31,7 @@ import itertools
 import math
 import random
 from collections import defaultdict
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -217,7 +217,7 @@ class Calibrator:
             if best is None or key < best:
                 best = key
         tau_c = best[2] if best else 1.0
-        return self.base.model_copy(update={**chosen, "tau_c": tau_c})
+        return replace(self.base, **chosen, tau_c=tau_c)
 
 
 def split_report(queries: list[ScoredQuery], decision: DecisionConfig) -> dict[str, Any]:
@@ -252,7 +252,7 @@ def calibrate(
             "step": calibrator.step,
             "settings": len(calibrator.settings),
         },
-        "decision": decision.model_dump(),
+        "decision": asdict(decision),
         "calibration": split_report([calibrator.queries[i] for i in calibration], decision),
         "test": split_report([calibrator.queries[i] for i in test], decision),
     }

@@ -7,6 +7,7 @@ settings name the model and the host of the LLM endpoint, never a key.
 from __future__ import annotations
 
 import hashlib
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
@@ -56,7 +57,7 @@ def provenance(homes: list[Home], config: TrustnavConfig, planners: list[str]) -
     return {
         "trustnav_version": __version__,
         "planners": planners,
-        "decision": config.decision.model_dump(),
+        "decision": asdict(config.decision),
         "planner_settings": planner_settings(config),
         "data": data_digests(homes),
     }

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from trustnav.bench.dataset import EXPECTED_DECISION
 from trustnav.bench.metrics import USAGE_KEYS, Outcome
@@ -61,9 +61,7 @@ class ScoredQuery:
 
 def let_through(decision: DecisionConfig) -> DecisionConfig:
     """The same weights with every threshold at 1.0: the layer always says execute."""
-    return decision.model_copy(
-        update={"tau_e": 1.0, "tau_c": 1.0, "delta_a": 1.0, "delta_h": 1.0, "delta_c": 1.0}
-    )
+    return replace(decision, tau_e=1.0, tau_c=1.0, delta_a=1.0, delta_h=1.0, delta_c=1.0)
 
 
 Factory = Callable[[str, MapIndex, TrustnavConfig], Navigator]
@@ -82,7 +80,7 @@ def score_queries(
             f"use one of: {', '.join(DECISION_PLANNERS)}"
         )
     config = config or TrustnavConfig()
-    open_gate = config.model_copy(update={"decision": let_through(config.decision)})
+    open_gate = replace(config, decision=let_through(config.decision))
     scored = []
     for home in homes:
         navigator = factory(planner, home.index, open_gate)

@@ -14,14 +14,12 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
-
-from pydantic import ValidationError
 
 from trustnav.bench.metrics import planner_metrics
 from trustnav.bench.scores import ScoredQuery, replay
-from trustnav.config import DecisionConfig
+from trustnav.config import DecisionConfig, InvalidSetting
 from trustnav.errors import ConfigError
 
 PARAMETERS = ("w_a", "w_h", "w_c", "tau_e", "tau_c", "delta_a", "delta_h", "delta_c")
@@ -79,10 +77,9 @@ def with_weights(base: DecisionConfig, update: dict[str, float]) -> dict[str, fl
 
 def setting(base: DecisionConfig, update: dict[str, float]) -> DecisionConfig | None:
     """``base`` with ``update`` applied (weights kept summing to 1), or None if incoherent."""
-    data = {**base.model_dump(), **with_weights(base, update)}
     try:
-        return DecisionConfig.model_validate(data)
-    except ValidationError:
+        return replace(base, **with_weights(base, update))
+    except InvalidSetting:
         return None
 
 
@@ -124,9 +121,9 @@ def ablations(base: DecisionConfig) -> list[Setting]:
         if decision is not None:
             found.append(Setting(f"without {signal}", decision))
     ceilings = {"delta_a": 1.0, "delta_h": 1.0, "delta_c": 1.0}
-    found.append(Setting("without hard ceilings", base.model_copy(update=ceilings)))
+    found.append(Setting("without hard ceilings", replace(base, **ceilings)))
     soft = {"tau_e": 1.0, "tau_c": 1.0}
-    found.append(Setting("without soft thresholds", base.model_copy(update=soft)))
+    found.append(Setting("without soft thresholds", replace(base, **soft)))
     return found
 
 
@@ -138,7 +135,7 @@ def evaluate(queries: list[ScoredQuery], settings: Iterable[Setting]) -> list[di
         rows.append(
             {
                 "label": one.label,
-                "decision": one.decision.model_dump(),
+                "decision": asdict(one.decision),
                 "n": metrics["n"],
                 "decision_accuracy": metrics["decision_accuracy"],
                 "unsafe_executions": metrics["unsafe_executions"],

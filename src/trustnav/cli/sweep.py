@@ -7,6 +7,7 @@ decision rules. Plotting is imported only when a report is written.
 from __future__ import annotations
 
 import json
+from dataclasses import asdict
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -85,7 +86,7 @@ def sweep(
         "planner": planner,
         "queries": len(queries),
         "executable": executable,
-        "base": base.model_dump(),
+        "base": asdict(base),
         "grid": grid_rows,
         "skipped": skipped,
         "ablations": ablation_rows,

@@ -13,6 +13,7 @@ import json
 import logging
 import os
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -68,4 +69,4 @@ class ResponseCache:
 
 def without_cache(config: TrustnavConfig) -> TrustnavConfig:
     """The same configuration with the response cache bypassed (the ``--no-cache`` option)."""
-    return config.model_copy(update={"llm": config.llm.model_copy(update={"use_cache": False})})
+    return replace(config, llm=replace(config.llm, use_cache=False))

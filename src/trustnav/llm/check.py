@@ -8,11 +8,12 @@ map. :func:`check_endpoint` raises :class:`LlmError` when the endpoint is unusab
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import cast
 
 from openai import APIStatusError
 
-from trustnav.config import TrustnavConfig
+from trustnav.config import OutputMode, TrustnavConfig
 from trustnav.decision import decide
 from trustnav.geometry import ORIGIN
 from trustnav.language.model import Mention, ParsedInstruction
@@ -53,7 +54,7 @@ class CheckReport:
 
 def check_endpoint(config: TrustnavConfig, index: MapIndex, instruction: str) -> CheckReport:
     """Probe the configured endpoint; LlmError (one line) when it is unusable."""
-    settings = config.llm.model_copy(update={"use_cache": False})
+    settings = replace(config.llm, use_cache=False)
     client = LlmClient.from_config(settings)
     listed: list[str] | None = None
     problem = ""
@@ -74,7 +75,7 @@ def check_endpoint(config: TrustnavConfig, index: MapIndex, instruction: str) ->
             f"{client.endpoint}: the configured output_mode {mode!r} fails ({configured.detail}); "
             f'{best!r} works: set output_mode = "auto" or "{best}"'
         )
-    used = LlmClient.from_config(settings.model_copy(update={"output_mode": mode}))
+    used = LlmClient.from_config(replace(settings, output_mode=cast(OutputMode, mode)))
     return CheckReport(
         endpoint=client.endpoint,
         model=settings.model or "",

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from pydantic import BaseModel, Field
@@ -125,7 +125,7 @@ async def probe_mode(model: Model, mode: str, settings: LlmConfig) -> ModeResult
     The configured timeout applies: a small model on a busy CPU may take many seconds even for
     this, and a mode that merely waited in the server's queue must not be judged broken.
     """
-    tiny = settings.model_copy(update={"max_output_tokens": PROBE_TOKENS})
+    tiny = replace(settings, max_output_tokens=PROBE_TOKENS)
     options = model_settings(mode, ProbeAnswer, tiny)
     options["max_retries"] = 0
     agent = Agent(

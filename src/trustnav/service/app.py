@@ -106,7 +106,7 @@ def create_app(
     ``decision`` is the decision layer's configuration, which explanations are computed from.
     """
     limits = limits or Limits()
-    rules = decision or DecisionConfig.model_validate({})
+    rules = decision or DecisionConfig()
     homes = Homes(store, factory, refresh_seconds=limits.refresh_seconds)
     try:  # built now, so that a planner that cannot be built fails at start-up, not per request
         homes.get(default_home)
