@@ -10,6 +10,7 @@ import sys
 import pytest
 
 import trustnav
+from trustnav.data import bundled_map_path
 
 PROBE = """
 import json, sys
@@ -43,8 +44,11 @@ def test_every_public_name_resolves() -> None:
         trustnav.no_such_name  # noqa: B018
 
 
-@pytest.mark.parametrize("extra", [[], ["--json"]])
-def test_plan_loads_no_other_command_and_no_rich_when_piped(extra: list[str]) -> None:
+@pytest.mark.parametrize(
+    "extra",
+    [[], ["--json"], ["--map", str(bundled_map_path()), "--start", "1,2", "--answer", "chair_k_1"]],
+)
+def test_plan_loads_no_other_command_no_pydantic_and_no_rich_when_piped(extra: list[str]) -> None:
     loaded = modules_loaded_by("plan", "Go to the chair", *extra)
     assert "trustnav.cli.plan" in loaded
     assert not {m for m in loaded if m.startswith("trustnav.cli.")} - {
@@ -52,7 +56,15 @@ def test_plan_loads_no_other_command_and_no_rich_when_piped(extra: list[str]) ->
         "trustnav.cli.plan",
         "trustnav.cli.values",
     }
-    for heavy in ("rich", "trustnav.service", "trustnav.bench", "trustnav.llm", "rapidfuzz"):
+    heavy_modules = (
+        "rich",
+        "pydantic",
+        "trustnav.service",
+        "trustnav.bench",
+        "trustnav.llm",
+        "rapidfuzz",
+    )
+    for heavy in heavy_modules:
         assert not {m for m in loaded if m == heavy or m.startswith(heavy + ".")}, heavy
 
 

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
-
-from pydantic import ValidationError
+from typing import TYPE_CHECKING, Any
 
 from trustnav.errors import TrustnavError
+
+if TYPE_CHECKING:  # pydantic is imported by the loaders that validate with it, not by this one
+    from pydantic import ValidationError
 
 
 def _reject_constant(name: str) -> float:
