@@ -65,6 +65,13 @@ def test_scores_outside_unit_interval_are_refused() -> None:
         RiskScores(1.5, 0, 0)
 
 
+def test_whole_numbers_are_numbers_and_thresholds_are_held_as_floats(tmp_path: Path) -> None:
+    path = tmp_path / "only_h.toml"
+    path.write_text("[decision]\nw_a = 0\nw_h = 1\nw_c = 0\ntau_c = 1\n")
+    config = load_config(path, environ={}).decision
+    assert (config.w_h, config.tau_c) == (1.0, 1.0) and isinstance(config.w_h, float)
+
+
 def test_thresholds_are_configurable_from_toml(tmp_path: Path) -> None:
     path = tmp_path / "strict.toml"
     path.write_text("[decision]\ndelta_a = 0.9\ntau_e = 0.5\n")
@@ -79,7 +86,14 @@ def test_thresholds_are_configurable_from_toml(tmp_path: Path) -> None:
         ("[decision]\nw_a = 0.5\n", "weights w_a + w_h + w_c must sum to 1"),
         ("[decision]\ntau_e = 0.8\n", "tau_e (0.8) must not exceed tau_c (0.7)"),
         ("[decision]\ndelta_h = 2\n", "decision.delta_h"),
-        ("[decision]\nunknown = 1\n", "decision.unknown"),
+        ("[decision]\nunknown = 1\n", "decision.unknown: unknown setting"),
+        ('[decision]\ntau_c = "high"\n', "decision.tau_c: must be a number, got 'high'"),
+        ("[llm]\nmax_retries = 11\n", "llm.max_retries: must be at most 10, got 11"),
+        ("[llm]\ntimeout_seconds = 0\n", "llm.timeout_seconds: must be above 0"),
+        ("[llm]\nuse_cache = 1\n", "llm.use_cache: must be true or false"),
+        ('[llm]\noutput_mode = "fast"\n', "llm.output_mode: choose one of auto"),
+        ("[planner]\nname = 1\n", "planner: unknown section"),
+        ("decision = 1\n", "[decision] must be a table"),
         ("[decision\n", "not valid TOML"),
     ],
 )

@@ -90,7 +90,15 @@ class Usage:
         return asdict(self)
 
     def __add__(self, other: Usage) -> Usage:
-        return Usage(*(getattr(self, f.name) + getattr(other, f.name) for f in fields(Usage)))
+        return Usage(
+            self.calls + other.calls,
+            self.input_tokens + other.input_tokens,
+            self.output_tokens + other.output_tokens,
+            self.cached_calls + other.cached_calls,
+            self.llm_used + other.llm_used,
+            self.llm_fell_back + other.llm_fell_back,
+            self.llm_failed + other.llm_failed,
+        )
 
     def fell_back(self) -> Usage:
         """The same usage with its used and failed runs counted as replaced by the rule parser."""
