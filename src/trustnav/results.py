@@ -30,6 +30,11 @@ class RiskReport:
     flags: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
+        a, h, c, r = self.ambiguity, self.hallucination, self.semantic_conflict, self.overall
+        if type(a) is type(h) is type(c) is type(r) is float and (
+            0.0 <= a <= 1.0 and 0.0 <= h <= 1.0 and 0.0 <= c <= 1.0 and 0.0 <= r <= 1.0
+        ):
+            return  # the common case: floats already, in range (NaN fails every comparison)
         for name in _SCORES:
             value = float(getattr(self, name))
             if not 0.0 <= value <= 1.0:  # NaN fails this too
@@ -106,6 +111,10 @@ class Usage:
         return replace(self, llm_used=0, llm_failed=0, llm_fell_back=replaced)
 
 
+NO_USAGE = Usage()
+"""What an offline planner spends: one shared instance (a Usage never changes)."""
+
+
 @dataclass(frozen=True, slots=True)
 class PlanResult:
     decision: Decision
@@ -113,7 +122,7 @@ class PlanResult:
     risk: RiskReport
     plan: list[str] = field(default_factory=list)
     candidates: list[Candidate] = field(default_factory=list)
-    usage: Usage = field(default_factory=Usage)
+    usage: Usage = NO_USAGE
     findings: tuple[Flag, ...] = ()
     """The typed findings behind ``risk.flags``, in the same order (not part of the JSON): what
     an explanation reads its ids and words from."""

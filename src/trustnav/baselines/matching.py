@@ -3,8 +3,8 @@
 The baselines are deliberately naive and must also be cheap: a benchmark of thousands of
 queries, or a sweep, calls them per query, so everything that depends only on the map (type
 names, positions, property words, answer texts) is computed once in :class:`MapFacts` and a call
-costs little more than the string matching itself. The one pydantic object a call builds is the
-PlanResult it must return (about 3.5 µs, less than ``model_construct`` takes; whole calls are
+costs little more than the string matching itself. The one result a call builds is the
+PlanResult it must return (a frozen dataclass, about 2.3 µs with its RiskReport; whole calls are
 measured by ``benchmarks/latency.py``).
 """
 
