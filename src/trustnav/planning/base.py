@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Protocol
 
 from trustnav.geometry import Point
-from trustnav.results import Decision, Usage
+from trustnav.results import NO_USAGE, Decision, Usage
 from trustnav.risk.base import RiskAssessment
 
 
@@ -16,7 +16,7 @@ class PlannerOutput:
     """A planner may still clarify or reject (the paper's residual uncertainty)."""
     plan: tuple[str, ...]
     answer: str
-    usage: Usage = field(default_factory=Usage)
+    usage: Usage = NO_USAGE
 
 
 class Planner(Protocol):

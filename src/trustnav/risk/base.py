@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 from trustnav.decision import RiskScores
 from trustnav.findings.flag import Flag, FlagKind
 from trustnav.geometry import Point
-from trustnav.results import Usage
+from trustnav.results import NO_USAGE, Usage
 
 __all__ = ["Flag", "FlagKind", "RiskAssessment", "RiskAssessor"]
 
@@ -25,7 +25,7 @@ class RiskAssessment:
     """Object ids a clarification should offer (from the first ambiguous mention)."""
     grounding: GroundedInstruction | None = None
     """The deterministic grounding, when the assessor made one (the grounded planner reuses it)."""
-    usage: Usage = field(default_factory=Usage)
+    usage: Usage = NO_USAGE
 
     def flag_texts(self, *kinds: FlagKind) -> list[str]:
         return [f.text for f in self.flags if not kinds or f.kind in kinds]
