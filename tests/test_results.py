@@ -44,3 +44,17 @@ def test_the_contract_has_the_four_keys_and_a_flag_adds_to_both_lists() -> None:
     assert [f.text for f in flagged.findings] == ["checked twice"] and result.findings == ()
     with pytest.raises(ValueError, match="decision must be one of"):
         PlanResult(decision="maybe", answer="", risk=risk)  # type: ignore[arg-type]
+
+
+def test_the_service_schema_states_the_bounds_and_the_finding_fields() -> None:
+    from pydantic import TypeAdapter
+
+    from trustnav.explain import Finding
+
+    scores = TypeAdapter(RiskReport).json_schema()["properties"]
+    assert all(
+        (scores[n]["minimum"], scores[n]["maximum"]) == (0.0, 1.0)
+        for n in ("ambiguity", "hallucination", "semantic_conflict", "overall")
+    )
+    finding = TypeAdapter(Finding).json_schema()["properties"]
+    assert finding["suggestion"]["description"] == 'For a missing name: "there is an oven".'

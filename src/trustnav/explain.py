@@ -64,6 +64,11 @@ RULES: tuple[Rule, ...] = (
 """In the paper's order; the first that holds decides (the last always holds when reached)."""
 
 
+_FIELD_DOCSTRINGS = {"use_attribute_docstrings": True}
+"""For the service's OpenAPI document: a field's docstring is its description (pydantic reads this
+setting from a plain dataclass; nothing here imports pydantic)."""
+
+
 @dataclass(frozen=True, slots=True)
 class Check:
     """A rule as applied to one result: the numbers, and whether it decided."""
@@ -92,6 +97,8 @@ class Mark:
 class Finding:
     """One finding about one mention, with the objects it concerns."""
 
+    __pydantic_config__ = _FIELD_DOCSTRINGS
+
     kind: FindingKind
     mention: str | None
     """The mention's words, when the finding names them."""
@@ -115,6 +122,8 @@ class Choice:
 @dataclass(frozen=True, slots=True)
 class Explanation:
     """Why: the deciding rule, the rules before it, the bar marks, the findings, the choices."""
+
+    __pydantic_config__ = _FIELD_DOCSTRINGS
 
     decision: Decision
     rule: str

@@ -19,9 +19,17 @@ DECISIONS: tuple[Decision, ...] = ("execute", "clarify", "reject")
 _SCORES = ("ambiguity", "hallucination", "semantic_conflict", "overall")
 
 
+def _unit_scores(schema: dict[str, Any]) -> None:
+    """For the service's OpenAPI document (pydantic calls this): each score is in [0, 1]."""
+    for name in _SCORES:
+        schema["properties"][name].update(minimum=0.0, maximum=1.0)
+
+
 @dataclass(frozen=True, slots=True)
 class RiskReport:
     """The three scores and the overall risk, each a float in [0, 1], and the flags' words."""
+
+    __pydantic_config__ = {"json_schema_extra": _unit_scores}
 
     ambiguity: float
     hallucination: float

@@ -83,15 +83,15 @@ class PlanRequest(BaseModel):
 
 
 class PlanResponse(BaseModel):
-    """The gate's answer (a ``PlanResult`` without its typed findings) and why, tied to the home
-    and the map version that produced it."""
+    """The gate's answer and why, tied to the home and the map version that produced it."""
 
+    # A PlanResult's fields, without its typed findings:
     decision: Decision
-    plan: list[str]
+    plan: list[str] = Field(default_factory=list)
     answer: str
     risk: RiskReport
-    candidates: list[Candidate]
-    usage: Usage
+    candidates: list[Candidate] = Field(default_factory=list)
+    usage: Usage = Field(default_factory=Usage)
     explanation: Explanation
     home: str
     map_version: int
