@@ -15,35 +15,46 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from typer._click import Context, Parameter
-from typer._coercion import RuntimeParam, build_runtime_param
-from typer._param_types import coerce_cli_path
-from typer.core import _TyperParameter
+try:
+    from typer._click import Context
+    from typer._coercion import RuntimeParam, build_runtime_param
+    from typer._param_types import coerce_cli_path
+    from typer.core import _TyperParameter
+except ImportError:  # an older typer, which converts without pydantic: nothing to replace
+    CONVERTERS_FOUND = False
+else:
+    CONVERTERS_FOUND = True
 
 PLAIN_KINDS: tuple[Any, ...] = (bool, str, list[str], Path)
 
 
-@dataclass(frozen=True)
-class PlainValue(RuntimeParam):
-    """A flag or a text as itself, a list of texts as a list, a path as ``Path`` (checked as
-    typer checks it)."""
+if CONVERTERS_FOUND:
 
-    def _coerce_value(self, value: Any, param: _TyperParameter, ctx: Context) -> Any:
-        kind = self.annotation
-        if (kind is str and isinstance(value, str)) or (kind is bool and isinstance(value, bool)):
-            return value
-        if kind is Path and isinstance(value, str):
-            info = self.parameter_info
-            return coerce_cli_path(Path(value), info, path_type=Path, param=param, ctx=ctx)
-        if isinstance(value, list | tuple) and all(isinstance(item, str) for item in value):
-            if kind == list[str]:
+    @dataclass(frozen=True)
+    class PlainValue(RuntimeParam):
+        """A flag or a text as itself, a list of texts as a list, a path as ``Path`` (checked as
+        typer checks it)."""
+
+        def _coerce_value(self, value: Any, param: _TyperParameter, ctx: Context) -> Any:
+            kind = self.annotation
+            if (kind is str and isinstance(value, str)) or (
+                kind is bool and isinstance(value, bool)
+            ):
+                return value
+            if kind is Path and isinstance(value, str):
+                info = self.parameter_info
+                return coerce_cli_path(Path(value), info, path_type=Path, param=param, ctx=ctx)
+            texts = isinstance(value, list | tuple) and all(isinstance(v, str) for v in value)
+            if kind == list[str] and texts:
                 return list(value)
-        typer_converter = build_runtime_param(param.type_descriptor)
-        return typer_converter._coerce_value(value, param=param, ctx=ctx)
+            typer_converter = build_runtime_param(param.type_descriptor)
+            return typer_converter._coerce_value(value, param=param, ctx=ctx)
 
 
-def convert_plainly(params: Iterable[Parameter]) -> None:
+def convert_plainly(params: Iterable[Any]) -> None:
     """Give every parameter of a plain kind (and no parser of its own) a :class:`PlainValue`."""
+    if not CONVERTERS_FOUND:
+        return
     for param in params:
         if not isinstance(param, _TyperParameter) or param._runtime_param is not None:
             continue
