@@ -16,27 +16,32 @@ import typer
 import typer.main
 from typer.core import TyperCommand, TyperGroup
 
+from trustnav.cli.values import convert_plainly
+
 if TYPE_CHECKING:
     from trustnav.geometry import Point
     from trustnav.map.index import MapIndex
 
 
-class _FlagHelp:
-    """Help that shows an on/off flag as ``--json``, not ``--json <bool>``: it takes no value."""
+class _Params:
+    """What every command and group does with its parameters: help shows an on/off flag as
+    ``--json``, not ``--json <bool>`` (it takes no value), and plain values (flags, text, paths)
+    are converted without pydantic (cli/values.py)."""
 
     def get_params(self, ctx: Any) -> list[Any]:
         params: list[Any] = super().get_params(ctx)  # type: ignore[misc]
+        convert_plainly(params)
         for param in params:
             if getattr(param, "is_bool_flag", False):
                 param.metavar = ""
         return params
 
 
-class FlagCommand(_FlagHelp, TyperCommand):
+class FlagCommand(_Params, TyperCommand):
     pass
 
 
-class FlagGroup(_FlagHelp, TyperGroup):
+class FlagGroup(_Params, TyperGroup):
     pass
 
 
