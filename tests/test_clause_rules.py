@@ -148,6 +148,16 @@ CASES: list[tuple[str, str, list[str]]] = [
         ["none|go to the sofa|", "before_previous|the fridge|main"],
     ),
     (
+        "at last (finally)",
+        "go to the sofa and at last the fridge",
+        ["none|go to the sofa|", "sequence|the fridge|"],
+    ),
+    (
+        "after to (afterwards)",
+        "go to the sofa, after to the fridge",
+        ["none|go to the sofa|", "sequence|to the fridge|main"],
+    ),
+    (
         "I mean, before an order word",
         "go to the bed, then, i mean after that, the wardrobe",
         ["none|go to the bed|", "sequence|the wardrobe|main"],

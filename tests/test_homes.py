@@ -168,9 +168,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round5_teen", "go 2 the RED couch pls my controller is prob under it lol"): (
         "an aside with no break before it ('my controller is prob under it') is read as a target"
     ),
-    ("blind_round5_teen", "go stand next 2 the small tv"): (
-        "'stand' after 'go' is read as the tv stand, which is not near the small tv (refused)"
-    ),
     ("blind_round5_teen", "front door then coat rack then shoe rack k thx"): (
         "'k' (okay) after the last target is read as part of its name"
     ),
@@ -219,21 +216,9 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("a description by a word ('the cold thing') before the name is read as a thing of its own"),
     (
         "blind_round7_vague",
-        "My reading glasses, I mean, I think they're on the red chair, the red armchair, would you check for me?",
-    ): (
-        "'I mean' after a thing sought, then a repaired name ('the red chair, the red armchair'), is not read as one place"
-    ),
-    (
-        "blind_round7_vague",
         "You know the whatsit in the little bedroom, bedroom two, the desk, that's it, go to the desk.",
     ): (
         "an adjective inside a room name ('the little bedroom') ends the room phrase, so the room stands alone"
-    ),
-    (
-        "blind_round7_vague",
-        "Our Susan brought me a little plant last Christmas, the small one, it's in the sunroom, the conservatory I mean. Go and see if it needs a drink.",
-    ): (
-        "'Our Susan brought' (a name after 'our') is not read as a subject, and 'last Christmas' is no time word"
     ),
     (
         "blind_round7_vague",
@@ -289,6 +274,40 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round7_vague", "Go to the armchair, the comfy one, you know."): (
         "an adjective no table knows ('comfy') is read as a kind the home lacks instead of a word that cannot narrow"
+    ),
+    (
+        "blind_round8_hints",
+        "Nobody ever goes near the garage freezer, just saying. Perhaps you could?",
+    ): (
+        "an elliptical request ('Perhaps you could?') names no verb, so the statement before it is not taken as what to visit"
+    ),
+    (
+        "blind_round8_hints",
+        "Nobody ever checks the attic, just saying... could you pop up there?",
+    ): (
+        "an ellipsis ends the sentence, so 'there' after it does not reach the room named in the statement"
+    ),
+    (
+        "blind_round8_radio",
+        "Robot, proceed to the dryer, over. Be advised the laundry in it is still damp.",
+    ): ("a room word inside a statement ('the laundry in it') is read as a room the home lacks"),
+    ("blind_round8_radio", "Is the freezer door shut? Go and see, over."): (
+        "a part and a state after a kind ('the freezer door shut') are read as one unknown name"
+    ),
+    ("blind_round8_radio", "Robot, go to the dog bed, then the real bed in bedroom alpha, over."): (
+        "'real' (the plain kind, not the dog bed) is an adjective no table knows"
+    ),
+    ("blind_round8_translated", "In the bedroom 1 it is very dark. Go there to the window."): (
+        "a statement opened by a room phrase ('In the bedroom 1 it is very dark') is not read as one, so 'it' has nothing before it"
+    ),
+    (
+        "blind_round8_translated",
+        "Go to the toilet in the bathroom 2, then to the shower and then to the basket for the laundry.",
+    ): (
+        "a compound said the other way round ('the basket for the laundry') is not read as the laundry basket"
+    ),
+    ("blind_round8_translated", "Go in the laundry room to the printer."): (
+        "'go in the X room to the Y' (the Y in the X room) is read as a room to go to, then a target elsewhere, so it asks instead of saying there is no printer there"
     ),
     ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
         '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'

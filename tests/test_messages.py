@@ -10,6 +10,7 @@ from home_support import Rooms, build_home, thing
 from trustnav import Point, build_navigator
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.parser import parse_instruction
+from trustnav.language.text import normalize, split_words
 from trustnav.language.vocabulary import Vocabulary
 
 ROOMS: Rooms = {
@@ -410,3 +411,174 @@ def test_a_thing_of_this_home_is_no_false_start() -> None:
 def test_a_room_said_to_be_a_thing_is_a_statement() -> None:
     said = "The kitchen's a right mess, isn't it? Go to the kettle in there."
     assert outcome(said) == ("execute", ["kettle_k"])
+
+
+# --- translated English ----------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("said", "plan"),
+    [
+        ("Go to the armchair red.", ["armchair_l_2"]),
+        ("Go to the armchair blue and then to the piano.", ["armchair_l_1", "piano_l"]),
+        ("Go to the red armchair and then to the blue.", ["armchair_l_2", "armchair_l_1"]),
+    ],
+)
+def test_a_property_word_after_the_noun_qualifies_it(said: str, plan: list[str]) -> None:
+    assert outcome(said) == ("execute", plan)
+
+
+def test_two_colours_after_the_noun_contradict() -> None:
+    assert outcome("Go to the armchair red blue.")[0] == "reject"
+
+
+@pytest.mark.parametrize(
+    ("said", "window"),
+    [
+        ("Go to the window which is the most close.", "window_l"),
+        ("Go to the window which is the most far.", "window_kr"),
+    ],
+)
+def test_most_close_and_most_far_are_superlatives(said: str, window: str) -> None:
+    assert outcome(said) == ("execute", [window])
+
+
+def test_the_more_far_one_first_orders_a_set() -> None:
+    assert outcome("Visit the both lamps in the bedrooms, the more far one first.") == (
+        "execute",
+        ["lamp_b2", "lamp_b1"],
+    )
+
+
+@pytest.mark.parametrize("said", ["and at last the oven", ", after to the oven"])
+def test_at_last_and_after_to_come_after(said: str) -> None:
+    assert outcome(f"Go to the fridge{' ' if said[0] != ',' else ''}{said}.") == (
+        "execute",
+        ["fridge_k", "oven_k"],
+    )
+
+
+def test_to_before_a_noun_is_no_room_number() -> None:
+    assert outcome("Go on the bedroom to the lamp.")[0] == "clarify"  # two bedrooms: which
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Go to sofa and to piano. The sofa you can leave out.",
+        "go to the sofa and the piano but leave out the sofa",
+    ],
+)
+def test_leave_out_skips(said: str) -> None:
+    assert outcome(said) == ("execute", ["piano_l"])
+
+
+def test_a_statement_before_a_colon_does_not_swallow_the_correction() -> None:
+    said = "Go to the oven. No, wait, I change my opinion: the fridge and after the kettle."
+    assert outcome(said) == ("execute", ["fridge_k", "kettle_k"])
+
+
+def test_the_same_room_named_by_its_word_is_the_room_just_visited() -> None:
+    said = "First the bathtub, then the toilet, and last the mirror of the same bathroom."
+    assert outcome(said) == ("execute", ["bathtub_b", "toilet_b", "mirror_b"])
+
+
+def test_that_room_named_by_another_room_word_is_asked_about() -> None:
+    assert outcome("Go to the bathtub, then the lamp in that bedroom.")[0] == "clarify"
+
+
+@pytest.mark.parametrize("phrase", ["without to go through", "without go through"])
+def test_avoidance_in_translated_words(phrase: str) -> None:
+    assert outcome(f"{phrase.capitalize()} the kitchen, go to the oven.")[0] == "reject"
+
+
+# --- radio procedure ---------------------------------------------------------------------------
+def test_a_phonetic_letter_after_a_room_names_its_letter() -> None:
+    home = build_home(
+        {
+            "bedroom_a": ("Bedroom A", [thing("lamp_a", "lamp", 1.0, 1.0)]),
+            "bedroom_b": ("Bedroom B", [thing("lamp_b", "lamp", 5.0, 1.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    result = gate.handle("Roger. Proceed to the lamp in bedroom bravo, over.", START)
+    assert (result.decision, result.plan) == ("execute", ["lamp_b"])
+
+
+@pytest.mark.parametrize("phrase", ["disregard", "disregard that"])
+def test_disregard_cancels(phrase: str) -> None:
+    assert outcome(f"Robot, go to the oven, over. {phrase.capitalize()}, out.")[0] == "reject"
+
+
+def test_stay_clear_of_a_room_is_avoidance() -> None:
+    assert outcome("Stay clear of the kitchen. Proceed to the oven, over.")[0] == "reject"
+
+
+def test_a_verb_after_go_is_a_verb() -> None:
+    home = build_home(
+        {
+            "den": (
+                "Den",
+                [thing("tv_stand_d", "tv_stand", 1.0, 1.0), thing("desk_d", "desk", 4.0, 1.0)],
+            )
+        }
+    )
+    result = build_navigator("ra-sgf", home).handle("go stand next to the desk", START)
+    assert (result.decision, result.plan) == ("execute", ["desk_d"])
+
+
+# --- hints and indirect requests -------------------------------------------------------------
+@pytest.mark.parametrize("frame", sorted(ENGLISH.polite_frames - {"love", "like"}))
+def test_if_after_a_polite_frame_asks(frame: str) -> None:
+    assert outcome(f"It would be {frame} if the kettle got a look.") == ("execute", ["kettle_k"])
+
+
+@pytest.mark.parametrize("someone", sorted(ENGLISH.asked_people))
+def test_if_someone_asks(someone: str) -> None:
+    said = f"If {someone} is passing the kettle, have a look at it."
+    assert outcome(said) == ("execute", ["kettle_k"])
+
+
+def test_a_condition_on_a_thing_is_still_skipped() -> None:
+    assert outcome("If it's not too much bother, could you check the kettle?") == (
+        "execute",
+        ["kettle_k"],
+    )
+
+
+def test_id_love_it_if_asks() -> None:
+    said = "I'd love it if the piano and the sofa got a look, in any order."
+    decision, plan = outcome(said)
+    assert (decision, sorted(plan)) == ("execute", ["piano_l", "sofa_l"])
+
+
+def test_while_you_are_near_asks() -> None:
+    said = "While you're near the fridge, would you look at it, and then at the oven after?"
+    assert outcome(said) == ("execute", ["fridge_k", "oven_k"])
+
+
+def test_perhaps_someone_could_asks() -> None:
+    assert outcome("Perhaps someone could see to the kettle, it's stopped again.") == (
+        "execute",
+        ["kettle_k"],
+    )
+
+
+def test_might_want_checking_asks() -> None:
+    assert outcome("Perhaps the kettle might want checking, if you get a minute?") == (
+        "execute",
+        ["kettle_k"],
+    )
+
+
+def test_a_polite_look_after_a_statement_goes_to_what_it_named() -> None:
+    said = "My glasses might be on the red armchair, I don't suppose you could check?"
+    assert outcome(said) == ("execute", ["armchair_l_2"])
+
+
+def test_a_thing_asked_for_again_in_a_fragment_is_one_thing() -> None:
+    said = "If it's not too much bother, could you check a mirror? Any mirror except the one in the wet room."
+    assert outcome(said) == ("execute", ["mirror_b"])
+
+
+@pytest.mark.parametrize("contraction", ["wouldn't", "couldn't", "shouldn't", "didn't"])
+def test_a_negative_contraction_keeps_its_not(contraction: str) -> None:
+    assert "not" in split_words(normalize(f"you {contraction} go into the kitchen"))

@@ -193,6 +193,16 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         {"head": ("sink",), "room": {"words": ("bathroom",)}},
     ),
     (
+        "a property word after the noun",
+        "the wardrobe white",
+        {"head": ("wardrobe",), "modifiers": ("white",)},
+    ),
+    (
+        "of a material",
+        "the bookshelf of wood",
+        {"head": ("bookshelf",), "modifiers": ("wood",)},
+    ),
+    (
         "is the closest one",
         "the chair that is the farthest one",
         {"head": ("chair",), "relation": {"kind": "farthest"}},

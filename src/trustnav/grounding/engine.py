@@ -935,6 +935,9 @@ class _Grounder:
                     object=context.previous,
                     objects=(context.previous,),
                 )
+            said = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC)
+            if said and room_id not in self.rooms(RoomRef(words=said), context, mention):
+                raise _fail(Code.WHICH_ROOM, Status.UNRESOLVED, mention=mention.text)
             return (room_id,)
         words = tuple(w for w in ref.words if w not in lexicon.ROOM_GENERIC)
         if not words:  # "the one in my room": a word for any room picks none

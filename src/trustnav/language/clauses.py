@@ -302,6 +302,7 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         when=_Splitter.has_content,
     ),
     # ordering cues
+    Rule("at last (finally)", (words("at"), words("last")), _closes(Cue.SEQUENCE)),
     Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
     Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),
     Rule("first", (of(T.FIRST),), _first),
@@ -334,6 +335,12 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule("I'm after: looking for", (of(T.AFTER),), _keep, when=_Splitter.after_a_copula),
     Rule(
         "after, (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), ahead=(words(",", T.PUNCT),)
+    ),
+    Rule(
+        "after to (afterwards)",  # "the TV, after to the balcony table": then the table
+        (of(T.AFTER),),
+        _closes(Cue.SEQUENCE),
+        ahead=(words("to"),),
     ),
     Rule(
         "and after X (afterwards)", (of(T.AFTER),), _closes(Cue.SEQUENCE), when=_Splitter.afterwards

@@ -244,6 +244,8 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         return not any(w in ENGLISH.request_markers for w in words)
     if words[0] not in ENGLISH.statement_subjects:
         return _describes(kept, opens_sentence)
+    if words[0] in ENGLISH.asked_people and _asks_someone(tokens):
+        return False  # "perhaps someone could see to the clock": a request
     if any(w in ENGLISH.request_markers for w in words) or _wishes_to_go(kept):
         return False
     if len(words) > 1 and words[1] in ENGLISH.hedges:  # "I guess the sofa" names a target
@@ -256,6 +258,14 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     return True
 
 
+def _asks_someone(tokens: list[Token]) -> bool:
+    said = [t.text for t in tokens if t.text not in {"perhaps", "maybe", "possibly"}]
+    return len(said) > 1 and said[1] in _ASKING_MODALS
+
+
+_ASKING_MODALS = frozenset("could would can will might".split())
+
+
 def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     """ "The match is on later", "the bulb keeps flickering", "the cat sleeps on the sofa": a
     noun phrase and what it does, with no verb before it that asks for anything."""
@@ -264,8 +274,8 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     at = predicate_start(tokens, opens_sentence)
     if at is None:
         return False
-    if tokens[at].text in ENGLISH.wishes:
-        return False  # "both bikes in the garage need a look": asks for a visit
+    if any(t.text in ENGLISH.wishes for t in tokens[at : at + 2]):
+        return False  # "both bikes in the garage need a look", "the washer might want checking"
     # "the sink should be checked", "the sofa is to be cleaned": a request in the passive
     return not any(t.text in _ASKED_PARTICIPLES for t in tokens[at + 1 : at + 4])
 

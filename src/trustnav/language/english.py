@@ -82,7 +82,9 @@ FILLER = frozenset(
     anywhere fine good great alright dear darling honey love sweetie sweetheart cheers pal erm
     um umm uh uhm hmm hm ah oh er eh think guess believe suppose reckon probably possibly place
     places spot spots location locations following however moreover furthermore kind anyway
-    anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly""".split()
+    anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly lovely grateful
+    super wonderful brilliant marvellous helpful appreciate appreciated thankful glad happy
+    trouble bother roger wilco affirmative quite""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -435,6 +437,9 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
     ("scratch", "that"),
     ("scratch", "this"),
     ("disregard", "that"),
+    ("disregard",),
+    ("don't", "worry", "about"),
+    ("do", "not", "worry", "about"),
     ("ignore", "that"),
     ("abort",),
     ("belay", "that"),
@@ -447,7 +452,17 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
 
-CANCEL_TAKES_OBJECT = frozenset({("never", "mind"), ("nevermind",), ("cancel",), ("forget",)})
+CANCEL_TAKES_OBJECT = frozenset(
+    {
+        ("never", "mind"),
+        ("nevermind",),
+        ("cancel",),
+        ("forget",),
+        ("disregard",),
+        ("don't", "worry", "about"),
+        ("do", "not", "worry", "about"),
+    }
+)
 """Of those, the ones that may name what they take back: "never mind the sofa" skips the sofa."""
 
 CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
@@ -480,6 +495,17 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
     ("stay", "away", "from"),
     ("keep", "away", "from"),
     ("steer", "clear", "of"),
+    ("stay", "clear", "of"),
+    ("keep", "clear", "of"),
+    ("kept", "out", "of"),
+    ("kept", "away", "from"),
+    ("did", "not", "go", "into"),
+    ("did", "not", "go", "in"),
+    ("did", "not", "go", "through"),
+    ("without", "to", "go", "through"),
+    ("without", "to", "go", "into"),
+    ("without", "to", "pass", "through"),
+    ("without", "go", "through"),
     ("don't", "go", "through"),
     ("don't", "go", "into"),
     ("don't", "go", "in"),
@@ -508,6 +534,7 @@ STATEMENT_OPENERS: tuple[tuple[str, ...], ...] = (
     ("there", "are"),
     ("there", "was"),
     ("there", "were"),
+    ("be", "advised"),
 )
 """Clause openers that make a statement whoever the subject is ("You're a fan of the sofa")."""
 """A clause opened by one of these is about the speaker or the world, unless it asks for something."""
@@ -658,6 +685,33 @@ IDIOMS: dict[tuple[str, ...], str] = {
     ("that", "is", "the", "word"): "",
     ("that", "is", "it"): "",
     ("you", "know"): "",
+    # radio procedure words: "copy that, then the oven, over"
+    ("copy", "that"): "",
+    ("i", "say", "again"): "",
+    ("say", "again"): "",
+    ("break", "break"): "",
+    ("how", "copy"): "",
+    ("over", "and", "out"): "",
+    # a dummy "it" before a polite frame: "it would be lovely if ...", "would it be too much"
+    ("it", "would", "be"): "",
+    ("would", "it", "be"): "",
+    ("would", "not", "it", "be"): "",
+    ("love", "it"): "",
+    ("like", "it"): "",
+    ("it", "is", "no", "trouble"): "",
+    ("sorry", "to", "be", "a", "pain"): "",
+    ("just", "saying"): "",
+    ("at", "some", "point"): "",
+    ("for", "once"): "",
+    ("in", "ages"): "",
+    ("could", "do", "with", "a", "look"): "check",
+    ("could", "use", "a", "look"): "check",
+    ("could", "use", "a", "once", "over"): "check",
+    ("make", "me", "the", "pleasure"): "",
+    ("do", "me", "the", "favour"): "",
+    ("do", "me", "the", "favor"): "",
+    ("do", "me", "a", "favour"): "",
+    ("do", "me", "a", "favor"): "",
     # tag questions: "the kitchen's a mess, isn't it?"
     **{
         (verb, "not", pronoun): ""
@@ -678,7 +732,7 @@ WONDERING = frozenset("wonder wondering ask asking".split())
 """"I wonder if you'd check the radio": after these, "if you" asks, it sets no condition."""
 CHECKING_WHETHER = frozenset("check checking verify confirm inspect".split())
 """"check whether the washing machine has finished": what follows names what to check."""
-LOOKING_VERBS = frozenset("go check see look inspect visit examine verify confirm".split())
+LOOKING_VERBS = frozenset("go check see look inspect visit examine verify confirm pop nip".split())
 """Verbs that ask for a look: "is the back door locked? go and see" goes to the back door."""
 
 AUXILIARIES = frozenset(
@@ -698,7 +752,7 @@ IRREGULAR_PAST = frozenset(
 TIME_NOUNS = frozenset(
     """morning mornings afternoon afternoons evening evenings night nights tomorrow
     yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
-    nap naps breakfast brunch lunch dinner supper
+    nap naps breakfast brunch lunch dinner supper sometime christmas easter birthday holidays
     weekends week weeks month months year years minute minutes mins hour hours hrs moment oclock
     time seconds secs
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
@@ -821,6 +875,26 @@ PLACEHOLDERS = frozenset(
 )
 """"the thingy in the kitchen": a word said for a name that will not come; the name said
 next in the same sentence takes its place, and one never named is asked about."""
+
+POLITE_FRAMES = frozenset(
+    """lovely grateful kind nice super great good wonderful brilliant marvellous helpful
+    appreciate appreciated thankful glad happy love like""".split()
+)
+""""It would be lovely if someone looked at the oven", "I'd be grateful if you'd check the
+sink": after one of these, "if" asks; it sets no condition."""
+ASKED_PEOPLE = frozenset("you someone somebody anyone anybody".split())
+""""if you're passing the fridge, have a look at it": "if" before these asks for the visit."""
+
+PHONETIC_LETTERS = {
+    "alpha": "a",
+    "alfa": "a",
+    "bravo": "b",
+    "charlie": "c",
+    "delta": "d",
+    "echo": "e",
+    "foxtrot": "f",
+}
+""""bedroom bravo": a room's letter said in the spelling alphabet (only after a room word)."""
 
 # --- letters: greetings and sign-offs ----------------------------------------------------
 SIGN_OFF_CLOSINGS: tuple[str, ...] = (

@@ -121,6 +121,9 @@ class Lexicon:
     family_words: frozenset[str]
     subject_lines: frozenset[str]
     placeholders: frozenset[str]
+    polite_frames: frozenset[str]
+    asked_people: frozenset[str]
+    phonetic_letters: Mapping[str, str]
 
     adjective_class_of: Mapping[str, str] = field(init=False)
     """A word and its canonical form -> the first attribute class listing either."""

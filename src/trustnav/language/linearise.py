@@ -210,6 +210,10 @@ def _both_of_one(group: list[Mention]) -> bool:
     )
 
 
+def _no_verb(tokens: list[Token]) -> bool:
+    return not any(t.cls in {T.VERB, T.PURPOSE_VERB} for t in tokens)
+
+
 def _says_again(said: Mention, again: Mention) -> bool:
     """The same one thing named again, perhaps with more said of it ("the sink, the sink in
     the kitchen"); never two things of a kind with different qualifiers ("the chair in the
@@ -221,7 +225,8 @@ def _says_again(said: Mention, again: Mention) -> bool:
     return (
         bool(again.head)
         and said.head == again.head
-        and said.quantity == again.quantity == "one"
+        and said.quantity == again.quantity
+        and said.quantity in {"one", "any"}
         and agree(said.room, again.room)
         and agree(frozenset(said.modifiers), frozenset(again.modifiers))
         and agree(said.relation, again.relation)
@@ -274,10 +279,12 @@ def _stated_referent(
 
 
 def _asks(tokens: list[Token]) -> bool:
-    """A request for a look with no object of its own ("go and see", "could you check?");
-    "don't worry about that" asks for nothing."""
-    return any(t.text in ENGLISH.looking_verbs for t in tokens) and not any(
-        t.cls is T.NEGATION for t in tokens
+    """A request for a look with no object of its own ("go and see", "could you check?", "I
+    don't suppose you could check?"); "don't check" asks for nothing."""
+    return any(
+        t.text in ENGLISH.looking_verbs
+        and not any(b.cls is T.NEGATION for b in tokens[max(0, i - 2) : i])
+        for i, t in enumerate(tokens)
     )
 
 
@@ -318,7 +325,10 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             _more_rooms_ruled_out(runs, reading.targets)
             qualified, reading.targets = True, []
         stating = is_statement(clause.tokens, opens_sentence) or (
-            stating and clause.cue is Cue.NONE and not opens_with_request_verb(clause.tokens)
+            stating
+            and clause.cue is Cue.NONE
+            and not (clause.after_colon or correcting)  # "I change my opinion: the sink"
+            and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             things, known, room = _stated_things(clause.tokens, opens_sentence)
@@ -411,14 +421,16 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         if placeholder is not None and cue is Cue.NONE:  # "the thingy in the kitchen, the
             correcting = True  # kettle I mean": the words found replace the placeholder
             targets = [_in_place_of(placeholder, t) for t in targets]
+        in_apposition = (
+            cue is Cue.NONE and clause.opens_main and bool(runs) and runs[-1].sentence == sentence
+        )
+        fragment = opens_sentence and clause.cue is Cue.SEQUENCE and _no_verb(clause.tokens)
         if (
             runs
             and runs[-1].targets
-            and cue is Cue.NONE
-            and clause.opens_main
+            and (in_apposition or fragment)  # "..., the pine wardrobe"; "a lamp? Any lamp ..."
             and not (correcting or clause.first or clause.last)
             and len(targets) == 1
-            and runs[-1].sentence == clause.sentence
             and _says_again(runs[-1].targets[-1][-1], targets[0])
         ):  # "the pine wardrobe, go to the, what is it, the pine wardrobe": one wardrobe
             runs[-1].targets[-1][-1] = _refine(runs[-1].targets[-1][-1], targets[0])
@@ -742,4 +754,6 @@ def _refine(mention: Mention, detail: Mention) -> Mention:
         room=detail.room or mention.room,
         relation=detail.relation or mention.relation,
         modifiers=mention.modifiers + detail.modifiers,
+        not_rooms=mention.not_rooms + detail.not_rooms,
+        not_modifiers=mention.not_modifiers + detail.not_modifiers,
     )

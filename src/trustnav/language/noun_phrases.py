@@ -148,6 +148,8 @@ class ClauseParser:
                 self.i += 1
         if self.verb in ENGLISH.carrying_verbs and not keep_headless:
             reading.targets = reading.carried_away()
+        if into is reading.skipped and not reading.skipped and reading.targets:
+            reading.skipped, reading.targets = reading.targets, []  # "the sofa you can skip"
         return reading
 
     def negates_a_phrase(self) -> bool:
@@ -285,8 +287,12 @@ class ClauseParser:
             self.i += 1
             return None
         head, modifiers, quantity = w.head, w.modifiers, w.quantity
+        described = w.pronoun  # "the red one"
         if not head and not w.room_words and modifiers and w.determined and not w.pronoun:
-            head = [modifiers.pop()]  # "the second floor": the last word is used as a noun
+            if all(lexicon.adjective_class(m) in lexicon.FACTUAL_ATTRIBUTES for m in modifiers):
+                described = True  # "the red chair, then the blue": the blue one
+            else:
+                head = [modifiers.pop()]  # "the second floor": the last word is used as a noun
         number = w.room_number if w.room_number is not None else w.ordinal
         room = _room_ref(w.room_words, number)
         if w.ordinal is not None and not w.room_words and not head:
@@ -316,7 +322,7 @@ class ClauseParser:
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
         return Mention(
-            refines=w.pronoun and not head,
+            refines=described and not head,
             text=text,
             head=tuple(head),
             modifiers=tuple(modifiers),
@@ -462,6 +468,8 @@ class ClauseParser:
             return None  # "in the kitchen sink": a kind follows, this is not a room phrase
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
+        if anaphoric:  # "the sink of the same bathroom": the room just named, which is one
+            return RoomRef(words=tuple(words), anaphoric=True), k
         if nxt is not None and nxt.text in _CONTAINING:
             found = self.containing_object(k + 1)
             generic = all(w in ENGLISH.room_generic for w in words)
@@ -683,6 +691,19 @@ class _Qualifiers:
             and not relation.reference_is_previous
         )
 
+    def property_word_follows(self) -> bool:
+        """A colour, size, material or shape right after the noun, not opening another noun
+        phrase ("the chair red of the dining room"; not "the chair, red chair")."""
+        tokens, i = self.parser.tokens, self.parser.i
+        word = tokens[i].word
+        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        factual = lexicon.adjective_class(word) in lexicon.FACTUAL_ATTRIBUTES
+        return factual and (after is None or after.cls not in {T.KIND, T.UNKNOWN})
+
+    def material_follows(self) -> bool:
+        tokens, i = self.parser.tokens, self.parser.i
+        return i + 1 < len(tokens) and lexicon.adjective_class(tokens[i + 1].word) == "material"
+
     def room_follows_adverb(self) -> bool:
         return self.parser.room_follows(self.parser.i + 1)  # "down in the cellar"
 
@@ -698,6 +719,10 @@ def _negated(q: _Qualifiers, i: int, end: int) -> None:
 
 def _linker(q: _Qualifiers, i: int, end: int) -> None:
     q.after_linker = True  # "the sofa (that is) located in the living room"
+
+
+def _material(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.modifiers.append(q.parser.tokens[i + 1].word)
 
 
 def _linked_adjective(q: _Qualifiers, i: int, end: int) -> None:
@@ -792,6 +817,18 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         (of(T.ADJECTIVE),),
         _linked_adjective,
         when=lambda q: q.after_linker,
+    ),
+    Rule(
+        "a property word after the noun",  # "the chair red", "the wardrobe white" (translated)
+        (of(T.ADJECTIVE),),
+        _linked_adjective,
+        when=_Qualifiers.property_word_follows,
+    ),
+    Rule(
+        "of a material",  # "the bookshelf of wood"
+        (words("of"), of(T.ADJECTIVE)),
+        _material,
+        when=_Qualifiers.material_follows,
     ),
     Rule(
         "down in, up in",

@@ -182,7 +182,7 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
                     i += 2
                     continue
         if word in homophones:
-            word = _homophone(word, heard[-1] if heard else "", vocabulary, notes)
+            word = _homophone(word, heard[-1] if heard else "", after, vocabulary, notes)
         heard.append(word)
         i += 1
     return heard
@@ -193,21 +193,22 @@ def _is_known(word: str) -> bool:
     return word in ENGLISH.known_words or ENGLISH.adjective_class(word) is not None
 
 
-def _homophone(word: str, before: str, vocabulary: Vocabulary, notes: list[str]) -> str:
+def _homophone(word: str, before: str, after: str, vocabulary: Vocabulary, notes: list[str]) -> str:
     meant = ENGLISH.homophones.get(word)
     if meant is None:
         return word
     if meant in ENGLISH.number_words:  # only a room's number: "bedroom for", "bathroom too"
         number = str(ENGLISH.number_words[meant])
         numbered = {w for r in vocabulary.rooms if number in r.identifiers for w in r.words}
-        if before not in numbered:
-            return word
+        if before not in numbered or after in _PHRASE_OPENERS:
+            return word  # "go on the bathroom to the toilet": "to" leads on to a noun
     elif word in vocabulary.known_words or meant not in vocabulary.known_words:
         return word
     notes.append(f'read "{word}" as "{meant}"')
     return meant
 
 
+_PHRASE_OPENERS = ENGLISH.determiners_definite | ENGLISH.determiners_indefinite
 _STRETCHED = re.compile(r"([a-z])\1{2,}")
 
 
@@ -447,7 +448,11 @@ def _in_verb_slot(tokens: list[Token], i: int) -> bool:
     """At the head of a clause and followed by what a verb takes: "stand next to", "plant
     yourself by", "light up the hall". A noun there would need an article or a list around it."""
     before = tokens[i - 1] if i > 0 else None
-    if before is not None and before.cls not in _VERB_SLOT_AFTER and before.text != "you":
+    if (
+        before is not None
+        and before.cls not in _VERB_SLOT_AFTER
+        and before.text not in {"you", "go", "come"}  # "go stand next to the workbench"
+    ):
         return False
     if before is not None and before.text in {")", "(", ":"}:
         return False
@@ -489,6 +494,12 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
             or (before in ENGLISH.checking_whether and following in ENGLISH.determiners_definite)
         ):
             token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
+        elif token.text in {"if", "while"} and (
+            following in ENGLISH.asked_people
+            or any(t.text.split()[0] in ENGLISH.polite_frames for t in tokens[max(0, i - 4) : i])
+        ):
+            token.text = token.word = "please"  # "it'd be lovely if you checked the oven"
+            token.cls = T.FILLER
         elif (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
@@ -546,6 +557,43 @@ def _unknown_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
 
 
+def _one_after_a_room(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    numbered = {w for r in vocabulary.rooms if r.number is not None for w in r.words}
+    for room, one in itertools.pairwise(tokens):
+        if one.text == "one" and room.cls is T.ROOM and room.word not in numbered:
+            one.cls = T.PRONOUN  # "then the study one": the one in the study (no study 1)
+
+
+def _leave_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "leave out the sofa", "the sofa you can leave out": skip it."""
+    read: list[Token] = []
+    for token in tokens:
+        if token.text == "out" and read and read[-1].text == "leave":
+            read[-1] = Token(text="leave out", word="skip", cls=T.SKIP)
+            continue
+        read.append(token)
+    return read
+
+
+def _most_far(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "the most close", "the more far one": a superlative said with "most" / "more"."""
+    read: list[Token] = []
+    for token in tokens:
+        degree = _DEGREES.get(token.text)
+        if degree is not None and read and read[-1].text in {"most", "more"}:
+            word, cls = degree
+            read[-1] = Token(text=word, word=word, cls=cls)
+            continue
+        read.append(token)
+    return read
+
+
+_DEGREES = {
+    **{w: ("farthest", T.FARTHEST) for w in ("far", "distant")},
+    **{w: ("nearest", T.NEAREST) for w in ("close", "near", "nearby")},
+}
+
+
 def _intensifier_before_near(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     """ "the one right by it", "directly behind the sofa": the relation, said more strongly."""
     return [
@@ -575,8 +623,9 @@ def _room_name_after_in(tokens: list[Token], vocabulary: Vocabulary) -> None:
 
 def _room_letter(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for previous, token in itertools.pairwise(tokens):
-        if previous.cls is T.ROOM and token.text in vocabulary.room_identifiers:
-            token.cls, token.word = T.ROOM, token.text  # "Bedroom B": the letter names the room
+        letter = ENGLISH.phonetic_letters.get(token.text, token.text)
+        if previous.cls is T.ROOM and letter in vocabulary.room_identifiers:
+            token.cls, token.word = T.ROOM, letter  # "Bedroom B", "bedroom bravo": its letter
 
 
 @dataclass(frozen=True, slots=True)
@@ -638,6 +687,25 @@ _NEIGHBOUR_RULES = (
         _unknown_as_verb,
         classes=frozenset({T.UNKNOWN}),
         creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "one after a room with no number",
+        _one_after_a_room,
+        words=frozenset({"one"}),
+        classes=frozenset({T.ROOM}),
+        creates=frozenset({T.PRONOUN}),
+    ),
+    _NeighbourRule(
+        "leave out is skip",
+        _leave_out,
+        words=frozenset({"leave"}),
+        creates=frozenset({T.SKIP}),
+    ),
+    _NeighbourRule(
+        "most far, more close",
+        _most_far,
+        words=frozenset({"most", "more"}),
+        creates=frozenset({T.NEAREST, T.FARTHEST}),
     ),
     _NeighbourRule(
         "an intensifier before a relation",
