@@ -564,28 +564,41 @@ def _one_after_a_room(tokens: list[Token], vocabulary: Vocabulary) -> None:
             one.cls = T.PRONOUN  # "then the study one": the one in the study (no study 1)
 
 
-def _leave_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
-    """ "leave out the sofa", "the sofa you can leave out": skip it."""
+def _merged_pairs(
+    tokens: list[Token], merged: Callable[[Token, Token], Token | None]
+) -> list[Token]:
+    """The tokens with each pair that ``merged`` reads as one token replaced by it."""
     read: list[Token] = []
     for token in tokens:
-        if token.text == "out" and read and read[-1].text == "leave":
-            read[-1] = Token(text="leave out", word="skip", cls=T.SKIP)
-            continue
-        read.append(token)
+        one = merged(read[-1], token) if read else None
+        if one is None:
+            read.append(token)
+        else:
+            read[-1] = one
     return read
+
+
+def _leave_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "leave out the sofa", "the sofa you can leave out": skip it."""
+
+    def skip(before: Token, token: Token) -> Token | None:
+        if (before.text, token.text) != ("leave", "out"):
+            return None
+        return Token(text="leave out", word="skip", cls=T.SKIP)
+
+    return _merged_pairs(tokens, skip)
 
 
 def _most_far(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     """ "the most close", "the more far one": a superlative said with "most" / "more"."""
-    read: list[Token] = []
-    for token in tokens:
+
+    def superlative(before: Token, token: Token) -> Token | None:
         degree = _DEGREES.get(token.text)
-        if degree is not None and read and read[-1].text in {"most", "more"}:
-            word, cls = degree
-            read[-1] = Token(text=word, word=word, cls=cls)
-            continue
-        read.append(token)
-    return read
+        if degree is None or before.text not in {"most", "more"}:
+            return None
+        return Token(text=degree[0], word=degree[0], cls=degree[1])
+
+    return _merged_pairs(tokens, superlative)
 
 
 _DEGREES = {
