@@ -309,6 +309,103 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round8_translated", "Go in the laundry room to the printer."): (
         "'go in the X room to the Y' (the Y in the X room) is read as a room to go to, then a target elsewhere, so it asks instead of saying there is no printer there"
     ),
+    ("blind_round9_chef", "the dough needs ten minutes, go check the oven"): (
+        "'needs' + a time ('the dough needs ten minutes') is read as a wish for the dough, not a statement of how long"
+    ),
+    (
+        "blind_round9_chef",
+        "dumplings are on the stove. go to the steamer though, my apron is hanging on it",
+    ): ("'though' after a name is read as part of it ('steamer though')"),
+    ("blind_round9_chef", "the ice cream goes in the large freezer, take it there"): (
+        "a thing carried into a place, said as a statement ('the ice cream goes in the large freezer'), is read as naming 'ice cream'"
+    ),
+    ("blind_round9_chef", "the wine for the sauce is in the rack in the dining room, go there"): (
+        "'there' after a statement goes to the statement's room, not to the thing it placed ('the rack in the dining room')"
+    ),
+    (
+        "blind_round9_chef",
+        "the dough needs ten minutes, so check the stove, then the toaster in the nook",
+    ): ("'needs' + a time is read as a wish for the dough"),
+    ("blind_round9_chef", "check the closest toaster, then the freezer farthest from there"): (
+        "'from there' is read as the toaster's room, not the toaster, so a freezer farthest in the kitchen is asked for"
+    ),
+    ("blind_round9_chef", "the dough needs ten minutes, go check the toaster"): (
+        "'needs' + a time is read as a wish for the dough"
+    ),
+    ("blind_round9_chef", "waffle iron in the nook, go"): (
+        "a bare noun phrase with a verb after it ('waffle iron in the nook, go') is not read as naming a thing the home lacks"
+    ),
+    ("blind_round9_chef", "go check the oven. forget the oven, it's fine"): (
+        "'forget the oven' drops the oven and leaves nothing, which is asked about instead of read as cancelled"
+    ),
+    ("blind_round9_night", "mm... kitchen... the tap"): (
+        "a tap (part of a sink) named alone is not read as its sink"
+    ),
+    ("blind_round9_night", "mmph. boiler's clicking again. boiler. go"): (
+        "a sound ('mmph') is read as a thing the home lacks"
+    ),
+    ("blind_round9_night", "that beeping... smoke alarm... go to it"): (
+        "a gerund as a noun ('that beeping') is read as a thing the home lacks"
+    ),
+    ("blind_round9_night", "tap's dripping in the bathroom... ugh... go"): (
+        "a tap (part of a sink) named alone is not read as its sink"
+    ),
+    ("blind_round9_night", "ugh... the window, go shut it"): (
+        "'shut' after 'go' is read as a thing, not a verb"
+    ),
+    ("blind_round9_night", "wardrobe door's open... go look"): (
+        "a part of a thing ('wardrobe door') is read as a compound kind the home lacks"
+    ),
+    ("blind_round9_night", "the tap... dripping... go"): (
+        "a tap (part of a sink) named alone is not read as its sink"
+    ),
+    ("blind_round9_night", "i left my phone on the table... go"): (
+        "'the table' (no plain table, several tables) is read after 'my phone', which the home lacks, as the thing sought"
+    ),
+    ("blind_round9_night", "did i leave the hair straighteners on... check them"): (
+        "a question about a thing the home lacks, then 'check them', is asked about instead of rejected"
+    ),
+    ("blind_round9_night", "did i unplug the toaster"): (
+        "a question alone ('did i unplug the toaster') names nothing to go to, so it asks instead of saying there is no toaster"
+    ),
+    (
+        "blind_round9_tour",
+        "And through here we have the master bedroom - robot, the wardrobe please.",
+    ): (
+        "a room named in a statement before turning to the robot ('we have the master bedroom') does not scope the request"
+    ),
+    (
+        "blind_round9_tour",
+        "Mind your step on these gorgeous oak floors, all original. Robot, head to the period fireplace in the reception room.",
+    ): (
+        "a describing word no table knows ('period fireplace') is read as a compound kind the home lacks"
+    ),
+    (
+        "blind_round9_tour",
+        "Lovely cosy snug, this, perfect for movie nights. Robot, the telly please.",
+    ): ("a room said with an adjective ('cosy snug') is read as a room the home lacks"),
+    ("blind_round9_tour", "Robot, the white wardrobe - plenty of hanging space in that one."): (
+        "an aside after a dash naming a thing the home lacks ('hanging space') is read as a target"
+    ),
+    ("blind_round9_tour", "Original Victorian mirror in the hallway, robot, go and stand by it."): (
+        "describing words no table knows ('original Victorian mirror') are read as a kind the home lacks"
+    ),
+    ("blind_round9_tour", "Heated towel rail in the en-suite, robot, show them the towel rail."): (
+        "a describing word no table knows ('heated towel rail') is read as a kind the home lacks"
+    ),
+    ("blind_round9_tour", "Robot, the office chair - ergonomic, comes with the house."): (
+        "an aside after a dash ('ergonomic, comes with the house') is read as naming a thing"
+    ),
+    (
+        "blind_round9_tour",
+        "And this is the snug, south-facing. Robot, the window in this room, please.",
+    ): ("'this is the snug' is not read as naming the room 'this room' refers to"),
+    ("blind_round9_tour", "Robot, the bookcase, the one with all the books."): (
+        "things on a thing ('with all the books') are read as a thing the home lacks"
+    ),
+    ("blind_round9_tour", "Robot, the rug - handwoven, I believe."): (
+        "a describing word no table knows ('handwoven') is read as a thing the home lacks"
+    ),
     ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
         '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'
     ),

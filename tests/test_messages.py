@@ -582,3 +582,68 @@ def test_a_thing_asked_for_again_in_a_fragment_is_one_thing() -> None:
 @pytest.mark.parametrize("contraction", ["wouldn't", "couldn't", "shouldn't", "didn't"])
 def test_a_negative_contraction_keeps_its_not(contraction: str) -> None:
     assert "not" in split_words(normalize(f"you {contraction} go into the kitchen"))
+
+
+# --- ids that are words, rooms kept clear of by reference ----------------------------------------
+WORD_IDS = build_home(
+    {
+        "kitchen": (
+            "Kitchen",
+            [thing("fridge", "fridge", 1.0, 1.0), thing("sink_k_1", "sink", 2.0, 1.0)],
+        ),
+        "living_room": ("Living Room", [thing("sofa", "sofa", 1.0, 8.0, color="grey")]),
+        "bedroom": ("Bedroom", [thing("bed", "bed", 8.0, 8.0)]),
+    }
+)
+
+
+@pytest.mark.parametrize(
+    ("said", "decision"),
+    [
+        ("the fridge in the bedroom", "reject"),
+        ("the red sofa", "reject"),
+        ("go to the fridge", "execute"),
+        ("go to sink_k_1", "execute"),
+    ],
+)
+def test_an_id_that_is_a_word_is_read_as_the_word(said: str, decision: str) -> None:
+    assert build_navigator("ra-sgf", WORD_IDS).handle(said, START).decision == decision
+
+
+def test_stay_out_of_there_is_the_room_of_the_statement() -> None:
+    said = "she's asleep in bedroom 2 so stay out of there... go to the lamp there"
+    assert outcome(said)[0] == "reject"
+
+
+def test_a_room_to_keep_clear_of_that_names_none_is_asked_about() -> None:
+    assert outcome("stay out of there and go to the sofa")[0] == "clarify"
+
+
+def test_stop_then_leave_it_cancels() -> None:
+    assert outcome("the back door... no... stop... leave it")[0] == "reject"
+
+
+def test_leave_it_alone_cancels_nothing() -> None:
+    assert outcome("check the kettle and leave it") == ("execute", ["kettle_k"])
+
+
+def test_another_room_after_a_comma_is_another_one() -> None:
+    said = "the lamp in bedroom 1, and the bedroom 2 one after that"
+    assert outcome(said) == ("execute", ["lamp_b1", "lamp_b2"])
+
+
+def test_the_people_shown_are_no_target() -> None:
+    assert outcome("Robot, show them the piano and then the sofa.") == (
+        "execute",
+        ["piano_l", "sofa_l"],
+    )
+
+
+@pytest.mark.parametrize("name", sorted(ENGLISH.robot_names))
+def test_talk_before_turning_to_the_robot_names_nothing(name: str) -> None:
+    said = f"Plenty of natural light throughout, {name}, go to the kettle."
+    assert outcome(said) == ("execute", ["kettle_k"])
+
+
+def test_a_thing_of_the_home_before_turning_to_the_robot_is_still_named() -> None:
+    assert outcome("The piano, robot, then the sofa.") == ("execute", ["piano_l", "sofa_l"])

@@ -107,6 +107,7 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
     Code.WHICH_OF_CHOICE: _which_of_choice,
     Code.NO_REFERENT: lambda d: f'"{d["mention"]}" does not refer to anything before it',
     Code.EXCLUSION_UNCLEAR: lambda d: f'"{d["mention"]}": which one should be left out?',
+    Code.AVOIDANCE_UNCLEAR: lambda d: f'"{d["mention"]}": which place should be kept clear of?',
     Code.IT_REFERS_TO_NOTHING: lambda d: f'"{d["mention"]}": "it" refers to nothing before it',
     Code.WHICH_ROOM: lambda d: f'"{d["mention"]}": which room is "that room"?',
     Code.UNNAMED_ROOM: lambda d: f'"{d["mention"]}": which room do you mean?',

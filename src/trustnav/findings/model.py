@@ -57,6 +57,7 @@ class Code(StrEnum):
     WHICH_OF_CHOICE = "which_of_choice"
     NO_REFERENT = "no_referent"
     EXCLUSION_UNCLEAR = "exclusion_unclear"
+    AVOIDANCE_UNCLEAR = "avoidance_unclear"
     IT_REFERS_TO_NOTHING = "it_refers_to_nothing"
     WHICH_ROOM = "which_room"
     UNNAMED_ROOM = "unnamed_room"

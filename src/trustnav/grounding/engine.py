@@ -362,15 +362,21 @@ class _Grounder:
     def set_exclusions(self, parsed: ParsedInstruction, context: Context) -> None:
         self.excluded = self.excluded_ids(parsed.excluded, context)
         for mention in parsed.avoided:
-            if mention.names_room_only:
-                rooms = self.room_hint(mention) or ()
-                self.avoided_rooms.update((r, mention.text) for r in rooms)
-                continue
             try:
-                found = self.candidates(mention, context, [])
-            except _Failure:
-                continue
-            self.avoided_ids.update((i, mention.text) for i in found)
+                if mention.names_room_only:
+                    rooms = self.rooms(mention.room, context, mention)  # type: ignore[arg-type]
+                    self.avoided_rooms.update((r, mention.text) for r in rooms)
+                else:
+                    found = self.candidates(mention, context, [])
+                    self.avoided_ids.update((i, mention.text) for i in found)
+            except _Failure as failure:
+                if failure.status is Status.UNRESOLVED:  # "stay out of there": which room?
+                    finding = Finding(
+                        Code.AVOIDANCE_UNCLEAR, Status.UNRESOLVED, {"mention": mention.text}
+                    )
+                    self.unclear.append(
+                        MentionGrounding(mention=mention, status=Status.UNRESOLVED, finding=finding)
+                    )  # a room or thing the home lacks is nothing to keep clear of
 
     def keep_clear(self, mention: Mention, candidates: list[str]) -> list[str]:
         """Candidates outside what the person said to avoid; a conflict if none is left."""

@@ -174,7 +174,11 @@ def _nothing_asked_after(tokens: list[Token]) -> bool:
             clause.append(token)
             continue
         said = [t for t in clause if t.cls not in _QUIET]
-        if said and (_names_a_thing(said) or not is_statement(clause)):
+        taken_back = bool(said) and (
+            _cancel_at(said, 0) is not None
+            or tuple(t.text for t in said) in ENGLISH.cancel_confirmations  # "stop... leave it"
+        )
+        if said and not taken_back and (_names_a_thing(said) or not is_statement(clause)):
             return False
         clause = []
     return True

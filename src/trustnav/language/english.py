@@ -66,6 +66,8 @@ PRONOUNS_OTHER = frozenset(
     "someone anyone anybody everyone everybody noone".split()
 )
 ROBOT_WORDS = frozenset("me you robot yourself here".split())
+ROBOT_NAMES = frozenset("robot robbie robo bot".split())
+""""..., robot, go to the window": a word that turns to the robot."""
 
 NEGATIONS = frozenset("not never except excluding dont don't nor instead".split())
 
@@ -451,6 +453,10 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
     ("stop", ","),
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
+
+CANCEL_CONFIRMATIONS = frozenset({("leave", "it"), ("leave", "it", "be"), ("no", "need")})
+""""..., stop... leave it": after a cancellation these only confirm it (alone they do not cancel:
+"set it to 20 and leave it")."""
 
 CANCEL_TAKES_OBJECT = frozenset(
     {

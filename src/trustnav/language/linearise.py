@@ -303,6 +303,7 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     label_room: tuple[RoomRef | None, int] | None = None  # "Dining room: ...", and its sentence
     vague: set[int] = set()  # the targets of kinds this home lacks, by id
     sentence = -1
+    addressed = _addressed_at(clauses)
     for at, clause in enumerate(clauses):
         following = clauses[at + 1] if at + 1 < len(clauses) else None
         if runs and runs[-1].targets and runs[-1].targets[-1]:
@@ -311,7 +312,6 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         reading = ClauseParser(clause.tokens).parse()
         vague.update(id(m) for m in reading.vague)
         read.excluded.extend(reading.excluded)
-        read.avoided.extend(reading.avoided)
         read.skipped.extend(reading.skipped)
         qualified, ruling_out = _qualify_previous(reading, runs, read), qualified
         if (
@@ -339,6 +339,9 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
             stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
+        read.avoided.extend(  # "she's asleep in the nursery, so stay out of there"
+            _stated_referent(m, [], stated_room) for m in reading.avoided
+        )
         first_target = all(m.names_room_only for r in runs for g in r.targets for m in g)
         targets = (
             []
@@ -376,6 +379,8 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             and all(names_a_detail(m) and m in reading.vague for m in targets)
         ):
             targets = []  # "go to the window and check the restrictor": a part of the window
+        if targets and at < addressed and all(m in reading.vague for m in targets):
+            targets = []  # "Plenty of natural light throughout, robot, go to a window": talk
         if (
             targets
             and runs
@@ -440,7 +445,13 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1
             if one_of_them_first:  # "check the desks, the white one first": it, then the rest
                 targets = [_another(previous, targets[0])]
-            elif cue is Cue.NONE and clause.opens_main and len(targets) == 1 and previous.head:
+            elif (
+                cue is Cue.NONE
+                and clause.opens_main
+                and len(targets) == 1
+                and previous.head
+                and (previous.room is None or targets[0].room in (None, previous.room))
+            ):
                 runs[-1].targets[-1][-1] = _refine(previous, targets[0])
                 continue  # "the bed, the one in bedroom 2": says more about the bed
             else:
@@ -517,6 +528,16 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
     read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
     read.steps = [replace(s, targets=tuple(map(_unnamed, s.targets))) for s in read.steps]
     return read
+
+
+def _addressed_at(clauses: list[Clause]) -> int:
+    """The clause that turns to the robot after something was said ("..., robot, go to the
+    window"); what comes before it names the home's things or is talk. 0 when none does."""
+    for at, clause in enumerate(clauses[1:], start=1):
+        first = next((t for t in clause.tokens if t.text not in {"and", "so", "now"}), None)
+        if first is not None and first.text in ENGLISH.robot_names:
+            return at
+    return 0
 
 
 def _is_placeholder(mention: Mention) -> bool:

@@ -142,6 +142,9 @@ class ClauseParser:
             elif token.cls is T.ANAPHOR and token.text in {"it", "them"}:
                 self.i += 1
                 into.append(Mention(text=token.text, anaphoric=True))
+            elif token.text == "there" and into is reading.avoided:
+                self.i += 1  # "stay out of there": the room just named
+                into.append(Mention(text="there", room=RoomRef(anaphoric=True)))
             else:
                 if token.cls in {T.VERB, T.PURPOSE_VERB} or token.text in ENGLISH.carrying_verbs:
                     self.verb = None if self.takes_the_robot() else token.text

@@ -559,9 +559,14 @@ def _unknown_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
 
 def _one_after_a_room(tokens: list[Token], vocabulary: Vocabulary) -> None:
     numbered = {w for r in vocabulary.rooms if r.number is not None for w in r.words}
-    for room, one in itertools.pairwise(tokens):
-        if one.text == "one" and room.cls is T.ROOM and room.word not in numbered:
+    for i, one in enumerate(tokens):
+        if one.text != "one" or i == 0:
+            continue
+        room = tokens[i - 1]
+        if room.cls is T.ROOM and room.word not in numbered:
             one.cls = T.PRONOUN  # "then the study one": the one in the study (no study 1)
+        elif room.cls is T.NUMBER and i > 1 and tokens[i - 2].cls is T.ROOM:
+            one.cls = T.PRONOUN  # "the bedroom 2 one": the one in bedroom 2
 
 
 def _merged_pairs(
@@ -587,6 +592,20 @@ def _leave_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
         return Token(text="leave out", word="skip", cls=T.SKIP)
 
     return _merged_pairs(tokens, skip)
+
+
+def _show_them(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "robot, show them the shower": the people shown are no target; go to the shower."""
+
+    def show(before: Token, token: Token) -> Token | None:
+        if before.text != "show" or token.text not in _AUDIENCE:
+            return None
+        return Token(text="show", word="show", cls=T.VERB)
+
+    return _merged_pairs(tokens, show)
+
+
+_AUDIENCE = frozenset("them us me him her everyone everybody".split())
 
 
 def _most_far(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
@@ -713,6 +732,12 @@ _NEIGHBOUR_RULES = (
         _leave_out,
         words=frozenset({"leave"}),
         creates=frozenset({T.SKIP}),
+    ),
+    _NeighbourRule(
+        "show them",
+        _show_them,
+        words=frozenset({"show"}),
+        creates=frozenset({T.VERB}),
     ),
     _NeighbourRule(
         "most far, more close",

@@ -20,6 +20,13 @@ from trustnav.map.index import MapIndex, RoomEntry
 Phrase = tuple[str, ...]
 
 
+def _reads_as_words(object_id: str, kind_phrases: dict[Phrase, set[str]]) -> bool:
+    """An id that is a kind's name or an English word ("fridge", "front_door", "tv") is read
+    as those words, so that "the fridge in the bedroom" is checked against the map like any
+    other kind; only ids that are no words ("sink_k_1") name their object directly."""
+    return tuple(object_id.split("_")) in kind_phrases or object_id in ENGLISH.known_words
+
+
 @lru_cache(maxsize=65536)
 def phrase_of(text: str) -> Phrase:
     """The canonical words of a phrase: singular, lower case, adjectives canonical."""
@@ -207,7 +214,9 @@ class Vocabulary:
                 for w in phrase_of(name)
                 if w.isalpha() and (w,) not in kind_phrases and w not in room_words
             ),
-            object_ids=frozenset(i.lower() for i in index.objects),
+            object_ids=frozenset(
+                i.lower() for i in index.objects if not _reads_as_words(i.lower(), kind_phrases)
+            ),
             id_of_lower={i.lower(): i for i in index.objects},
             rooms_with_word=_rooms_by_word(rooms),
             room_by_id={room.id: room for room in rooms},
@@ -235,7 +244,8 @@ class Vocabulary:
         return sorted(self.value_objects)
 
     def object_id_by_lower(self, lowered: str) -> str | None:
-        return self.id_of_lower.get(lowered)
+        """The object an id names; an id that reads as words ("fridge") names none."""
+        return self.id_of_lower.get(lowered) if lowered in self.object_ids else None
 
     def rooms_named(self, words: set[str]) -> list[RoomVocabulary]:
         """Rooms that every one of ``words`` can name, in map order."""
