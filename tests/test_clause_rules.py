@@ -148,6 +148,16 @@ CASES: list[tuple[str, str, list[str]]] = [
         ["none|go to the sofa|", "before_previous|the fridge|main"],
     ),
     (
+        "actually before a break",
+        "go to the sofa actually, then the fridge",
+        ["none|go to the sofa|", "sequence|the fridge|main"],
+    ),
+    (
+        "before either",
+        "go to the sofa and the tv, but before either, the fridge",
+        ["none|go to the sofa|", "none|the tv|", "contrast||first,main", "none|the fridge|main"],
+    ),
+    (
         "at last (finally)",
         "go to the sofa and at last the fridge",
         ["none|go to the sofa|", "sequence|the fridge|"],
@@ -317,7 +327,8 @@ def test_each_order_phrase_rule_fires(
     monkeypatch.setattr(order_phrases.ORDER_PHRASE_MATCHER, "first_match", recording)
     phrases = order_phrases.drop_order_phrases(tokenize(text, vocabulary)[0])
     assert rule in names
-    assert (" ".join(t.text for t in phrases.kept), phrases.any_order) == (kept, sentences)
+    unordered = phrases.any_order | phrases.whichever  # "whichever" leaves its list unordered
+    assert (" ".join(t.text for t in phrases.kept), unordered) == (kept, sentences)
     assert phrases.farthest_first == (rule == "farthest first")
 
 

@@ -31,6 +31,85 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_assisted_flat", "I need my pill box and then a glass of water from the kitchen sink"): (
         'a thing to fetch ("a glass of water") after "I need" is read as a place to go'
     ),
+    (
+        "blind_round10_angry",
+        "Keep out of the nursery, the baby's finally asleep, and go look at the printer, it's jammed again.",
+    ): (
+        "an aside between an avoidance and a request ('the baby's finally asleep') is read as naming 'baby'"
+    ),
+    (
+        "blind_round10_angry",
+        "Go to the desk in the second bedroom, the white one, the one with my charger on it.",
+    ): ("a thing the home lacks on a target ('the one with my charger on it') is read as a target"),
+    ("blind_round10_angry", "The coffee machine. Not the coffee table, the MACHINE."): (
+        "the last word of a compound said alone ('the MACHINE') is not read as the compound just named"
+    ),
+    ("blind_round10_angry", "The desk. Tom's desk. You know the one."): (
+        "a person's name as owner ('Tom's desk') is read as a kind the home lacks"
+    ),
+    ("blind_round10_angry", "The window in the living room, the one that sticks."): (
+        "a relative clause with a verb ('the one that sticks') is read as naming a thing"
+    ),
+    (
+        "blind_round10_formal",
+        "Kindly proceed to the writing desk in the library (the oak one, not the walnut).",
+    ): ("a correction in brackets ('the oak one, not the walnut') is dropped with the brackets"),
+    (
+        "blind_round10_formal",
+        "Having given the matter some thought, I should like you to visit the bathtub.",
+    ): ("a participle clause ('Having given the matter some thought') is read as naming things"),
+    (
+        "blind_round10_formal",
+        "The cat, I am told, has been sleeping upon the green armchair; kindly see to it.",
+    ): (
+        "a statement split by an aside ('The cat, I am told, has been sleeping upon ...') is not read as one"
+    ),
+    (
+        "blind_round10_formal",
+        "Kindly proceed to the writing desk in the library (the oak one, not the walnut); thereafter, attend to the window nearest to it.",
+    ): ("a correction in brackets is dropped with the brackets"),
+    (
+        "blind_round10_formal",
+        "Having examined the sofa, you may then turn your attention to the armchair which stands beside the fireplace.",
+    ): (
+        "'Having examined the sofa' (a participle clause as an order cue) is not read as 'after the sofa'"
+    ),
+    (
+        "blind_round10_formal",
+        "There are two beds in the house, a large one and a small one; kindly visit the former and then the latter.",
+    ): ("'the former' and 'the latter' are not read as references"),
+    (
+        "blind_round10_formal",
+        "Go to the clock in the dining room; then, in the same room, the sideboard.",
+    ): ("'in the same room' opening a clause is read as a room named 'same room'"),
+    (
+        "blind_round10_formal",
+        "I left a book beside the green lamp in the library; kindly go to the aforementioned lamp, and thereafter to the walnut writing desk.",
+    ): ("'the aforementioned lamp' is not read as the lamp the statement named"),
+    (
+        "blind_round10_formal",
+        "Go to the sofa and then the television; on reflection, skip the television, and attend to the rug in its place.",
+    ): ("'in its place' is read as naming a thing"),
+    (
+        "blind_round10_formal",
+        "Before you go to the dresser, kindly visit the wardrobe in the same room.",
+    ): ("'the same room' pointing forward to the dresser's room is not read"),
+    ("blind_round10_formal", "Kindly attend to the armchair which is both red and blue."): (
+        "two values after 'which is both' are not read as a contradiction"
+    ),
+    ("blind_round10_routines", "Do the closest bin first, then the other two."): (
+        "'the other two' (the rest of the kind) is not read"
+    ),
+    (
+        "blind_round10_routines",
+        "Vacuum round the rug, then the coffee table, then the sofa, then go to the study and check the bookshelf there and the window.",
+    ): ("'round' after an unknown verb is not read as near the rug"),
+    (
+        "blind_round10_routines",
+        "Put the clean towels on the bathtub, then the post on the coat rack, then the keys on the shoe rack.",
+    ): (
+        "things carried in a list of placings ('then the post on the coat rack') after the first are read as targets"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
@@ -131,10 +210,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round4_storyteller",
         "Check the study desk and the bookcase in there, whichever is closer first, I'm looking for the car insurance letter.",
     ): ("'in there' after a compound that names the room ('the study desk') finds no room"),
-    (
-        "blind_round4_storyteller",
-        "Go to the lamp in the study. Then the filing cabinet. Hmm, actually, the filing cabinet first, and then the lamp.",
-    ): ("a correction that restates the whole order loses the room of 'the lamp'"),
     ("blind_round4_storyteller", "Check the single bed, the one my nephew slept in at Easter."): (
         "a relative clause about a person ('the one my nephew slept in') is read as targets"
     ),
@@ -269,9 +344,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): (
         "'my room' is asked about; the room named after it ('bedroom one, I mean') is not read as its correction"
     ),
-    ("blind_round7_vague", "The mirror, the mirror, where I do my hair in the mornings."): (
-        "'where I do my hair' (a clause about the place) is read as naming 'hair'"
-    ),
     ("blind_round7_vague", "Go to the armchair, the comfy one, you know."): (
         "an adjective no table knows ('comfy') is read as a kind the home lacks instead of a word that cannot narrow"
     ),
@@ -349,9 +421,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round9_night", "tap's dripping in the bathroom... ugh... go"): (
         "a tap (part of a sink) named alone is not read as its sink"
-    ),
-    ("blind_round9_night", "ugh... the window, go shut it"): (
-        "'shut' after 'go' is read as a thing, not a verb"
     ),
     ("blind_round9_night", "wardrobe door's open... go look"): (
         "a part of a thing ('wardrobe door') is read as a compound kind the home lacks"

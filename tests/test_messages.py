@@ -647,3 +647,88 @@ def test_talk_before_turning_to_the_robot_names_nothing(name: str) -> None:
 
 def test_a_thing_of_the_home_before_turning_to_the_robot_is_still_named() -> None:
     assert outcome("The piano, robot, then the sofa.") == ("execute", ["piano_l", "sofa_l"])
+
+
+# --- long routines, frustration, formal prose --------------------------------------------------
+def test_a_correction_opening_a_sentence_starts_the_request_again() -> None:
+    said = "First the oven, then the kettle. No wait, the kettle first, then the oven."
+    assert outcome(said) == ("execute", ["kettle_k", "oven_k"])
+
+
+def test_an_order_phrase_before_a_colon_is_no_label() -> None:
+    assert outcome("Farthest one first: check all the lamps in the bedrooms.") == (
+        "execute",
+        ["lamp_b2", "lamp_b1"],
+    )
+
+
+def test_whichever_is_closer_orders_only_the_list_it_follows() -> None:
+    said = "the coat rack, then the umbrella stand, then the kitchen: kettle and fridge, whichever is closer first"
+    assert outcome(said) == ("execute", ["coat_rack_h", "umbrella_stand_h", "fridge_k", "kettle_k"])
+
+
+@pytest.mark.parametrize(
+    "phrase",
+    ["don't go anywhere near", "refrain from entering", "keep out of"],
+)
+def test_more_ways_of_keeping_clear(phrase: str) -> None:
+    assert outcome(f"Kindly {phrase} the kitchen altogether, and go to the oven.")[0] == "reject"
+
+
+def test_before_either_is_first() -> None:
+    said = "Go to the kettle; after that, the fridge; but before either, the oven."
+    assert outcome(said) == ("execute", ["oven_k", "kettle_k", "fridge_k"])
+
+
+def test_actually_before_a_break_corrects_nothing() -> None:
+    said = "In the kitchen do the sink, the kettle and the window - skip the kettle actually - then the oven."
+    assert outcome(said) == ("execute", ["sink_k", "window_k", "oven_k"])
+
+
+def test_do_before_a_thing_is_a_verb() -> None:
+    said = "After the bathtub do the toilet, but before the bathtub check the mirror."
+    assert outcome(said) == ("execute", ["mirror_b", "bathtub_b", "toilet_b"])
+
+
+def test_a_statement_places_the_thing_it_names_in_its_room() -> None:
+    assert outcome("Why on earth is the oven in the bathroom beeping? Go check it.")[0] == "reject"
+
+
+def test_a_kind_left_unsaid_is_not_settled_by_a_neighbour() -> None:
+    home = build_home(
+        {
+            "living": (
+                "Living Room",
+                [
+                    thing("coffee_table_l", "coffee_table", 1.0, 1.0),
+                    thing("sofa_l", "sofa", 2.0, 1.0),
+                ],
+            ),
+            "dining": ("Dining Room", [thing("dining_table_d", "dining_table", 9.0, 1.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    assert gate.handle("Check the table, then the sofa.", START).decision == "clarify"
+    named = gate.handle("In the living room, check the table.", START)
+    assert (named.decision, named.plan) == ("execute", ["coffee_table_l"])
+
+
+def test_context_never_picks_a_thing_already_visited() -> None:
+    said = "Bedroom 2 first: the lamp and the bed, then the lamp and the bed in bedroom 1."
+    assert outcome(said) == ("execute", ["lamp_b2", "bed_b2", "lamp_b1", "bed_b1"])
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "For the love of god, go to the bloody kettle.",
+        "the damn kettle, NOW",
+        "Oh sure, take your time, the kettle whenever you like.",
+    ],
+)
+def test_swearing_and_sarcasm_still_ask(said: str) -> None:
+    assert outcome(said) == ("execute", ["kettle_k"])
+
+
+def test_a_verb_after_go_before_it_is_a_verb() -> None:
+    assert outcome("Why is the kettle on again? Go unplug it.") == ("execute", ["kettle_k"])

@@ -58,6 +58,7 @@ CASES: list[tuple[str, str, str, T | None]] = [
     ("most far, more close", "the sofa that is the most far", "farthest", T.FARTHEST),
     ("leave out is skip", "the sofa you can leave out", "leave out", T.SKIP),
     ("show them", "show them the sofa", "them", None),
+    ("do before a noun phrase", "after the sofa do the fridge", "do", T.VERB),
     ("one after a room with no number", "the desk then the kitchen one", "one", T.PRONOUN),
     ("a room's own name after a room preposition", "the bed in the wc", "wc", T.ROOM),
     ("a letter after a room names it", "the desk in bedroom b", "b", T.ROOM),

@@ -42,6 +42,8 @@ class Context:
     notes: list[Finding] = field(default_factory=list)
     looks_ahead: bool = True
     """False while trying an upcoming mention, so that the look-ahead does not recurse."""
+    visited: frozenset[str] = frozenset()
+    """What the plan visits so far: context never picks one of these again."""
 
     def trial(self) -> Context:
         """A copy for trying a mention without consuming answers or recording notes."""
@@ -50,4 +52,5 @@ class Context:
             previous=self.previous,
             scope=self.scope,
             looks_ahead=False,
+            visited=self.visited,
         )

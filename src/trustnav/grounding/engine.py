@@ -139,6 +139,7 @@ def ground(
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]
         plan.extend(ordered)
+        context.visited = frozenset(plan)
         context.position = vocabulary.index.objects[plan[-1]].position if plan else step_start
     notes = _parser_notes(parsed) + tuple(context.notes) + grounder.route_notes(plan)
     if parsed.order_conflict is not None:  # the cues contradict: ask, never guess the order
@@ -261,14 +262,24 @@ class _Grounder:
                 inside = self.in_rooms_of(candidates, set(scope.rooms))
                 return inside or candidates
             return candidates
-        others = [c for c in candidates if c != context.previous]  # "the sink, then the sink"
+        others = [  # "the sink, then the sink": context never picks what the plan visits already
+            c for c in candidates if c != context.previous and c not in context.visited
+        ]
         before = self.in_rooms_of(others, set(scope.rooms)) if scope else []
-        before = before or (self.sub_kinds_in(mention, scope.rooms) if scope else [])
+        if scope is not None and scope.named:  # a sub-kind only for a room the person named:
+            before = before or self.sub_kinds_in(mention, scope.rooms)  # "the table, then the
+        # sofa" with a coffee and a dining table and no plain one asks which table
         if scope is not None and scope.named and before:
             return self.favour(mention, candidates, before, "room_named_before", notes)
         after_rooms = self.next_rooms(context, mention)
         after = self.in_rooms_of(others, set(after_rooms)) if after_rooms else []
-        after = after or (self.sub_kinds_in(mention, after_rooms) if after_rooms else [])
+        if after_rooms and self.next_room_named(context):  # "the couch, the lamp and the
+            after = after or self.sub_kinds_in(mention, after_rooms)  # window in the den"
+        if len({self.vocabulary.object_kind.get(c) for c in candidates}) > 1:
+            # "the table" with a coffee and a dining table: the kind itself is unsaid, and only
+            # a room the person names may settle it, not a neighbour's room
+            before = before if scope is not None and scope.named else []
+            after = after if self.next_room_named(context) else []
         if len(before) == 1 and len(after) == 1 and before != after:
             return _first(before + after, candidates)  # the neighbours disagree: ask
         if before:
@@ -342,6 +353,10 @@ class _Grounder:
             if trial.status is not Status.AMBIGUOUS:
                 return ()
         return ()
+
+    def next_room_named(self, context: Context) -> bool:
+        """Whether the next target names its room (not only lies in one)."""
+        return next((m.room is not None for m in context.upcoming), False)
 
     def move_scope(self, mention: Mention, result: MentionGrounding, context: Context) -> None:
         """A named room becomes the scope; a target outside the scope moves it to its room."""

@@ -268,6 +268,13 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     ),
     Rule("no + adjective is a description", (words("no"),), _keep, ahead=(of(T.ADJECTIVE),)),
     Rule(
+        "actually before a break",  # "skip the bin actually - then the chair": no correction
+        (words("actually"),),
+        _drop,
+        ahead=(of(T.PUNCT, end_ok=True),),
+        when=_Splitter.has_content,
+    ),
+    Rule(
         "correction: make it",  # "actually make it the microwave"
         (Tok(texts=_CORRECTIONS), words("make"), words("it that")),
         _correct,
@@ -307,6 +314,17 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),
     Rule("first", (of(T.FIRST),), _first),
     Rule("but", (of(T.BUT),), _closes(Cue.CONTRAST)),
+    Rule(
+        "before either",  # "the kettle; after that, the fridge; but before either, the oven"
+        (
+            of(T.BEFORE),
+            words("either both"),
+            words("of", star=True),
+            words("them those", star=True),
+        ),
+        _start_with,
+        ahead=(Tok(not_classes=_NAMING, end_ok=True),),
+    ),
     Rule(
         "before all of that",  # "..., and before any of that, the kettle": the kettle first
         (of(T.BEFORE), words("any all"), words("of", star=True), words(_BACK_REFERENCES_ALL)),

@@ -86,7 +86,8 @@ FILLER = frozenset(
     places spot spots location locations following however moreover furthermore kind anyway
     anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly lovely grateful
     super wonderful brilliant marvellous helpful appreciate appreciated thankful glad happy
-    trouble bother roger wilco affirmative quite""".split()
+    trouble bother roger wilco affirmative quite altogether obliged bloody damn damned flipping
+    freaking frigging even""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -502,6 +503,13 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
     ("keep", "away", "from"),
     ("steer", "clear", "of"),
     ("stay", "clear", "of"),
+    ("don't", "go", "anywhere", "near"),
+    ("do", "not", "go", "anywhere", "near"),
+    ("don't", "go", "near"),
+    ("do", "not", "go", "near"),
+    ("refrain", "from", "entering"),
+    ("refrain", "from", "going", "into"),
+    ("refrain", "from", "going", "in"),
     ("keep", "clear", "of"),
     ("kept", "out", "of"),
     ("kept", "away", "from"),
@@ -725,6 +733,10 @@ IDIOMS: dict[tuple[str, ...], str] = {
         for pronoun in ("it", "they", "you", "he", "she", "we", "there")
     },
     ("of", "course"): "",
+    ("for", "the", "love", "of", "god"): "",
+    ("for", "god's", "sake"): "",
+    ("for", "heaven's", "sake"): "",
+    ("whenever", "you", "like"): "",
 }
 """Phrases read as one word: a verb (what it means), or "" for a filler ("a bit")."""
 
@@ -884,7 +896,7 @@ next in the same sentence takes its place, and one never named is asked about.""
 
 POLITE_FRAMES = frozenset(
     """lovely grateful kind nice super great good wonderful brilliant marvellous helpful
-    appreciate appreciated thankful glad happy love like""".split()
+    appreciate appreciated thankful glad happy love like obliged""".split()
 )
 """"It would be lovely if someone looked at the oven", "I'd be grateful if you'd check the
 sink": after one of these, "if" asks; it sets no condition."""

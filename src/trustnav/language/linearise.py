@@ -126,6 +126,9 @@ def _stated_things(
     """What a statement or question names: its subject apart from what is said about it, and
     the known things in preference to the words no home has ("my glasses | might be on the
     red chair": the red chair)."""
+    if len(tokens) > 1 and tokens[0].text in ENGLISH.wh_words:
+        if tokens[1].text in ENGLISH.question_openers | ENGLISH.auxiliaries:
+            tokens = tokens[1:]  # "why is the back door open again?": the back door
     if tokens and tokens[0].text in ENGLISH.question_openers:
         tokens = tokens[1:]
     words = tuple(t.text for t in tokens)
@@ -140,6 +143,8 @@ def _stated_things(
     said = [m for r in readings for m in r.targets]
     room = next((m.room for m in reversed(said) if m.room and not m.room.anaphoric), None)
     known = [m for r in readings for m in r.placed_targets() if m.head or _another_one(m)]
+    if len(known) == 1 and known[0].room is None and room is not None:
+        known = [replace(known[0], room=room)]  # "why is the fridge in the garage beeping?"
     if known:
         return known, True, room
     return [m for m in said if m.head], False, room
@@ -288,7 +293,7 @@ def _asks(tokens: list[Token]) -> bool:
     )
 
 
-def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
+def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -> Linearised:
     """Order the clauses' targets into steps according to the cues."""
     runs: list[Run] = []
     read = Linearised()
@@ -457,6 +462,15 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
             else:
                 targets = [_another(previous, targets[0])] + targets[1:]  # "then the one in
                 # the sunroom"
+        if (
+            correcting
+            and runs
+            and runs[-1].sentence < clause.sentence
+            and targets[0].head
+            and not targets[0].refines
+        ):  # "First the crib, then the changing table. No wait, changing table first, then
+            runs.clear()  # the crib.": a correction that opens a sentence starts the request again
+            correcting = False
         named = {mention_identity(m) for run in runs for group in run.targets for m in group}
         if clause.first and len(targets) == 1 and mention_identity(targets[0]) in named:
             _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
@@ -521,11 +535,11 @@ def linearise(clauses: list[Clause], any_order: set[int]) -> Linearised:
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content and not alone_first
         carried, carried_first = Cue.NONE, False
-    ordering = _Ordering(any_order)
+    ordering = _Ordering(any_order, whichever)
     for run in runs:
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
-    read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.constraints
+    read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.all_constraints()
     read.steps = [replace(s, targets=tuple(map(_unnamed, s.targets))) for s in read.steps]
     return read
 
@@ -585,8 +599,11 @@ class _Ordering:
     ("before Y, X").
     """
 
-    def __init__(self, any_order: set[int]) -> None:
+    def __init__(self, any_order: set[int], whichever: set[int]) -> None:
         self.any_order = any_order
+        self.whichever = whichever
+        self.last_list: dict[int, tuple[int, ...]] = {}
+        """By sentence, its last list of two or more: what "whichever is closer" orders."""
         self.mentions: list[Mention] = []
         self.constraints: list[Constraint] = []
         self.lasts: set[int] = set()
@@ -678,12 +695,15 @@ class _Ordering:
         start = len(self.mentions)
         self.mentions.extend(mentions)
         nodes = tuple(range(start, len(self.mentions)))
+        no_order = self.any_order | self.whichever
         if run.choice is not None:  # "the sofa or the armchair, whichever is closer"
-            choice: Choice = "any" if run.sentence in self.any_order else run.choice
+            choice: Choice = "any" if run.sentence in no_order else run.choice
             self.constraints.append(Unordered(nodes, choice))
         elif run.as_set or run.sentence in self.any_order:
             self.constraints.append(Unordered(nodes))
-        return nodes
+        elif run.sentence in self.whichever and len(nodes) > 1:
+            self.last_list[run.sentence] = nodes  # "..., then the kettle and the coffee
+        return nodes  # machine, whichever is closer first": only that list
 
     def anchor(self, run: Run) -> int | None:
         """The target placed before that a run of one plain mention names again, if any."""
@@ -707,10 +727,14 @@ class _Ordering:
         kind = [n for n in among if self.mentions[n].head == mention.head]
         return kind[0] if len(kind) == 1 and self.mentions[kind[0]].quantity == "one" else None
 
+    def all_constraints(self) -> list[Constraint]:
+        """What the cues say, with the lists "whichever is closer" leaves unordered."""
+        return self.constraints + [Unordered(n) for n in self.last_list.values()]
+
     def steps(self) -> tuple[tuple[Step, ...], OrderContradiction | None]:
         """The steps, or the targets in the order said and how the cues contradict."""
         try:
-            return solve(self.mentions, self.constraints), None
+            return solve(self.mentions, self.all_constraints()), None
         except OrderConflict as conflict:
             return tuple(Step(targets=(m,)) for m in self.mentions), conflict.contradiction
 

@@ -42,6 +42,8 @@ class OrderPhrases:
     tokens: list[Token]
     kept: list[Token] = field(default_factory=list)
     any_order: set[int] = field(default_factory=set)
+    whichever: set[int] = field(default_factory=set)
+    """Sentences with "whichever is closer (first)": the list it follows has no order."""
     sentence: int = 0
     farthest_first: bool = False
 
@@ -65,6 +67,10 @@ _FARTHER = frozenset("farther farthest further furthest".split())
 
 def _no_order(s: OrderPhrases, i: int, end: int) -> None:
     s.any_order.add(s.sentence)
+
+
+def _whichever_first(s: OrderPhrases, i: int, end: int) -> None:
+    s.whichever.add(s.sentence)
 
 
 def _farthest_first(s: OrderPhrases, i: int, end: int) -> None:
@@ -95,8 +101,12 @@ ORDER_PHRASE_RULES: tuple[Rule[OrderPhrases], ...] = (
         (words("whichever"), of(T.KIND), Tok(texts=_COMPARING, star=True)),
         _whichever_kind,
     ),
-    Rule("whichever is closer first", (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)), _no_order),
-    Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _no_order),
+    Rule(
+        "whichever is closer first",
+        (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)),
+        _whichever_first,
+    ),
+    Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _whichever_first),
     Rule("nearest first", (of(T.NEAREST), words("one ones", star=True), of(T.FIRST)), _no_order),
     Rule(
         "farthest first",

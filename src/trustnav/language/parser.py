@@ -158,7 +158,7 @@ def read_order(text: str, vocabulary: Vocabulary) -> tuple[list[Mention], list[C
 
 def _read(tokens: list[Token]) -> Linearised:
     phrases = drop_order_phrases(tokens)
-    read = linearise(split_clauses(phrases.kept), phrases.any_order)
+    read = linearise(split_clauses(phrases.kept), phrases.any_order, phrases.whichever)
     read.farthest_first = phrases.farthest_first
     return read
 

@@ -416,8 +416,8 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
         return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
-    if after.cls in {T.NEAR, T.ANAPHOR}:  # "hide behind the curtain", "and squish them"
-        return before is None or before.cls in _VERB_SLOT_AFTER
+    if after.cls in {T.NEAR, T.ANAPHOR}:  # "hide behind the curtain", "and squish them",
+        return before is None or before.cls in _VERB_SLOT_AFTER | {T.VERB}  # "go shut it"
     return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
 
 
@@ -430,6 +430,7 @@ _PARTICLES = frozenset("up down out over on by next near beside yourself still b
 
 
 HEADER_WORDS = 5
+_NO_LABEL = frozenset({T.ROOM, T.OBJECT_ID, T.FIRST, T.NEAREST, T.FARTHEST, T.SEQUENCE})
 
 
 def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
@@ -439,8 +440,8 @@ def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
         return []
     words = tokens[:colon]
     here = [t for t in words if t.cls is T.KIND and t.phrase in vocabulary.kind_phrases]
-    if here or any(t.cls in {T.ROOM, T.OBJECT_ID} for t in words):
-        return []
+    if here or any(t.cls in _NO_LABEL for t in words):
+        return []  # "Farthest one first: ..." says how to order, it is no label
     return words
 
 
@@ -626,6 +627,12 @@ _DEGREES = {
 }
 
 
+def _do_a_thing(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    for do, after in itertools.pairwise(tokens):
+        if do.text == "do" and after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL}:
+            do.cls = T.VERB  # "after the tub do the toilet": do (a chore) to the toilet
+
+
 def _intensifier_before_near(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     """ "the one right by it", "directly behind the sofa": the relation, said more strongly."""
     return [
@@ -732,6 +739,12 @@ _NEIGHBOUR_RULES = (
         _leave_out,
         words=frozenset({"leave"}),
         creates=frozenset({T.SKIP}),
+    ),
+    _NeighbourRule(
+        "do before a noun phrase",
+        _do_a_thing,
+        words=frozenset({"do"}),
+        creates=frozenset({T.VERB}),
     ),
     _NeighbourRule(
         "show them",
