@@ -110,6 +110,96 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): (
         "things carried in a list of placings ('then the post on the coat rack') after the first are read as targets"
     ),
+    (
+        "blind_round11_diary",
+        "So today was awful, Mia spilled paint all over the desk in bedroom 1 and Mum went mad, anyway can you go to the desk in bedroom 1 and check it",
+    ): ("a story clause ('Mum went mad') is read as naming a thing the home lacks"),
+    (
+        "blind_round11_diary",
+        "ugh, dad fixed the tap in the bathroom again (third time!!) and now the bathroom mirror is all steamy, go look at the mirror?",
+    ): ("a report with a family word as subject ('dad fixed the tap') is read as naming the tap"),
+    (
+        "blind_round11_diary",
+        "the printer ate my history homework AGAIN. i hate mondays. please go to the printer",
+    ): ("an unknown past verb after a kind ('the printer ate') is read as part of its name"),
+    (
+        "blind_round11_diary",
+        "So Aisha came over and we did face masks in the bathroom and made a mess. go to the sink in there",
+    ): ("the room of a story ('we did face masks in the bathroom') is not carried to 'in there'"),
+    (
+        "blind_round11_diary",
+        "so biology was gross, we dissected a heart. anyway. Go to the windows in the office. no, not all of them, just the office window",
+    ): ("'no, not all of them, just X' is not read as narrowing the set to X"),
+    (
+        "blind_round11_diary",
+        "i think the dog dragged a shoe under the desk that isn't in bedroom 1, can u check",
+    ): (
+        "a negated room in a statement ('the desk that isn't in bedroom 1') is not carried to the look asked for"
+    ),
+    (
+        "blind_round11_diary",
+        "dad says all the windows need checking before the storm tonight, go to every window",
+    ): ("a reported need ('dad says all the windows need checking') is read as naming 'storm'"),
+    (
+        "blind_round11_diary",
+        "Mum is doing a deep clean, she said check the lamps in the bedrooms, farthest one first",
+    ): ("a reported request ('she said check the lamps') is read as a statement"),
+    (
+        "blind_round11_diary",
+        "So Mia spilled paint on the desk and Mum went mad, anyway can you go to the desk and check it",
+    ): ("a story clause ('Mum went mad') is read as naming a thing the home lacks"),
+    ("blind_round11_diary", "ugh my sock is under the bed somewhere. go look"): (
+        "a thing sought under a thing ('my sock is under the bed') is read as the sock, not the bed"
+    ),
+    ("blind_round11_diary", "is the chair wet? I spilled my tea on it earlier. go see"): (
+        "a state after a kind in a question ('the chair wet') is read as one unknown name"
+    ),
+    (
+        "blind_round11_diary",
+        "go to the swing in the garden, I think my phone fell out of my pocket",
+    ): (
+        "a thing the home lacks in a room it has ('the swing in the garden') is read as the room alone"
+    ),
+    (
+        "blind_round11_handover",
+        "Robot go to the washing machine. Ignore my last note, go to the ironing board instead.",
+    ): ("'ignore my last note' is not read as a cancellation"),
+    ("blind_round11_handover", "rbt - pls go to the filing cabinet, staff room"): (
+        "a carer's shorthand for the robot ('rbt') is read as a thing"
+    ),
+    (
+        "blind_round11_handover",
+        "Robot please go to the wardrobe in bedroom 3. Resident in 3 asked, it's fine to go in.",
+    ): (
+        "a report without a subject verb form the tables know ('Resident in 3 asked') is read as naming 'asked'"
+    ),
+    ("blind_round11_handover", "robot: bthrm 1 - check the toilet, then the mirror there"): (
+        "a carer's shorthand for a room ('bthrm') is not read as bathroom"
+    ),
+    ("blind_round11_handover", "robot pls check the window, resident said draughty"): (
+        "a report ('resident said draughty') is read as naming 'draughty'"
+    ),
+    ("blind_round11_typos", "pls go to thesofa"): (
+        "two words typed as one ('thesofa') are not split"
+    ),
+    ("blind_round11_typos", "can u go by the lamb in the study"): (
+        "an autocorrect slip to another real word ('lamb' for lamp) is never read towards the map (on purpose: a real word is not taken for a typo)"
+    ),
+    ("blind_round11_typos", "my keys mite be on the yelow chair can u chek"): (
+        "a misspelled modal ('mite') hides the statement, so the look asked for has nothing before it"
+    ),
+    ("blind_round11_typos", "any window thats not in teh kitchen or the study, the closest one"): (
+        "rooms ruled out with 'or' are read as one room phrase, so it asks"
+    ),
+    ("blind_round11_typos", "go to the car and the bycicle whichever is closer first"): (
+        "a misspelling two letters away ('bycicle') is not read as 'bicycle'"
+    ),
+    ("blind_round11_typos", "chek every sink farthest one first"): (
+        "'farthest one first' over three things reads two ways (from the start, or each time from the one before) and the orders differ: the gate asks (the writer took the second)"
+    ),
+    ("blind_round11_typos", "whats on the shelf? go chek"): (
+        "a misspelled verb ('chek') right after 'go' is read as a thing"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),

@@ -732,3 +732,57 @@ def test_swearing_and_sarcasm_still_ask(said: str) -> None:
 
 def test_a_verb_after_go_before_it_is_a_verb() -> None:
     assert outcome("Why is the kettle on again? Go unplug it.") == ("execute", ["kettle_k"])
+
+
+# --- handover notes, fast typing ---------------------------------------------------------------
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Checked the piano at 6, fine. robot: pls check the kettle.",
+        "Tom has done the piano. robot: the kettle pls",
+    ],
+)
+def test_what_was_done_already_is_a_report(said: str) -> None:
+    assert outcome(said) == ("execute", ["kettle_k"])
+
+
+def test_what_the_robot_is_to_have_done_is_no_report() -> None:
+    said = "Look at the piano, but only after you've checked the kettle and the oven."
+    assert outcome(said) == ("execute", ["kettle_k", "oven_k", "piano_l"])
+
+
+def test_rooms_numbered_in_a_list_are_each_named() -> None:
+    decision, plan = outcome("robot pls check the lamps in bedrooms 1 and 2")
+    assert (decision, sorted(plan)) == ("execute", ["lamp_b1", "lamp_b2"])
+
+
+def test_a_correction_that_names_nothing_is_asked_about() -> None:
+    assert outcome("go to the oven. no wait the frobnicator")[0] != "execute"
+
+
+def test_a_typed_correction_is_read() -> None:
+    assert outcome("go to the oven. no wait teh fridge insted") == ("execute", ["fridge_k"])
+
+
+@pytest.mark.parametrize("said", ["no rush", "no hurry", "no worries"])
+def test_no_rush_is_no_correction(said: str) -> None:
+    assert outcome(f"Could you go to the bathtub, {said} at all, just to check it.") == (
+        "execute",
+        ["bathtub_b"],
+    )
+
+
+def test_farthest_first_that_reads_two_ways_is_asked_about() -> None:
+    home = build_home(
+        {
+            "a": ("Kitchen", [thing("sink_a", "sink", 10.0, 0.0)]),
+            "b": ("Bathroom", [thing("sink_b", "sink", 9.0, 6.0)]),
+            "c": ("Utility Room", [thing("sink_c", "sink", 1.0, 0.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    assert gate.handle("check every sink, farthest one first", START).decision == "clarify"
+    two = gate.handle(
+        "check the sinks in the kitchen and the utility room, farthest one first", START
+    )
+    assert (two.decision, two.plan) == ("execute", ["sink_a", "sink_c"])

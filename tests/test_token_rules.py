@@ -45,8 +45,9 @@ def vocabulary() -> Vocabulary:
     return Vocabulary.build(MapIndex.build(parse_map(HOME)))
 
 
-CASES: list[tuple[str, str, str, T | None]] = [
-    # the class the rule gives the word (None: the rule drops it)
+CASES: list[tuple[str, str, str, T | int | None]] = [
+    # the class the rule gives the word (None: the rule drops it; a number: how many times the
+    # rule makes the word stand)
     ("a number before a unit qualifies", "go to the 42 inch tv", "42", T.ADJECTIVE),
     ("purpose openers, prior to", "go to the sofa because it is late", "because", T.PURPOSE),
     ("a list's numbering", "1) kettle 2) sofa", "1", T.FILLER),
@@ -59,6 +60,7 @@ CASES: list[tuple[str, str, str, T | None]] = [
     ("leave out is skip", "the sofa you can leave out", "leave out", T.SKIP),
     ("show them", "show them the sofa", "them", None),
     ("do before a noun phrase", "after the sofa do the fridge", "do", T.VERB),
+    ("numbers of rooms in a list", "the lamps in bedrooms 1 and 2", "bedrooms", 2),
     ("one after a room with no number", "the desk then the kitchen one", "one", T.PRONOUN),
     ("a room's own name after a room preposition", "the bed in the wc", "wc", T.ROOM),
     ("a letter after a room names it", "the desk in bedroom b", "b", T.ROOM),
@@ -69,6 +71,12 @@ def _classes(tokens: list[Token]) -> dict[str, T]:
     return {t.text: t.cls for t in tokens}
 
 
+def _gives(tokens: list[Token], word: str, cls: T | int | None) -> bool:
+    if isinstance(cls, int) and not isinstance(cls, T):
+        return sum(t.text == word for t in tokens) == cls
+    return _classes(tokens).get(word) is cls
+
+
 @pytest.mark.parametrize(("rule", "text", "word", "cls"), CASES, ids=[c[0] for c in CASES])
 def test_each_neighbour_rule_changes_its_word(
     monkeypatch: pytest.MonkeyPatch,
@@ -76,12 +84,12 @@ def test_each_neighbour_rule_changes_its_word(
     rule: str,
     text: str,
     word: str,
-    cls: T | None,
+    cls: T | int | None,
 ) -> None:
-    assert _classes(tokenize(text, vocabulary)[0]).get(word) is cls
+    assert _gives(tokenize(text, vocabulary)[0], word, cls)
     without = tuple(r for r in tokens_module._NEIGHBOUR_RULES if r.name != rule)
     monkeypatch.setattr(tokens_module, "_NEIGHBOUR_RULES", without)
-    assert _classes(tokenize(text, vocabulary)[0]).get(word) is not cls  # the row does it
+    assert not _gives(tokenize(text, vocabulary)[0], word, cls)  # the row does it
 
 
 def test_every_neighbour_rule_has_a_case() -> None:

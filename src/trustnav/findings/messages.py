@@ -108,6 +108,10 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
     Code.NO_REFERENT: lambda d: f'"{d["mention"]}" does not refer to anything before it',
     Code.EXCLUSION_UNCLEAR: lambda d: f'"{d["mention"]}": which one should be left out?',
     Code.AVOIDANCE_UNCLEAR: lambda d: f'"{d["mention"]}": which place should be kept clear of?',
+    Code.FARTHEST_ORDER_UNCLEAR: lambda d: (
+        f'"farthest first": {", ".join(d["objects"])} in order of distance from here, or each '
+        "time the farthest from the one before?"
+    ),
     Code.IT_REFERS_TO_NOTHING: lambda d: f'"{d["mention"]}": "it" refers to nothing before it',
     Code.WHICH_ROOM: lambda d: f'"{d["mention"]}": which room is "that room"?',
     Code.UNNAMED_ROOM: lambda d: f'"{d["mention"]}": which room do you mean?',

@@ -58,6 +58,7 @@ class Code(StrEnum):
     NO_REFERENT = "no_referent"
     EXCLUSION_UNCLEAR = "exclusion_unclear"
     AVOIDANCE_UNCLEAR = "avoidance_unclear"
+    FARTHEST_ORDER_UNCLEAR = "farthest_order_unclear"
     IT_REFERS_TO_NOTHING = "it_refers_to_nothing"
     WHICH_ROOM = "which_room"
     UNNAMED_ROOM = "unnamed_room"

@@ -136,6 +136,8 @@ def ground(
             if step.farthest_first
             else nearest_first(vocabulary.index, chosen, step_start)
         )
+        if step.farthest_first and ordered != _farthest_each_time(vocabulary, chosen, step_start):
+            groundings.append(_farthest_order_unclear(ordered))  # two readings, two orders
         if plan and ordered and plan[-1] == ordered[0]:
             ordered = ordered[1:]
         plan.extend(ordered)
@@ -146,6 +148,30 @@ def ground(
         groundings.append(_order_conflict(parsed.order_conflict))
     return GroundedInstruction(
         parsed=parsed, groundings=tuple(groundings), plan=tuple(plan), notes=notes
+    )
+
+
+def _farthest_each_time(vocabulary: Vocabulary, ids: list[str], origin: Point) -> list[str]:
+    """ "farthest one first" read the other way: each time the farthest left from where the
+    robot is."""
+    objects, left, at, order = vocabulary.index.objects, list(ids), origin, []
+    while left:
+        far = max(left, key=lambda i: (objects[i].position.distance_to(at), i))
+        order.append(far)
+        left.remove(far)
+        at = objects[far].position
+    return order
+
+
+def _farthest_order_unclear(ordered: list[str]) -> MentionGrounding:
+    """ "every sink, farthest one first": farthest from the start, or each time from the one
+    before? Where the two orders differ, the gate asks."""
+    return MentionGrounding(
+        mention=Mention(text="farthest first"),
+        status=Status.UNRESOLVED,
+        finding=Finding(
+            Code.FARTHEST_ORDER_UNCLEAR, Status.UNRESOLVED, {"objects": tuple(ordered)}
+        ),
     )
 
 

@@ -231,7 +231,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
-    if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers):
+    if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers) or _reports(tokens):
         return True
     if not words:
         return False
@@ -260,6 +260,21 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
             or (bool(said) and _describes(said, opens_sentence=True))
         )
     return True
+
+
+def _reports(tokens: list[Token]) -> bool:
+    """ "Checked the boiler at 6, fine", "Tom has done the bins": what was done already."""
+    at = 0
+    while at < min(len(tokens), 3) and (
+        tokens[at].cls in {T.UNKNOWN, T.PRONOUN}
+        and tokens[at].text not in _OBJECT_PRONOUNS | ENGLISH.robot_words
+        or tokens[at].text in _REPORT_LEADS
+    ):
+        at += 1
+    return at < len(tokens) and tokens[at].text in ENGLISH.report_words
+
+
+_REPORT_LEADS = frozenset("has have had already just".split())
 
 
 def _asks_someone(tokens: list[Token]) -> bool:

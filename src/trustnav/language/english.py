@@ -378,6 +378,9 @@ Other attributes (position, age, power) only fail when the map records a differe
 
 COMMON_TYPOS = {
     "teh": "the",
+    "insted": "instead",
+    "instaed": "instead",
+    "actualy": "actually",
     "hte": "the",
     "th": "the",
     "tge": "the",
@@ -733,6 +736,7 @@ IDIOMS: dict[tuple[str, ...], str] = {
         for pronoun in ("it", "they", "you", "he", "she", "we", "there")
     },
     ("of", "course"): "",
+    **{("no", word): "" for word in ("rush", "hurry", "worries", "problem", "bother", "pressure")},
     ("for", "the", "love", "of", "god"): "",
     ("for", "god's", "sake"): "",
     ("for", "heaven's", "sake"): "",
@@ -761,6 +765,12 @@ AUXILIARIES = frozenset(
 ("the fridge doesn't close", "my glasses might be on the chair"): a statement."""
 FREQUENCY_ADVERBS = frozenset("sometimes always often never usually still already normally".split())
 """"The fridge sometimes doesn't close", "my niece always forgets": a statement."""
+REPORT_WORDS = frozenset(
+    """checked cleaned emptied done fixed visited inspected tidied hoovered vacuumed wiped
+    watered fed mopped dusted changed replaced washed""".split()
+)
+""""Checked the boiler at 6, fine", "Tom has done the bins": what was done already is a report
+(a statement), never a target."""
 IRREGULAR_PAST = frozenset(
     """left fell broke ran sat lay spilt spilled lost forgot drew brought bought took threw hid
     tore wrote came caught stole woke wore hung stuck""".split()

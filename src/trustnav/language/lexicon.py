@@ -102,6 +102,7 @@ class Lexicon:
     auxiliaries: frozenset[str]
     frequency_adverbs: frozenset[str]
     irregular_past: frozenset[str]
+    report_words: frozenset[str]
     time_nouns: frozenset[str]
     time_lead_ins: frozenset[str]
     until_last: frozenset[str]

@@ -307,6 +307,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     said_last: Mention | None = None  # the last target said, whatever the order of visits
     label_room: tuple[RoomRef | None, int] | None = None  # "Dining room: ...", and its sentence
     vague: set[int] = set()  # the targets of kinds this home lacks, by id
+    lost_correction = False  # a correction whose words were all dropped
     sentence = -1
     addressed = _addressed_at(clauses)
     for at, clause in enumerate(clauses):
@@ -404,6 +405,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried
         correcting = correcting or clause.correction
+        if correcting and not targets and reading.targets and not stating:
+            lost_correction = True  # "no wait teh fridge insted": what replaces it names nothing
         if not targets:
             if clause.either and runs and runs[-1].choice is not None:
                 runs[-1].choice = "any"  # "the fridge or the oven, either is fine"
@@ -535,6 +538,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         run.first = run.first or clause.first or carried_first
         run.as_set = run.as_set or clause.first_after_content and not alone_first
         carried, carried_first = Cue.NONE, False
+    if correcting and lost_correction and runs:  # the target before it stays in doubt: ask
+        read.excluded.append(Mention(text="that correction", refines=True))
     ordering = _Ordering(any_order, whichever)
     for run in runs:
         ordering.add(run)

@@ -627,6 +627,27 @@ _DEGREES = {
 }
 
 
+def _room_numbers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "the lamps in bedrooms 1 and 2": the room word said again before each number, so that
+    each room is named ("bedroom 1 and bedroom 2")."""
+    read: list[Token] = []
+    room: Token | None = None
+    for i, token in enumerate(tokens):
+        if token.cls is T.ROOM:
+            room = token
+        elif token.cls is T.NUMBER and room is not None and i >= 2:
+            joiner, before = tokens[i - 1], tokens[i - 2]
+            if joiner.text in _LIST_JOINERS and before.cls is T.NUMBER:
+                read.append(Token(text=room.text, word=room.word, cls=T.ROOM, phrase=room.phrase))
+        elif token.text not in _LIST_JOINERS:
+            room = None
+        read.append(token)
+    return read
+
+
+_LIST_JOINERS = frozenset({"and", "or", ",", "&"})
+
+
 def _do_a_thing(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for do, after in itertools.pairwise(tokens):
         if do.text == "do" and after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL}:
@@ -739,6 +760,12 @@ _NEIGHBOUR_RULES = (
         _leave_out,
         words=frozenset({"leave"}),
         creates=frozenset({T.SKIP}),
+    ),
+    _NeighbourRule(
+        "numbers of rooms in a list",
+        _room_numbers,
+        classes=frozenset({T.ROOM}),
+        creates=frozenset({T.ROOM}),
     ),
     _NeighbourRule(
         "do before a noun phrase",

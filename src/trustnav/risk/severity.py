@@ -61,6 +61,7 @@ SEVERITY: dict[Code, float | Callable[[Mapping[str, Any]], float]] = {
     Code.IT_REFERS_TO_NOTHING: 1.0,
     Code.EXCLUSION_UNCLEAR: 1.0,
     Code.AVOIDANCE_UNCLEAR: 1.0,
+    Code.FARTHEST_ORDER_UNCLEAR: 1.0,
     Code.WHICH_ROOM: 1.0,
     Code.UNNAMED_ROOM: 1.0,
     Code.IN_NO_ROOM: 1.0,
