@@ -948,6 +948,11 @@ SIGN_OFF_CLOSINGS: tuple[str, ...] = (
 )
 """Words that close a message ("Thanks, Sam", "Cheers - J", "Love, Mum"): with the names after
 them, they end the message and ask for nothing."""
+SIGN_OFF_CLOSES_ALONE = frozenset(
+    "thanks so much|thanks a lot|thank you|thanks|cheers|ta|take care|xoxo|xx|x".split("|")
+)
+"""Closings that end a message with no name after them ("..., thanks!"); "best" or "love" alone
+at the end ("whichever is best") are no closing."""
 SIGN_OFF_LINES: tuple[str, ...] = ("sent from my",)
 """"Sent from my phone": a line the sender's device adds; the rest of the message is its."""
 FAMILY_WORDS = frozenset(

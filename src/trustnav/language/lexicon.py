@@ -120,6 +120,7 @@ class Lexicon:
     to_after: frozenset[str]
     its_before: frozenset[str]
     sign_off_closings: tuple[str, ...]
+    sign_off_closes_alone: frozenset[str]
     sign_off_lines: tuple[str, ...]
     family_words: frozenset[str]
     subject_lines: frozenset[str]

@@ -36,26 +36,33 @@ _LAST_SENTENCE = re.compile(rf"(?<=[.!?])\s+((?:{_NAME}\s*){{1,3}})[.!]*\s*$")
 def without_sign_off(text: str, map_words: frozenset[str]) -> str:
     """``text`` without its emoticons and sign-off; its subject line said as what the message
     is about ("Re: printer - it's jammed, take a look": it is the printer)."""
-    text = _SUBJECT.sub(lambda m: f"It is about the {m.group(1)}. " if m.group(1) else "", text, 1)
-    text = _EMOTICON.sub(" . ", text)  # a smiley ends what it follows
-    text = _LINE.sub("", text)
-    for pattern in (_CLOSING, _LAST_SENTENCE):
+    if ":" in text:  # each pattern is tried only where its mark is (most instructions have none)
+        text = _SUBJECT.sub(
+            lambda m: f"It is about the {m.group(1)}. " if m.group(1) else "", text, 1
+        )
+    if _EMOTICON_MARKS.intersection(text):
+        text = _EMOTICON.sub(" . ", text)  # a smiley ends what it follows
+    if "sent" in text.lower():
+        text = _LINE.sub("", text)
+    patterns = (_CLOSING, _LAST_SENTENCE) if _A_CLOSING.search(text) else (_LAST_SENTENCE,)
+    for pattern in patterns:
         found = pattern.search(text)
         if found is None:
             continue
         names = found.group(found.lastindex or 0)
         if all(_is_a_name(w, map_words) for w in re.findall(r"[A-Za-z'\-]+", names)):
             closing = found.group(1).lower() if pattern is _CLOSING else ""
-            if closing and names.strip() == "" and closing not in _CLOSES_ALONE:
+            if closing and names.strip() == "" and closing not in ENGLISH.sign_off_closes_alone:
                 continue  # "go to the best one" ends in no name: "best" is no closing there
-            text = text[: found.start()].rstrip() + (" ." if text[: found.start()].strip() else "")
+            before = text[: found.start()]
+            text = before.rstrip() + (" ." if before.strip() else "")
     return text
 
 
-_CLOSES_ALONE = frozenset(
-    c for c in ENGLISH.sign_off_closings if c.startswith(("thank", "cheers", "ta", "x"))
+_EMOTICON_MARKS = frozenset(":;=<^")
+_A_CLOSING = re.compile(
+    r"\b(?:" + "|".join(re.escape(c) for c in ENGLISH.sign_off_closings) + r")\b", re.IGNORECASE
 )
-"""Closings that end a message with no name after them ("..., thanks!")."""
 
 
 def _is_a_name(word: str, map_words: frozenset[str]) -> bool:
