@@ -233,8 +233,12 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     words = [t.text for t in kept]
     if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers) or _reports(tokens):
         return True
-    if not words:
+    if not words or relays_a_request(tokens):
         return False
+    if len(words) > 1 and words[0] in _POSSESSIVES and words[1] in ENGLISH.people_words:
+        kept, words = kept[1:], words[1:]  # "my husband says he left his drill on it"
+    if words[0] in _SUBJECTS and any(t.text in ENGLISH.speech_verbs for t in tokens[:4]):
+        return True  # "Mum always said you should talk to plants": what someone said
     thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
     at = predicate_start(kept, opens_sentence) if thing_first else None
     if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):
@@ -246,7 +250,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     )  # "where did I leave my phone?"
     if asks_about and len(words) > 1:
         return not any(w in ENGLISH.request_markers for w in words)
-    if words[0] not in ENGLISH.statement_subjects:
+    if words[0] not in _SUBJECTS:
         return _describes(kept, opens_sentence)
     if words[0] in ENGLISH.asked_people and _asks_someone(tokens):
         return False  # "perhaps someone could see to the clock": a request
@@ -260,6 +264,27 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
             or (bool(said) and _describes(said, opens_sentence=True))
         )
     return True
+
+
+_POSSESSIVES = frozenset("my our your his her their the".split())
+_SUBJECTS = ENGLISH.statement_subjects | ENGLISH.people_words
+_RELAYING = ENGLISH.speech_verbs | frozenset("wants asked asks".split())
+
+
+def relays_a_request(tokens: list[Token]) -> bool:
+    """ "Dad says check the front door", "Mia wants you to look at the toy box", "she asked me
+    to see to the lamps": a request passed on is a request; "he says he left it" is not."""
+    said = [t for t in tokens if t.cls is not T.FILLER or t.text in _RELAYING]
+    for i, token in enumerate(said[:4]):
+        if token.text in _RELAYING:
+            rest = said[i + 1 :]
+            at = next((j for j, t in enumerate(rest) if t.text not in ENGLISH.relay_links), None)
+            if at is None or rest[at].text.endswith("ed"):
+                return False
+            to_verb = at > 0 and rest[at - 1].text == "to" and rest[at].cls is T.UNKNOWN
+            looks = rest[at].text in ENGLISH.looking_verbs  # not "you should talk to plants"
+            return looks or to_verb  # "wants you to stand next to the bench"
+    return False
 
 
 def _reports(tokens: list[Token]) -> bool:

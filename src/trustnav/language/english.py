@@ -70,6 +70,10 @@ ROBOT_NAMES = frozenset("robot robbie robo bot".split())
 """"..., robot, go to the window": a word that turns to the robot."""
 
 NEGATIONS = frozenset("not never except excluding dont don't nor instead".split())
+EXCEPTION_WORDS = frozenset("except excluding".split())
+""""every radiator except the ones in the bedrooms, the bathrooms": a list of exceptions goes on
+past a comma; after a plain "not" ("not the kitchen one, the one in the utility") what follows
+is the one meant."""
 
 FILLER = frozenset(
     """please kindly could can would will shall should may might must need want like let lets let's
@@ -87,7 +91,7 @@ FILLER = frozenset(
     anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly lovely grateful
     super wonderful brilliant marvellous helpful appreciate appreciated thankful glad happy
     trouble bother roger wilco affirmative quite altogether obliged bloody damn damned flipping
-    freaking frigging even""".split()
+    freaking frigging even ugh urgh argh meh ooh phew urgent priority fyi""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -181,6 +185,8 @@ KIND_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("laundry basket", "hamper", "clothes hamper"),
     ("bicycle", "bike", "cycle"),
     ("television stand",),
+    ("pet flap", "cat flap", "dog flap", "pet door", "cat door", "dog door"),
+    ("extractor fan", "extractor", "exhaust fan"),
 )
 
 ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
@@ -455,6 +461,9 @@ CANCEL_PHRASES: tuple[tuple[str, ...], ...] = (
     ("scrap", "this"),
     ("scrap", "it"),
     ("stop", ","),
+    ("ignore", "my", "last", "note"),
+    ("ignore", "my", "last", "message"),
+    ("ignore", "the", "above"),
 )
 """Phrases that take back everything said before them ("Go to the oven. Actually, never mind.")."""
 
@@ -485,6 +494,9 @@ CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
     ("actually", "leave", "it"),
     ("no", "leave", "it"),
     ("just", "leave", "it"),
+    ("void",),
+    ("cancelled",),
+    ("no", "longer", "needed"),
 )
 """Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
 
@@ -889,6 +901,9 @@ TEXT_SPEAK: dict[str, str] = {
     "ngl": "",
     "ps": "",
     "pps": "",
+    "rm": "room",
+    "&": "and",
+    "+": "and",
 }
 """How people text, read as the words they stand for (before the text is split)."""
 ITS_BEFORE = frozenset("getting going gone got been not raining snowing coming starting".split())
@@ -960,5 +975,16 @@ FAMILY_WORDS = frozenset(
     grandpa grandad granddad grandfather papa mama auntie aunt uncle""".split()
 )
 """Names a message is signed with that are also English words ("Love, Mum")."""
+PEOPLE_WORDS = FAMILY_WORDS | frozenset(
+    """husband wife partner son daughter boyfriend girlfriend brother sister toddler tenant
+    resident landlord landlady carer neighbour neighbor cleaner grandparents boss friend flatmate
+    housemate""".split()
+)
+"""People who are talked about ("my husband wants you to ...", "Grandma's got it covered"):
+never things on a map. Words that also name whose a room is ("the kids' desk", "the guest
+bedroom", "the master bedroom") are not here."""
+RELAY_LINKS = frozenset("to that if you me us we could can would should please".split())
+""""Dad says check the door", "she asked me to look at the lamps": the words between a
+reported request's speech verb and its verb."""
 SUBJECT_LINES = frozenset("re fwd fw subject".split())
 """"Re: lamps - go to the desk lamp": the subject line says what about, not what to do."""

@@ -110,6 +110,8 @@ def _more_rooms_ruled_out(runs: list[Run], rooms: list[Mention]) -> None:
     )
 
 
+_STATEMENT_GOES_ON = frozenset({Cue.NONE, Cue.ALTERNATIVE})
+"""A statement goes on over "and" and "or" ("she sleeps on the double bed or the single bed")."""
 _SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
 
 
@@ -266,11 +268,21 @@ def _restates_room(mention: Mention, said_last: Mention) -> bool:
 
 
 def _stated_referent(
-    mention: Mention, stated: list[Mention], stated_room: RoomRef | None = None
+    mention: Mention,
+    stated: list[Mention],
+    stated_room: RoomRef | None = None,
+    inside: bool = True,
 ) -> Mention:
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
-    plumber is coming about the sink in bathroom 2, so check the toilet in there")."""
-    if mention.anaphoric and mention.text == "there" and stated_room is not None:
+    plumber is coming about the sink in bathroom 2, so check the toilet in there"). A bare
+    "there" is the one thing the statement placed something at ("the cat naps on the red
+    armchair, check on her there"); "in there" is its room."""
+    if (
+        mention.anaphoric
+        and mention.text == "there"
+        and stated_room is not None
+        and (inside or len(stated) != 1)
+    ):
         return Mention(
             text="there", room=stated_room
         )  # "the kids were in the study ... go in there"
@@ -281,6 +293,14 @@ def _stated_referent(
         if room is not None or stated_room is not None:
             return replace(mention, room=room or stated_room)
     return mention
+
+
+def _in_there(tokens: list[Token]) -> bool:
+    """ "go in there", "into there": the room; a bare "there" may be a thing."""
+    return any(
+        t.text == "there" and i and tokens[i - 1].text in ENGLISH.room_prepositions
+        for i, t in enumerate(tokens)
+    )
 
 
 def _asks(tokens: list[Token]) -> bool:
@@ -301,7 +321,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
-    qualified = False  # the clause before ruled a room out ("except the ones in X")
+    stated_either = False  # what statements named were alternatives ("on A or B")
+    excepting = False  # the clause before ruled rooms out in a list ("except the ones in X")
     was_stating, stating_sentence = False, -1  # the clause before was a statement
     stated_room: RoomRef | None = None  # the room a statement named
     said_last: Mention | None = None  # the last target said, whatever the order of visits
@@ -319,9 +340,12 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         vague.update(id(m) for m in reading.vague)
         read.excluded.extend(reading.excluded)
         read.skipped.extend(reading.skipped)
-        qualified, ruling_out = _qualify_previous(reading, runs, read), qualified
+        goes_on_excepting = excepting
+        excepting = _qualify_previous(reading, runs, read) and any(
+            t.text in ENGLISH.exception_words for t in clause.tokens
+        )
         if (
-            ruling_out
+            goes_on_excepting
             and clause.cue is Cue.NONE
             and reading.targets
             and all(m.names_room_only for m in reading.targets)
@@ -329,18 +353,25 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             and runs[-1].targets
         ):
             _more_rooms_ruled_out(runs, reading.targets)
-            qualified, reading.targets = True, []
+            excepting, reading.targets = True, []
         stating = is_statement(clause.tokens, opens_sentence) or (
             stating
-            and clause.cue is Cue.NONE
+            and clause.cue in _STATEMENT_GOES_ON
             and not (clause.after_colon or correcting)  # "I change my opinion: the sink"
             and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             things, known, room = _stated_things(clause.tokens, opens_sentence)
-            goes_on = was_stating and clause.cue is Cue.NONE and clause.sentence == stating_sentence
+            goes_on = (
+                was_stating
+                and clause.cue in _STATEMENT_GOES_ON
+                and clause.sentence == stating_sentence
+            )
             if goes_on and known and stated and stated_known:  # "Lily drew on the mirror in the
                 things = stated + things  # parents' room and the one in the bathroom"
+                stated_either = stated_either or clause.cue is Cue.ALTERNATIVE
+            elif things:
+                stated_either = False
             things = _others_of_kind(things)
             if things and (known or not stated_known):  # "the stove is | making a noise"
                 stated, stated_known = things, known
@@ -353,7 +384,9 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             []
             if stating
             else [
-                _stated_referent(m, stated, stated_room) if first_target and i == 0 else m
+                _stated_referent(m, stated, stated_room, _in_there(clause.tokens))
+                if first_target and i == 0
+                else m
                 for i, m in enumerate(reading.targets)
             ]
         )
@@ -371,8 +404,21 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             targets = []  # "check the sinks - all of them": the same set
         if not targets and not stating and stated and first_target and _asks(clause.tokens):
             there = any(t.text == "there" for t in clause.tokens)
-            if stated_room is not None and there:  # "the kids were in
+            inside = _in_there(clause.tokens) or len(stated) != 1
+            if stated_room is not None and there and inside:  # "the kids were in
                 targets = [Mention(text="there", room=stated_room)]  # the study; go in there"
+            elif stated_either and len(stated) > 1:  # "she sleeps on A or B, check which"
+                runs.append(
+                    Run(
+                        cue=clause.cue,
+                        sentence=clause.sentence,
+                        first=False,
+                        as_set=False,
+                        targets=[[m] for m in stated],
+                        choice="ask",
+                    )
+                )
+                continue
             else:  # "is the back door locked? go and see": the back door
                 targets = [_stated_referent(m, [], stated_room) for m in stated]
             if any(t.text == "both" for t in clause.tokens) and len(stated) != 2:
@@ -430,6 +476,17 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
                 replace(t, room=label_room[0]) if t.quantity == "all" and not t.room else t
                 for t in targets
             ]
+        if (
+            cue is Cue.NONE
+            and not (clause.first or clause.last)
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and len(runs[-1].targets[-1]) == 1
+            and _lists_members(runs[-1].targets[-1][0], targets)
+        ):  # "their lamps - the kids' room lamp and then the one in the study": those two
+            runs[-1].targets.pop()
+            if not runs[-1].targets:
+                runs.pop()
         placeholder = _placeholder_said_last(runs, clause, targets, vague)
         if placeholder is not None and cue is Cue.NONE:  # "the thingy in the kitchen, the
             correcting = True  # kettle I mean": the words found replace the placeholder
@@ -475,10 +532,13 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             runs.clear()  # the crib.": a correction that opens a sentence starts the request again
             correcting = False
         named = {mention_identity(m) for run in runs for group in run.targets for m in group}
-        if clause.first and len(targets) == 1 and mention_identity(targets[0]) in named:
-            _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
+        earlier = _named_again(runs, targets[0]) if clause.first and len(targets) == 1 else None
+        if earlier is not None:
+            _forget(runs, earlier)  # "..., and do the fridge first": move it, do not revisit
             runs.append(
-                Run(cue=cue, sentence=clause.sentence, first=True, as_set=False, targets=[targets])
+                Run(
+                    cue=cue, sentence=clause.sentence, first=True, as_set=False, targets=[[earlier]]
+                )
             )
             carried, carried_first, correcting = Cue.NONE, False, False
             continue
@@ -751,6 +811,30 @@ _ANCHOR_CUES = frozenset(
 
 def mention_identity(mention: Mention) -> tuple[object, ...]:
     return (mention.head, tuple(sorted(mention.modifiers)), mention.room, mention.anaphoric)
+
+
+def _lists_members(plural: Mention, targets: list[Mention]) -> bool:
+    """Targets that say which of a plural just named are meant: of its kind, one each."""
+    return (
+        plural.quantity == "all"
+        and plural.count is None
+        and plural.room is None
+        and bool(plural.head)
+        and all(t.head == plural.head and t.quantity == "one" and not t.refines for t in targets)
+    )
+
+
+def _named_again(runs: list[Run], mention: Mention) -> Mention | None:
+    """The target said before that ``mention`` names again: the same words, or its bare name
+    when one target said had that name ("fridge and cooker in the kitchen, cooker first")."""
+    said = [m for run in runs for group in run.targets for m in group]
+    key = mention_identity(mention)
+    same = [m for m in said if mention_identity(m) == key]
+    if same:
+        return same[-1]
+    bare = not (mention.room or mention.modifiers or mention.anaphoric or mention.relation)
+    by_name = [m for m in said if m.head == mention.head and m.quantity == mention.quantity]
+    return by_name[0] if bare and mention.head and len(by_name) == 1 else None
 
 
 def _forget(runs: list[Run], mention: Mention) -> None:

@@ -99,10 +99,15 @@ _CONTAINING = frozenset("with containing where that which".split())
 
 
 def names_a_detail(mention: Mention) -> bool:
-    """A part or a state of a thing ("the restrictor", "any marks", "limescale")."""
+    """A part or a state of a thing ("the restrictor", "any marks", "the door seals", "the
+    wall bracket"); "the window seal" names its whole, the window."""
     return bool(mention.head) and (
-        mention.head[-1] in ENGLISH.small_parts or mention.head[-1] in ENGLISH.defects
+        (mention.head[-1] in ENGLISH.small_parts or mention.head[-1] in ENGLISH.defects)
+        and all(w in _PART_WORDS for w in mention.head[:-1])
     )
+
+
+_PART_WORDS = ENGLISH.parts_of_things | ENGLISH.building_parts | ENGLISH.defects
 
 
 class ClauseParser:
@@ -244,6 +249,8 @@ class ClauseParser:
         back = start - 1
         while back > 0 and self.tokens[back].text in lexicon.CHORE_PARTICLES:
             back -= 1  # "iron out your route": the verb before the particle
+        if back >= 0 and self.tokens[back].cls in {T.KIND, T.OBJECT_ID, T.ROOM}:
+            back = start - 1  # "the sofa in kit": "in" places the sofa, it is no particle
         before = self.tokens[back] if back >= 0 else None
         first = self.tokens[start]
         if before is not None and before.text == "for":  # "check it for mould"

@@ -15,7 +15,7 @@ from enum import Enum
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.sign_offs import without_sign_off
 from trustnav.language.text import ARROWS, normalize, singular, split_words
-from trustnav.language.typos import correct_in_compound, correct_typo
+from trustnav.language.typos import correct_in_compound, correct_typo, expand_shortening
 from trustnav.language.vocabulary import Phrase, Vocabulary
 
 
@@ -122,10 +122,13 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     notes: list[str] = []
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
-    for word in words:
+    for at, word in enumerate(words):
         form = singular(word)
         if _is_unknown(word, form, vocabulary):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
+            stopped = at + 1 < len(words) and words[at + 1] == "."  # "kit." for kitchen
+            marked = vocabulary.room_words if stopped else ()
+            fixed = fixed or expand_shortening(form, vocabulary.own_words, marked)
             if fixed:
                 notes.append(f'read "{word}" as "{fixed}"')
                 form = fixed
@@ -318,6 +321,8 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.ROOM_GENERIC)
     if (form,) in vocabulary.absent_phrases:
         return Token(text=word, word=form, cls=T.KIND, plural=plural, phrase=(form,), absent=True)
+    if form in ENGLISH.people_words:
+        return token(T.PRONOUN)  # "my husband wants you to ...": a person, never a thing
     if word in ENGLISH.navigation_verbs:
         return token(T.VERB)
     if word in ENGLISH.purpose_verbs:
@@ -426,6 +431,8 @@ _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
 _PLACING = frozenset("in at inside".split())
+_TO_VERB = frozenset("you me us need needs want wants like going have has got able".split())
+"""Words after which "to" is the sign of a verb, not a preposition: "you need to stand by"."""
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
 
 
@@ -449,10 +456,12 @@ def _in_verb_slot(tokens: list[Token], i: int) -> bool:
     """At the head of a clause and followed by what a verb takes: "stand next to", "plant
     yourself by", "light up the hall". A noun there would need an article or a list around it."""
     before = tokens[i - 1] if i > 0 else None
+    infinitive = before is not None and before.text == "to" and tokens[i - 2].text in _TO_VERB
     if (
         before is not None
         and before.cls not in _VERB_SLOT_AFTER
         and before.text not in {"you", "go", "come"}  # "go stand next to the workbench"
+        and not infinitive  # "he wants you to stand next to the bench"
     ):
         return False
     if before is not None and before.text in {")", "(", ":"}:

@@ -102,3 +102,47 @@ def _close(heard: str, meant: str, known: Callable[[str], bool]) -> bool:
     from rapidfuzz.distance import OSA
 
     return OSA.distance(heard, meant) <= COMPOUND_EDITS
+
+
+CLIPPING_ZIPF = 4.0
+"""A clipped word ("rad", "ext") may be a rare English word itself; a word this common ("kit",
+"fan", "bed") is read as itself."""
+_VOWELS = frozenset("aeiou")
+
+
+def expand_shortening(
+    word: str, map_words: Iterable[str], marked_words: Collection[str] = ()
+) -> str | None:
+    """The one map word ``word`` shortens, or None: its first letters ("rad" for radiator, "ext"
+    for extractor) or most of its consonants ("bthrm" for bathroom, "kchn" for kitchen).
+    Written shorthand is read towards the map, like a typo, and never when it could be more than
+    one word. A common word ("kit") is read as a shortening only of a word in
+    ``marked_words``: the caller passes those when a full stop marks it ("rad in kit.")."""
+    if not word.isalpha() or len(word) < 3:
+        return None
+    skeleton = not _VOWELS & set(word[1:])
+    found = {m for m in map_words if len(m) >= len(word) + 2 and _shortens(word, m, skeleton)}
+    if len(found) != 1:
+        return None
+    full = found.pop()
+    if not skeleton and full not in marked_words:
+        from wordfreq import zipf_frequency
+
+        if zipf_frequency(word, "en") >= CLIPPING_ZIPF:
+            return None
+    return full
+
+
+SKELETON_SHARE = 0.6
+"""A word of consonants shortens a word when it keeps at least this share of them."""
+
+
+def _shortens(word: str, full: str, skeleton: bool) -> bool:
+    if not skeleton:
+        return full.startswith(word)
+    if word[0] != full[0]:
+        return False
+    letters = iter(full)
+    in_order = all(ch in letters for ch in word)  # the letters of word, in order, within full
+    consonants = sum(ch not in _VOWELS for ch in full)
+    return in_order and len(word) >= SKELETON_SHARE * consonants
