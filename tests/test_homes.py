@@ -112,10 +112,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     (
         "blind_round11_diary",
-        "So today was awful, Mia spilled paint all over the desk in bedroom 1 and Mum went mad, anyway can you go to the desk in bedroom 1 and check it",
-    ): ("a story clause ('Mum went mad') is read as naming a thing the home lacks"),
-    (
-        "blind_round11_diary",
         "ugh, dad fixed the tap in the bathroom again (third time!!) and now the bathroom mirror is all steamy, go look at the mirror?",
     ): ("a report with a family word as subject ('dad fixed the tap') is read as naming the tap"),
     (
@@ -146,38 +142,12 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("a reported request ('she said check the lamps') is read as a statement"),
     (
         "blind_round11_diary",
-        "So Mia spilled paint on the desk and Mum went mad, anyway can you go to the desk and check it",
-    ): ("a story clause ('Mum went mad') is read as naming a thing the home lacks"),
-    ("blind_round11_diary", "ugh my sock is under the bed somewhere. go look"): (
-        "a thing sought under a thing ('my sock is under the bed') is read as the sock, not the bed"
-    ),
-    ("blind_round11_diary", "is the chair wet? I spilled my tea on it earlier. go see"): (
-        "a state after a kind in a question ('the chair wet') is read as one unknown name"
-    ),
-    (
-        "blind_round11_diary",
         "go to the swing in the garden, I think my phone fell out of my pocket",
     ): (
         "a thing the home lacks in a room it has ('the swing in the garden') is read as the room alone"
     ),
-    (
-        "blind_round11_handover",
-        "Robot go to the washing machine. Ignore my last note, go to the ironing board instead.",
-    ): ("'ignore my last note' is not read as a cancellation"),
     ("blind_round11_handover", "rbt - pls go to the filing cabinet, staff room"): (
         "a carer's shorthand for the robot ('rbt') is read as a thing"
-    ),
-    (
-        "blind_round11_handover",
-        "Robot please go to the wardrobe in bedroom 3. Resident in 3 asked, it's fine to go in.",
-    ): (
-        "a report without a subject verb form the tables know ('Resident in 3 asked') is read as naming 'asked'"
-    ),
-    ("blind_round11_handover", "robot: bthrm 1 - check the toilet, then the mirror there"): (
-        "a carer's shorthand for a room ('bthrm') is not read as bathroom"
-    ),
-    ("blind_round11_handover", "robot pls check the window, resident said draughty"): (
-        "a report ('resident said draughty') is read as naming 'draughty'"
     ),
     ("blind_round11_typos", "pls go to thesofa"): (
         "two words typed as one ('thesofa') are not split"
@@ -199,6 +169,89 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round11_typos", "whats on the shelf? go chek"): (
         "a misspelled verb ('chek') right after 'go' is read as a thing"
+    ),
+    (
+        "blind_round12_pets",
+        "Pepper's water bowl is the one by the back door, could you check it's topped up?",
+    ): ("'X is the one by Y' (a statement that picks the thing) is not used for 'it'"),
+    (
+        "blind_round12_pets",
+        "Mango the parrot lives in the study. Go say hello to him at his bird cage, he gets lonely.",
+    ): ("'say hello to him at his bird cage' (a verb the tables lack, then a place) names nothing"),
+    ("blind_round12_pets", "Check the bookcase, Mango likes perching on top of it."): (
+        "a pet's name as the subject of an aside ('Mango likes perching') is read as naming a thing"
+    ),
+    ("blind_round12_pets", "The steel water bowl gets knocked over a lot, give it a look."): (
+        "'gets knocked over' after the subject is not read as what is said about it"
+    ),
+    ("blind_round12_pets", "Biscuit sheds all over the couch, go have a look at it"): (
+        "an unknown verb in -s ('sheds') after a name is read as a room word"
+    ),
+    ("blind_round12_pets", "Keep out of the nursery while you're at it, and check the cat tree."): (
+        "'while you're at it' is read as an avoidance of 'it'"
+    ),
+    (
+        "blind_round12_pets",
+        "Look in on Biscuit at the cat tree, then check the window in the conservatory.",
+    ): ("a pet's name after 'look in on' is read as a thing the home lacks"),
+    ("blind_round12_pets", "Check the lamps in both bedrooms, the cat knocks them over."): (
+        "an aside after a comma with an -s verb ('the cat knocks them over') is read as naming 'cat knock'"
+    ),
+    ("blind_round12_pets", "Go to the window, the cat's probably sunbathing."): (
+        "an aside ('the cat's probably sunbathing') is read as naming absent things (refused, not asked)"
+    ),
+    ("blind_round12_pets", "Pepper's kennel in the garden needs checking."): (
+        "a possessive name before a thing the home lacks, in a room it lacks, finds nothing (asked, not refused)"
+    ),
+    (
+        "blind_round12_pets",
+        "Don't let him into the nursery, so stay out of it - and check the cot.",
+    ): (
+        "'stay out of it' after a room named in a negated clause finds no room for 'it' (asked, not refused)"
+    ),
+    (
+        "blind_round12_pets",
+        "Avoid the bathroom today, I've bleached it. Check the litter tray in there.",
+    ): (
+        "'in there' after a statement whose 'it' is the avoided room finds no room (asked, not refused)"
+    ),
+    ("blind_round12_relay", "Dad's asking for the coffee machine, go over there would you"): (
+        "'X is asking for Y' is not read as a request passed on, so 'over there' has nothing before it"
+    ),
+    (
+        "blind_round12_relay",
+        "Tom says go to the wardrobe in the second bedroom, his jumper's in there.",
+    ): ("a thing the home lacks in an aside ('his jumper's in there') is read as a target"),
+    ("blind_round12_workorder", "URGENT: towel rail bthrm not heating. Inspect."): (
+        "a room after a kind with no 'in' ('towel rail bthrm') is read as a second target"
+    ),
+    ("blind_round12_workorder", "window seal, bed 2 -> check"): (
+        "a room after a comma ('window seal, bed 2') is read as a target of its own, not as the window's room"
+    ),
+    ("blind_round12_workorder", "Check the toilet in the main bathroom, cistern cracked"): (
+        "'main bathroom' (the bathroom that is not the en suite) is not read as a room qualifier"
+    ),
+    ("blind_round12_workorder", "Tenant reports fridge not cooling (Beko, kit.). Inspect."): (
+        "a report with no article ('reports fridge') joins the verb to the kind"
+    ),
+    ("blind_round12_workorder", "Go to the small rad, lounge, check valve"): (
+        "a room after a comma ('the small rad, lounge') is read as a target of its own"
+    ),
+    (
+        "blind_round12_workorder",
+        "JOB 114: inspect boiler (utility). then rads: bed 1, then bed 2",
+    ): (
+        "'rads: bed 1, then bed 2' (a kind before a colon, rooms after it) is not read as the kind in each room"
+    ),
+    ("blind_round12_workorder", "Back door lock, then kit. window. approx 20 min"): (
+        "'back' records nothing on either door (the id says back_door, no property does), so the door is asked about"
+    ),
+    (
+        "blind_round12_workorder",
+        "JOB 330\n1. kit. ext fan\n2. bthrm ext fan\n3. en-suite ext fan\nignore item 2",
+    ): ("'ignore item 2' on its own line after a numbered list is not read as dropping item 2"),
+    ("blind_round12_workorder", "Check the shower in the main bathroom"): (
+        "'main bathroom' is not read as a room qualifier"
     ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
@@ -453,9 +506,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round8_radio",
         "Robot, proceed to the dryer, over. Be advised the laundry in it is still damp.",
     ): ("a room word inside a statement ('the laundry in it') is read as a room the home lacks"),
-    ("blind_round8_radio", "Is the freezer door shut? Go and see, over."): (
-        "a part and a state after a kind ('the freezer door shut') are read as one unknown name"
-    ),
     ("blind_round8_radio", "Robot, go to the dog bed, then the real bed in bedroom alpha, over."): (
         "'real' (the plain kind, not the dog bed) is an adjective no table knows"
     ),
@@ -506,14 +556,8 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round9_night", "mmph. boiler's clicking again. boiler. go"): (
         "a sound ('mmph') is read as a thing the home lacks"
     ),
-    ("blind_round9_night", "that beeping... smoke alarm... go to it"): (
-        "a gerund as a noun ('that beeping') is read as a thing the home lacks"
-    ),
     ("blind_round9_night", "tap's dripping in the bathroom... ugh... go"): (
         "a tap (part of a sink) named alone is not read as its sink"
-    ),
-    ("blind_round9_night", "wardrobe door's open... go look"): (
-        "a part of a thing ('wardrobe door') is read as a compound kind the home lacks"
     ),
     ("blind_round9_night", "the tap... dripping... go"): (
         "a tap (part of a sink) named alone is not read as its sink"

@@ -786,3 +786,129 @@ def test_farthest_first_that_reads_two_ways_is_asked_about() -> None:
         "check the sinks in the kitchen and the utility room, farthest one first", START
     )
     assert (two.decision, two.plan) == ("execute", ["sink_a", "sink_c"])
+
+
+# --- round 12: relayed requests, tickets, pets ---------------------------------------------
+@pytest.mark.parametrize("dash", [",", " -", " \u2014"])
+def test_after_a_plain_not_what_follows_is_the_one_meant(dash: str) -> None:
+    said = f"Go to the sink{dash} no, not the kitchen one, the one in the utility."
+    assert outcome(said) == ("execute", ["sink_u"])
+
+
+def test_a_list_of_exceptions_goes_on_past_a_comma() -> None:
+    said = "Check every sink except the ones in the kitchen, the bathroom."
+    assert outcome(said) == ("execute", ["sink_u"])
+
+
+@pytest.mark.parametrize("person", sorted(ENGLISH.people_words))
+def test_a_person_talked_about_is_never_a_thing(person: str) -> None:
+    assert outcome(f"My {person} is sitting on the sofa, go to the piano.") == (
+        "execute",
+        ["piano_l"],
+    )
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Dad says check the piano.",
+        "She said to check the piano.",
+        "Mum asked me to look at the piano.",
+        "My husband wants you to stand next to the piano.",
+        "Nana wants the piano checked, she says it sounds odd.",
+    ],
+)
+def test_a_request_passed_on_is_a_request(said: str) -> None:
+    assert outcome(said) == ("execute", ["piano_l"])
+
+
+def test_what_someone_said_is_no_request() -> None:
+    said = "Mum always said you should talk to plants. Go to the piano."
+    assert outcome(said) == ("execute", ["piano_l"])
+
+
+@pytest.mark.parametrize("link", sorted(ENGLISH.relay_links - {"to", "if"}))
+def test_the_words_between_a_speech_verb_and_its_verb(link: str) -> None:
+    assert outcome(f"Dad said {link} check the piano") == ("execute", ["piano_l"])
+
+
+def test_asked_if_you_could_passes_a_request_on() -> None:
+    assert outcome("Dad asked if you could check the piano") == ("execute", ["piano_l"])
+
+
+def test_to_after_a_wish_is_the_sign_of_a_verb() -> None:
+    assert outcome("You need to stand next to the piano.") == ("execute", ["piano_l"])
+
+
+def test_a_bare_there_after_a_statement_is_the_thing_it_placed() -> None:
+    said = "The cat naps on the red armchair, so pop in and check on her there."
+    assert outcome(said) == ("execute", ["armchair_l_2"])
+
+
+def test_a_statement_over_alternatives_then_check_which_asks() -> None:
+    said = "The cat sleeps on the double bed or the single bed, check which."
+    assert outcome(said)[0] == "clarify"
+
+
+def test_a_plural_then_which_of_it_is_those() -> None:
+    said = "Check the lamps - the bedroom 1 lamp and then the one in bedroom 2."
+    assert outcome(said) == ("execute", ["lamp_b1", "lamp_b2"])
+
+
+def test_a_bare_name_first_moves_the_target_said_with_its_room() -> None:
+    said = "Check the fridge and the oven in the kitchen, oven first."
+    assert outcome(said) == ("execute", ["oven_k", "fridge_k"])
+
+
+def test_an_unknown_word_that_places_a_target_is_never_dropped() -> None:
+    assert outcome("Go to the sofa in bla.")[0] == "reject"
+
+
+@pytest.mark.parametrize(
+    ("said", "meant"),
+    [
+        ("Check the window seal in the dining room.", "window_d"),
+        ("Check the fridge door seal.", "fridge_k"),
+        ("The bathtub sealant needs a look.", "bathtub_b"),
+    ],
+)
+def test_parts_said_after_a_thing_name_the_thing(said: str, meant: str) -> None:
+    assert outcome(said) == ("execute", [meant])
+
+
+def test_a_known_compound_is_no_thing_and_its_part() -> None:
+    assert outcome("Go to the window seat.")[0] == "reject"
+
+
+@pytest.mark.parametrize(
+    ("said", "meant"),
+    [
+        ("Check the bthrm mirror.", "mirror_b"),  # its consonants
+        ("Check the frdg.", "fridge_k"),
+        ("Go to the sideb.", "sideboard_d"),  # its first letters
+        ("Check the sink in kit.", "sink_k"),  # a common word, marked by its full stop
+    ],
+)
+def test_shorthand_is_read_towards_the_map(said: str, meant: str) -> None:
+    assert outcome(said) == ("execute", [meant])
+
+
+def test_a_common_word_is_not_read_as_shorthand() -> None:
+    assert outcome("Go to the drum kit.")[0] == "reject"
+
+
+@pytest.mark.parametrize("joiner", ["&", "+"])
+def test_ampersand_and_plus_join_a_list(joiner: str) -> None:
+    assert outcome(f"the piano {joiner} the sofa") == ("execute", ["piano_l", "sofa_l"])
+
+
+@pytest.mark.parametrize(("said", "decision"), [("bed 2", "execute"), ("bed 3", "reject")])
+def test_bed_and_a_number_is_a_numbered_bedroom(said: str, decision: str) -> None:
+    assert outcome(f"the lamp in {said}")[0] == decision
+    if decision == "execute":
+        assert outcome(f"the lamp in {said}") == ("execute", ["lamp_b2"])
+
+
+def test_a_ticket_count_and_duration_name_nothing() -> None:
+    said = "Check all the chairs x2 per tenant, approx 20 min"
+    assert outcome(said) == ("execute", ["chair_d_1", "chair_d_2"])

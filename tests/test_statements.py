@@ -277,7 +277,8 @@ def test_an_s_before_a_state_is_is(state: str) -> None:
 
 
 def test_an_s_before_a_thing_is_of() -> None:
-    assert outcome("go to the sofa's cushions")[0] == "reject"
+    assert outcome("go to the sofa's cushions") == ("execute", ["sofa_l"])  # a part: the sofa
+    assert outcome("go to the sofa's footstool")[0] == "reject"  # a thing this home lacks
 
 
 def test_a_room_name_of_any_home_is_missing_when_this_home_lacks_it() -> None:

@@ -239,6 +239,12 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         kept, words = kept[1:], words[1:]  # "my husband says he left his drill on it"
     if words[0] in _SUBJECTS and any(t.text in ENGLISH.speech_verbs for t in tokens[:4]):
         return True  # "Mum always said you should talk to plants": what someone said
+    if (
+        words[0] in ENGLISH.people_words
+        and any(w in ENGLISH.wishes for w in words[1:3])
+        and any(t.text in _ASKED_PARTICIPLES for t in tokens)
+    ):
+        return False  # "Nana wants the lamp in the living room checked": her request
     thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
     at = predicate_start(kept, opens_sentence) if thing_first else None
     if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):

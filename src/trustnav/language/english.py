@@ -55,7 +55,7 @@ UNITS = frozenset(
 PREPOSITIONS = frozenset(
     "to in into inside within at on of from by near beside behind under over above below "
     "toward towards for with without across through around past via onto upon against "
-    "between along off out up down opposite".split()
+    "between along off out up down opposite per".split()
 )
 ROOM_PREPOSITIONS = frozenset("in into inside within".split())
 CONJUNCTIONS = frozenset("and or plus also as well including".split())
@@ -243,6 +243,7 @@ HOUSEHOLD_NOUNS = frozenset(
 
 KNOWN_COMPOUNDS: tuple[str, ...] = (
     "fish tank",
+    "window seat",
     "hot tub",
     "swimming pool",
     "pool table",
@@ -792,8 +793,9 @@ IRREGULAR_PAST = frozenset(
 TIME_NOUNS = frozenset(
     """morning mornings afternoon afternoons evening evenings night nights tomorrow
     yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
-    nap naps breakfast brunch lunch dinner supper sometime christmas easter birthday holidays
-    weekends week weeks month months year years minute minutes mins hour hours hrs moment oclock
+    nap breakfast brunch lunch dinner supper sometime christmas easter birthday holidays
+    weekends week weeks month months year years minute minutes min mins hour hours hr hrs moment
+    oclock
     time seconds secs
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
     saturday saturdays sunday sundays""".split()
@@ -818,7 +820,8 @@ PARTS_OF_THINGS = frozenset(
     edge surface inside underneath bottom shelf shelves button buttons seal seals hinge hinges
     bracket brackets filter filters bulb bulbs plug plugs cable cables switch switches lock locks
     battery batteries screen screens restrictor restrictors runner runners slat slats sealant
-    grout base cistern element elements cushion cushions""".split()
+    grout base cistern element elements cushion cushions trap valve valves pipe pipes hose
+    frame flush thermostat""".split()
 )
 """"the drawers of the desk", "the handle of the toilet": a part names its whole; right after
 its whole ("go to the window and check the restrictor") it is no target of its own."""
@@ -826,7 +829,7 @@ SMALL_PARTS = frozenset(
     """seal seals hinge hinges bracket brackets filter filters bulb bulbs plug plugs cable cables
     restrictor restrictors runner runners slat slats sealant grout element elements lid lids knob
     knobs handle handles leg legs button buttons base edge surface cistern tap taps cushion
-    cushions""".split()
+    cushions trap valve valves pipe pipes hose thermostat""".split()
 )
 """Parts never found on their own in a home: after a target, "check the seals" is its seals.
 (A shelf or a door may be a thing of its own, so they are not here.)"""
@@ -845,9 +848,11 @@ SPEECH_VERBS = frozenset(
 
 STATE_WORDS = frozenset(
     """asleep awake wet dry open shut closed empty full dirty broken done ready finished on off
-    gone been got come arrived""".split()
+    gone been got come arrived loose stiff noisy cracked blocked jammed leaking dripping
+    flickering beeping working heating cooling draining running""".split()
 )
-"""After "X's", these say how X is ("the floor's wet"), so the "'s" is "is", not "of X"."""
+"""How a thing is ("the floor's wet", "smoke alarm in hall beeping", "mirror loose on wall"):
+never a thing. After "X's" they make the "'s" an "is", not "of X"."""
 
 ABBREVIATIONS: dict[str, str] = {
     "approx.": "about",

@@ -260,6 +260,7 @@ class Lexicon:
             self.time_nouns,
             {w for p in self.idioms for w in p},
             self.placeholders,
+            self.state_words - {"on", "off", "open"},
         )
 
 

@@ -108,6 +108,20 @@ def names_a_detail(mention: Mention) -> bool:
 
 
 _PART_WORDS = ENGLISH.parts_of_things | ENGLISH.building_parts | ENGLISH.defects
+_PARTS = ENGLISH.parts_of_things | ENGLISH.small_parts | ENGLISH.defects
+
+
+def _whole_of_part(head: tuple[str, ...], unknown: set[str], nouns: list[Token]) -> tuple[str, ...]:
+    """ "window seal", "fridge door seal", "wardrobe door": a known thing and the parts of it
+    said after it name that thing, when the words together name no kind of this home."""
+    end = len(nouns)
+    while end > 1 and nouns[end - 1].word in _PARTS and len(nouns[end - 1].phrase) < 2:
+        end -= 1
+    whole = nouns[:end]
+    if end == len(nouns) or any(t.cls is T.UNKNOWN or t.absent for t in whole):
+        return head  # "the window seat" is a kind of its own; "the piano lid" names no piano
+    words = tuple(w for t in whole for w in t.word.split())
+    return words if head[: len(words)] == words else head
 
 
 class ClauseParser:
@@ -210,6 +224,9 @@ class ClauseParser:
             mention = replace(mention, quantity="all")  # "the lamp in each bedroom"
         if either and mention.quantity == "one":
             mention = replace(mention, quantity="any")  # "either freezer"
+        whole = _whole_of_part(mention.head, unknown, [t for t in span if t.cls in NOUNISH])
+        if whole != mention.head:
+            mention = replace(mention, head=whole)  # "the window seal": the window
         if not (unknown | as_head) & set(mention.head):
             into.append(mention)
             return

@@ -36,6 +36,8 @@ _TEXTED_TO = re.compile(
 _ITS = re.compile(r"\bits(?=\s+(?:" + "|".join(sorted(ENGLISH.its_before)) + r")\b)")
 _ITS_OPENING = re.compile(r"(^|[,.;:!?]\s*|\b(?:and|but|so|because|cause|cos)\s+)its\b")
 """"..., its yucky in there": "its" opening a clause is "it's" (a possessive opens none)."""
+_COUNT = re.compile(r"(?<![\w])x ?\d+\b")
+""""all sinks x4", "bulbs x3": how many, said in a ticket's shorthand; the words say which."""
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
@@ -139,6 +141,8 @@ def normalize(text: str) -> str:
 def _read_text_speak(text: str) -> str:
     """ "go 2 the fridge b4 the tv pls": texting read as the words it stands for."""
     text = _TEXTED_TO.sub(lambda m: f"{m.group(1)} to ", text)
+    if "x" in text:
+        text = _COUNT.sub(" ", text)
     text = _ITS_OPENING.sub(r"\1it's", _ITS.sub("it's", text))
     return _TEXT_SPEAK.sub(lambda m: ENGLISH.text_speak[m.group(0)], text)
 

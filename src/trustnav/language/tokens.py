@@ -126,8 +126,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         form = singular(word)
         if _is_unknown(word, form, vocabulary):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
-            stopped = at + 1 < len(words) and words[at + 1] == "."  # "kit." for kitchen
-            marked = vocabulary.room_words if stopped else ()
+            # "rad in kit.": a full stop marks shorthand for a room; not "the drum kit."
+            stopped = at + 1 < len(words) and words[at + 1] == "."
+            placed = at == 0 or words[at - 1] in _ROOM_SLOT
+            marked = vocabulary.room_words if stopped and placed else ()
             fixed = fixed or expand_shortening(form, vocabulary.own_words, marked)
             if fixed:
                 notes.append(f'read "{word}" as "{fixed}"')
@@ -186,9 +188,30 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
                     continue
         if word in homophones:
             word = _homophone(word, heard[-1] if heard else "", after, vocabulary, notes)
+        room = _numbered_room_shortened(word, after, vocabulary)
+        if room is not None:  # "rad in bed 2": bedroom 2
+            notes.append(f'read "{word} {after}" as "{room} {after}"')
+            word = room
         heard.append(word)
         i += 1
     return heard
+
+
+def _numbered_room_shortened(word: str, number: str, vocabulary: Vocabulary) -> str | None:
+    """The room word that ``word`` shortens when a number follows and the home numbers rooms of
+    that word ("bed 2" in a home with Bedrooms 1 and 2; "bed 3" names a bedroom it lacks): no
+    home numbers its beds for people, it numbers rooms."""
+    numbered = number.isdigit() or number in ENGLISH.number_words
+    if not numbered or len(word) < 3 or word in vocabulary.room_words:
+        return None
+    found = {
+        w
+        for room in vocabulary.rooms
+        if room.number is not None
+        for w in room.words
+        if w.startswith(word) and w != word
+    }
+    return found.pop() if len(found) == 1 else None
 
 
 def _is_known(word: str) -> bool:
@@ -379,11 +402,16 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         )
     elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
+    elif word == "her" and (after is None or after.cls in _AFTER_AN_OBJECT_PRONOUN):
+        token.cls = T.PRONOUN  # "check on her there": the cat, not "her" of a thing
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
         token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
     return token
 
 
+_AFTER_AN_OBJECT_PRONOUN = frozenset(
+    {T.ANAPHOR, T.PUNCT, T.PREPOSITION, T.NEAR, T.INDEFINITE, T.FILLER, T.SEQUENCE, T.CONJUNCTION}
+)
 _SHADES = frozenset("light dark pale bright deep".split())
 _MOTION_PARTICLES = frozenset(
     "to into over toward towards up down past around round across through onto".split()
@@ -431,6 +459,8 @@ _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
 _PLACING = frozenset("in at inside".split())
+_ROOM_SLOT = frozenset({"in", "(", ",", ".", ":", ";"})
+"""Where a room is named in shorthand: "rad in kit.", "(kit.)", a ticket line opening "kit."."""
 _TO_VERB = frozenset("you me us need needs want wants like going have has got able".split())
 """Words after which "to" is the sign of a verb, not a preposition: "you need to stand by"."""
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())

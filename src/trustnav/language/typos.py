@@ -125,7 +125,7 @@ def expand_shortening(
     if len(found) != 1:
         return None
     full = found.pop()
-    if not skeleton and full not in marked_words:
+    if full.startswith(word) and full not in marked_words:
         from wordfreq import zipf_frequency
 
         if zipf_frequency(word, "en") >= CLIPPING_ZIPF:
@@ -138,7 +138,7 @@ SKELETON_SHARE = 0.6
 
 
 def _shortens(word: str, full: str, skeleton: bool) -> bool:
-    if not skeleton:
+    if full.startswith(word) or not skeleton:
         return full.startswith(word)
     if word[0] != full[0]:
         return False
