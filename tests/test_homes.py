@@ -178,25 +178,13 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round12_pets",
         "Mango the parrot lives in the study. Go say hello to him at his bird cage, he gets lonely.",
     ): ("'say hello to him at his bird cage' (a verb the tables lack, then a place) names nothing"),
-    ("blind_round12_pets", "Check the bookcase, Mango likes perching on top of it."): (
-        "a pet's name as the subject of an aside ('Mango likes perching') is read as naming a thing"
-    ),
-    ("blind_round12_pets", "The steel water bowl gets knocked over a lot, give it a look."): (
-        "'gets knocked over' after the subject is not read as what is said about it"
-    ),
     ("blind_round12_pets", "Biscuit sheds all over the couch, go have a look at it"): (
         "an unknown verb in -s ('sheds') after a name is read as a room word"
-    ),
-    ("blind_round12_pets", "Keep out of the nursery while you're at it, and check the cat tree."): (
-        "'while you're at it' is read as an avoidance of 'it'"
     ),
     (
         "blind_round12_pets",
         "Look in on Biscuit at the cat tree, then check the window in the conservatory.",
     ): ("a pet's name after 'look in on' is read as a thing the home lacks"),
-    ("blind_round12_pets", "Check the lamps in both bedrooms, the cat knocks them over."): (
-        "an aside after a comma with an -s verb ('the cat knocks them over') is read as naming 'cat knock'"
-    ),
     ("blind_round12_pets", "Go to the window, the cat's probably sunbathing."): (
         "an aside ('the cat's probably sunbathing') is read as naming absent things (refused, not asked)"
     ),
@@ -225,17 +213,8 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round12_workorder", "URGENT: towel rail bthrm not heating. Inspect."): (
         "a room after a kind with no 'in' ('towel rail bthrm') is read as a second target"
     ),
-    ("blind_round12_workorder", "window seal, bed 2 -> check"): (
-        "a room after a comma ('window seal, bed 2') is read as a target of its own, not as the window's room"
-    ),
-    ("blind_round12_workorder", "Check the toilet in the main bathroom, cistern cracked"): (
-        "'main bathroom' (the bathroom that is not the en suite) is not read as a room qualifier"
-    ),
     ("blind_round12_workorder", "Tenant reports fridge not cooling (Beko, kit.). Inspect."): (
         "a report with no article ('reports fridge') joins the verb to the kind"
-    ),
-    ("blind_round12_workorder", "Go to the small rad, lounge, check valve"): (
-        "a room after a comma ('the small rad, lounge') is read as a target of its own"
     ),
     (
         "blind_round12_workorder",
@@ -250,9 +229,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round12_workorder",
         "JOB 330\n1. kit. ext fan\n2. bthrm ext fan\n3. en-suite ext fan\nignore item 2",
     ): ("'ignore item 2' on its own line after a numbered list is not read as dropping item 2"),
-    ("blind_round12_workorder", "Check the shower in the main bathroom"): (
-        "'main bathroom' is not read as a room qualifier"
-    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
@@ -287,12 +263,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round4_landlord", "Check the white goods in the utility."): (
         "'white goods' (the appliances) is not a known collective name"
     ),
-    ("blind_round4_landlord", "Check the window in the main bathroom, the seal has gone."): (
-        "'main bathroom' (the bathroom that is not the en-suite) is not read as a room qualifier"
-    ),
-    ("blind_round4_landlord", "Check the shower in the main bathroom."): (
-        "'main bathroom' is not read as a room qualifier"
-    ),
     (
         "blind_round4_learner",
         "Make a control of the washing machine, please, I think it is finish.",
@@ -302,9 +272,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round4_learner", "Go to the kettle for make tea after."): (
         "'for make tea' (for + a verb) is not read as a purpose"
-    ),
-    ("blind_round4_learner", "The cat is sleeping on the green armchair, go check her please."): (
-        "'her' for the armchair the cat sleeps on is not read as a reference"
     ),
     ("blind_round4_learner", "In the balcony you check the table and the two plant."): (
         "a room before 'you' and a verb does not scope the list"
@@ -369,9 +336,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round5_poweruser", "Office: printer. That's the whole routine."): (
         "'That's the whole routine' is read as a thing"
-    ),
-    ("blind_round5_poweruser", "Television, living room."): (
-        "a room after a comma ('Television, living room') is not read as the target's room"
     ),
     ("blind_round5_poweruser", "Garage routine: freezer, then the workbench; bin last."): (
         "a label of a room and a word ('Garage routine:') is read as a thing"

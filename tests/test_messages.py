@@ -912,3 +912,20 @@ def test_bed_and_a_number_is_a_numbered_bedroom(said: str, decision: str) -> Non
 def test_a_ticket_count_and_duration_name_nothing() -> None:
     said = "Check all the chairs x2 per tenant, approx 20 min"
     assert outcome(said) == ("execute", ["chair_d_1", "chair_d_2"])
+
+
+@pytest.mark.parametrize("modifier", sorted(ENGLISH.room_empty_modifiers))
+def test_a_word_no_map_records_before_a_room_leaves_the_room(modifier: str) -> None:
+    assert outcome(f"Check the toilet in the {modifier} bathroom") == ("execute", ["toilet_b"])
+
+
+def test_a_bare_room_after_a_target_places_it() -> None:
+    assert outcome("the sink, utility, check the trap") == ("execute", ["sink_u"])
+    assert outcome("the piano, kitchen")[0] == "reject"  # the piano is in the living room
+
+
+@pytest.mark.parametrize(
+    "aside", ["the cat knocks them over", "the cat likes sleeping on it", "it gets knocked over"]
+)
+def test_an_aside_with_a_verb_in_s_after_a_request_names_nothing(aside: str) -> None:
+    assert outcome(f"Check the piano, {aside}.") == ("execute", ["piano_l"])

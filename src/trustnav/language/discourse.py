@@ -354,7 +354,9 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
 _STATES = ("ed", "ing")
 _SUBJECT_WORDS = NOUNISH | {T.ROOM, T.ADJECTIVE}  # "the guests will do those"
 _SAID_ABOUT = ENGLISH.predicate_starts | ENGLISH.auxiliaries | ENGLISH.frequency_adverbs
-_AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
+_AFTER_A_VERB = frozenset(
+    {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT, T.ANAPHOR, T.PRONOUN}
+)
 
 
 def _says_what_it_does(
@@ -377,8 +379,8 @@ def _says_what_it_does(
         token.text.endswith("s")
         and before.cls in NOUNISH
         and not before.plural
-        and (after is None or after.cls in _AFTER_A_VERB)
-    )
+        and (after is None or after.cls in _AFTER_A_VERB or after.text.endswith(_STATES))
+    )  # "the cat knocks them over", "Mango likes perching on it", "the bowl gets knocked over"
 
 
 def is_aside(tokens: list[Token]) -> bool:

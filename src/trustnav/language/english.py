@@ -193,7 +193,6 @@ ROOM_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("living room", "lounge", "sitting room", "family room", "livingroom"),
     ("bathroom", "restroom", "washroom", "ensuite", "en suite"),
     ("master bedroom", "main bedroom", "primary bedroom"),
-    ("bedroom", "sleeping room"),
     ("office", "study", "workroom"),
     ("corridor", "hallway", "passage", "passageway", "hall"),
     ("entrance hall", "entrance", "entry", "entryway", "foyer", "vestibule", "lobby"),
@@ -213,6 +212,9 @@ ROOM_NOUNS = frozenset(
 )
 """Nouns that name rooms; with the generic word "room" they let the parser see absent rooms."""
 
+ROOM_EMPTY_MODIFIERS = frozenset("main".split())
+""""the toilet in the main bathroom": a word before a room's name that no map records; the room
+is the one so named (asked about when several are)."""
 ROOM_GENERIC = frozenset("room area space zone".split())
 
 HOUSEHOLD_NOUNS = frozenset(
@@ -704,6 +706,7 @@ IDIOMS: dict[tuple[str, ...], str] = {
     ("looks", "after"): "tend",
     ("a", "bit"): "",
     ("a", "little", "bit"): "",
+    ("while", "you", "are", "at", "it"): "",
     ("a", "lot"): "",
     ("every", "single", "one"): "",
     ("do", "one", "thing"): "",

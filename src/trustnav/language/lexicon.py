@@ -54,6 +54,7 @@ class Lexicon:
     room_synonyms: tuple[tuple[str, ...], ...]
     room_nouns: frozenset[str]
     room_generic: frozenset[str]
+    room_empty_modifiers: frozenset[str]
     household_nouns: frozenset[str]
     known_compounds: tuple[str, ...]
     adjective_classes: Mapping[str, frozenset[str]]

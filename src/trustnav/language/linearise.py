@@ -256,6 +256,15 @@ def _restates_set(mention: Mention, said_last: Mention) -> bool:
     )
 
 
+def _bare_room(tokens: list[Token]) -> bool:
+    """A clause of a room's name alone, with no article or preposition: a ticket's "lounge"."""
+    said = [t for t in tokens if t.cls is not T.FILLER and t.cls is not T.PUNCT]
+    return bool(said) and all(t.cls in _ROOM_WORDS for t in said)
+
+
+_ROOM_WORDS = frozenset({T.ROOM, T.NUMBER, T.ROOM_GENERIC})
+
+
 def _restates_room(mention: Mention, said_last: Mention) -> bool:
     room = said_last.room
     return (
@@ -395,6 +404,19 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
         if (
+            clause.cue is Cue.NONE
+            and len(targets) == 1
+            and targets[0].names_room_only
+            and _bare_room(clause.tokens)
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and runs[-1].targets[-1][-1].head
+            and runs[-1].targets[-1][-1].room is None
+        ):  # "the small rad, lounge, check the valve": the radiator in the lounge
+            previous = runs[-1].targets[-1][-1]
+            runs[-1].targets[-1][-1] = replace(previous, room=targets[0].room)
+            targets = []
+        if (
             said_last is not None
             and clause.cue is Cue.NONE
             and not (correcting or clause.correction)
@@ -437,7 +459,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             targets
             and runs
             and clause.cue in _ASIDE_CUES
-            and all(m in reading.vague for m in targets)
+            and any(m in reading.vague for m in targets)
+            and all(m in reading.vague or m.anaphoric for m in targets)  # "... knocks them over"
             and (
                 is_aside(clause.tokens)
                 or was_stating

@@ -481,6 +481,8 @@ class ClauseParser:
                 number = token.number
             elif token.cls is T.ALL and not words and number is None:
                 pass  # "in both bedrooms", "in all the bathrooms": every room so named
+            elif token.text in ENGLISH.room_empty_modifiers and token.cls is not T.ROOM:
+                pass  # "in the main bathroom" (unless a room of this home is named "main")
             elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
                 words.append(token.word)
             elif token.cls is T.ANAPHOR and token.text == "there":

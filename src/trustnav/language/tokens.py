@@ -534,9 +534,15 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
             or (before in ENGLISH.checking_whether and following in ENGLISH.determiners_definite)
         ):
             token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
-        elif token.text in {"if", "while"} and (
-            following in ENGLISH.asked_people
-            or any(t.text.split()[0] in ENGLISH.polite_frames for t in tokens[max(0, i - 4) : i])
+        elif (
+            token.text in {"if", "while"}
+            and not _idiom_at(tokens, i)  # "while you're at it" says nothing
+            and (
+                following in ENGLISH.asked_people
+                or any(
+                    t.text.split()[0] in ENGLISH.polite_frames for t in tokens[max(0, i - 4) : i]
+                )
+            )
         ):
             token.text = token.word = "please"  # "it'd be lovely if you checked the oven"
             token.cls = T.FILLER
@@ -549,6 +555,11 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
         elif token.text == "prior" and following == "to":
             token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
     return [t for t in tokens if t.text]
+
+
+def _idiom_at(tokens: list[Token], i: int) -> bool:
+    said = tuple(t.text for t in tokens[i : i + 6])
+    return any(said[: len(p)] == p for p in ENGLISH.idioms_by_first.get(tokens[i].text, ()))
 
 
 def _asks_after(tokens: list[Token], j: int) -> bool:
