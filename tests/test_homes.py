@@ -229,6 +229,59 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round12_workorder",
         "JOB 330\n1. kit. ext fan\n2. bthrm ext fan\n3. en-suite ext fan\nignore item 2",
     ): ("'ignore item 2' on its own line after a numbered list is not read as dropping item 2"),
+    (
+        "blind_round13_compare",
+        "Which rug is bigger, the hall one or the living room one? Go to the bigger one.",
+    ): (
+        "a question that compares two ('which rug is bigger, A or B?') is not read as the set 'the bigger one' picks from"
+    ),
+    ("blind_round13_compare", "Visit the dining chair that's closest to the window in there."): (
+        "'in there' inside a relation's reference has no room before it; the dining room of 'the dining chair' is not taken"
+    ),
+    ("blind_round13_compare", "Visit the closer bed first, then the other one."): (
+        "'the other one' after a superlative is not read as the rest of the kind (asked)"
+    ),
+    (
+        "blind_round13_compare",
+        "First the smaller of the hall rug and the sunroom rug, then the bigger bed.",
+    ): (
+        "'the smaller of A and B' (a comparison over two named things) is not read as a choice between them (asked)"
+    ),
+    (
+        "blind_round13_compare",
+        "Go to the furthest lamp from here, and then the plant closest to that lamp.",
+    ): ("'that lamp' as a relation's reference is not tied to the lamp just chosen (asked)"),
+    ("blind_round13_except", "Go to any chair that isn't in the dining room or the study."): (
+        "'or' cuts the sentence before 'the study', so the second room is not ruled out (asked)"
+    ),
+    ("blind_round13_except", "Check the kitchen windows apart from the one nearest the fridge."): (
+        "an exclusion by a relation ('the one nearest the fridge') is not applied to the set (asked)"
+    ),
+    (
+        "blind_round13_except",
+        "Leave out the living room and the kitchen and go to the nearest window.",
+    ): (
+        "rooms left out are read as things to leave out, not as rooms to rule out for the next target (asked)"
+    ),
+    ("blind_round13_except", "Everything in the garage apart from the bike."): (
+        "'everything in the garage' (every object of a room) is not read (asked)"
+    ),
+    (
+        "blind_round13_except",
+        "Check the kettle, the bin and the oven, everything on that list apart from the bin.",
+    ): (
+        "'everything on that list apart from X' is not read as the list said minus X (refused: the bin was both asked and ruled out)"
+    ),
+    (
+        "blind_round13_owners",
+        "Emma left her phone on the bookshelf in her room, go and check it.",
+    ): ("'her room' after a person's name is not read as that person's room (Emma's Room)"),
+    ("blind_round13_owners", "Dad's desk lamp, then Emma's."): (
+        "an owner's name alone after a kind ('then Emma's') is not read as that kind in the owner's room"
+    ),
+    ("blind_round13_owners", "Go to Grandpa's room."): (
+        "a room of a person the home lacks ('Grandpa's room') is asked about, not refused"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
@@ -451,9 +504,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): (
         "'my room' is asked about; the room named after it ('bedroom one, I mean') is not read as its correction"
     ),
-    ("blind_round7_vague", "Go to the armchair, the comfy one, you know."): (
-        "an adjective no table knows ('comfy') is read as a kind the home lacks instead of a word that cannot narrow"
-    ),
     (
         "blind_round8_hints",
         "Nobody ever goes near the garage freezer, just saying. Perhaps you could?",
@@ -572,9 +622,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round9_tour", "Robot, the rug - handwoven, I believe."): (
         "a describing word no table knows ('handwoven') is read as a thing the home lacks"
-    ),
-    ("blind_routines", "Make the bed that isn't in bedroom 1 or bedroom 2."): (
-        '"or" splits the sentence before the noun phrase sees "not in bedroom 1 or bedroom 2", so it asks which bed'
     ),
 }
 

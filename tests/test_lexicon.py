@@ -127,7 +127,8 @@ def test_exclusive_value_groups_share_only_a_word_with_two_opposites() -> None:
 
 def test_the_look_ups_are_built_from_the_tables() -> None:
     assert ENGLISH.adjective_class("wooden") == "material"
-    assert ENGLISH.adjective_class("biggest") == "size"
+    assert ENGLISH.adjective_class("huge") == "size"
+    assert ENGLISH.comparatives["biggest"] == ("size", 1)  # compared, not matched
     assert ENGLISH.synonym_words("television") == {"tv", "telly"}
     assert ENGLISH.cancel_by_first["never"] == (("never", "mind"),)
     assert "espresso" in ENGLISH.noun_parts  # a word of "espresso machine"

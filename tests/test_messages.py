@@ -929,3 +929,108 @@ def test_a_bare_room_after_a_target_places_it() -> None:
 )
 def test_an_aside_with_a_verb_in_s_after_a_request_names_nothing(aside: str) -> None:
     assert outcome(f"Check the piano, {aside}.") == ("execute", ["piano_l"])
+
+
+# --- round 13: exclusions, comparisons ------------------------------------------------------
+@pytest.mark.parametrize(("phrase", "kind"), sorted(ENGLISH.exclusion_phrases.items()))
+def test_each_phrase_that_rules_out(phrase: tuple[str, ...], kind: str) -> None:
+    said = " ".join(phrase)
+    if kind == "skip":
+        assert outcome(f"Check the piano and the sofa, {said} the sofa.") == (
+            "execute",
+            ["piano_l"],
+        )
+    else:
+        assert outcome(f"Check every armchair {said} the blue one.") == (
+            "execute",
+            ["armchair_l_2"],
+        )
+
+
+def test_leave_and_a_thing_with_nothing_after_it_skips_it() -> None:
+    assert outcome("The piano, then the sofa. Leave the bookshelf.") == (
+        "execute",
+        ["piano_l", "sofa_l"],
+    )
+    assert outcome("Leave the post on the sofa.") == ("execute", ["sofa_l"])  # carried
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Every armchair except the blue one and the red one.",
+        "Any armchair that isn't blue or red.",
+        "Check the armchairs, skip the blue one and the red one.",
+    ],
+)
+def test_a_list_of_exclusions_goes_on(said: str) -> None:
+    assert outcome(said)[0] == "reject"  # nothing is left: never the last one ruled out
+
+
+def test_after_a_plain_not_a_refinement_keeps_the_room() -> None:
+    said = "Go to the armchair in the living room. Not the red one, the blue one."
+    assert outcome(said) == ("execute", ["armchair_l_1"])
+
+
+def test_an_exclusion_applies_to_every_target_said_together() -> None:
+    said = "Check the sinks, the toilets too, apart from the ones in the bathroom."
+    assert outcome(said) == ("execute", ["sink_k", "sink_u", "toilet_w"])
+
+
+@pytest.mark.parametrize("word", sorted(ENGLISH.nearest_words | ENGLISH.farthest_words))
+def test_the_nearest_of_a_set_is_one_of_it(word: str) -> None:
+    decision, plan = outcome(f"Go to the {word} of the two beds.")
+    assert decision == "execute" and len(plan) == 1
+
+
+def test_a_set_named_before_is_what_the_next_clause_picks_from() -> None:
+    said = "Of the two lamps in the bedrooms, go to the nearer one."
+    assert outcome(said) == ("execute", ["lamp_b1"])
+
+
+@pytest.mark.parametrize("word", sorted(ENGLISH.comparatives))
+def test_a_comparison_of_a_set_picks_one_or_asks(word: str) -> None:
+    decision, plan = outcome(f"Go to the {word} of the two beds.")
+    assert decision in {"execute", "clarify"} and len(plan) <= 1
+
+
+def test_a_recorded_size_decides_a_comparison() -> None:
+    assert outcome("Go to the bigger of the two beds.") == ("execute", ["bed_b1"])
+    assert outcome("Go to the smaller of the two beds.") == ("execute", ["bed_b2"])
+
+
+def test_a_count_of_a_set_that_holds_more_asks_which() -> None:
+    assert outcome("Take me to two of the windows.")[0] == "clarify"
+    assert outcome("Take me to two of the chairs in the dining room.") == (
+        "execute",
+        ["chair_d_1", "chair_d_2"],
+    )
+
+
+def test_whichever_with_a_reference_is_the_one_nearest_it() -> None:
+    said = "Go to whichever chair is nearest the sideboard."
+    assert outcome(said) == ("execute", ["chair_d_2"])
+
+
+def test_a_target_named_by_its_reference_is_checked_against_avoidance() -> None:
+    said = "Go to the sink nearest the bathtub, but stay out of the bathroom."
+    assert outcome(said)[0] == "reject"
+    assert outcome("Go to a sink, but stay out of the bathroom.")[0] == "execute"
+
+
+def test_an_owner_who_names_a_room_is_no_person() -> None:
+    said = "Go to the office chair or Dad's armchair."
+    home = build_home(
+        {
+            "dads_study": (
+                "Dad's Study",
+                [
+                    thing("office_chair_s", "office_chair", 1.0, 1.0),
+                    thing("armchair_s", "armchair", 2.0, 1.0),
+                ],
+            ),
+            "lounge": ("Living Room", [thing("armchair_l", "armchair", 9.0, 9.0)]),
+        }
+    )
+    result = build_navigator("ra-sgf", home).handle(said, START)
+    assert result.decision == "clarify"

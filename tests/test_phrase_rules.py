@@ -77,6 +77,26 @@ CASES: list[tuple[str, str, dict[str, Any]]] = [
         {"text": "one of the chairs", "head": ("chair",), "quantity": "any"},
     ),
     (
+        "two of",
+        "two of the chairs",
+        {"text": "two of the chairs", "head": ("chair",), "quantity": "all", "count": 2},
+    ),
+    (
+        "the nearest of",
+        "the nearest of the chairs",
+        {
+            "text": "the nearest of the chairs",
+            "head": ("chair",),
+            "relation": {"kind": "nearest"},
+            "quantity": "any",
+        },
+    ),
+    (
+        "the bigger of",
+        "the bigger of the two chairs",
+        {"text": "the bigger of the two chairs", "head": ("chair",), "modifiers": ("bigger",)},
+    ),
+    (
         "a room's number",
         "bedroom 2",
         {"text": "bedroom 2", "room": {"words": ("bedroom",), "number": 2}},

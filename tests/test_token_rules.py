@@ -57,7 +57,7 @@ CASES: list[tuple[str, str, str, T | int | None]] = [
     ("an unknown word used as a verb", "scoot over to the sofa", "scoot", T.VERB),
     ("an intensifier before a relation", "the lamp right by the sofa", "right", None),
     ("most far, more close", "the sofa that is the most far", "farthest", T.FARTHEST),
-    ("leave out is skip", "the sofa you can leave out", "leave out", T.SKIP),
+    ("phrases that rule out", "the sofa you can leave out", "leave out", T.SKIP),
     ("show them", "show them the sofa", "them", None),
     ("do before a noun phrase", "after the sofa do the fridge", "do", T.VERB),
     ("numbers of rooms in a list", "the lamps in bedrooms 1 and 2", "bedrooms", 2),

@@ -466,9 +466,16 @@ class _Grounder:
             candidates = [c for c in candidates if c not in self.excluded]
             if not candidates:
                 raise _fail(Code.NOTHING_LEFT, Status.CONFLICT, mention=mention.text)
-            candidates = self.keep_clear(mention, candidates)
-            candidates = self.in_context(mention, candidates, context, notes)
-            chosen = self.choose(mention, candidates, context, notes)
+            # "the sink nearest the bathtub, but stay out of the bathroom" names one sink, and
+            # it is in the bathroom: chosen first, then checked; "a sink, but avoid the
+            # bathroom" is one elsewhere
+            if mention.relation is not None and mention.relation.reference is not None:
+                candidates = self.in_context(mention, candidates, context, notes)
+                chosen = self.keep_clear(mention, self.choose(mention, candidates, context, notes))
+            else:
+                candidates = self.keep_clear(mention, candidates)
+                candidates = self.in_context(mention, candidates, context, notes)
+                chosen = self.choose(mention, candidates, context, notes)
         except _Failure as failure:
             return MentionGrounding(
                 mention=mention,
@@ -656,8 +663,9 @@ class _Grounder:
                 having = set(self.apply_modifier(word, candidates, where, [], compound=False))
             except _Failure:
                 continue  # none of them is: nothing to leave out
-            if having != set(candidates):
-                candidates = [c for c in candidates if c not in having]
+            candidates = [c for c in candidates if c not in having]
+            if not candidates:  # "the bathroom mirror, except the round one and the square one"
+                raise _fail(Code.NOTHING_LEFT, Status.CONFLICT, mention=mention.text)
         return candidates
 
     def sub_kinds(self, head: Phrase, keys: frozenset[str]) -> frozenset[str]:
@@ -850,6 +858,8 @@ class _Grounder:
         known_compound: bool = False,
     ) -> list[str]:
         """Keep the candidates a modifier word fits: a property value, a room, or else fail."""
+        if word in lexicon.COMPARATIVES:
+            return self.compare(word, candidates, kind_name, notes)
         vocabulary = self.vocabulary
         word = lexicon.canonical_adjective(word)
         valued = set(self.matching(word, candidates))
@@ -915,6 +925,27 @@ class _Grounder:
                 words=f"{word} {kind_name}",
                 similar=similar,
             )
+        notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
+        return candidates
+
+    def compare(
+        self, word: str, candidates: list[str], kind_name: str, notes: list[Finding]
+    ) -> list[str]:
+        """ "the bigger of the two beds": the one whose recorded value ranks first, when every
+        candidate records one and one ranks alone; otherwise the word cannot decide."""
+        attribute, direction = lexicon.COMPARATIVES[word]
+        ranks = lexicon.VALUE_RANKS.get(attribute, {})
+        ranked: dict[str, int] = {}
+        for c in candidates:
+            values = self.vocabulary.object_value_words.get(c, {}).get(attribute, frozenset())
+            known = [ranks[v] for v in values if v in ranks]
+            if known:
+                ranked[c] = direction * max(known)
+        if len(candidates) > 1 and len(ranked) == len(candidates):
+            best = max(ranked.values())
+            first = [c for c in candidates if ranked[c] == best]
+            if len(first) == 1:
+                return first
         notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
         return candidates
 

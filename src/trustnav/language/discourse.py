@@ -235,12 +235,13 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         return True
     if not words or relays_a_request(tokens):
         return False
-    if len(words) > 1 and words[0] in _POSSESSIVES and words[1] in ENGLISH.people_words:
+    if len(words) > 1 and words[0] in _POSSESSIVES and _is_person(kept[1]):
         kept, words = kept[1:], words[1:]  # "my husband says he left his drill on it"
-    if words[0] in _SUBJECTS and any(t.text in ENGLISH.speech_verbs for t in tokens[:4]):
+    subject = words[0] in ENGLISH.statement_subjects or _is_person(kept[0])
+    if subject and any(t.text in ENGLISH.speech_verbs for t in tokens[:4]):
         return True  # "Mum always said you should talk to plants": what someone said
     if (
-        words[0] in ENGLISH.people_words
+        _is_person(kept[0])
         and any(w in ENGLISH.wishes for w in words[1:3])
         and any(t.text in _ASKED_PARTICIPLES for t in tokens)
     ):
@@ -256,7 +257,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     )  # "where did I leave my phone?"
     if asks_about and len(words) > 1:
         return not any(w in ENGLISH.request_markers for w in words)
-    if words[0] not in _SUBJECTS:
+    if not subject:
         return _describes(kept, opens_sentence)
     if words[0] in ENGLISH.asked_people and _asks_someone(tokens):
         return False  # "perhaps someone could see to the clock": a request
@@ -273,7 +274,14 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
 
 
 _POSSESSIVES = frozenset("my our your his her their the".split())
-_SUBJECTS = ENGLISH.statement_subjects | ENGLISH.people_words
+
+
+def _is_person(token: Token) -> bool:
+    """A word for someone ("dad", "the tenant"), unless this home names a room after them
+    ("Dad's Study": "Dad's armchair" is the armchair there)."""
+    return token.cls is T.PRONOUN and token.text in ENGLISH.people_words
+
+
 _RELAYING = ENGLISH.speech_verbs | frozenset("wants asked asks".split())
 
 

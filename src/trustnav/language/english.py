@@ -91,7 +91,7 @@ FILLER = frozenset(
     anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly lovely grateful
     super wonderful brilliant marvellous helpful appreciate appreciated thankful glad happy
     trouble bother roger wilco affirmative quite altogether obliged bloody damn damned flipping
-    freaking frigging even ugh urgh argh meh ooh phew urgent priority fyi""".split()
+    freaking frigging even ugh urgh argh meh ooh phew urgent priority fyi included""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -120,8 +120,8 @@ FIRST_CUES = frozenset("first firstly initially".split())
 ANY_ORDER_WORDS = frozenset("order sequence".split())
 
 # --- spatial relations -------------------------------------------------------------------
-NEAREST_WORDS = frozenset("nearest closest".split())
-FARTHEST_WORDS = frozenset("farthest furthest".split())
+NEAREST_WORDS = frozenset("nearest closest nearer closer".split())
+FARTHEST_WORDS = frozenset("farthest furthest farther further".split())
 NEAR_WORDS = frozenset(
     "near beside by next close adjacent alongside at behind under beneath on opposite around".split()
 )
@@ -340,15 +340,6 @@ ADJECTIVE_CLASSES: dict[str, frozenset[str]] = {
 }
 
 ADJECTIVE_CANONICAL = {
-    "biggest": "large",
-    "largest": "large",
-    "bigger": "large",
-    "larger": "large",
-    "smallest": "small",
-    "smaller": "small",
-    "tiniest": "small",
-    "tallest": "tall",
-    "shortest": "short",
     "wooden": "wood",
     "metallic": "metal",
     "golden": "gold",
@@ -371,6 +362,33 @@ ADJECTIVE_CANONICAL = {
     "metalic": "metal",
 }
 
+COMPARATIVES: dict[str, tuple[str, int]] = {
+    **{w: ("size", 1) for w in "bigger larger biggest largest".split()},
+    **{w: ("size", -1) for w in "smaller smallest tinier tiniest".split()},
+    **{w: ("height", 1) for w in "taller tallest higher highest".split()},
+    **{w: ("height", -1) for w in "shorter shortest lower lowest".split()},
+    **{w: ("age", 1) for w in "older oldest".split()},
+    **{w: ("age", -1) for w in "newer newest".split()},
+    **{w: ("width", 1) for w in "wider widest".split()},
+    **{w: ("width", -1) for w in "narrower narrowest".split()},
+    **{w: ("length", 1) for w in "longer longest".split()},
+    **{w: ("weight", 1) for w in "heavier heaviest".split()},
+    **{w: ("price", -1) for w in "cheaper cheapest".split()},
+    **{w: ("comfort", 1) for w in "comfier comfiest".split()},
+}
+""""the bigger of the two beds", "the biggest rug": the attribute compared and which way. Only
+an attribute with a ranking below can pick; otherwise the comparison cannot decide (asked)."""
+VALUE_RANKS: dict[str, dict[str, int]] = {
+    "size": {
+        **dict.fromkeys("tiny mini".split(), 0),
+        **dict.fromkeys("small single twin compact little".split(), 1),
+        "medium": 2,
+        **dict.fromkeys("double full".split(), 3),
+        **dict.fromkeys("large big queen".split(), 4),
+        **dict.fromkeys("king huge".split(), 5),
+    },
+}
+"""Recorded values in order, per attribute: what a comparison compares."""
 VALUE_FAMILIES = {
     "wood": frozenset(
         "oak pine walnut birch teak mahogany beech cherry maple ash bamboo plywood".split()
@@ -417,7 +435,7 @@ OTHER_ADJECTIVES = frozenset(
     """broken open closed empty full clean dirty soft hard smart digital portable folding
     spare guest master kids kid children childrens baby
     shared private extra favorite favourite usual same other different nice beautiful ugly
-    comfortable cosy cozy fancy plain simple""".split()
+    comfortable cosy cozy fancy plain simple heavy cheap expensive comfy""".split()
 )
 
 
@@ -503,6 +521,24 @@ CANCEL_AT_END: tuple[tuple[str, ...], ...] = (
 )
 """Phrases that cancel only when nothing but punctuation or fillers follows ("..., Stop!")."""
 
+EXCLUSION_PHRASES: dict[tuple[str, ...], str] = {
+    ("leave", "out"): "skip",
+    ("leaving", "out"): "skip",
+    ("skipping",): "skip",
+    ("omitting",): "skip",
+    ("don't", "bother", "with"): "skip",
+    ("do", "not", "bother", "with"): "skip",
+    ("no", "need", "to", "check"): "skip",
+    ("no", "need", "to", "look", "at"): "skip",
+    ("no", "need", "to", "do"): "skip",
+    ("apart", "from"): "except",
+    ("aside", "from"): "except",
+    ("other", "than"): "except",
+    ("except", "for"): "except",
+    ("not", "including"): "except",
+}
+"""Phrases that rule out what follows: "skip" drops a target said ("don't bother with the sofa",
+"no need to check the freezer"), "except" narrows a set ("everything apart from the bike")."""
 SKIP_WORDS = frozenset("skip omit".split())
 """\"skip the X\": X is dropped from the targets, the rest is done."""
 

@@ -39,6 +39,7 @@ class Lexicon:
     robot_words: frozenset[str]
     robot_names: frozenset[str]
     negations: frozenset[str]
+    exclusion_phrases: Mapping[Phrase, str]
     exception_words: frozenset[str]
     filler: frozenset[str]
     navigation_verbs: frozenset[str]
@@ -59,6 +60,8 @@ class Lexicon:
     known_compounds: tuple[str, ...]
     adjective_classes: Mapping[str, frozenset[str]]
     adjective_canonical: Mapping[str, str]
+    comparatives: Mapping[str, tuple[str, int]]
+    value_ranks: Mapping[str, Mapping[str, int]]
     value_families: Mapping[str, frozenset[str]]
     factual_attributes: frozenset[str]
     common_typos: Mapping[str, str]
@@ -144,6 +147,7 @@ class Lexicon:
     cancel_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     cancel_at_end_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     avoid_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    exclusion_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     idioms_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     """First word -> the phrases it starts, in table order: one look-up per token."""
 
@@ -171,6 +175,9 @@ class Lexicon:
             "cancel_by_first": _by_first_word(self.cancel_phrases),
             "cancel_at_end_by_first": _by_first_word(self.cancel_at_end),
             "avoid_by_first": _by_first_word(self.avoid_phrases),
+            "exclusion_by_first": _by_first_word(
+                tuple(sorted(self.exclusion_phrases, key=len, reverse=True))
+            ),
             "idioms_by_first": _by_first_word(tuple(self.idioms)),
         }
         for name, value in derived.items():
@@ -295,3 +302,5 @@ ROOM_GENERIC = ENGLISH.room_generic
 ROOM_PREPOSITIONS = ENGLISH.room_prepositions
 SUB_KINDS = ENGLISH.sub_kinds
 VALUE_FAMILIES = ENGLISH.value_families
+COMPARATIVES = ENGLISH.comparatives
+VALUE_RANKS = ENGLISH.value_ranks

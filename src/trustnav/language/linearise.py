@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
+from enum import Enum
 
 from trustnav.language import lexicon
 from trustnav.language.clauses import Clause, Cue
@@ -68,46 +69,71 @@ class Linearised:
     """ "farthest one first": the sets of the instruction are visited farthest first."""
 
 
+class Exclusion(Enum):
+    """How a clause ruled things out, which says whether a list after it goes on doing so."""
+
+    SKIP = "skip"  # "skip the sofa, the lamp and the rug": each is skipped
+    EXCEPT = "except"  # "every mirror except the round one and the square one"
+    NOT = "not"  # "not red, white or black" goes on; "not the kitchen one, the one in the
+    # utility" names the one meant
+
+
+def _exclusion_of(tokens: list[Token]) -> Exclusion | None:
+    if any(t.cls is T.SKIP for t in tokens):
+        return Exclusion.SKIP
+    if any(t.cls is T.NEGATION and t.text in ENGLISH.exception_words for t in tokens):
+        return Exclusion.EXCEPT
+    return Exclusion.NOT if any(t.cls is T.NEGATION for t in tokens) else None
+
+
+def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclusion) -> bool:
+    """A list after an exclusion goes on ruling out: joined by "and", "or" or a comma, with no
+    verb of its own; after a plain "not" only bare words go on ("not red, white or black")."""
+    if clause.cue not in _LIST_CUES or clause.correction or not reading.targets:
+        return False
+    if any(t.cls in {T.VERB, T.PURPOSE_VERB} or t.text in _ONLY for t in clause.tokens):
+        return False  # "skip the fridge, go to the oven", "forget the fridge, just the oven"
+    if all(m.anaphoric for m in reading.targets) or is_statement(clause.tokens):
+        return False  # "skip the dryer, it's fine"
+    if excluding is not Exclusion.NOT:
+        return True
+    return not any(t.cls in {T.DEFINITE, T.INDEFINITE} for t in clause.tokens)
+
+
+_LIST_CUES = frozenset({Cue.NONE, Cue.ALTERNATIVE})
+_ONLY = frozenset({"just", "only"})
 _BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
 _ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
 """How an aside goes on: "..., I left it there after the party" (no order among targets)."""
 
 
-def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> bool:
+def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised) -> None:
     """ "the plants, except the one in the hall", "all the mirrors but skip the one in the
-    hall": a qualifier the previous target must not have. Whether a room was ruled out so."""
-    ruled_out = False
+    hall": a qualifier the targets just said must not have. It applies to every target said
+    together before it ("all the beds, the bunk bed too, apart from the one in bedroom 1"):
+    ruling out more never sends the robot anywhere."""
     for negated in [*reading.excluded, *reading.skipped]:
-        refines = negated.refines or negated.names_room_only  # "and not in the study"
+        refines = (  # "and not in the study", "not red, white or black"
+            negated.refines or negated.names_room_only or not negated.head and negated.modifiers
+        )
         if not refines or negated.head or not (negated.room or negated.modifiers):
             continue
-        if reading.targets:
-            group, index = reading.targets, len(reading.targets) - 1
-        elif runs and runs[-1].targets:
-            group, index = runs[-1].targets[-1], len(runs[-1].targets[-1]) - 1
-        else:
+        groups = [reading.targets] if reading.targets else runs[-1].targets if runs else []
+        named = [(g, i) for g in groups for i, m in enumerate(g) if m.head and not m.anaphoric]
+        if not named and groups and groups[-1]:
+            named = [(groups[-1], len(groups[-1]) - 1)]  # "correction: bed 1 not bed 2"
+        if not named:
             continue
-        target = group[index]
-        group[index] = replace(
-            target,
-            not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
-            not_modifiers=target.not_modifiers + negated.modifiers,
-        )
+        for group, index in named:
+            target = group[index]
+            group[index] = replace(
+                target,
+                not_rooms=target.not_rooms + ((negated.room,) if negated.room else ()),
+                not_modifiers=target.not_modifiers + negated.modifiers,
+            )
         for said in (reading.excluded, read.excluded, reading.skipped, read.skipped):
             if negated in said:
                 said.remove(negated)
-        ruled_out = ruled_out or negated.room is not None
-    return ruled_out
-
-
-def _more_rooms_ruled_out(runs: list[Run], rooms: list[Mention]) -> None:
-    """ "every radiator except the ones in the bedrooms and the bathrooms": the rooms after
-    "and" are ruled out too, from the target just qualified."""
-    group = runs[-1].targets[-1]
-    target = group[-1]
-    group[-1] = replace(
-        target, not_rooms=target.not_rooms + tuple(m.room for m in rooms if m.room is not None)
-    )
 
 
 _STATEMENT_GOES_ON = frozenset({Cue.NONE, Cue.ALTERNATIVE})
@@ -256,6 +282,19 @@ def _restates_set(mention: Mention, said_last: Mention) -> bool:
     )
 
 
+def _names_a_set_to_pick_from(clause: Clause, targets: list[Mention]) -> bool:
+    """ "Of the two sinks in the bathroom, go to the nearer one": a clause opening with "of"
+    that names a set and asks nothing; the next clause says which of it."""
+    said = [t for t in clause.tokens if t.cls is not T.FILLER]
+    return (
+        bool(said)
+        and said[0].text == "of"
+        and len(targets) == 1
+        and targets[0].quantity == "all"
+        and not any(t.cls in {T.VERB, T.PURPOSE_VERB} for t in said)
+    )
+
+
 def _bare_room(tokens: list[Token]) -> bool:
     """A clause of a room's name alone, with no article or preposition: a ticket's "lounge"."""
     said = [t for t in tokens if t.cls is not T.FILLER and t.cls is not T.PUNCT]
@@ -331,7 +370,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
     stated_either = False  # what statements named were alternatives ("on A or B")
-    excepting = False  # the clause before ruled rooms out in a list ("except the ones in X")
+    excluding: Exclusion | None = None  # how the clause before ruled things out, if it did
+    of_set: Mention | None = None  # "Of the two sinks, ...": the set the next clause picks from
     was_stating, stating_sentence = False, -1  # the clause before was a statement
     stated_room: RoomRef | None = None  # the room a statement named
     said_last: Mention | None = None  # the last target said, whatever the order of visits
@@ -347,22 +387,23 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = ClauseParser(clause.tokens).parse()
         vague.update(id(m) for m in reading.vague)
+        after_not = excluding is Exclusion.NOT  # "not the red one, | the blue one"
+        listed = ClauseParser(clause.tokens).parse(keep_headless=True) if excluding else reading
+        goes_on = excluding is not None and _goes_on_excluding(clause, listed, excluding)
+        if goes_on:  # "except the round one and the square one", "not red, white or black"
+            reading = listed
+            ruled = reading.skipped if excluding is Exclusion.SKIP else reading.excluded
+            ruled.extend(reading.targets)
+            reading.targets = []
+            clause = replace(clause, cue=Cue.NONE)
         read.excluded.extend(reading.excluded)
         read.skipped.extend(reading.skipped)
-        goes_on_excepting = excepting
-        excepting = _qualify_previous(reading, runs, read) and any(
-            t.text in ENGLISH.exception_words for t in clause.tokens
-        )
-        if (
-            goes_on_excepting
-            and clause.cue is Cue.NONE
-            and reading.targets
-            and all(m.names_room_only for m in reading.targets)
-            and runs
-            and runs[-1].targets
-        ):
-            _more_rooms_ruled_out(runs, reading.targets)
-            excepting, reading.targets = True, []
+        if not goes_on:  # "the sinks except ...", "any chair that isn't red, ..."
+            ruled_out = bool(reading.excluded or reading.skipped) or any(
+                m.not_modifiers or m.not_rooms for m in reading.targets
+            )
+            excluding = _exclusion_of(clause.tokens) if ruled_out else None
+        _qualify_previous(reading, runs, read)
         stating = is_statement(clause.tokens, opens_sentence) or (
             stating
             and clause.cue in _STATEMENT_GOES_ON
@@ -399,6 +440,13 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
                 for i, m in enumerate(reading.targets)
             ]
         )
+        if of_set is not None:  # "Of the two sinks in the bathroom, | go to the nearer one"
+            picked = len(targets) == 1 and targets[0].refines and not targets[0].head
+            targets = [_refine(of_set, targets[0])] if picked else [of_set, *targets]
+            of_set = None
+        elif _names_a_set_to_pick_from(clause, targets):
+            of_set, targets = replace(targets[0], quantity="one", count=None), []
+            continue
         visited_later = clause.cue in _BEFORE_CUES or clause.first
         targets = _said_references(targets, said_last, visited_later)
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
@@ -534,14 +582,13 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             if one_of_them_first:  # "check the desks, the white one first": it, then the rest
                 targets = [_another(previous, targets[0])]
             elif (
-                cue is Cue.NONE
-                and clause.opens_main
+                (cue is Cue.NONE and clause.opens_main or after_not)
                 and len(targets) == 1
                 and previous.head
                 and (previous.room is None or targets[0].room in (None, previous.room))
-            ):
-                runs[-1].targets[-1][-1] = _refine(previous, targets[0])
-                continue  # "the bed, the one in bedroom 2": says more about the bed
+            ):  # "the bed, the one in bedroom 2": says more about the bed; so does "the lamp
+                runs[-1].targets[-1][-1] = _refine(previous, targets[0])  # in the den. Not the
+                continue  # red one, the blue one"
             else:
                 targets = [_another(previous, targets[0])] + targets[1:]  # "then the one in
                 # the sunroom"

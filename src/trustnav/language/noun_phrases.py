@@ -345,7 +345,7 @@ class ClauseParser:
             relation = Relation(kind=w.superlative)
         if relation is not None and w.rank > 1 and relation.kind != "near":
             relation = replace(relation, rank=w.rank)
-        if w.plural and quantity == "one":
+        if w.plural and quantity == "one" and not w.picks_one:
             quantity = "all"
         text = " ".join(t.text for t in self.tokens[start : self.i])
         return Mention(
@@ -359,7 +359,7 @@ class ClauseParser:
             not_modifiers=tuple(not_modifiers),
             relation=relation,
             quantity=quantity,
-            count=w.count,
+            count=None if w.picks_one else w.count,
         )
 
     def post_modifiers(self, room: RoomRef | None, superlative: RelationKind | None) -> _After:
@@ -559,6 +559,8 @@ class _PhraseWords:
     plural: bool = False
     pronoun: bool = False
     determined: bool = False
+    picks_one: bool = False
+    """ "the bigger of the two beds": one of a set, however many it holds."""
 
     def has_head(self) -> bool:
         return bool(self.head)
@@ -613,12 +615,27 @@ def _superlative(w: _PhraseWords, i: int, end: int) -> None:
     w.rank, w.ordinal = w.ordinal or 1, None  # "the second closest chair"
 
 
+def _superlative_of(w: _PhraseWords, i: int, end: int) -> None:
+    _superlative(w, i, end)
+    w.quantity = "any"
+
+
+def _one_that_is(w: _PhraseWords, i: int, end: int) -> None:
+    _modifier(w, i, end)
+    w.quantity = "one"
+    w.picks_one = True
+
+
 def _modifier(w: _PhraseWords, i: int, end: int) -> None:
     w.modifiers.append(w.tokens[i].word)
 
 
 def _room_word(w: _PhraseWords, i: int, end: int) -> None:
-    while w.modifiers and ENGLISH.adjective_class(w.modifiers[-1]) is None:
+    while (
+        w.modifiers
+        and ENGLISH.adjective_class(w.modifiers[-1]) is None
+        and w.modifiers[-1] not in ENGLISH.comparatives  # "the cheaper of the two lounge chairs"
+    ):
         w.room_words.insert(0, w.modifiers.pop())  # "the kids room desk", "guest room"
     w.room_words.append(w.tokens[i].word)
 
@@ -662,6 +679,7 @@ PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
     Rule("indefinite", (of(T.INDEFINITE),), _indefinite),
     Rule("all, every, both", (of(T.ALL),), _every),
     Rule("one of", (words("one", T.NUMBER), words("of")), _one_of),
+    Rule("two of", (of(T.NUMBER), words("of")), _count),  # "two of the chairs": which two?
     Rule("a room's number", (of(T.NUMBER),), _room_number, when=_PhraseWords.room_without_head),
     Rule(
         "a count",  # "two chairs", "3 red chairs"
@@ -682,7 +700,22 @@ PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
     ),
     # qualifiers before the head
     Rule("ordinal", (of(T.ORDINAL),), _ordinal),
+    Rule(
+        "the nearest of",  # "the nearer of the two beds": one of them, the nearest
+        (of(T.NEAREST, T.FARTHEST), words("of")),
+        _superlative_of,
+    ),
     Rule("superlative", (of(T.NEAREST, T.FARTHEST),), _superlative),
+    Rule(
+        "the bigger of",  # "the bigger of the two beds": one of them, the one that is so
+        (Tok(texts=frozenset(ENGLISH.comparatives)), words("of")),
+        _one_that_is,
+        ahead=(
+            words("the"),
+            of(T.NUMBER, T.ADJECTIVE, T.ROOM, star=True),
+            Tok(classes=frozenset({T.KIND}), plural=True),
+        ),
+    ),
     Rule("adjective", (of(T.ADJECTIVE),), _modifier),
     Rule("room word", (of(T.ROOM, T.ROOM_GENERIC),), _room_word),  # "the kitchen sink"
     Rule("unit", (of(T.UNIT),), _nothing),  # "the 42 inch TV": the unit comes before its noun

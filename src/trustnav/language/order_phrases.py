@@ -58,8 +58,24 @@ def _whichever_kind(s: OrderPhrases, i: int, end: int) -> None:
     farthest window."""
     far = any(t.text in _FARTHER for t in s.tokens[i + 2 : end])
     word, cls = ("farthest", T.FARTHEST) if far else ("nearest", T.NEAREST)
+    after = s.tokens[end] if end < len(s.tokens) else None
+    then = s.tokens[end + 1].text if end + 1 < len(s.tokens) else ""
+    named = after is not None and (
+        after.cls in {T.DEFINITE, T.INDEFINITE} or after.text in _TO and then not in _WHERE_I_AM
+    )
+    if after is not None and named:
+        s.kept.append(s.tokens[i + 1])  # "whichever plant is nearest the washer": the plant
+        s.kept.append(Token(text=word, word=word, cls=cls))  # nearest to the washer
+        if after.text not in _TO:
+            s.kept.append(Token(text="to", word="to", cls=T.PREPOSITION))
+        return
     s.kept.append(Token(text=word, word=word, cls=cls))
     s.kept.append(s.tokens[i + 1])
+
+
+_TO = frozenset({"to", "from"})
+_WHERE_I_AM = frozenset("there here you me".split())
+""""whichever window is closest from there": from where the robot is then, no reference."""
 
 
 _FARTHER = frozenset("farther farthest further furthest".split())

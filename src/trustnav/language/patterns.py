@@ -25,6 +25,7 @@ class Tok:
     ``texts`` / ``classes`` restrict what matches (None: anything); ``not_texts`` /
     ``not_classes`` exclude. ``star`` matches zero or more such tokens, greedily and without
     backtracking. ``end_ok`` lets the element match the end of the clause (no token at all).
+    ``plural`` restricts the token's grammatical number.
     """
 
     texts: frozenset[str] | None = None
@@ -33,6 +34,8 @@ class Tok:
     not_classes: frozenset[T] = frozenset()
     star: bool = False
     end_ok: bool = False
+    plural: bool | None = None
+    """If set, the token's number must be this ("of the two beds": a plural)."""
 
     def accepts(self, token: Token) -> bool:
         return (
@@ -40,6 +43,7 @@ class Tok:
             and (self.classes is None or token.cls in self.classes)
             and token.text not in self.not_texts
             and token.cls not in self.not_classes
+            and (self.plural is None or token.plural is self.plural)
         )
 
 

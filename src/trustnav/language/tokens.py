@@ -336,7 +336,11 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
     if form in vocabulary.property_words or form in {"size", "sized"}:
         return token(T.UNIT)  # "capacity" in "the table with capacity 8", "king-size"
-    if ENGLISH.adjective_class(adjective) or adjective in ENGLISH.other_adjectives:
+    if (
+        ENGLISH.adjective_class(adjective)
+        or adjective in ENGLISH.other_adjectives
+        or word in ENGLISH.comparatives
+    ):
         return Token(text=word, word=adjective, cls=T.ADJECTIVE)
     if form in ENGLISH.room_nouns:
         return token(T.ROOM)
@@ -634,15 +638,43 @@ def _merged_pairs(
     return read
 
 
-def _leave_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
-    """ "leave out the sofa", "the sofa you can leave out": skip it."""
+def _ruling_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "leave out the sofa", "don't bother with the sofa", "everything apart from the bike":
+    each phrase of the exclusion table becomes one skip or exception token."""
+    read: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        said = tuple(t.text for t in tokens[i : i + 5])
+        phrase = next(
+            (p for p in ENGLISH.exclusion_by_first.get(tokens[i].text, ()) if said[: len(p)] == p),
+            None,
+        )
+        if phrase is None and tokens[i].text == "leave" and _left_alone(tokens, i + 1):
+            phrase = ("leave",)  # "Leave the plant.", "leave the sofa alone"
+        if phrase is None:
+            read.append(tokens[i])
+            i += 1
+            continue
+        skips = ENGLISH.exclusion_phrases.get(phrase, "skip") == "skip"
+        read.append(
+            Token(text=" ".join(phrase), word="skip", cls=T.SKIP)
+            if skips
+            else Token(text="except", word="except", cls=T.NEGATION)
+        )
+        i += len(phrase)
+    return read
 
-    def skip(before: Token, token: Token) -> Token | None:
-        if (before.text, token.text) != ("leave", "out"):
-            return None
-        return Token(text="leave out", word="skip", cls=T.SKIP)
 
-    return _merged_pairs(tokens, skip)
+def _left_alone(tokens: list[Token], j: int) -> bool:
+    """A thing named after "leave" and nothing after it but "alone" or "be" (no place, no time:
+    "leave the post on the chair", "leave the oven till last" carry or order)."""
+    while j < len(tokens) and tokens[j].cls in {T.DEFINITE, T.ADJECTIVE}:
+        j += 1
+    if j >= len(tokens) or tokens[j].cls not in {T.KIND, T.OBJECT_ID}:
+        return False
+    while j < len(tokens) and tokens[j].cls in {T.KIND, T.OBJECT_ID}:
+        j += 1
+    return j == len(tokens) or tokens[j].cls is T.PUNCT or tokens[j].text in {"alone", "be"}
 
 
 def _show_them(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
@@ -806,10 +838,10 @@ _NEIGHBOUR_RULES = (
         creates=frozenset({T.PRONOUN}),
     ),
     _NeighbourRule(
-        "leave out is skip",
-        _leave_out,
-        words=frozenset({"leave"}),
-        creates=frozenset({T.SKIP}),
+        "phrases that rule out",
+        _ruling_out,
+        words=frozenset(p[0] for p in ENGLISH.exclusion_phrases),
+        creates=frozenset({T.SKIP, T.NEGATION}),
     ),
     _NeighbourRule(
         "numbers of rooms in a list",
