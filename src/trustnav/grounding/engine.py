@@ -230,6 +230,8 @@ def _first(favoured: list[str], candidates: list[str]) -> list[str]:
 
 def _check_values(mention: Mention) -> None:
     """Two values that cannot describe one object ("the red blue chair") contradict."""
+    if len(mention.modifiers) < 2:
+        return  # one value contradicts nothing
     words = [lexicon.canonical_adjective(w) for w in mention.modifiers]
     for group in lexicon.EXCLUSIVE_VALUES:
         clash = sorted({w for w in words if w in group})

@@ -13,6 +13,8 @@ from trustnav.language.tokens import NP_START, T, Token
 
 
 class Cue(Enum):
+    __hash__ = object.__hash__  # members are singletons; Enum's own hash of the name is slow
+
     NONE = "none"  # joined by "and" or a comma: the same run, in the order given
     SEQUENCE = "sequence"  # then, next, a new sentence: after the previous clause
     CONTRAST = "contrast"  # "but ...": a new step, unless a cue says otherwise

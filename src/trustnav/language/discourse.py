@@ -35,6 +35,20 @@ _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
 
 
 _STATEMENT_SUBJECTS_OR_YOU = ENGLISH.statement_subjects | {"you"}
+_OPENERS_BY_FIRST = {
+    first: tuple(p for p in ENGLISH.statement_openers if p[0] == first)
+    for first in {p[0] for p in ENGLISH.statement_openers}
+}
+"""First word -> the statement openers it starts, in table order: one look-up per clause."""
+
+
+def statement_opener(words: tuple[str, ...] | list[str]) -> tuple[str, ...]:
+    """The first statement opener ("there is", "i think") that ``words`` begin with, or ()."""
+    if not words:
+        return ()
+    return next(
+        (p for p in _OPENERS_BY_FIRST.get(words[0], ()) if tuple(words[: len(p)]) == p), ()
+    )
 
 
 @dataclass
@@ -77,8 +91,8 @@ def _join_phrases(
     read: list[Token] = []
     i = 0
     while i < len(tokens):
-        starting = by_first.get(tokens[i].text, ())
-        phrase = next((p for p in starting if _matches(tokens, i, p)), None)
+        starting = by_first.get(tokens[i].text)
+        phrase = next((p for p in starting if _matches(tokens, i, p)), None) if starting else None
         if phrase is None:
             read.append(tokens[i])
             i += 1
@@ -231,7 +245,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
-    if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers) or _reports(tokens):
+    if statement_opener(words) or _reports(tokens):
         return True
     if not words:
         return False

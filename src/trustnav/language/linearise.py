@@ -14,6 +14,7 @@ from trustnav.language.discourse import (
     is_statement,
     opens_with_request_verb,
     predicate_start,
+    statement_opener,
 )
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.model import (
@@ -132,7 +133,7 @@ def _stated_things(
     if tokens and tokens[0].text in ENGLISH.question_openers:
         tokens = tokens[1:]
     words = tuple(t.text for t in tokens)
-    opener = next((p for p in ENGLISH.statement_openers if words[: len(p)] == p), ())
+    opener = statement_opener(words)
     tokens = tokens[len(opener) :]  # "there's a blanket on the footstool": the footstool
     if not tokens:
         return [], False, None  # "..., I know"
@@ -545,7 +546,12 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
     read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.all_constraints()
-    read.steps = [replace(s, targets=tuple(map(_unnamed, s.targets))) for s in read.steps]
+    read.steps = [
+        replace(s, targets=tuple(map(_unnamed, s.targets)))
+        if any(map(_is_placeholder, s.targets))
+        else s
+        for s in read.steps
+    ]
     return read
 
 

@@ -111,9 +111,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
     typos = ENGLISH.common_typos
     words: list[str] = []
-    text = without_sign_off(text, vocabulary.known_words)
-    for word in split_words(normalize(text), vocabulary.object_ids):
-        if _STRETCHED.search(word):
+    text = normalize(without_sign_off(text, vocabulary.known_words))
+    stretched = _STRETCHED.search(text) is not None  # one search: most texts hold no such word
+    for word in split_words(text, vocabulary.object_ids):
+        if stretched and _STRETCHED.search(word):
             word = _unstretched(word, vocabulary)
         if word in typos:
             words.extend(typos[word].split())
@@ -122,15 +123,16 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     notes: list[str] = []
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
+    plurals: list[bool] = []
     for word in words:
         form = singular(word)
+        plurals.append(form != word)
         if _is_unknown(word, form, vocabulary):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
             if fixed:
                 notes.append(f'read "{word}" as "{fixed}"')
                 form = fixed
         canonical.append(form)
-    plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
     texts = {t.text for t in tokens}
