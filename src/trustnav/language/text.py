@@ -138,8 +138,10 @@ def normalize(text: str) -> str:
 
 def _read_text_speak(text: str) -> str:
     """ "go 2 the fridge b4 the tv pls": texting read as the words it stands for."""
-    text = _TEXTED_TO.sub(lambda m: f"{m.group(1)} to ", text)
-    text = _ITS_OPENING.sub(r"\1it's", _ITS.sub("it's", text))
+    if "2" in text:  # each pattern is tried only where its word is
+        text = _TEXTED_TO.sub(lambda m: f"{m.group(1)} to ", text)
+    if "its" in text:
+        text = _ITS_OPENING.sub(r"\1it's", _ITS.sub("it's", text))
     return _TEXT_SPEAK.sub(lambda m: ENGLISH.text_speak[m.group(0)], text)
 
 
@@ -161,10 +163,10 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
                 continue
         elif "'" in raw and not raw.startswith(("don", "let")):
             raw = raw.split("'")[0]
-        for part in _SEPARATORS.split(raw):
+        for part in _SEPARATORS.split(raw) if "_" in raw or "-" in raw else (raw,):
             if not part:
                 continue
-            if _ORDINAL_SUFFIX.match(part) or part.isalpha() or part.isdigit() or "'" in part:
+            if part.isalpha() or part.isdigit() or "'" in part or _ORDINAL_SUFFIX.match(part):
                 words.append(part)
             else:
                 words.extend(_LETTERS_DIGITS.findall(part))

@@ -251,7 +251,8 @@ def _group_phrases(
     tokens: list[Token] = []
     i = 0
     longest = max(vocabulary.max_phrase_length, 1)
-    adjusted = [ENGLISH.canonical_adjective(w) for w in canonical]
+    canonical_adjectives = ENGLISH.adjective_canonical
+    adjusted = [canonical_adjectives.get(w, w) for w in canonical]
     starts = vocabulary.phrase_starts
     while i < len(words):
         may_start = canonical[i] in starts or adjusted[i] in starts
