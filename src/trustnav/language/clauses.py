@@ -9,7 +9,7 @@ from enum import Enum
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.patterns import Action, Matcher, Rule, Tok, of, words
 from trustnav.language.text import ARROWS
-from trustnav.language.tokens import NP_START, T, Token
+from trustnav.language.tokens import DETERMINERS_OR_ALL, NP_START, VERBS, T, Token
 
 
 class Cue(Enum):
@@ -50,6 +50,9 @@ class Clause:
 
 _NAMING = frozenset({T.KIND, T.UNKNOWN, T.ADJECTIVE, T.ROOM, T.ROOM_GENERIC, T.OBJECT_ID})
 _PURPOSE_ENDS = frozenset({T.SEQUENCE, T.BEFORE, T.AFTER, T.FIRST})
+_NAMED_KINDS = frozenset({T.KIND, T.OBJECT_ID})
+_PLAIN_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.SEQUENCE})
+"""The cues a more specific one replaces (". But before that, ...")."""
 _END_VERBS = frozenset("finish finishing end ending".split())
 _START_VERBS = frozenset("start starting begin beginning".split())
 _CORRECTIONS = frozenset("no sorry wait oops rather mean correction scratch actually".split())
@@ -112,9 +115,7 @@ class _Splitter:
         if self.current.tokens or self.current.first:
             self.clauses.append(self.current)
             self.current = Clause(next_cue, self.sentence)
-        elif next_cue is not Cue.NONE and (
-            self.current.cue in {Cue.NONE, Cue.CONTRAST} or self.current.cue is Cue.SEQUENCE
-        ):
+        elif next_cue is not Cue.NONE and (self.current.cue in _PLAIN_CUES):
             self.current.cue = next_cue  # ". But before that, ...": the specific cue wins
 
     def verb_opens_main(self) -> bool:
@@ -140,13 +141,13 @@ class _Splitter:
             if token.cls is T.PUNCT and token.text in ".!?;":
                 break
             rest.append(token)
-        starts = sum(t.cls in {T.DEFINITE, T.INDEFINITE, T.ALL} for t in rest)
-        return starts <= 1 and not any(t.cls in {T.VERB, T.PURPOSE_VERB, T.PUNCT} for t in rest)
+        starts = sum(t.cls in DETERMINERS_OR_ALL for t in rest)
+        return starts <= 1 and not any(t.cls in VERBS or t.cls is T.PUNCT for t in rest)
 
     def after_a_noun(self) -> bool:
         """The clause so far ends with a noun: "the back door | the front door last"."""
         tokens = self.current.tokens
-        return bool(tokens) and tokens[-1].cls in {T.KIND, T.OBJECT_ID}
+        return bool(tokens) and tokens[-1].cls in _NAMED_KINDS
 
     def same_sentence(self) -> bool:
         return any(c.sentence == self.sentence for c in self.clauses)

@@ -12,7 +12,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from trustnav.language.lexicon import ENGLISH
-from trustnav.language.tokens import NOUNISH, T, Token
+from trustnav.language.tokens import DETERMINERS, NAMED_THINGS, NOUNISH, VERBS, T, Token
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
@@ -46,9 +46,7 @@ def statement_opener(words: tuple[str, ...] | list[str]) -> tuple[str, ...]:
     """The first statement opener ("there is", "i think") that ``words`` begin with, or ()."""
     if not words:
         return ()
-    return next(
-        (p for p in _OPENERS_BY_FIRST.get(words[0], ()) if tuple(words[: len(p)]) == p), ()
-    )
+    return next((p for p in _OPENERS_BY_FIRST.get(words[0], ()) if tuple(words[: len(p)]) == p), ())
 
 
 @dataclass
@@ -137,7 +135,7 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
     taken_back: str | None = None
     i = 0
     while i < len(tokens):
-        match = _cancel_at(tokens, i)
+        match = _cancel_at(tokens, i) if tokens[i].text in _CANCEL_FIRSTS else None
         if match is None:
             i += 1
             continue
@@ -160,6 +158,10 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
         tokens = tokens[end:]
         i = 0
     return tokens, taken_back, notes
+
+
+_CANCEL_FIRSTS = frozenset(ENGLISH.cancel_by_first) | frozenset(ENGLISH.cancel_at_end_by_first)
+"""The words a cancellation phrase starts with: only there is one looked for."""
 
 
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
@@ -199,7 +201,7 @@ def _nothing_asked_after(tokens: list[Token]) -> bool:
 
 
 def _names_a_thing(tokens: list[Token]) -> bool:
-    return any(t.cls in {T.KIND, T.ROOM, T.OBJECT_ID} for t in tokens)
+    return any(t.cls in NAMED_THINGS for t in tokens)
 
 
 def _refinement_follows(tokens: list[Token], j: int) -> bool:
@@ -210,11 +212,11 @@ def _refinement_follows(tokens: list[Token], j: int) -> bool:
 def _named_object(tokens: list[Token], j: int) -> int | None:
     """Where the thing named right after "never mind" / "forget" starts, if a thing is named."""
     k = j
-    while k < len(tokens) and tokens[k].cls in {T.DEFINITE, T.INDEFINITE, T.ADJECTIVE, T.ALL}:
+    while k < len(tokens) and tokens[k].cls in _BEFORE_A_NOUN:
         if tokens[k].text in _OBJECT_PRONOUNS:
             return None
         k += 1
-    if k < len(tokens) and tokens[k].cls in {T.KIND, T.ROOM, T.OBJECT_ID}:
+    if k < len(tokens) and tokens[k].cls in NAMED_THINGS:
         return j
     return None
 
@@ -223,8 +225,12 @@ def _matches(tokens: list[Token], i: int, phrase: tuple[str, ...]) -> bool:
     return tuple([t.text for t in tokens[i : i + len(phrase)]]) == phrase
 
 
+_BEFORE_A_NOUN = DETERMINERS | {T.ADJECTIVE, T.ALL}
+_CONTENT = NOUNISH | {T.ROOM, T.ANAPHOR}
+
+
 def _has_content(tokens: list[Token]) -> bool:
-    return any(t.cls in NOUNISH or t.cls in {T.ROOM, T.ANAPHOR} for t in tokens)
+    return any(t.cls in _CONTENT for t in tokens)
 
 
 def _mark_avoidance(tokens: list[Token]) -> list[Token]:
@@ -249,7 +255,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         return True
     if not words:
         return False
-    thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
+    thing_first = kept[0].cls in DETERMINERS and words[0] not in _OBJECT_PRONOUNS
     at = predicate_start(kept, opens_sentence) if thing_first else None
     if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):
         return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
@@ -280,7 +286,7 @@ def _reports(tokens: list[Token]) -> bool:
     """ "Checked the boiler at 6, fine", "Tom has done the bins": what was done already."""
     at = 0
     while at < min(len(tokens), 3) and (
-        tokens[at].cls in {T.UNKNOWN, T.PRONOUN}
+        tokens[at].cls in _UNKNOWN_OR_PRONOUN
         and tokens[at].text not in _OBJECT_PRONOUNS | ENGLISH.robot_words
         or tokens[at].text in _REPORT_LEADS
     ):
@@ -288,6 +294,7 @@ def _reports(tokens: list[Token]) -> bool:
     return at < len(tokens) and tokens[at].text in ENGLISH.report_words
 
 
+_UNKNOWN_OR_PRONOUN = frozenset({T.UNKNOWN, T.PRONOUN})
 _REPORT_LEADS = frozenset("has have had already just".split())
 
 
@@ -328,7 +335,7 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
                 return i
             if token.cls is T.UNKNOWN and before.cls is T.KIND and token.text.endswith(_STATES):
                 return i  # "is the back door locked", "is the shower dripping"
-        if token.cls in {T.VERB, T.PUNCT}:
+        if token.cls is T.VERB or token.cls is T.PUNCT:
             return None
         seen_noun = seen_noun or token.cls in _SUBJECT_WORDS
     return None
@@ -379,9 +386,7 @@ def is_aside(tokens: list[Token]) -> bool:
     for i in range(1, len(kept)):
         token, before = kept[i], kept[i - 1]
         after = kept[i + 1] if i + 1 < len(kept) else None
-        if token.cls in {T.VERB, T.PURPOSE_VERB} or _says_what_it_does(
-            token, before, after, opens_sentence=True
-        ):
+        if token.cls in VERBS or _says_what_it_does(token, before, after, opens_sentence=True):
             return True
     return False
 
@@ -407,6 +412,6 @@ def opens_with_request_verb(tokens: list[Token]) -> bool:
     if any(t.text in ENGLISH.request_markers for t in tokens):
         return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
-    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB} or first.text.endswith("ing"):
+    if first is None or first.cls not in VERBS or first.text.endswith("ing"):
         return False  # "(it's) looking droopy": a request opens with the verb's plain form
     return first.text in ENGLISH.navigation_verbs or first.text in ENGLISH.verb_nouns

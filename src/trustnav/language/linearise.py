@@ -37,7 +37,7 @@ from trustnav.language.ordering import (
     solve,
 )
 from trustnav.language.text import singular
-from trustnav.language.tokens import T, Token
+from trustnav.language.tokens import VERBS, T, Token
 
 
 @dataclass
@@ -70,6 +70,7 @@ class Linearised:
 
 
 _BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
+_PREVIOUS_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS})
 _ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
 """How an aside goes on: "..., I left it there after the party" (no order among targets)."""
 
@@ -176,7 +177,7 @@ def _subject_of(clause: Clause, following: Clause | None) -> bool:
     first = next((t for t in following.tokens if t.cls is not T.FILLER), None)
     return (
         first is not None
-        and first.cls in {T.VERB, T.PURPOSE_VERB}
+        and first.cls in VERBS
         and first.text not in ENGLISH.navigation_verbs
         and not first.text.endswith("ing")
     )
@@ -217,7 +218,7 @@ def _both_of_one(group: list[Mention]) -> bool:
 
 
 def _no_verb(tokens: list[Token]) -> bool:
-    return not any(t.cls in {T.VERB, T.PURPOSE_VERB} for t in tokens)
+    return not any(t.cls in VERBS for t in tokens)
 
 
 def _says_again(said: Mention, again: Mention) -> bool:
@@ -686,7 +687,7 @@ class _Ordering:
             self.constraints.append(replace(self.waiting_anchor, nodes=nodes))
         elif run.first:
             self.constraints.extend(First(n) for n in nodes)
-        elif run.cue in {Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS} and previous:
+        elif run.cue in _PREVIOUS_CUES and previous:
             self.constraints.extend(Before(n, previous[0]) for n in nodes)
             if run.cue is Cue.AFTER_PREVIOUS:  # "X after Y": X stays the run referred back to
                 nodes = previous

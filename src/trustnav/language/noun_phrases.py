@@ -21,7 +21,7 @@ from trustnav.language.model import (
 )
 from trustnav.language.patterns import Matcher, Rule, Tok, of, words
 from trustnav.language.text import singular
-from trustnav.language.tokens import NOUNISH, NP_START, T, Token
+from trustnav.language.tokens import DETERMINERS, NOUNISH, NP_START, VERBS, T, Token
 from trustnav.language.typos import is_common_english_word
 
 
@@ -90,6 +90,11 @@ _DESCRIBED = frozenset({T.KIND, T.UNKNOWN, T.ADJECTIVE, T.OBJECT_ID})
 _ONES = frozenset({"one", "ones"})
 _NEGATED_STARTS = NP_START | {T.PREPOSITION, T.NEAR, T.ANAPHOR, T.NEGATION, T.PUNCT}
 _SWITCHES = {T.NEGATION: "excluded", T.SKIP: "skipped", T.AVOID: "avoided"}
+_LEADING_INTO = frozenset({T.VERB, T.PREPOSITION, T.NEAR})
+_NOUNISH_OR_ROOM = NOUNISH | {T.ROOM}
+_ROOM_WORDS = frozenset({T.ROOM, T.ROOM_GENERIC})
+_KIND_OR_UNKNOWN = frozenset({T.KIND, T.UNKNOWN})
+_SIZE_WORDS = frozenset({T.ADJECTIVE, T.NUMBER, T.UNIT})
 
 _LINKERS = frozenset(
     "that which who is are that's located situated placed positioned standing sitting found "
@@ -146,7 +151,7 @@ class ClauseParser:
                 self.i += 1  # "stay out of there": the room just named
                 into.append(Mention(text="there", room=RoomRef(anaphoric=True)))
             else:
-                if token.cls in {T.VERB, T.PURPOSE_VERB} or token.text in ENGLISH.carrying_verbs:
+                if token.cls in VERBS or token.text in ENGLISH.carrying_verbs:
                     self.verb = None if self.takes_the_robot() else token.text
                 self.i += 1
         if self.verb in ENGLISH.carrying_verbs and not keep_headless:
@@ -253,9 +258,7 @@ class ClauseParser:
             and before.cls is T.PURPOSE_VERB
             or (before is not None and before.cls is T.VERB and before.text not in NAVIGATION_VERBS)
         )
-        bare = first.cls is T.UNKNOWN and (
-            before is None or before.cls not in {T.VERB, T.PREPOSITION, T.NEAR}
-        )
+        bare = first.cls is T.UNKNOWN and (before is None or before.cls not in _LEADING_INTO)
         if not (bare or chore and first.cls is T.DEFINITE or chore and first.cls is T.UNKNOWN):
             return False
         return all(is_common_english_word(t.word) for t in head)
@@ -268,11 +271,11 @@ class ClauseParser:
         if nxt.cls is T.PURPOSE_VERB:
             return True
         before = self.peek(-1)
-        if not targets or before is None or before.cls not in NOUNISH | {T.ROOM}:
+        if not targets or before is None or before.cls not in _NOUNISH_OR_ROOM:
             return False  # only right after a target: "to" + unknown word elsewhere is a place
         if nxt.text == "make":
             return after is None or after.text not in {"sure", "your", "my", "way"}
-        return nxt.cls is T.UNKNOWN and after is not None and after.cls not in {T.PUNCT}
+        return nxt.cls is T.UNKNOWN and after is not None and after.cls is not T.PUNCT
 
     def noun_phrase(self, with_relations: bool = True) -> Mention | None:
         start = self.i
@@ -448,7 +451,7 @@ class ClauseParser:
         k = j
         while k < len(self.tokens):
             token = self.tokens[k]
-            if token.cls in {T.DEFINITE, T.INDEFINITE} or token.text in {"same", "this", "that"}:
+            if token.cls in DETERMINERS or token.text in {"same", "this", "that"}:
                 if words or number is not None:
                     break  # "in bedroom 1 the dresser": the next phrase begins
                 if token.text in {"that", "same", "this"}:
@@ -457,7 +460,7 @@ class ClauseParser:
                 number = token.number
             elif token.cls is T.ALL and not words and number is None:
                 pass  # "in both bedrooms", "in all the bathrooms": every room so named
-            elif token.cls in {T.ROOM, T.ROOM_GENERIC}:
+            elif token.cls in _ROOM_WORDS:
                 words.append(token.word)
             elif token.cls is T.ANAPHOR and token.text == "there":
                 return RoomRef(anaphoric=True), k + 1
@@ -467,7 +470,7 @@ class ClauseParser:
         if not words:
             return None
         nxt = self.tokens[k] if k < len(self.tokens) else None
-        if nxt is not None and nxt.cls in {T.KIND, T.UNKNOWN}:
+        if nxt is not None and nxt.cls in _KIND_OR_UNKNOWN:
             return None  # "in the kitchen sink": a kind follows, this is not a room phrase
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
@@ -701,7 +704,7 @@ class _Qualifiers:
         word = tokens[i].word
         after = tokens[i + 1] if i + 1 < len(tokens) else None
         factual = lexicon.adjective_class(word) in lexicon.FACTUAL_ATTRIBUTES
-        return factual and (after is None or after.cls not in {T.KIND, T.UNKNOWN})
+        return factual and (after is None or after.cls not in _KIND_OR_UNKNOWN)
 
     def material_follows(self) -> bool:
         tokens, i = self.parser.tokens, self.parser.i
@@ -801,7 +804,7 @@ def _with_values(q: _Qualifiers, i: int, end: int) -> None:
     while j < len(tokens) and tokens[j].cls in skip:
         j += 1
     words = []  # "with capacity 8", "with 4 seats", "made of oak"
-    while j < len(tokens) and tokens[j].cls in {T.ADJECTIVE, T.NUMBER, T.UNIT}:
+    while j < len(tokens) and tokens[j].cls in _SIZE_WORDS:
         if tokens[j].cls is not T.UNIT:
             words.append(tokens[j].word)
         j += 1

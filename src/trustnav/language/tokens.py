@@ -73,6 +73,11 @@ NP_START = NOUNISH | {
     T.ROOM_GENERIC,
 }
 """The classes a noun phrase can begin with."""
+VERBS = frozenset({T.VERB, T.PURPOSE_VERB})
+DETERMINERS = frozenset({T.DEFINITE, T.INDEFINITE})
+DETERMINERS_OR_ALL = DETERMINERS | {T.ALL}
+NAMED_THINGS = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
+"""Sets of classes tested on the hot path, built once (an enum member's look-up is slow)."""
 _PURPOSE_OPENERS = frozenset(
     {
         ("so", "that"),
@@ -393,8 +398,8 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     a preposition, is a verb: nouns in instructions come after "the", "a", "to"."""
     before = tokens[i - 1] if i > 0 else None
     after = tokens[i + 1] if i + 1 < len(tokens) else None
-    placed = before is not None and before.cls in {T.ROOM, T.NUMBER}
-    if placed and after is not None and after.cls in {T.DEFINITE, T.INDEFINITE}:
+    placed = before is not None and before.cls in _PLACED_BY
+    if placed and after is not None and after.cls in DETERMINERS:
         return True  # "in bedroom 2 straighten the chair": no noun is followed by "the"
     if before is not None and before.cls in {
         T.DEFINITE,
@@ -419,11 +424,13 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
         return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
-    if after.cls in {T.NEAR, T.ANAPHOR}:  # "hide behind the curtain", "and squish them",
+    if after.cls in _NEAR_OR_ANAPHOR:  # "hide behind the curtain", "and squish them",
         return before is None or before.cls in _VERB_SLOT_AFTER | {T.VERB}  # "go shut it"
-    return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
+    return after.cls in DETERMINERS_OR_ALL or after.cls is T.PRONOUN
 
 
+_PLACED_BY = frozenset({T.ROOM, T.NUMBER})
+_NEAR_OR_ANAPHOR = frozenset({T.NEAR, T.ANAPHOR})
 _VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT, T.FILLER})
 _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
@@ -475,8 +482,11 @@ def _after_room_preposition(tokens: list[Token], i: int) -> bool:
     return j >= 0 and tokens[j].text in ENGLISH.room_prepositions
 
 
+_NOUNS_AND_ROOMS = NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}
+
+
 def _after_noun(tokens: list[Token], i: int) -> bool:
-    return i > 0 and tokens[i - 1].cls in NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}
+    return i > 0 and tokens[i - 1].cls in _NOUNS_AND_ROOMS
 
 
 def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
@@ -527,7 +537,9 @@ def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
         bracket_open = (bracket_open or number.text == "(") and number.text != ")"
         before = tokens[i - 1].cls if i else T.PUNCT
-        opens = before in {T.PUNCT, T.KIND} or mark.text == ")"  # "3) ..." has no other use
+        opens = (
+            before is T.PUNCT or before is T.KIND or mark.text == ")"
+        )  # "3) ..." has no other use
         marker = number.cls is T.NUMBER or (len(number.text) == 1 and number.text in _LIST_LETTERS)
         if marker and mark.text in {")", "."} and opens and not bracket_open:
             number.cls = T.FILLER  # "1) kettle", "2. fridge", "a) the bath": a list's numbering
@@ -653,7 +665,7 @@ _LIST_JOINERS = frozenset({"and", "or", ",", "&"})
 
 def _do_a_thing(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for do, after in itertools.pairwise(tokens):
-        if do.text == "do" and after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL}:
+        if do.text == "do" and after.cls in DETERMINERS_OR_ALL:
             do.cls = T.VERB  # "after the tub do the toilet": do (a chore) to the toilet
 
 
