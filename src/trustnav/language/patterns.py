@@ -130,7 +130,9 @@ class Matcher(Generic[State]):
         """The first rule whose guard and tokens hold at ``i``, and where its match ends.
 
         Guards are pure tests of the state, so they are asked first: they are the cheaper test."""
-        for rule, when, rest, skip, ahead, ahead_skip in self.candidates(tokens[i]):
+        token = tokens[i]  # the cache looked up here: this runs for every token of a phrase
+        found = self._candidates.get((token.text if token.text in self._texts else None, token.cls))
+        for rule, when, rest, skip, ahead, ahead_skip in found or self.candidates(token):
             if when is not None and not when(state):
                 continue
             end = _match(rest, tokens, i + skip) if rest else i + skip
