@@ -86,6 +86,8 @@ def _join_phrases(
     joined: Callable[[tuple[str, ...]], Token],
 ) -> list[Token]:
     """Each phrase of a table (indexed by its first word) replaced by the one token it reads as."""
+    if all(t.text not in by_first for t in tokens):
+        return list(tokens)  # no phrase starts here (most instructions): one test per word
     read: list[Token] = []
     i = 0
     while i < len(tokens):

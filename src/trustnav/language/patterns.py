@@ -132,7 +132,9 @@ class Matcher(Generic[State]):
         Guards are pure tests of the state, so they are asked first: they are the cheaper test."""
         token = tokens[i]  # the cache looked up here: this runs for every token of a phrase
         found = self._candidates.get((token.text if token.text in self._texts else None, token.cls))
-        for rule, when, rest, skip, ahead, ahead_skip in found or self.candidates(token):
+        if found is None:
+            found = self.candidates(token)
+        for rule, when, rest, skip, ahead, ahead_skip in found:
             if when is not None and not when(state):
                 continue
             end = _match(rest, tokens, i + skip) if rest else i + skip
