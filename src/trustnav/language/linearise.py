@@ -350,7 +350,10 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         read.avoided.extend(  # "she's asleep in the nursery, so stay out of there"
             _stated_referent(m, [], stated_room) for m in reading.avoided
         )
-        first_target = all(m.names_room_only for r in runs for g in r.targets for m in g)
+        # a statement may give the first target's "it" a referent
+        first_target = (bool(stated) or stated_room is not None) and all(
+            m.names_room_only for r in runs for g in r.targets for m in g
+        )
         targets = (
             []
             if stating
@@ -476,15 +479,14 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         ):  # "First the crib, then the changing table. No wait, changing table first, then
             runs.clear()  # the crib.": a correction that opens a sentence starts the request again
             correcting = False
-        named = {mention_identity(m) for run in runs for group in run.targets for m in group}
-        if clause.first and len(targets) == 1 and mention_identity(targets[0]) in named:
+        if clause.first and len(targets) == 1 and _named_before(targets[0], runs):
             _forget(runs, targets[0])  # "..., and do the fridge first": move it, do not revisit
             runs.append(
                 Run(cue=cue, sentence=clause.sentence, first=True, as_set=False, targets=[targets])
             )
             carried, carried_first, correcting = Cue.NONE, False, False
             continue
-        if cue in _ANCHOR_CUES and len(targets) > 1 and mention_identity(targets[0]) in named:
+        if cue in _ANCHOR_CUES and len(targets) > 1 and _named_before(targets[0], runs):
             # "and after the dryer the shelf": the dryer is the anchor, the shelf the new visit
             runs.append(
                 Run(
@@ -758,6 +760,12 @@ _ANCHOR_CUES = frozenset(
 
 def mention_identity(mention: Mention) -> tuple[object, ...]:
     return (mention.head, tuple(sorted(mention.modifiers)), mention.room, mention.anaphoric)
+
+
+def _named_before(mention: Mention, runs: list[Run]) -> bool:
+    """Whether a run names the same target as ``mention``."""
+    key = mention_identity(mention)
+    return any(mention_identity(m) == key for run in runs for group in run.targets for m in group)
 
 
 def _forget(runs: list[Run], mention: Mention) -> None:
