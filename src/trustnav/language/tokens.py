@@ -139,7 +139,9 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
                 form = fixed
         canonical.append(form)
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
-    tokens = [_contextual(tokens, i) for i in range(len(tokens))]
+    for i, token in enumerate(tokens):
+        if token.text in _CONTEXTUAL_WORDS or token.cls is T.ORDINAL:
+            _contextual(tokens, i)
     texts = {t.text for t in tokens}
     classes = {t.cls for t in tokens}
     for rule in _NEIGHBOUR_RULES:  # each runs only where its trigger occurs
@@ -236,9 +238,9 @@ def _adverb(word: str) -> bool:
 
 
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
-    if not word.isalpha() or word in vocabulary.object_ids or _adverb(word):
-        return False
-    return not (_is_word(word, vocabulary) or form != word and _is_word(form, vocabulary))
+    if _is_word(word, vocabulary) or not word.isalpha() or word in vocabulary.object_ids:
+        return False  # a known word first: it is the common case
+    return not (_adverb(word) or form != word and _is_word(form, vocabulary))
 
 
 def _is_word(word: str, vocabulary: Vocabulary) -> bool:
@@ -363,8 +365,13 @@ _FIXED_CLASS_OF: dict[str, T] = {
 _PUNCTUATION = frozenset(".,;:!?()") | ARROWS
 
 
-def _contextual(tokens: list[Token], i: int) -> Token:
-    """Words whose role depends on their neighbours: next, close, first, second, by, at, on."""
+_CONTEXTUAL_WORDS = frozenset("next close round around by at on first".split())
+"""The words :func:`_contextual` reads (with the ordinals): no other token is changed by it."""
+
+
+def _contextual(tokens: list[Token], i: int) -> None:
+    """Words whose role depends on their neighbours: next, close, first, second, by, at, on
+    (the token's class is changed in place)."""
     token = tokens[i]
     after = tokens[i + 1] if i + 1 < len(tokens) else None
     before = tokens[i - 1] if i > 0 else None
@@ -384,7 +391,6 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
         token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
-    return token
 
 
 _SHADES = frozenset("light dark pale bright deep".split())
