@@ -104,12 +104,16 @@ def _join_phrases(
 
 _NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
 _BARE_TIME_LEADS = frozenset("before after till until by".split())
+_TIME_WORDS = ENGLISH.until_last | ENGLISH.times_when_bare | ENGLISH.time_nouns
+"""The words :func:`_mark_times` starts from: the other tokens are passed over."""
 
 
 def _mark_times(tokens: list[Token]) -> list[Token]:
     """ "at dusk", "this morning", "on Tuesday", "till last": when, not what. A time and the
     words that lead into it become fillers; a map's own word ("night stand") is never a time."""
     for i, token in enumerate(tokens):
+        if token.text not in _TIME_WORDS:
+            continue
         if (
             token.text in ENGLISH.until_last
             and i + 1 < len(tokens)
