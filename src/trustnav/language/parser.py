@@ -125,6 +125,8 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:
     """ "1) the sofa 2) the tv 3) the bookshelf. Scrap item 3": the numbers of the items the
     person drops, and the tokens without those words."""
+    if all(t.text not in ENGLISH.dropping_verbs for t in tokens):
+        return list(tokens), []  # nothing is dropped (most instructions): one test per word
     kept: list[Token] = []
     numbers: list[int] = []
     i = 0
