@@ -32,6 +32,8 @@ _NOUN_OPENERS = frozenset(
     {T.DEFINITE, T.INDEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR}
 )
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
+_TAKEN_BACK_OBJECTS = _OBJECT_PRONOUNS | {"about"}  # "cancel that", "forget about it"
+_NOT_REPORTERS = _OBJECT_PRONOUNS | ENGLISH.robot_words
 
 
 _STATEMENT_SUBJECTS_OR_YOU = ENGLISH.statement_subjects | {"you"}
@@ -106,6 +108,7 @@ _NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
 _BARE_TIME_LEADS = frozenset("before after till until by".split())
 _TIME_WORDS = ENGLISH.until_last | ENGLISH.times_when_bare | ENGLISH.time_nouns
 """The words :func:`_mark_times` starts from: the other tokens are passed over."""
+_TIME_LEAD_INS = ENGLISH.time_lead_ins | ENGLISH.number_words.keys()
 
 
 def _mark_times(tokens: list[Token]) -> list[Token]:
@@ -128,9 +131,7 @@ def _mark_times(tokens: list[Token]) -> list[Token]:
             continue
         token.cls = T.FILLER
         back = i - 1
-        while (
-            back >= 0 and tokens[back].text in ENGLISH.time_lead_ins | ENGLISH.number_words.keys()
-        ):
+        while back >= 0 and tokens[back].text in _TIME_LEAD_INS:
             tokens[back].cls = T.FILLER
             back -= 1
     return tokens
@@ -152,7 +153,7 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
             tokens = tokens[:i] + [skip] + tokens[named:]
             i += 1
             continue
-        while end < len(tokens) and tokens[end].text in _OBJECT_PRONOUNS | {"about"}:
+        while end < len(tokens) and tokens[end].text in _TAKEN_BACK_OBJECTS:
             end += 1  # "cancel that", "forget about it"
         if _refinement_follows(tokens, end):  # "the desk in bedroom two, scratch that, the one
             no = Token(text="no", word="no", cls=T.FILLER)  # in bedroom three": a correction
@@ -293,7 +294,7 @@ def _reports(tokens: list[Token]) -> bool:
     at = 0
     while at < min(len(tokens), 3) and (
         tokens[at].cls in _UNKNOWN_OR_PRONOUN
-        and tokens[at].text not in _OBJECT_PRONOUNS | ENGLISH.robot_words
+        and tokens[at].text not in _NOT_REPORTERS
         or tokens[at].text in _REPORT_LEADS
     ):
         at += 1

@@ -122,6 +122,9 @@ def _nearest_will_do(mention: Mention) -> Mention:
     return replace(mention, quantity="any")
 
 
+_QUESTION_AUXILIARIES = ENGLISH.question_openers | ENGLISH.auxiliaries
+
+
 def _stated_things(
     tokens: list[Token], opens_sentence: bool
 ) -> tuple[list[Mention], bool, RoomRef | None]:
@@ -129,7 +132,7 @@ def _stated_things(
     the known things in preference to the words no home has ("my glasses | might be on the
     red chair": the red chair)."""
     if len(tokens) > 1 and tokens[0].text in ENGLISH.wh_words:
-        if tokens[1].text in ENGLISH.question_openers | ENGLISH.auxiliaries:
+        if tokens[1].text in _QUESTION_AUXILIARIES:
             tokens = tokens[1:]  # "why is the back door open again?": the back door
     if tokens and tokens[0].text in ENGLISH.question_openers:
         tokens = tokens[1:]

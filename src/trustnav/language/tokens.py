@@ -334,7 +334,7 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.PURPOSE_VERB)
     if word in ENGLISH.filler or word in ENGLISH.pronouns_other or _adverb(word):
         return token(T.PRONOUN if word in ENGLISH.pronouns_other else T.FILLER)
-    if word in ENGLISH.known_words and form not in ENGLISH.noun_parts | ENGLISH.placeholders:
+    if word in ENGLISH.known_words and form not in _NOUN_WORDS:
         return token(T.FILLER)  # a placeholder ("the thingy") stays a noun, of no known kind
     return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
 
@@ -363,6 +363,8 @@ _FIXED_CLASS_OF: dict[str, T] = {
 }
 """Word -> its class: the first table listing a word gives it (later rows are written first)."""
 _PUNCTUATION = frozenset(".,;:!?()") | ARROWS
+_NOUN_WORDS = ENGLISH.noun_parts | ENGLISH.placeholders
+"""Known words that stay nouns (of no kind this home has), built once: a union per word is slow."""
 
 
 _CONTEXTUAL_WORDS = frozenset("next close round around by at on first".split())
@@ -431,13 +433,14 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
         return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
     if after.cls in _NEAR_OR_ANAPHOR:  # "hide behind the curtain", "and squish them",
-        return before is None or before.cls in _VERB_SLOT_AFTER | {T.VERB}  # "go shut it"
+        return before is None or before.cls in _VERB_SLOT_OR_VERB  # "go shut it"
     return after.cls in DETERMINERS_OR_ALL or after.cls is T.PRONOUN
 
 
 _PLACED_BY = frozenset({T.ROOM, T.NUMBER})
 _NEAR_OR_ANAPHOR = frozenset({T.NEAR, T.ANAPHOR})
 _VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT, T.FILLER})
+_VERB_SLOT_OR_VERB = _VERB_SLOT_AFTER | {T.VERB}
 _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
