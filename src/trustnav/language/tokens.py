@@ -9,7 +9,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import Enum
 
 from trustnav.language.lexicon import ENGLISH
@@ -107,7 +107,7 @@ class Token:
     cls: T
     plural: bool = False
     number: int | None = None
-    phrase: Phrase = field(default_factory=tuple)
+    phrase: Phrase = ()
     absent: bool = False
     """A kind of household thing this map does not have ("towels" in a home with none)."""
 
