@@ -55,8 +55,8 @@ def score(grounding: GroundedInstruction) -> RiskAssessment:
         flags.extend(Flag("note", note) for note in mention.notes)
     notes.extend(grounding.notes)
     flags.extend(Flag("note", note) for note in grounding.notes)
-    for code, (dimension, amount, counted) in ASSUMPTIONS.items():
-        made = sum(note.code is code for note in notes)
+    for code, (dimension, amount, counted) in ASSUMPTIONS.items() if notes else ():
+        made = sum(note.code is code for note in notes)  # (with no note, nothing to count)
         worst[dimension] = max(worst[dimension], amount * min(made, counted))
     if not grounding.groundings:
         worst["ambiguity"] = 1.0
