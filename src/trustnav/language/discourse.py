@@ -266,6 +266,12 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         kept, words = kept[1:], words[1:]  # "my husband says he left his drill on it"
     if words[0] in _SUBJECTS and any(t.text in ENGLISH.speech_verbs for t in tokens[:4]):
         return True  # "Mum always said you should talk to plants": what someone said
+    if (
+        words[0] in ENGLISH.people_words
+        and any(w in ENGLISH.wishes for w in words[1:3])
+        and any(t.text in _ASKED_PARTICIPLES for t in tokens)
+    ):
+        return False  # "Nana wants the lamp in the living room checked": her request
     thing_first = kept[0].cls in DETERMINERS and words[0] not in _OBJECT_PRONOUNS
     at = predicate_start(kept, opens_sentence) if thing_first else None
     if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):
@@ -376,7 +382,9 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
 _STATES = ("ed", "ing")
 _SUBJECT_WORDS = NOUNISH | {T.ROOM, T.ADJECTIVE}  # "the guests will do those"
 _SAID_ABOUT = ENGLISH.predicate_starts | ENGLISH.auxiliaries | ENGLISH.frequency_adverbs
-_AFTER_A_VERB = frozenset({T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT})
+_AFTER_A_VERB = frozenset(
+    {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT, T.ANAPHOR, T.PRONOUN}
+)
 
 
 def _says_what_it_does(
@@ -399,8 +407,8 @@ def _says_what_it_does(
         token.text.endswith("s")
         and before.cls in NOUNISH
         and not before.plural
-        and (after is None or after.cls in _AFTER_A_VERB)
-    )
+        and (after is None or after.cls in _AFTER_A_VERB or after.text.endswith(_STATES))
+    )  # "the cat knocks them over", "Mango likes perching on it", "the bowl gets knocked over"
 
 
 def is_aside(tokens: list[Token]) -> bool:

@@ -54,6 +54,7 @@ class Lexicon:
     room_synonyms: tuple[tuple[str, ...], ...]
     room_nouns: frozenset[str]
     room_generic: frozenset[str]
+    room_empty_modifiers: frozenset[str]
     household_nouns: frozenset[str]
     known_compounds: tuple[str, ...]
     adjective_classes: Mapping[str, frozenset[str]]
@@ -260,6 +261,7 @@ class Lexicon:
             self.time_nouns,
             {w for p in self.idioms for w in p},
             self.placeholders,
+            self.state_words - {"on", "off", "open"},
         )
 
 

@@ -134,8 +134,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
         plurals.append(form != word)
         if _is_unknown(word, form, vocabulary):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
-            stopped = at + 1 < len(words) and words[at + 1] == "."  # "kit." for kitchen
-            marked = vocabulary.room_words if stopped else ()
+            # "rad in kit.": a full stop marks shorthand for a room; not "the drum kit."
+            stopped = at + 1 < len(words) and words[at + 1] == "."
+            placed = at == 0 or words[at - 1] in _ROOM_SLOT
+            marked = vocabulary.room_words if stopped and placed else ()
             fixed = fixed or expand_shortening(form, vocabulary.own_words, marked)
             if fixed:
                 notes.append(f'read "{word}" as "{fixed}"')
@@ -195,9 +197,30 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
                     continue
         if word in homophones:
             word = _homophone(word, heard[-1] if heard else "", after, vocabulary, notes)
+        room = _numbered_room_shortened(word, after, vocabulary)
+        if room is not None:  # "rad in bed 2": bedroom 2
+            notes.append(f'read "{word} {after}" as "{room} {after}"')
+            word = room
         heard.append(word)
         i += 1
     return heard
+
+
+def _numbered_room_shortened(word: str, number: str, vocabulary: Vocabulary) -> str | None:
+    """The room word that ``word`` shortens when a number follows and the home numbers rooms of
+    that word ("bed 2" in a home with Bedrooms 1 and 2; "bed 3" names a bedroom it lacks): no
+    home numbers its beds for people, it numbers rooms."""
+    numbered = number.isdigit() or number in ENGLISH.number_words
+    if not numbered or len(word) < 3 or word in vocabulary.room_words:
+        return None
+    found = {
+        w
+        for room in vocabulary.rooms
+        if room.number is not None
+        for w in room.words
+        if w.startswith(word) and w != word
+    }
+    return found.pop() if len(found) == 1 else None
 
 
 def _is_known(word: str) -> bool:
@@ -396,10 +419,15 @@ def _contextual(tokens: list[Token], i: int) -> None:
         )
     elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
+    elif word == "her" and (after is None or after.cls in _AFTER_AN_OBJECT_PRONOUN):
+        token.cls = T.PRONOUN  # "check on her there": the cat, not "her" of a thing
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
         token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
 
 
+_AFTER_AN_OBJECT_PRONOUN = frozenset(
+    {T.ANAPHOR, T.PUNCT, T.PREPOSITION, T.NEAR, T.INDEFINITE, T.FILLER, T.SEQUENCE, T.CONJUNCTION}
+)
 _SHADES = frozenset("light dark pale bright deep".split())
 _MOTION_PARTICLES = frozenset(
     "to into over toward towards up down past around round across through onto".split()
@@ -450,6 +478,8 @@ _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
 _PLACING = frozenset("in at inside".split())
+_ROOM_SLOT = frozenset({"in", "(", ",", ".", ":", ";"})
+"""Where a room is named in shorthand: "rad in kit.", "(kit.)", a ticket line opening "kit."."""
 _TO_VERB = frozenset("you me us need needs want wants like going have has got able".split())
 """Words after which "to" is the sign of a verb, not a preposition: "you need to stand by"."""
 _PARTICLES = frozenset("up down out over on by next near beside yourself still back".split())
@@ -526,9 +556,15 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
             or (before in ENGLISH.checking_whether and following in ENGLISH.determiners_definite)
         ):
             token.cls = T.FILLER  # "I wonder if you'd check ...", "check whether the dryer ..."
-        elif token.text in {"if", "while"} and (
-            following in ENGLISH.asked_people
-            or any(t.text.split()[0] in ENGLISH.polite_frames for t in tokens[max(0, i - 4) : i])
+        elif (
+            token.text in {"if", "while"}
+            and not _idiom_at(tokens, i)  # "while you're at it" says nothing
+            and (
+                following in ENGLISH.asked_people
+                or any(
+                    t.text.split()[0] in ENGLISH.polite_frames for t in tokens[max(0, i - 4) : i]
+                )
+            )
         ):
             token.text = token.word = "please"  # "it'd be lovely if you checked the oven"
             token.cls = T.FILLER
@@ -541,6 +577,11 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
         elif token.text == "prior" and following == "to":
             token.cls, token.text, tokens[i + 1].text = T.BEFORE, "before", ""  # "prior to X"
     return [t for t in tokens if t.text]
+
+
+def _idiom_at(tokens: list[Token], i: int) -> bool:
+    said = tuple(t.text for t in tokens[i : i + 6])
+    return any(said[: len(p)] == p for p in ENGLISH.idioms_by_first.get(tokens[i].text, ()))
 
 
 def _asks_after(tokens: list[Token], j: int) -> bool:
