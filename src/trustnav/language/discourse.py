@@ -116,7 +116,7 @@ def _mark_times(tokens: list[Token]) -> list[Token]:
     words that lead into it become fillers; a map's own word ("night stand") is never a time."""
     for i, token in enumerate(tokens):
         if token.text not in _TIME_WORDS:
-            continue
+            continue  # each reading below starts at a word of _TIME_WORDS (add new tables there)
         if (
             token.text in ENGLISH.until_last
             and i + 1 < len(tokens)
@@ -168,7 +168,8 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
 
 
 _CANCEL_FIRSTS = frozenset(ENGLISH.cancel_by_first) | frozenset(ENGLISH.cancel_at_end_by_first)
-"""The words a cancellation phrase starts with: only there is one looked for."""
+"""The words a cancellation phrase starts with: only there is one looked for (a phrase table
+that :func:`_cancel_at` reads is listed here too)."""
 
 
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:

@@ -144,9 +144,7 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
                 form = fixed
         canonical.append(form)
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
-    for i, token in enumerate(tokens):
-        if token.text in _CONTEXTUAL_WORDS or token.cls is T.ORDINAL:
-            _contextual(tokens, i)
+    tokens = [_contextual(tokens, i) for i in range(len(tokens))]
     texts = {t.text for t in tokens}
     classes = {t.cls for t in tokens}
     for rule in _NEIGHBOUR_RULES:  # each runs only where its trigger occurs
@@ -395,13 +393,8 @@ _NOUN_WORDS = ENGLISH.noun_parts | ENGLISH.placeholders
 """Known words that stay nouns (of no kind this home has), built once: a union per word is slow."""
 
 
-_CONTEXTUAL_WORDS = frozenset("next close round around by at on first".split())
-"""The words :func:`_contextual` reads (with the ordinals): no other token is changed by it."""
-
-
-def _contextual(tokens: list[Token], i: int) -> None:
-    """Words whose role depends on their neighbours: next, close, first, second, by, at, on
-    (the token's class is changed in place)."""
+def _contextual(tokens: list[Token], i: int) -> Token:
+    """Words whose role depends on their neighbours: next, close, first, second, by, at, on."""
     token = tokens[i]
     after = tokens[i + 1] if i + 1 < len(tokens) else None
     before = tokens[i - 1] if i > 0 else None
@@ -423,6 +416,7 @@ def _contextual(tokens: list[Token], i: int) -> None:
         token.cls = T.PRONOUN  # "check on her there": the cat, not "her" of a thing
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
         token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
+    return token
 
 
 _AFTER_AN_OBJECT_PRONOUN = frozenset(
