@@ -290,7 +290,8 @@ def _stated_referent(
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
     plumber is coming about the sink in bathroom 2, so check the toilet in there"). A bare
     "there" is the one thing the statement placed something at ("the cat naps on the red
-    armchair, check on her there"); "in there" is its room."""
+    armchair, check on her there"); "in there" is its room. With nothing stated (no thing, no
+    room) the mention comes back as it is: :func:`linearise` only asks when something was."""
     if (
         mention.anaphoric
         and mention.text == "there"
