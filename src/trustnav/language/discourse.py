@@ -12,7 +12,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from trustnav.language.lexicon import ENGLISH
-from trustnav.language.tokens import NOUNISH, T, Token
+from trustnav.language.tokens import DETERMINERS, NAMED_THINGS, NOUNISH, VERBS, T, Token
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
@@ -32,9 +32,23 @@ _NOUN_OPENERS = frozenset(
     {T.DEFINITE, T.INDEFINITE, T.ALL, T.KIND, T.UNKNOWN, T.ROOM, T.PRONOUN, T.ANAPHOR}
 )
 _OBJECT_PRONOUNS = frozenset("that this it everything all them".split())
+_TAKEN_BACK_OBJECTS = _OBJECT_PRONOUNS | {"about"}  # "cancel that", "forget about it"
+_NOT_REPORTERS = _OBJECT_PRONOUNS | ENGLISH.robot_words
 
 
 _STATEMENT_SUBJECTS_OR_YOU = ENGLISH.statement_subjects | {"you"}
+_OPENERS_BY_FIRST = {
+    first: tuple(p for p in ENGLISH.statement_openers if p[0] == first)
+    for first in {p[0] for p in ENGLISH.statement_openers}
+}
+"""First word -> the statement openers it starts, in table order: one look-up per clause."""
+
+
+def statement_opener(words: tuple[str, ...] | list[str]) -> tuple[str, ...]:
+    """The first statement opener ("there is", "i think") that ``words`` begin with, or ()."""
+    if not words:
+        return ()
+    return next((p for p in _OPENERS_BY_FIRST.get(words[0], ()) if tuple(words[: len(p)]) == p), ())
 
 
 @dataclass
@@ -74,11 +88,13 @@ def _join_phrases(
     joined: Callable[[tuple[str, ...]], Token],
 ) -> list[Token]:
     """Each phrase of a table (indexed by its first word) replaced by the one token it reads as."""
+    if all(t.text not in by_first for t in tokens):
+        return list(tokens)  # no phrase starts here (most instructions): one test per word
     read: list[Token] = []
     i = 0
     while i < len(tokens):
-        starting = by_first.get(tokens[i].text, ())
-        phrase = next((p for p in starting if _matches(tokens, i, p)), None)
+        starting = by_first.get(tokens[i].text)
+        phrase = next((p for p in starting if _matches(tokens, i, p)), None) if starting else None
         if phrase is None:
             read.append(tokens[i])
             i += 1
@@ -90,12 +106,17 @@ def _join_phrases(
 
 _NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
 _BARE_TIME_LEADS = frozenset("before after till until by".split())
+_TIME_WORDS = ENGLISH.until_last | ENGLISH.times_when_bare | ENGLISH.time_nouns
+"""The words :func:`_mark_times` starts from: the other tokens are passed over."""
+_TIME_LEAD_INS = ENGLISH.time_lead_ins | ENGLISH.number_words.keys()
 
 
 def _mark_times(tokens: list[Token]) -> list[Token]:
     """ "at dusk", "this morning", "on Tuesday", "till last": when, not what. A time and the
     words that lead into it become fillers; a map's own word ("night stand") is never a time."""
     for i, token in enumerate(tokens):
+        if token.text not in _TIME_WORDS:
+            continue  # each reading below starts at a word of _TIME_WORDS (add new tables there)
         if (
             token.text in ENGLISH.until_last
             and i + 1 < len(tokens)
@@ -110,9 +131,7 @@ def _mark_times(tokens: list[Token]) -> list[Token]:
             continue
         token.cls = T.FILLER
         back = i - 1
-        while (
-            back >= 0 and tokens[back].text in ENGLISH.time_lead_ins | ENGLISH.number_words.keys()
-        ):
+        while back >= 0 and tokens[back].text in _TIME_LEAD_INS:
             tokens[back].cls = T.FILLER
             back -= 1
     return tokens
@@ -123,7 +142,7 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
     taken_back: str | None = None
     i = 0
     while i < len(tokens):
-        match = _cancel_at(tokens, i)
+        match = _cancel_at(tokens, i) if tokens[i].text in _CANCEL_FIRSTS else None
         if match is None:
             i += 1
             continue
@@ -134,7 +153,7 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
             tokens = tokens[:i] + [skip] + tokens[named:]
             i += 1
             continue
-        while end < len(tokens) and tokens[end].text in _OBJECT_PRONOUNS | {"about"}:
+        while end < len(tokens) and tokens[end].text in _TAKEN_BACK_OBJECTS:
             end += 1  # "cancel that", "forget about it"
         if _refinement_follows(tokens, end):  # "the desk in bedroom two, scratch that, the one
             no = Token(text="no", word="no", cls=T.FILLER)  # in bedroom three": a correction
@@ -146,6 +165,11 @@ def _cancel(tokens: list[Token]) -> tuple[list[Token], str | None, list[str]]:
         tokens = tokens[end:]
         i = 0
     return tokens, taken_back, notes
+
+
+_CANCEL_FIRSTS = frozenset(ENGLISH.cancel_by_first) | frozenset(ENGLISH.cancel_at_end_by_first)
+"""The words a cancellation phrase starts with: only there is one looked for (a phrase table
+that :func:`_cancel_at` reads is listed here too)."""
 
 
 def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | None:
@@ -185,7 +209,7 @@ def _nothing_asked_after(tokens: list[Token]) -> bool:
 
 
 def _names_a_thing(tokens: list[Token]) -> bool:
-    return any(t.cls in {T.KIND, T.ROOM, T.OBJECT_ID} for t in tokens)
+    return any(t.cls in NAMED_THINGS for t in tokens)
 
 
 def _refinement_follows(tokens: list[Token], j: int) -> bool:
@@ -196,11 +220,11 @@ def _refinement_follows(tokens: list[Token], j: int) -> bool:
 def _named_object(tokens: list[Token], j: int) -> int | None:
     """Where the thing named right after "never mind" / "forget" starts, if a thing is named."""
     k = j
-    while k < len(tokens) and tokens[k].cls in {T.DEFINITE, T.INDEFINITE, T.ADJECTIVE, T.ALL}:
+    while k < len(tokens) and tokens[k].cls in _BEFORE_A_NOUN:
         if tokens[k].text in _OBJECT_PRONOUNS:
             return None
         k += 1
-    if k < len(tokens) and tokens[k].cls in {T.KIND, T.ROOM, T.OBJECT_ID}:
+    if k < len(tokens) and tokens[k].cls in NAMED_THINGS:
         return j
     return None
 
@@ -209,8 +233,12 @@ def _matches(tokens: list[Token], i: int, phrase: tuple[str, ...]) -> bool:
     return tuple([t.text for t in tokens[i : i + len(phrase)]]) == phrase
 
 
+_BEFORE_A_NOUN = DETERMINERS | {T.ADJECTIVE, T.ALL}
+_CONTENT = NOUNISH | {T.ROOM, T.ANAPHOR}
+
+
 def _has_content(tokens: list[Token]) -> bool:
-    return any(t.cls in NOUNISH or t.cls in {T.ROOM, T.ANAPHOR} for t in tokens)
+    return any(t.cls in _CONTENT for t in tokens)
 
 
 def _mark_avoidance(tokens: list[Token]) -> list[Token]:
@@ -231,7 +259,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
     """
     kept = [t for t in tokens if t.cls is not T.FILLER or t.text in _KEPT]
     words = [t.text for t in kept]
-    if any(tuple(words[: len(p)]) == p for p in ENGLISH.statement_openers) or _reports(tokens):
+    if statement_opener(words) or _reports(tokens):
         return True
     if not words or relays_a_request(tokens):
         return False
@@ -246,7 +274,7 @@ def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:
         and any(t.text in _ASKED_PARTICIPLES for t in tokens)
     ):
         return False  # "Nana wants the lamp in the living room checked": her request
-    thing_first = kept[0].cls in {T.DEFINITE, T.INDEFINITE} and words[0] not in _OBJECT_PRONOUNS
+    thing_first = kept[0].cls in DETERMINERS and words[0] not in _OBJECT_PRONOUNS
     at = predicate_start(kept, opens_sentence) if thing_first else None
     if at is not None and not any(w in ENGLISH.addressing for w in words[:at]):
         return _describes(kept, opens_sentence)  # "my niece's folder should be on the desk"
@@ -305,14 +333,15 @@ def _reports(tokens: list[Token]) -> bool:
     """ "Checked the boiler at 6, fine", "Tom has done the bins": what was done already."""
     at = 0
     while at < min(len(tokens), 3) and (
-        tokens[at].cls in {T.UNKNOWN, T.PRONOUN}
-        and tokens[at].text not in _OBJECT_PRONOUNS | ENGLISH.robot_words
+        tokens[at].cls in _UNKNOWN_OR_PRONOUN
+        and tokens[at].text not in _NOT_REPORTERS
         or tokens[at].text in _REPORT_LEADS
     ):
         at += 1
     return at < len(tokens) and tokens[at].text in ENGLISH.report_words
 
 
+_UNKNOWN_OR_PRONOUN = frozenset({T.UNKNOWN, T.PRONOUN})
 _REPORT_LEADS = frozenset("has have had already just".split())
 
 
@@ -353,7 +382,7 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
                 return i
             if token.cls is T.UNKNOWN and before.cls is T.KIND and token.text.endswith(_STATES):
                 return i  # "is the back door locked", "is the shower dripping"
-        if token.cls in {T.VERB, T.PUNCT}:
+        if token.cls is T.VERB or token.cls is T.PUNCT:
             return None
         seen_noun = seen_noun or token.cls in _SUBJECT_WORDS
     return None
@@ -406,9 +435,7 @@ def is_aside(tokens: list[Token]) -> bool:
     for i in range(1, len(kept)):
         token, before = kept[i], kept[i - 1]
         after = kept[i + 1] if i + 1 < len(kept) else None
-        if token.cls in {T.VERB, T.PURPOSE_VERB} or _says_what_it_does(
-            token, before, after, opens_sentence=True
-        ):
+        if token.cls in VERBS or _says_what_it_does(token, before, after, opens_sentence=True):
             return True
     return False
 
@@ -434,6 +461,6 @@ def opens_with_request_verb(tokens: list[Token]) -> bool:
     if any(t.text in ENGLISH.request_markers for t in tokens):
         return True  # "..., could you check it"
     first = next((t for t in tokens if t.cls is not T.FILLER), None)
-    if first is None or first.cls not in {T.VERB, T.PURPOSE_VERB} or first.text.endswith("ing"):
+    if first is None or first.cls not in VERBS or first.text.endswith("ing"):
         return False  # "(it's) looking droopy": a request opens with the verb's plain form
     return first.text in ENGLISH.navigation_verbs or first.text in ENGLISH.verb_nouns

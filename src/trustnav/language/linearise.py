@@ -15,6 +15,7 @@ from trustnav.language.discourse import (
     is_statement,
     opens_with_request_verb,
     predicate_start,
+    statement_opener,
 )
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.model import (
@@ -37,7 +38,7 @@ from trustnav.language.ordering import (
     solve,
 )
 from trustnav.language.text import singular
-from trustnav.language.tokens import T, Token
+from trustnav.language.tokens import VERBS, T, Token
 
 
 @dataclass
@@ -103,6 +104,7 @@ def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclus
 _LIST_CUES = frozenset({Cue.NONE, Cue.ALTERNATIVE})
 _ONLY = frozenset({"just", "only"})
 _BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
+_PREVIOUS_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS})
 _ASIDE_CUES = frozenset({Cue.NONE, Cue.CONTRAST, Cue.AFTER_PREVIOUS})
 """How an aside goes on: "..., I left it there after the party" (no order among targets)."""
 
@@ -148,6 +150,9 @@ def _nearest_will_do(mention: Mention) -> Mention:
     return replace(mention, quantity="any")
 
 
+_QUESTION_AUXILIARIES = ENGLISH.question_openers | ENGLISH.auxiliaries
+
+
 def _stated_things(
     tokens: list[Token], opens_sentence: bool
 ) -> tuple[list[Mention], bool, RoomRef | None]:
@@ -155,12 +160,12 @@ def _stated_things(
     the known things in preference to the words no home has ("my glasses | might be on the
     red chair": the red chair)."""
     if len(tokens) > 1 and tokens[0].text in ENGLISH.wh_words:
-        if tokens[1].text in ENGLISH.question_openers | ENGLISH.auxiliaries:
+        if tokens[1].text in _QUESTION_AUXILIARIES:
             tokens = tokens[1:]  # "why is the back door open again?": the back door
     if tokens and tokens[0].text in ENGLISH.question_openers:
         tokens = tokens[1:]
     words = tuple(t.text for t in tokens)
-    opener = next((p for p in ENGLISH.statement_openers if words[: len(p)] == p), ())
+    opener = statement_opener(words)
     tokens = tokens[len(opener) :]  # "there's a blanket on the footstool": the footstool
     if not tokens:
         return [], False, None  # "..., I know"
@@ -203,7 +208,7 @@ def _subject_of(clause: Clause, following: Clause | None) -> bool:
     first = next((t for t in following.tokens if t.cls is not T.FILLER), None)
     return (
         first is not None
-        and first.cls in {T.VERB, T.PURPOSE_VERB}
+        and first.cls in VERBS
         and first.text not in ENGLISH.navigation_verbs
         and not first.text.endswith("ing")
     )
@@ -244,7 +249,7 @@ def _both_of_one(group: list[Mention]) -> bool:
 
 
 def _no_verb(tokens: list[Token]) -> bool:
-    return not any(t.cls in {T.VERB, T.PURPOSE_VERB} for t in tokens)
+    return not any(t.cls in VERBS for t in tokens)
 
 
 def _says_again(said: Mention, again: Mention) -> bool:
@@ -324,7 +329,8 @@ def _stated_referent(
     """ "it" / "in there" right after a statement: the thing, or the room, it named ("the
     plumber is coming about the sink in bathroom 2, so check the toilet in there"). A bare
     "there" is the one thing the statement placed something at ("the cat naps on the red
-    armchair, check on her there"); "in there" is its room."""
+    armchair, check on her there"); "in there" is its room. With nothing stated (no thing, no
+    room) the mention comes back as it is: :func:`linearise` only asks when something was."""
     if (
         mention.anaphoric
         and mention.text == "there"
@@ -429,7 +435,10 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         read.avoided.extend(  # "she's asleep in the nursery, so stay out of there"
             _stated_referent(m, [], stated_room) for m in reading.avoided
         )
-        first_target = all(m.names_room_only for r in runs for g in r.targets for m in g)
+        # a statement may give the first target's "it" a referent
+        first_target = (bool(stated) or stated_room is not None) and all(
+            m.names_room_only for r in runs for g in r.targets for m in g
+        )
         targets = (
             []
             if stating
@@ -601,7 +610,6 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         ):  # "First the crib, then the changing table. No wait, changing table first, then
             runs.clear()  # the crib.": a correction that opens a sentence starts the request again
             correcting = False
-        named = {mention_identity(m) for run in runs for group in run.targets for m in group}
         earlier = _named_again(runs, targets[0]) if clause.first and len(targets) == 1 else None
         if earlier is not None:
             _forget(runs, earlier)  # "..., and do the fridge first": move it, do not revisit
@@ -612,7 +620,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             )
             carried, carried_first, correcting = Cue.NONE, False, False
             continue
-        if cue in _ANCHOR_CUES and len(targets) > 1 and mention_identity(targets[0]) in named:
+        if cue in _ANCHOR_CUES and len(targets) > 1 and _named_before(targets[0], runs):
             # "and after the dryer the shelf": the dryer is the anchor, the shelf the new visit
             runs.append(
                 Run(
@@ -675,7 +683,12 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
     read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.all_constraints()
-    read.steps = [replace(s, targets=tuple(map(_unnamed, s.targets))) for s in read.steps]
+    read.steps = [
+        replace(s, targets=tuple(map(_unnamed, s.targets)))
+        if any(map(_is_placeholder, s.targets))
+        else s
+        for s in read.steps
+    ]
     return read
 
 
@@ -810,7 +823,7 @@ class _Ordering:
             self.constraints.append(replace(self.waiting_anchor, nodes=nodes))
         elif run.first:
             self.constraints.extend(First(n) for n in nodes)
-        elif run.cue in {Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS} and previous:
+        elif run.cue in _PREVIOUS_CUES and previous:
             self.constraints.extend(Before(n, previous[0]) for n in nodes)
             if run.cue is Cue.AFTER_PREVIOUS:  # "X after Y": X stays the run referred back to
                 nodes = previous
@@ -881,6 +894,12 @@ _ANCHOR_CUES = frozenset(
 
 def mention_identity(mention: Mention) -> tuple[object, ...]:
     return (mention.head, tuple(sorted(mention.modifiers)), mention.room, mention.anaphoric)
+
+
+def _named_before(mention: Mention, runs: list[Run]) -> bool:
+    """Whether a run names the same target as ``mention``."""
+    key = mention_identity(mention)
+    return any(mention_identity(m) == key for run in runs for group in run.targets for m in group)
 
 
 def _lists_members(plural: Mention, targets: list[Mention]) -> bool:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import Enum
 
 from trustnav.language.lexicon import ENGLISH
@@ -73,6 +73,11 @@ NP_START = NOUNISH | {
     T.ROOM_GENERIC,
 }
 """The classes a noun phrase can begin with."""
+VERBS = frozenset({T.VERB, T.PURPOSE_VERB})
+DETERMINERS = frozenset({T.DEFINITE, T.INDEFINITE})
+DETERMINERS_OR_ALL = DETERMINERS | {T.ALL}
+NAMED_THINGS = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
+"""Sets of classes tested on the hot path, built once (an enum member's look-up is slow)."""
 _PURPOSE_OPENERS = frozenset(
     {
         ("so", "that"),
@@ -102,7 +107,7 @@ class Token:
     cls: T
     plural: bool = False
     number: int | None = None
-    phrase: Phrase = field(default_factory=tuple)
+    phrase: Phrase = ()
     absent: bool = False
     """A kind of household thing this map does not have ("towels" in a home with none)."""
 
@@ -111,9 +116,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     """Tokens of ``text`` and notes on what was assumed (typo fixes)."""
     typos = ENGLISH.common_typos
     words: list[str] = []
-    text = without_sign_off(text, vocabulary.known_words)
-    for word in split_words(normalize(text), vocabulary.object_ids):
-        if _STRETCHED.search(word):
+    text = normalize(without_sign_off(text, vocabulary.known_words))
+    stretched = _STRETCHED.search(text) is not None  # one search: most texts hold no such word
+    for word in split_words(text, vocabulary.object_ids):
+        if stretched and _STRETCHED.search(word):
             word = _unstretched(word, vocabulary)
         if word in typos:
             words.extend(typos[word].split())
@@ -122,8 +128,10 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     notes: list[str] = []
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
+    plurals: list[bool] = []
     for at, word in enumerate(words):
         form = singular(word)
+        plurals.append(form != word)
         if _is_unknown(word, form, vocabulary):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
             # "rad in kit.": a full stop marks shorthand for a room; not "the drum kit."
@@ -135,7 +143,6 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
                 notes.append(f'read "{word}" as "{fixed}"')
                 form = fixed
         canonical.append(form)
-    plurals = [singular(w) != w for w in words]
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
     tokens = [_contextual(tokens, i) for i in range(len(tokens))]
     texts = {t.text for t in tokens}
@@ -255,9 +262,9 @@ def _adverb(word: str) -> bool:
 
 
 def _is_unknown(word: str, form: str, vocabulary: Vocabulary) -> bool:
-    if not word.isalpha() or word in vocabulary.object_ids or _adverb(word):
-        return False
-    return not (_is_word(word, vocabulary) or form != word and _is_word(form, vocabulary))
+    if _is_word(word, vocabulary) or not word.isalpha() or word in vocabulary.object_ids:
+        return False  # a known word first: it is the common case
+    return not (_adverb(word) or form != word and _is_word(form, vocabulary))
 
 
 def _is_word(word: str, vocabulary: Vocabulary) -> bool:
@@ -275,7 +282,8 @@ def _group_phrases(
     tokens: list[Token] = []
     i = 0
     longest = max(vocabulary.max_phrase_length, 1)
-    adjusted = [ENGLISH.canonical_adjective(w) for w in canonical]
+    canonical_adjectives = ENGLISH.adjective_canonical
+    adjusted = [canonical_adjectives.get(w, w) for w in canonical]
     starts = vocabulary.phrase_starts
     while i < len(words):
         may_start = canonical[i] in starts or adjusted[i] in starts
@@ -356,7 +364,7 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.PURPOSE_VERB)
     if word in ENGLISH.filler or word in ENGLISH.pronouns_other or _adverb(word):
         return token(T.PRONOUN if word in ENGLISH.pronouns_other else T.FILLER)
-    if word in ENGLISH.known_words and form not in ENGLISH.noun_parts | ENGLISH.placeholders:
+    if word in ENGLISH.known_words and form not in _NOUN_WORDS:
         return token(T.FILLER)  # a placeholder ("the thingy") stays a noun, of no known kind
     return Token(text=word, word=form, cls=T.UNKNOWN, plural=plural, phrase=(form,))
 
@@ -385,6 +393,8 @@ _FIXED_CLASS_OF: dict[str, T] = {
 }
 """Word -> its class: the first table listing a word gives it (later rows are written first)."""
 _PUNCTUATION = frozenset(".,;:!?()") | ARROWS
+_NOUN_WORDS = ENGLISH.noun_parts | ENGLISH.placeholders
+"""Known words that stay nouns (of no kind this home has), built once: a union per word is slow."""
 
 
 def _contextual(tokens: list[Token], i: int) -> Token:
@@ -427,8 +437,8 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     a preposition, is a verb: nouns in instructions come after "the", "a", "to"."""
     before = tokens[i - 1] if i > 0 else None
     after = tokens[i + 1] if i + 1 < len(tokens) else None
-    placed = before is not None and before.cls in {T.ROOM, T.NUMBER}
-    if placed and after is not None and after.cls in {T.DEFINITE, T.INDEFINITE}:
+    placed = before is not None and before.cls in _PLACED_BY
+    if placed and after is not None and after.cls in DETERMINERS:
         return True  # "in bedroom 2 straighten the chair": no noun is followed by "the"
     if before is not None and before.cls in {
         T.DEFINITE,
@@ -453,12 +463,15 @@ def _used_as_verb(tokens: list[Token], i: int) -> bool:
     if after.cls is T.PREPOSITION or after.text in _PARTICLES:
         at_head = before is None or before.cls in _VERB_SLOT_AFTER
         return after.text in _MOTION_PARTICLES or at_head and after.text in ENGLISH.chore_particles
-    if after.cls in {T.NEAR, T.ANAPHOR}:  # "hide behind the curtain", "and squish them",
-        return before is None or before.cls in _VERB_SLOT_AFTER | {T.VERB}  # "go shut it"
-    return after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN}
+    if after.cls in _NEAR_OR_ANAPHOR:  # "hide behind the curtain", "and squish them",
+        return before is None or before.cls in _VERB_SLOT_OR_VERB  # "go shut it"
+    return after.cls in DETERMINERS_OR_ALL or after.cls is T.PRONOUN
 
 
+_PLACED_BY = frozenset({T.ROOM, T.NUMBER})
+_NEAR_OR_ANAPHOR = frozenset({T.NEAR, T.ANAPHOR})
 _VERB_SLOT_AFTER = frozenset({T.PUNCT, T.CONJUNCTION, T.SEQUENCE, T.FIRST, T.BUT, T.FILLER})
+_VERB_SLOT_OR_VERB = _VERB_SLOT_AFTER | {T.VERB}
 _VERB_COMPLEMENTS = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.ALL, T.PRONOUN, T.ANAPHOR, T.VERB}
 )
@@ -515,8 +528,11 @@ def _after_room_preposition(tokens: list[Token], i: int) -> bool:
     return j >= 0 and tokens[j].text in ENGLISH.room_prepositions
 
 
+_NOUNS_AND_ROOMS = NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}
+
+
 def _after_noun(tokens: list[Token], i: int) -> bool:
-    return i > 0 and tokens[i - 1].cls in NOUNISH | {T.ROOM, T.ROOM_GENERIC, T.NUMBER}
+    return i > 0 and tokens[i - 1].cls in _NOUNS_AND_ROOMS
 
 
 def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
@@ -578,7 +594,9 @@ def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
         bracket_open = (bracket_open or number.text == "(") and number.text != ")"
         before = tokens[i - 1].cls if i else T.PUNCT
-        opens = before in {T.PUNCT, T.KIND} or mark.text == ")"  # "3) ..." has no other use
+        opens = (
+            before is T.PUNCT or before is T.KIND or mark.text == ")"
+        )  # "3) ..." has no other use
         marker = number.cls is T.NUMBER or (len(number.text) == 1 and number.text in _LIST_LETTERS)
         if marker and mark.text in {")", "."} and opens and not bracket_open:
             number.cls = T.FILLER  # "1) kettle", "2. fridge", "a) the bath": a list's numbering
@@ -732,7 +750,7 @@ _LIST_JOINERS = frozenset({"and", "or", ",", "&"})
 
 def _do_a_thing(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for do, after in itertools.pairwise(tokens):
-        if do.text == "do" and after.cls in {T.DEFINITE, T.INDEFINITE, T.ALL}:
+        if do.text == "do" and after.cls in DETERMINERS_OR_ALL:
             do.cls = T.VERB  # "after the tub do the toilet": do (a chore) to the toilet
 
 
