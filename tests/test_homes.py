@@ -84,10 +84,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("'in the same room' opening a clause is read as a room named 'same room'"),
     (
         "blind_round10_formal",
-        "I left a book beside the green lamp in the library; kindly go to the aforementioned lamp, and thereafter to the walnut writing desk.",
-    ): ("'the aforementioned lamp' is not read as the lamp the statement named"),
-    (
-        "blind_round10_formal",
         "Go to the sofa and then the television; on reflection, skip the television, and attend to the rug in its place.",
     ): ("'in its place' is read as naming a thing"),
     (
@@ -535,9 +531,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round8_translated", "Go in the laundry room to the printer."): (
         "'go in the X room to the Y' (the Y in the X room) is read as a room to go to, then a target elsewhere, so it asks instead of saying there is no printer there"
     ),
-    ("blind_round9_chef", "the dough needs ten minutes, go check the oven"): (
-        "'needs' + a time ('the dough needs ten minutes') is read as a wish for the dough, not a statement of how long"
-    ),
     (
         "blind_round9_chef",
         "dumplings are on the stove. go to the steamer though, my apron is hanging on it",
@@ -548,15 +541,8 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round9_chef", "the wine for the sauce is in the rack in the dining room, go there"): (
         "'there' after a statement goes to the statement's room, not to the thing it placed ('the rack in the dining room')"
     ),
-    (
-        "blind_round9_chef",
-        "the dough needs ten minutes, so check the stove, then the toaster in the nook",
-    ): ("'needs' + a time is read as a wish for the dough"),
     ("blind_round9_chef", "check the closest toaster, then the freezer farthest from there"): (
         "'from there' is read as the toaster's room, not the toaster, so a freezer farthest in the kitchen is asked for"
-    ),
-    ("blind_round9_chef", "the dough needs ten minutes, go check the toaster"): (
-        "'needs' + a time is read as a wish for the dough"
     ),
     ("blind_round9_chef", "waffle iron in the nook, go"): (
         "a bare noun phrase with a verb after it ('waffle iron in the nook, go') is not read as naming a thing the home lacks"
@@ -603,12 +589,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("a room said with an adjective ('cosy snug') is read as a room the home lacks"),
     ("blind_round9_tour", "Robot, the white wardrobe - plenty of hanging space in that one."): (
         "an aside after a dash naming a thing the home lacks ('hanging space') is read as a target"
-    ),
-    ("blind_round9_tour", "Original Victorian mirror in the hallway, robot, go and stand by it."): (
-        "describing words no table knows ('original Victorian mirror') are read as a kind the home lacks"
-    ),
-    ("blind_round9_tour", "Heated towel rail in the en-suite, robot, show them the towel rail."): (
-        "a describing word no table knows ('heated towel rail') is read as a kind the home lacks"
     ),
     ("blind_round9_tour", "Robot, the office chair - ergonomic, comes with the house."): (
         "an aside after a dash ('ergonomic, comes with the house') is read as naming a thing"

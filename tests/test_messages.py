@@ -1034,3 +1034,25 @@ def test_an_owner_who_names_a_room_is_no_person() -> None:
     )
     result = build_navigator("ra-sgf", home).handle(said, START)
     assert result.decision == "clarify"
+
+
+def test_how_long_a_thing_needs_is_no_wish_for_it() -> None:
+    assert outcome("The dough needs ten minutes, go check the oven.") == ("execute", ["oven_k"])
+    assert outcome("The oven needs a check.") == ("execute", ["oven_k"])
+
+
+@pytest.mark.parametrize("ending", ENGLISH.adjective_endings)
+def test_a_describing_word_no_table_knows_before_a_thing(ending: str) -> None:
+    word = {
+        "ed": "heated",
+        "en": "handwoven",
+        "ful": "beautiful",
+        "ous": "glorious",
+        "ive": "massive",
+        "ian": "victorian",
+        "ish": "reddish",
+        "less": "spotless",
+        "al": "original",
+        "ic": "ergonomic",
+    }[ending]
+    assert outcome(f"Go to the {word} piano.") == ("execute", ["piano_l"])

@@ -25,6 +25,7 @@ _KEPT = (
     | ENGLISH.auxiliaries
     | ENGLISH.frequency_adverbs
     | ENGLISH.participles_of_going
+    | ENGLISH.time_nouns  # "the dough needs ten minutes": how long, no wish
     | {"know"}
 )
 _LINKS = frozenset("that which who".split())
@@ -361,13 +362,25 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     at = predicate_start(tokens, opens_sentence)
     if at is None:
         return False
-    if any(t.text in ENGLISH.wishes for t in tokens[at : at + 2]):
+    wish = next((j for j in range(at, min(at + 2, len(tokens))) if tokens[j].text in _WISHES), None)
+    if wish is not None and not _a_time_follows(tokens, wish + 1):
         return False  # "both bikes in the garage need a look", "the washer might want checking"
     # "the sink should be checked", "the sofa is to be cleaned": a request in the passive
     return not any(t.text in _ASKED_PARTICIPLES for t in tokens[at + 1 : at + 4])
 
 
 _ASKED_PARTICIPLES = ENGLISH.participles_of_going | ENGLISH.participles_of_chores
+_WISHES = ENGLISH.wishes
+_HOW_LONG = frozenset({T.NUMBER, T.INDEFINITE, T.FILLER})
+
+
+def _a_time_follows(tokens: list[Token], j: int) -> bool:
+    """ "the dough needs ten minutes": how long, not a wish for the dough."""
+    while j < len(tokens) and tokens[j].cls in _HOW_LONG:
+        if tokens[j].text in ENGLISH.time_nouns:
+            return True
+        j += 1
+    return False
 
 
 def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:

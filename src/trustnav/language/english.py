@@ -362,6 +362,20 @@ ADJECTIVE_CANONICAL = {
     "metalic": "metal",
 }
 
+ADJECTIVE_ENDINGS: tuple[str, ...] = (
+    "ed",
+    "en",
+    "ful",
+    "ous",
+    "ive",
+    "ian",
+    "ish",
+    "less",
+    "al",
+    "ic",
+)
+""""heated", "handwoven", "original", "Victorian", "ergonomic": endings of English adjectives.
+A word no table knows with one of them, before a thing of the home, describes that thing."""
 COMPARATIVES: dict[str, tuple[str, int]] = {
     **{w: ("size", 1) for w in "bigger larger biggest largest".split()},
     **{w: ("size", -1) for w in "smaller smallest tinier tiniest".split()},

@@ -61,6 +61,7 @@ class Lexicon:
     adjective_classes: Mapping[str, frozenset[str]]
     adjective_canonical: Mapping[str, str]
     comparatives: Mapping[str, tuple[str, int]]
+    adjective_endings: tuple[str, ...]
     value_ranks: Mapping[str, Mapping[str, int]]
     value_families: Mapping[str, frozenset[str]]
     factual_attributes: frozenset[str]

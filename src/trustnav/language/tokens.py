@@ -630,6 +630,25 @@ def _unknown_as_verb(tokens: list[Token], vocabulary: Vocabulary) -> None:
             token.cls = T.VERB  # "scoot over to the sofa", "dust the shelf": an unknown verb
 
 
+def _describing_words(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    """ "the heated towel rail", "the original Victorian mirror": a word no table knows, shaped
+    like an adjective, before a thing this home has describes it (the map cannot confirm it:
+    not a compound kind the home lacks)."""
+    for i in range(len(tokens) - 2, -1, -1):
+        token, after = tokens[i], tokens[i + 1]
+        if (
+            token.cls is T.UNKNOWN
+            and len(token.text) >= _DESCRIBING_LENGTH
+            and token.text.endswith(ENGLISH.adjective_endings)
+            and token.word not in ENGLISH.noun_parts | ENGLISH.not_sub_kind_modifiers
+            and (after.cls is T.KIND and not after.absent or after.cls is T.ADJECTIVE)
+        ):
+            token.cls = T.ADJECTIVE
+
+
+_DESCRIBING_LENGTH = 5
+
+
 def _one_after_a_room(tokens: list[Token], vocabulary: Vocabulary) -> None:
     numbered = {w for r in vocabulary.rooms if r.number is not None for w in r.words}
     for i, one in enumerate(tokens):
@@ -847,6 +866,12 @@ _NEIGHBOUR_RULES = (
         _unknown_as_verb,
         classes=frozenset({T.UNKNOWN}),
         creates=frozenset({T.VERB}),
+    ),
+    _NeighbourRule(
+        "a describing word before a thing",
+        _describing_words,
+        classes=frozenset({T.UNKNOWN}),
+        creates=frozenset({T.ADJECTIVE}),
     ),
     _NeighbourRule(
         "one after a room with no number",
