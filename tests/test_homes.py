@@ -278,6 +278,241 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round13_owners", "Go to Grandpa's room."): (
         "a room of a person the home lacks ('Grandpa's room') is asked about, not refused"
     ),
+    ("blind_round14_describing", "Go to the thing you boil water in."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Can you go to the cold box in the kitchen?"): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Head over to where the clothes get washed."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "go to the machine that makes coffee please"): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the big seat in the lounge."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to where the clothes get dried."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "the thing that shows the time in the kitchen, go there"): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the thing you hang your coat on."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the big cold box in the utility room."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Please go to the thing you iron shirts on."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the long thing you have a bath in."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the machine in the office that prints the letters out."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to the thing that makes the hot water for the whole house, the... the boiler.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the tall light in the office."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the thing the rubbish goes in, in the utility room."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the shelf with all the books in the living room."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the seat you sit on at the desk."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the box you watch programmes on, the telly."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "The thing you boil water in first, then the machine that makes coffee.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to where the clothes get washed, then where they get dried.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Check the big seat in the lounge, then the... the thing you watch... the TV.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to the lamp by the big bed and then the tall cupboard for clothes in that room.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Visit both of the things that show the time."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "In the kitchen, go to the sink, then the thing that shows the time.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the cold box in the kitchen, but before that the oven."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the printer, then the tall light, then the desk."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to the table where we eat and then the low cupboard beside it, the sideboard.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "The thing you iron on, then the cold box in the same room."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the closest window, then the thing you boil water in."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to any of the green things in pots, the plants, and then the sofa.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the seat at the desk, then the machine that prints."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to the front door, then the thing you hang coats on, then the shoe rack.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Go to the thing you boil water in to make some tea, and then the toaster.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the tall cupboard where the clothes hang."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the seat in the dining room."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the... the green leafy thing in a pot."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the shelf with the books."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to where the rubbish goes."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the comfy chair with arms."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the rug or the big seat in the lounge."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the thing you play music on."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to the machine that makes coffee in the bathroom."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_describing", "Go to where the clothes get washed in the kitchen."): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    (
+        "blind_round14_describing",
+        "Without going into the utility room, go to where the clothes get dried.",
+    ): (
+        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
+    ),
+    ("blind_round14_ellipsis", "kitchen. the sink. no \u2014 the tap. I mean the sink."): (
+        "a room said alone as its own sentence before the target ('kitchen. the sink.') does not scope it"
+    ),
+    ("blind_round14_ellipsis", "the chair. not that chair. the other one in the study."): (
+        "'not that chair' (a demonstrative exclusion) leaves the chair unnamed, and 'the other one in the study' is not tied to it"
+    ),
+    ("blind_round14_ellipsis", "window... the big one... living room"): (
+        "a room after an ellipsis and a refinement ('... living room') is not read as the window's room"
+    ),
+    ("blind_round14_ellipsis", "the armchair. leather. the leather one."): (
+        "a bare property word as its own sentence ('leather.') is not read as the armchair's"
+    ),
+    ("blind_round14_ellipsis", "the wardrobe \u2014 er \u2014 closet. same thing. bedroom one."): (
+        "'same thing' between a synonym and a room stops the room from placing the wardrobe"
+    ),
+    ("blind_round14_ellipsis", "coffee table. not the dining \u2014 coffee. coffee table."): (
+        "a false start ('not the dining \u2014') is read as a room the home lacks"
+    ),
+    ("blind_round14_ellipsis", "the shoe rack... by the wall. hall."): (
+        "a building part in a relation ('by the wall') is asked about before the room after it is read"
+    ),
+    ("blind_round14_ellipsis", "bookshelf... Sam's. right."): (
+        "an owner's name alone ('Sam's.') is read as a room, not as the bookshelf's room"
+    ),
+    ("blind_round14_ellipsis", "study \u2014 the desk... then the window. same room."): (
+        "'same room.' as its own sentence is read as a room named 'same room'"
+    ),
+    ("blind_round14_ellipsis", "the windows. living room ones. both of them."): (
+        "'living room ones' after a plural is read as a refinement of one, so it asks"
+    ),
+    ("blind_round14_ellipsis", "Sam's desk... and Mia's. Mia's first."): (
+        "an owner's name alone ('and Mia's') is read as a room, not as the desk in it"
+    ),
+    (
+        "blind_round14_ellipsis",
+        "the green armchair, then the bookshelf. living room, the bookshelf. yeah.",
+    ): (
+        "a room repeated with the target in the next sentence ('living room, the bookshelf') is not read as that bookshelf's room"
+    ),
+    ("blind_round14_ellipsis", "the lamp \u2014 the white one \u2014 or the red. red or white."): (
+        "values said as alternatives ('the white one or the red') are read as both describing one lamp (refused, not asked)"
+    ),
+    ("blind_round14_ellipsis", "Tom's room. the desk."): (
+        "a room of a person the home lacks ('Tom's room') said alone is not refused"
+    ),
+    ("blind_round14_ellipsis", "the bathtub \u2014 in the garage \u2014 yes garage."): (
+        "a room repeated after a dash ('in the garage \u2014 yes garage') is read as a second room target"
+    ),
+    ("blind_round14_ellipsis", "study. the window. but avoid the study."): (
+        "a room said alone, then avoided, does not scope the window (asked, not refused)"
+    ),
+    ("blind_round14_ellipsis", "the garage freezer... in the kitchen."): (
+        "a room after an ellipsis ('... in the kitchen') is read as a target of its own"
+    ),
+    ("blind_round14_ellipsis", "Mia's desk, in Sam's room."): (
+        "an owner's room after a comma ('in Sam's room') is read as a room target, not as the desk's second room"
+    ),
+    ("blind_round14_ellipsis", "toilet... in the bedroom? bedroom 2. yes."): (
+        "rooms after an ellipsis and a question are read as room targets"
+    ),
+    ("blind_round14_hazards", "check the nursery window is shut, the baby gets cold"): (
+        "an aside whose subject is a word read as an adjective ('the baby gets cold') names 'get cold'"
+    ),
+    (
+        "blind_round14_hazards",
+        "Don't go in the nursery, the baby's finally asleep. Just check the heater in bedroom 2.",
+    ): ("'the baby's finally asleep' after an avoidance is read as naming 'baby'"),
+    ("blind_round14_hazards", "Check every window is shut before the storm hits"): (
+        "'before the storm hits' (a time said as an event) is read as an order cue with a target"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
@@ -540,9 +775,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round9_chef", "the wine for the sauce is in the rack in the dining room, go there"): (
         "'there' after a statement goes to the statement's room, not to the thing it placed ('the rack in the dining room')"
-    ),
-    ("blind_round9_chef", "check the closest toaster, then the freezer farthest from there"): (
-        "'from there' is read as the toaster's room, not the toaster, so a freezer farthest in the kitchen is asked for"
     ),
     ("blind_round9_chef", "waffle iron in the nook, go"): (
         "a bare noun phrase with a verb after it ('waffle iron in the nook, go') is not read as naming a thing the home lacks"

@@ -1056,3 +1056,50 @@ def test_a_describing_word_no_table_knows_before_a_thing(ending: str) -> None:
         "ic": "ergonomic",
     }[ending]
     assert outcome(f"Go to the {word} piano.") == ("execute", ["piano_l"])
+
+
+# --- round 14: hazards, clipped speech, things described ------------------------------------
+def test_farthest_from_there_is_from_where_the_robot_then_is() -> None:
+    said = "Check the piano, then the window farthest from there."
+    assert outcome(said) == ("execute", ["piano_l", "window_kr"])
+
+
+@pytest.mark.parametrize("word", sorted(ENGLISH.plural_only))
+def test_a_thing_named_in_the_plural_is_one_thing(word: str) -> None:
+    home = build_home(
+        {
+            "bedroom_1": ("Bedroom", [thing("a_1", word, 1.0, 1.0)]),
+            "bedroom_2": ("Bedroom", [thing("a_2", word, 9.0, 9.0)]),
+        }
+    )
+    result = build_navigator("ra-sgf", home).handle(f"check the {word} please", START)
+    assert result.decision == "clarify"
+
+
+def test_a_question_over_alternatives_then_go_look_asks() -> None:
+    assert outcome("Is the blue armchair or the red one dusty? Go and look.")[0] == "clarify"
+
+
+def test_a_sentence_that_only_says_any_order_makes_a_set() -> None:
+    said = "The bookshelf. The sofa. The piano. Any order, whatever's nearest."
+    assert outcome(said) == ("execute", ["sofa_l", "piano_l", "bookshelf_l"])
+
+
+def test_a_thing_described_not_named_is_asked_about() -> None:
+    assert outcome("Go to the piano, then the thing you boil water in.")[0] == "clarify"
+    assert outcome("Go to the thing for the kettle.") == ("execute", ["kettle_k"])
+    assert outcome("One more thing, check the kettle.") == ("execute", ["kettle_k"])
+
+
+@pytest.mark.parametrize("said", ["what's it called", "whats it called"])
+def test_a_word_searched_for_names_nothing(said: str) -> None:
+    assert outcome(f"Go to the... {said}... the kettle.") == ("execute", ["kettle_k"])
+
+
+def test_no_with_a_full_stop_is_no_number_sign() -> None:
+    assert outcome("the dining room... no. the piano. just the piano.") == ("execute", ["piano_l"])
+
+
+def test_a_room_said_alone_in_the_next_sentence_places_the_target() -> None:
+    assert outcome("The sink. Utility.") == ("execute", ["sink_u"])
+    assert outcome("The piano. Kitchen.")[0] == "reject"

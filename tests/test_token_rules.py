@@ -63,6 +63,7 @@ CASES: list[tuple[str, str, str, T | int | None]] = [
     ("numbers of rooms in a list", "the lamps in bedrooms 1 and 2", "bedrooms", 2),
     ("one after a room with no number", "the desk then the kitchen one", "one", T.PRONOUN),
     ("a describing word before a thing", "the heated sofa", "heated", T.ADJECTIVE),
+    ("the thing described", "the thing you sit on", "thing", T.UNKNOWN),
     ("a room's own name after a room preposition", "the bed in the wc", "wc", T.ROOM),
     ("a letter after a room names it", "the desk in bedroom b", "b", T.ROOM),
 ]

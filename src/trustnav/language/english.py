@@ -376,6 +376,11 @@ ADJECTIVE_ENDINGS: tuple[str, ...] = (
 )
 """"heated", "handwoven", "original", "Victorian", "ergonomic": endings of English adjectives.
 A word no table knows with one of them, before a thing of the home, describes that thing."""
+PLURAL_ONLY = frozenset(
+    """straighteners scissors tongs glasses binoculars pliers tweezers headphones earphones
+    clippers trousers jeans pyjamas shears tights""".split()
+)
+""""the straighteners", "the scissors": one thing named in the plural, not all of a kind."""
 COMPARATIVES: dict[str, tuple[str, int]] = {
     **{w: ("size", 1) for w in "bigger larger biggest largest".split()},
     **{w: ("size", -1) for w in "smaller smallest tinier tiniest".split()},
@@ -902,7 +907,7 @@ SPEECH_VERBS = frozenset(
 STATE_WORDS = frozenset(
     """asleep awake wet dry open shut closed empty full dirty broken done ready finished on off
     gone been got come arrived loose stiff noisy cracked blocked jammed leaking dripping
-    flickering beeping working heating cooling draining running""".split()
+    flickering beeping working heating cooling draining running blown""".split()
 )
 """How a thing is ("the floor's wet", "smoke alarm in hall beeping", "mirror loose on wall"):
 never a thing. After "X's" they make the "'s" an "is", not "of X"."""
@@ -917,7 +922,6 @@ ABBREVIATIONS: dict[str, str] = {
     "i.e.": "that is",
     "w/": "with",
     "etc.": "",
-    "no.": "number",
     "p.p.s.": "",
     "p.s.": "",
 }

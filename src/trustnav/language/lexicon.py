@@ -62,6 +62,7 @@ class Lexicon:
     adjective_canonical: Mapping[str, str]
     comparatives: Mapping[str, tuple[str, int]]
     adjective_endings: tuple[str, ...]
+    plural_only: frozenset[str]
     value_ranks: Mapping[str, Mapping[str, int]]
     value_families: Mapping[str, frozenset[str]]
     factual_attributes: frozenset[str]

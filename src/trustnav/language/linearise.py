@@ -287,6 +287,26 @@ def _restates_set(mention: Mention, said_last: Mention) -> bool:
     )
 
 
+def _said_in_any_order_after(runs: list[Run], any_order: set[int]) -> list[Run]:
+    """ "workbench. bike. freezer. any order, whatever's nearest.": a sentence that only says
+    "in any order" makes one set of what was said before it."""
+    with_targets = {run.sentence for run in runs}
+    after = [s for s in sorted(any_order) if s not in with_targets]
+    if not after:
+        return runs
+    before = [run for run in runs if run.sentence < after[-1]]
+    if len(before) < 2:
+        return runs
+    merged = Run(
+        cue=before[0].cue,
+        sentence=before[0].sentence,
+        first=False,
+        as_set=True,
+        targets=[group for run in before for group in run.targets],
+    )
+    return [merged, *(run for run in runs if run.sentence > after[-1])]
+
+
 def _names_a_set_to_pick_from(clause: Clause, targets: list[Mention]) -> bool:
     """ "Of the two sinks in the bathroom, go to the nearer one": a clause opening with "of"
     that names a set and asks nothing; the next clause says which of it."""
@@ -301,12 +321,31 @@ def _names_a_set_to_pick_from(clause: Clause, targets: list[Mention]) -> bool:
 
 
 def _bare_room(tokens: list[Token]) -> bool:
-    """A clause of a room's name alone, with no article or preposition: a ticket's "lounge"."""
-    said = [t for t in tokens if t.cls is not T.FILLER and t.cls is not T.PUNCT]
+    """A clause of a room's name alone ("lounge", "in the kitchen"): no verb, no thing."""
+    said = [t for t in tokens if t.cls not in _SAYS_NOTHING]
+    while said and (said[0].text in ENGLISH.room_prepositions or said[0].cls is T.DEFINITE):
+        said = said[1:]
     return bool(said) and all(t.cls in _ROOM_WORDS for t in said)
 
 
+def _right_after(run: Run, clause: Clause, opens_sentence: bool, following: Clause | None) -> bool:
+    """Said of the target before it: "the small rad, lounge, check the valve" (no article, no
+    cue); or ending its sentence, right after it ("the steel sink. bathroom.", "the freezer...
+    in the kitchen."). "In the hall, the door" and "Then the den: ..." scope what follows."""
+    bare = not any(
+        t.cls is T.DEFINITE or t.text in ENGLISH.room_prepositions for t in clause.tokens
+    )
+    if clause.cue is Cue.NONE and run.sentence == clause.sentence and bare:
+        return True
+    ends = following is None or following.sentence != clause.sentence
+    same = clause.cue is Cue.NONE and run.sentence == clause.sentence
+    next_one = opens_sentence and clause.cue in _NEXT_CUES and clause.sentence == run.sentence + 1
+    return ends and (same or next_one)
+
+
 _ROOM_WORDS = frozenset({T.ROOM, T.NUMBER, T.ROOM_GENERIC})
+_NEXT_CUES = frozenset({Cue.NONE, Cue.SEQUENCE})
+_SAYS_NOTHING = frozenset({T.FILLER, T.PUNCT})
 
 
 def _restates_room(mention: Mention, said_last: Mention) -> bool:
@@ -423,13 +462,14 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
                 and clause.cue in _STATEMENT_GOES_ON
                 and clause.sentence == stating_sentence
             )
-            if goes_on and known and stated and stated_known:  # "Lily drew on the mirror in the
-                things = stated + things  # parents' room and the one in the bathroom"
-                stated_either = stated_either or clause.cue is Cue.ALTERNATIVE
+            either = clause.cue is Cue.ALTERNATIVE  # "is the white heater or the grey one on?"
+            if goes_on and stated and things and (known and stated_known or either):
+                things = stated + things  # "Lily drew on the mirror in the parents' room and
+                stated_either = stated_either or either  # the one in the bathroom"
             elif things:
                 stated_either = False
             things = _others_of_kind(things)
-            if things and (known or not stated_known):  # "the stove is | making a noise"
+            if things and (known or not stated_known or either):  # "the stove is | making"
                 stated, stated_known = things, known
             stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
         read.avoided.extend(  # "she's asleep in the nursery, so stay out of there"
@@ -461,15 +501,14 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
         if (
-            clause.cue is Cue.NONE
-            and len(targets) == 1
+            len(targets) == 1
             and targets[0].names_room_only
             and _bare_room(clause.tokens)
             and runs
-            and runs[-1].sentence == clause.sentence
+            and _right_after(runs[-1], clause, opens_sentence, following)
             and runs[-1].targets[-1][-1].head
             and runs[-1].targets[-1][-1].room is None
-        ):  # "the small rad, lounge, check the valve": the radiator in the lounge
+        ):  # "the small rad, lounge, check the valve", "the steel sink. bathroom.": there
             previous = runs[-1].targets[-1][-1]
             runs[-1].targets[-1][-1] = replace(previous, room=targets[0].room)
             targets = []
@@ -486,7 +525,9 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             inside = _in_there(clause.tokens) or len(stated) != 1
             if stated_room is not None and there and inside:  # "the kids were in
                 targets = [Mention(text="there", room=stated_room)]  # the study; go in there"
-            elif stated_either and len(stated) > 1:  # "she sleeps on A or B, check which"
+            elif stated_either and len(stated) < 2:  # alternatives it could not tell apart
+                targets = [Mention(text="which one", refines=True)]
+            elif stated_either:  # "she sleeps on A or B, check which"
                 runs.append(
                     Run(
                         cue=clause.cue,
@@ -678,6 +719,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         carried, carried_first = Cue.NONE, False
     if correcting and lost_correction and runs:  # the target before it stays in doubt: ask
         read.excluded.append(Mention(text="that correction", refines=True))
+    runs = _said_in_any_order_after(runs, any_order)
     ordering = _Ordering(any_order, whichever)
     for run in runs:
         ordering.add(run)

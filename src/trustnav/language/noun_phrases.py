@@ -429,6 +429,9 @@ class ClauseParser:
         if token.cls is T.ANAPHOR and token.text in {"it", "them"}:
             self.i += 1
             return Relation(kind=kind, reference_is_previous=True)
+        if token.text == "there" and kind != "near":
+            self.i += 1  # "the smoke alarm farthest from there": from where the robot then is
+            return Relation(kind=kind)
         if (
             token.text in ROBOT_WORDS
             or token.text in {"my", "your"}
@@ -646,7 +649,8 @@ def _room_word(w: _PhraseWords, i: int, end: int) -> None:
 def _head(w: _PhraseWords, i: int, end: int) -> None:
     token = w.tokens[i]
     w.head.extend(token.phrase or (token.word,))
-    w.plural = token.plural
+    # "the straighteners" are one pair, not every pair
+    w.plural = token.plural and token.text.split()[-1] not in ENGLISH.plural_only
 
 
 def _object_id(w: _PhraseWords, i: int, end: int) -> None:

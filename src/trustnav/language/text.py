@@ -36,6 +36,8 @@ _TEXTED_TO = re.compile(
 _ITS = re.compile(r"\bits(?=\s+(?:" + "|".join(sorted(ENGLISH.its_before)) + r")\b)")
 _ITS_OPENING = re.compile(r"(^|[,.;:!?]\s*|\b(?:and|but|so|because|cause|cos)\s+)its\b")
 """"..., its yucky in there": "its" opening a clause is "it's" (a possessive opens none)."""
+_NUMBER_SIGN = re.compile(r"\bno\.\s*(?=\d)", re.IGNORECASE)
+""""room no. 3": a number sign before a number only; "the study... no. the desk" says no."""
 _COUNT = re.compile(r"(?<![\w])x ?\d+\b")
 """"all sinks x4", "bulbs x3": how many, said in a ticket's shorthand; the words say which."""
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
@@ -84,6 +86,10 @@ CONTRACTIONS = {
     "isnt": "is not",
     "arent": "are not",
     "whats": "what is",
+    "what's": "what is",
+    "where's": "where is",
+    "who's": "who is",
+    "how's": "how is",
 }
 """Contractions spelt out, so that the subject and verb of a statement stay visible."""
 
@@ -130,6 +136,8 @@ def normalize(text: str) -> str:
     ("the fridge - the kitchen smells") breaks a clause as a comma does."""
     text = unicodedata.normalize("NFKC", text)
     text = _DASH.sub(" , ", text)
+    if "." in text:
+        text = _NUMBER_SIGN.sub("number ", text)
     if "." in text or "/" in text or "incl" in text or "approx" in text:
         text = _ABBREVIATION.sub(lambda m: f" {ENGLISH.abbreviations[m.group(1).lower()]} ", text)
     if not text.isprintable():  # printable text has no character of a "C" category

@@ -642,11 +642,56 @@ def _describing_words(tokens: list[Token], vocabulary: Vocabulary) -> None:
             and token.text.endswith(ENGLISH.adjective_endings)
             and token.word not in ENGLISH.noun_parts | ENGLISH.not_sub_kind_modifiers
             and (after.cls is T.KIND and not after.absent or after.cls is T.ADJECTIVE)
+            and not _records_free_values(after, vocabulary)
         ):
             token.cls = T.ADJECTIVE
 
 
-_DESCRIBING_LENGTH = 5
+_DESCRIBING_LENGTH = 6
+
+
+def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> None:
+    """ "the thing you boil water in", "the thing for toast": a thing described, not named; a
+    placeholder, asked about unless its name is said ("the thing in the kitchen, the kettle")."""
+    for i in range(1, len(tokens) - 1):
+        token = tokens[i]
+        if (
+            token.text in _THINGS
+            and tokens[i - 1].cls is T.DEFINITE
+            and tokens[i + 1].text in _DESCRIPTION_STARTS
+            and not _named_by_its_use(tokens, i + 1)
+        ):
+            token.cls, token.word, token.phrase = T.UNKNOWN, "thingy", ("thingy",)
+
+
+def _named_by_its_use(tokens: list[Token], j: int) -> bool:
+    """ "the thing for toast": what it is for names a kind of the map, which is meant."""
+    if tokens[j].text != "for":
+        return False
+    for token in tokens[j + 1 :]:
+        if token.cls in {T.PUNCT, T.SEQUENCE, T.CONJUNCTION}:
+            return False
+        if token.cls is T.KIND and not token.absent:
+            return True
+    return False
+
+
+_THINGS = frozenset({"thing", "things", "stuff"})
+_DESCRIPTION_STARTS = frozenset(
+    "you we i that which where for with on in by near next under you'd you'll".split()
+)
+
+
+def _records_free_values(kind: Token, vocabulary: Vocabulary) -> bool:
+    """Whether things of this kind record a property whose values no table knows (a brand, a
+    model): then an unknown word before it may be one ("the Tefal iron"), and is checked."""
+    keys = vocabulary.kind_phrases.get(kind.phrase, frozenset())
+    return any(
+        attribute not in ENGLISH.factual_attributes
+        for key in keys
+        for object_id in vocabulary.kind_objects.get(key, ())
+        for attribute in vocabulary.object_value_words.get(object_id, {})
+    )
 
 
 def _one_after_a_room(tokens: list[Token], vocabulary: Vocabulary) -> None:
@@ -872,6 +917,11 @@ _NEIGHBOUR_RULES = (
         _describing_words,
         classes=frozenset({T.UNKNOWN}),
         creates=frozenset({T.ADJECTIVE}),
+    ),
+    _NeighbourRule(
+        "the thing described",
+        _thing_described,
+        words=_THINGS,
     ),
     _NeighbourRule(
         "one after a room with no number",
