@@ -278,46 +278,19 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round13_owners", "Go to Grandpa's room."): (
         "a room of a person the home lacks ('Grandpa's room') is asked about, not refused"
     ),
-    ("blind_round14_describing", "Go to the thing you boil water in."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
     ("blind_round14_describing", "Can you go to the cold box in the kitchen?"): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Head over to where the clothes get washed."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "go to the machine that makes coffee please"): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the big seat in the lounge."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
-    ("blind_round14_describing", "Go to where the clothes get dried."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "the thing that shows the time in the kitchen, go there"): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Go to the thing you hang your coat on."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
     ("blind_round14_describing", "Go to the big cold box in the utility room."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Please go to the thing you iron shirts on."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the long thing you have a bath in."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the machine in the office that prints the letters out."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    (
-        "blind_round14_describing",
-        "Go to the thing that makes the hot water for the whole house, the... the boiler.",
-    ): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the tall light in the office."): (
@@ -330,15 +303,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the seat you sit on at the desk."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Go to the box you watch programmes on, the telly."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    (
-        "blind_round14_describing",
-        "The thing you boil water in first, then the machine that makes coffee.",
-    ): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     (
@@ -362,12 +326,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round14_describing", "Visit both of the things that show the time."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
-    (
-        "blind_round14_describing",
-        "In the kitchen, go to the sink, then the thing that shows the time.",
-    ): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
     ("blind_round14_describing", "Go to the cold box in the kitchen, but before that the oven."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
@@ -383,9 +341,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round14_describing", "The thing you iron on, then the cold box in the same room."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
-    ("blind_round14_describing", "Go to the closest window, then the thing you boil water in."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
     (
         "blind_round14_describing",
         "Go to any of the green things in pots, the plants, and then the sofa.",
@@ -393,18 +348,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the seat at the desk, then the machine that prints."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    (
-        "blind_round14_describing",
-        "Go to the front door, then the thing you hang coats on, then the shoe rack.",
-    ): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    (
-        "blind_round14_describing",
-        "Go to the thing you boil water in to make some tea, and then the toaster.",
-    ): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the tall cupboard where the clothes hang."): (
@@ -419,28 +362,10 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round14_describing", "Go to the shelf with the books."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
-    ("blind_round14_describing", "Go to where the rubbish goes."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
     ("blind_round14_describing", "Go to the comfy chair with arms."): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_describing", "Go to the rug or the big seat in the lounge."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Go to the thing you play music on."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Go to the machine that makes coffee in the bathroom."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    ("blind_round14_describing", "Go to where the clothes get washed in the kitchen."): (
-        "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
-    ),
-    (
-        "blind_round14_describing",
-        "Without going into the utility room, go to where the clothes get dried.",
-    ): (
         "a thing described by what it does or how it looks, not named (no table of uses): read as the words said, so asked or refused"
     ),
     ("blind_round14_ellipsis", "kitchen. the sink. no \u2014 the tap. I mean the sink."): (

@@ -1086,7 +1086,8 @@ def test_a_sentence_that_only_says_any_order_makes_a_set() -> None:
 
 
 def test_a_thing_described_not_named_is_asked_about() -> None:
-    assert outcome("Go to the piano, then the thing you boil water in.")[0] == "clarify"
+    assert outcome("Go to the piano, then the thing on the wall.")[0] == "clarify"
+    assert outcome("Go to the piano, then where we keep it.")[0] == "clarify"
     assert outcome("Go to the thing for the kettle.") == ("execute", ["kettle_k"])
     assert outcome("One more thing, check the kettle.") == ("execute", ["kettle_k"])
 
@@ -1103,3 +1104,77 @@ def test_no_with_a_full_stop_is_no_number_sign() -> None:
 def test_a_room_said_alone_in_the_next_sentence_places_the_target() -> None:
     assert outcome("The sink. Utility.") == ("execute", ["sink_u"])
     assert outcome("The piano. Kitchen.")[0] == "reject"
+
+
+USE_DESCRIPTIONS = {
+    "wash dish": "the machine that washes the dishes",
+    "wash hand": "the thing you wash your hands in",
+    "wash clothes": "the machine you wash clothes in",
+    "washed clothes": "where the clothes get washed",
+    "dry clothes": "the thing that dries the clothes",
+    "dried clothes": "where the clothes get dried",
+    "hang clothes": "the thing you hang clothes in",
+    "iron on": "the thing you iron shirts on",
+    "hot water": "the thing that makes the hot water",
+    "boil": "the thing you boil water in",
+    "toast": "the thing that makes toast",
+    "coffee": "the machine that makes coffee",
+    "time": "the thing that shows the time",
+    "coat": "the thing you hang your coat on",
+    "bath": "the thing you have a bath in",
+    "print": "the machine that prints letters",
+    "rubbish": "where the rubbish goes",
+    "book": "the thing you keep the books on",
+    "watch": "the box you watch the news on",
+    "programme": "the box that shows my programmes",
+    "music": "the thing you play music on",
+    "eat": "the thing we eat at",
+    "sleep": "the thing you sleep in",
+    "flush": "the thing you flush",
+}
+
+
+def _row(words: frozenset[str]) -> str:
+    return next(k for k in USE_DESCRIPTIONS if frozenset(k.split()) == words)
+
+
+USE_KINDS = sorted({kinds[0] for _, kinds in ENGLISH.uses})
+USE_GATE = build_navigator(
+    "ra-sgf",
+    build_home(
+        {
+            "hall": (
+                "Hallway",
+                [
+                    thing(k.replace(" ", "_"), k.replace(" ", "_"), float(n), 1.0)
+                    for n, k in enumerate(USE_KINDS)
+                ],
+            )
+        }
+    ),
+)
+
+
+def test_every_row_of_uses_has_a_description() -> None:
+    rows = [w for w, _ in ENGLISH.uses]
+    assert len(rows) == len(USE_DESCRIPTIONS)
+    assert set(rows) == {frozenset(k.split()) for k in USE_DESCRIPTIONS}
+
+
+@pytest.mark.parametrize(("words", "kinds"), ENGLISH.uses, ids=[_row(w) for w, _ in ENGLISH.uses])
+def test_a_description_of_use_names_its_kind(words: frozenset[str], kinds: tuple[str, ...]) -> None:
+    result = USE_GATE.handle(f"Go to {USE_DESCRIPTIONS[_row(words)]}.", START)
+    assert (result.decision, result.plan) == ("execute", [kinds[0].replace(" ", "_")])
+
+
+def test_a_use_the_home_has_nothing_for_is_refused() -> None:
+    assert outcome("Go to the thing you play music on.")[0] == "reject"
+
+
+def test_a_room_after_a_description_of_use_still_places_it() -> None:
+    assert outcome("Go to the thing you boil water in, in the bathroom.")[0] == "reject"
+    assert outcome("Go to the thing you boil water in the kitchen.") == ("execute", ["kettle_k"])
+
+
+def test_a_purpose_inside_a_description_is_no_use() -> None:
+    assert outcome("Go to the thing you sit on to boil the water.")[0] == "clarify"

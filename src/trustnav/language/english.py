@@ -376,6 +376,39 @@ ADJECTIVE_ENDINGS: tuple[str, ...] = (
 )
 """"heated", "handwoven", "original", "Victorian", "ergonomic": endings of English adjectives.
 A word no table knows with one of them, before a thing of the home, describes that thing."""
+USES: tuple[tuple[frozenset[str], tuple[str, ...]], ...] = tuple(
+    (frozenset(words.split()), tuple(kinds.split("|")))
+    for words, kinds in (
+        ("wash dish", "dishwasher"),
+        ("wash hand", "sink"),
+        ("wash clothes", "washing machine"),
+        ("washed clothes", "washing machine"),
+        ("dry clothes", "dryer"),
+        ("dried clothes", "dryer"),
+        ("hang clothes", "wardrobe"),
+        ("iron on", "ironing board"),
+        ("hot water", "boiler"),
+        ("boil", "kettle"),
+        ("toast", "toaster"),
+        ("coffee", "coffee machine"),
+        ("time", "clock"),
+        ("coat", "coat rack|coat hook|coat stand"),
+        ("bath", "bathtub"),
+        ("print", "printer"),
+        ("rubbish", "trash can"),
+        ("book", "bookshelf"),
+        ("watch", "tv"),
+        ("programme", "tv"),
+        ("music", "speaker|radio|stereo"),
+        ("eat", "dining table"),
+        ("sleep", "bed"),
+        ("flush", "toilet"),
+    )
+)
+""""the thing you boil water in", "the machine that makes coffee", "where the clothes get
+washed": the words of a description of use (all of a row's) and the kinds it names, the first
+this home has. Rows with more words come first; a description by place ("the thing on the
+wall") is no use and is asked about."""
 PLURAL_ONLY = frozenset(
     """straighteners scissors tongs glasses binoculars pliers tweezers headphones earphones
     clippers trousers jeans pyjamas shears tights""".split()

@@ -63,6 +63,7 @@ class Lexicon:
     comparatives: Mapping[str, tuple[str, int]]
     adjective_endings: tuple[str, ...]
     plural_only: frozenset[str]
+    uses: tuple[tuple[frozenset[str], tuple[str, ...]], ...]
     value_ranks: Mapping[str, Mapping[str, int]]
     value_families: Mapping[str, frozenset[str]]
     factual_attributes: frozenset[str]

@@ -559,6 +559,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             and clause.cue in _ASIDE_CUES
             and any(m in reading.vague for m in targets)
             and all(m in reading.vague or m.anaphoric for m in targets)  # "... knocks them over"
+            and not any(map(_is_placeholder, targets))  # "then where they get dried": asked
             and (
                 is_aside(clause.tokens)
                 or was_stating

@@ -112,6 +112,7 @@ def names_a_detail(mention: Mention) -> bool:
     )
 
 
+_PLACEHOLDERS = ENGLISH.placeholders
 _PART_WORDS = ENGLISH.parts_of_things | ENGLISH.building_parts | ENGLISH.defects
 _PARTS = ENGLISH.parts_of_things | ENGLISH.small_parts | ENGLISH.defects
 
@@ -266,8 +267,8 @@ class ClauseParser:
         ("change the sheets"), or after "for" once a target is named ("inspect the shower for
         limescale"). A thing nobody has heard of is still a hallucination."""
         head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
-        if not head or any(t.cls is not T.UNKNOWN for t in head):
-            return False
+        if not head or any(t.cls is not T.UNKNOWN or t.word in _PLACEHOLDERS for t in head):
+            return False  # a placeholder ("the thingy") stands for a thing: asked about
         back = start - 1
         while back > 0 and self.tokens[back].text in lexicon.CHORE_PARTICLES:
             back -= 1  # "iron out your route": the verb before the particle

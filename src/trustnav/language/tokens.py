@@ -650,18 +650,74 @@ def _describing_words(tokens: list[Token], vocabulary: Vocabulary) -> None:
 _DESCRIBING_LENGTH = 6
 
 
-def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> None:
+def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     """ "the thing you boil water in", "the thing for toast": a thing described, not named; a
     placeholder, asked about unless its name is said ("the thing in the kitchen, the kettle")."""
-    for i in range(1, len(tokens) - 1):
-        token = tokens[i]
+    read = list(tokens)
+    i = 0
+    while (i := i + 1) < len(read) - 1:
+        tokens, token = read, read[i]
+        described = token.text in _THINGS and tokens[i - 1].cls is T.DEFINITE
+        where = token.text == "where" and (
+            tokens[i - 1].text in _TO_A_PLACE or tokens[i - 1].cls is T.SEQUENCE
+        )
+        if where or described and tokens[i + 1].text in _USE_STARTS:
+            end = _description_end(tokens, i + 1)
+            kind = _kind_of_use(tokens[i + 1 : end], vocabulary)
+            if kind is not None:  # "the thing you boil water in": the kettle
+                read[i:end] = [kind]  # the use said is no target, nor a break before a room
+                continue
         if (
-            token.text in _THINGS
-            and tokens[i - 1].cls is T.DEFINITE
+            where
+            or described
             and tokens[i + 1].text in _DESCRIPTION_STARTS
             and not _named_by_its_use(tokens, i + 1)
-        ):
+        ):  # described, but by nothing the table of uses knows: asked about, never dropped
             token.cls, token.word, token.phrase = T.UNKNOWN, "thingy", ("thingy",)
+    return read
+
+
+def _description_end(tokens: list[Token], j: int) -> int:
+    """Where a description ends: at a break, or where a room places the thing ("the machine
+    that makes coffee in the bathroom": the room is no part of the use)."""
+    while j < len(tokens) and tokens[j].cls not in _DESCRIPTION_ENDS and not _room_at(tokens, j):
+        j += 1
+    return j
+
+
+def _room_at(tokens: list[Token], j: int) -> bool:
+    if tokens[j].text not in ENGLISH.room_prepositions:
+        return False
+    rest = [t for t in tokens[j + 1 : j + 3] if t.cls is not T.DEFINITE]
+    return bool(rest) and rest[0].cls is T.ROOM
+
+
+def _kind_of_use(said: list[Token], vocabulary: Vocabulary) -> Token | None:
+    """The kind a description of use names: the first row whose words are all said before any
+    purpose ("the thing you sit on to watch TV" is no TV: asked about)."""
+    purpose = next(
+        (
+            j
+            for j, t in enumerate(said)
+            if t.cls is T.PURPOSE or t.text == "to" and j and said[j - 1].cls is not T.DEFINITE
+        ),
+        len(said),
+    )
+    said = said[:purpose]
+    words = {t.word for t in said} | {t.text for t in said}
+    for needed, kinds in ENGLISH.uses:
+        if needed <= words:
+            present = [k for k in kinds if tuple(k.split()) in vocabulary.kind_phrases]
+            name = (present or list(kinds))[0]
+            phrase = tuple(name.split())
+            absent = phrase not in vocabulary.kind_phrases
+            return Token(text=name, word=name, cls=T.KIND, phrase=phrase, absent=absent)
+    return None
+
+
+_TO_A_PLACE = frozenset("to at by".split())
+_USE_STARTS = frozenset("you we i that which for to you'd".split())
+_DESCRIPTION_ENDS = frozenset({T.PUNCT, T.SEQUENCE, T.CONJUNCTION, T.BUT})
 
 
 def _named_by_its_use(tokens: list[Token], j: int) -> bool:
@@ -676,7 +732,7 @@ def _named_by_its_use(tokens: list[Token], j: int) -> bool:
     return False
 
 
-_THINGS = frozenset({"thing", "things", "stuff"})
+_THINGS = frozenset({"thing", "things", "stuff", "machine", "box"})
 _DESCRIPTION_STARTS = frozenset(
     "you we i that which where for with on in by near next under you'd you'll".split()
 )
@@ -921,7 +977,8 @@ _NEIGHBOUR_RULES = (
     _NeighbourRule(
         "the thing described",
         _thing_described,
-        words=_THINGS,
+        words=_THINGS | {"where"},
+        creates=frozenset({T.KIND}),
     ),
     _NeighbourRule(
         "one after a room with no number",
