@@ -807,3 +807,15 @@ def test_every_known_wrong_entry_is_in_a_dataset() -> None:
         (home, e["query"]) for home, (_, path) in HOMES.items() for e in load_entries(path)[0]
     }
     assert not set(KNOWN_WRONG) - queries
+
+
+@pytest.mark.parametrize(("home", "query"), sorted(KNOWN_WRONG), ids=lambda v: str(v)[:40])
+def test_no_known_wrong_entry_executes_a_wrong_plan(home: str, query: str) -> None:
+    """An entry still wrong may ask or refuse where it should not; it never executes a plan
+    that is not the one labelled."""
+    navigator, start = navigator_and_start(home)
+    entries, _ = load_entries(HOMES[home][1])
+    entry = next(e for e in entries if e["query"] == query)
+    result = navigator.handle(query, start)
+    if result.decision == "execute":
+        assert entry["decision"] == "execute" and result.plan == entry["ground_truth"]

@@ -503,6 +503,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         if (
             len(targets) == 1
             and targets[0].names_room_only
+            and not clause.after_colon  # "the rads: bedroom 1, then bedroom 2" is a list
             and _bare_room(clause.tokens)
             and runs
             and _right_after(runs[-1], clause, opens_sentence, following)
