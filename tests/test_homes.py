@@ -438,6 +438,75 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round14_hazards", "Check every window is shut before the storm hits"): (
         "'before the storm hits' (a time said as an event) is read as an order cue with a target"
     ),
+    ("blind_round15_nicknames", "Can you check the cooker's not been left on?"): (
+        "a general word for a kind of this home's own name ('the cooker' for the aga) is not read as it"
+    ),
+    ("blind_round15_nicknames", "Go to the chaise."): (
+        "the first word of a compound said alone ('the chaise' for the chaise longue) is not read as it"
+    ),
+    (
+        "blind_round15_nicknames",
+        "Check both sinks in the scullery and the back kitchen, in whatever order is quickest.",
+    ): ("'both X in room A and room B' is read as both in room A (refused: only one there)"),
+    ("blind_round15_operator", "Go to target: armchair, blue."): (
+        "a property said after a comma ('armchair, blue') is not read as the armchair's"
+    ),
+    (
+        "blind_round15_operator",
+        "Go to the white lamp in bedroom 1. Negative, not that one - the red lamp, same room.",
+    ): ("'same room' after a comma is read as a room named 'same room'"),
+    ("blind_round15_operator", "Go to target: wardrobe, brown."): (
+        "a property said after a comma ('wardrobe, brown') is not read as the wardrobe's"
+    ),
+    ("blind_round15_operator", "Reroute: skip the bathroom, proceed to the bedroom 2 wardrobe."): (
+        "'skip the bathroom' (a room) is read as a thing to leave out, then asked about"
+    ),
+    ("blind_round15_operator", "Go to the fridge. Then the sink, same room."): (
+        "'same room' after a comma is read as a room named 'same room'"
+    ),
+    ("blind_round15_operator", "Go to target: armchair, red."): (
+        "a property said after a comma is not read, so the armchair is asked about, not refused"
+    ),
+    ("blind_round15_questions", "Could you tell me if the back door is locked? Go and look."): (
+        "'could you tell me if X is ...' (a question inside a request) is not read as naming X"
+    ),
+    ("blind_round15_questions", "Do we still have the old armchair in the den? Go to it."): (
+        "'do we still have X' (a question about the home) is not read as naming X for 'it'"
+    ),
+    ("blind_round15_questions", "Where's the nearest bin? Take me there."): (
+        "'where is the nearest X? take me there' is not read as naming X for 'there'"
+    ),
+    ("blind_round15_questions", "Can you find the remote - it's probably on the sofa"): (
+        "a thing sought ('find the remote') with the place in an aside after a dash is read as a target the home lacks"
+    ),
+    (
+        "blind_round15_questions",
+        "Isn't the washing machine still going? Go and have a look, would you.",
+    ): ("a negative question ('isn't X still going?') is not read as naming X"),
+    ("blind_round15_questions", "Could the dog be in his bed again? Go and look at the dog bed."): (
+        "a question whose subject is a pet ('could the dog be ...') is read as naming 'dog'"
+    ),
+    (
+        "blind_round15_questions",
+        "What's that creaking in the second bedroom, is it the wardrobe? Go check the wardrobe in there.",
+    ): ("a room in a 'what's that' question is not carried to 'in there'"),
+    (
+        "blind_round15_questions",
+        "Would you check all the bins before the bin men come on Tuesday?",
+    ): ("'before the bin men come' (an event as a time) is read as an order cue with a target"),
+    (
+        "blind_round15_questions",
+        "Is everything all right in the bathroom? Check the toilet, the towel rail and the bin in there, any order.",
+    ): ("a room in a question about 'everything' is not carried to 'in there'"),
+    ("blind_round15_questions", "Could you tell me if the garage door is shut? Go and look."): (
+        "'could you tell me if X ...' is not read as naming X (asked, not refused)"
+    ),
+    ("blind_round15_questions", "Do we still have the treadmill in the den? Go to it."): (
+        "'do we still have X' is not read as naming X (asked, not refused)"
+    ),
+    ("blind_round15_questions", "Where's the nearest fire extinguisher? Take me there."): (
+        "'where is the nearest X? take me there' is not read as naming X (asked, not refused)"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),

@@ -10,7 +10,7 @@ from home_support import Rooms, build_home, thing
 from trustnav import Point, build_navigator
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.parser import parse_instruction
-from trustnav.language.text import normalize, split_words
+from trustnav.language.text import normalize, singular, split_words
 from trustnav.language.vocabulary import Vocabulary
 
 ROOMS: Rooms = {
@@ -1178,3 +1178,44 @@ def test_a_room_after_a_description_of_use_still_places_it() -> None:
 
 def test_a_purpose_inside_a_description_is_no_use() -> None:
     assert outcome("Go to the thing you sit on to boil the water.")[0] == "clarify"
+
+
+# --- round 15: questions around requests, operators, a household's own words ----------------
+def test_a_common_word_is_never_taken_for_a_typo() -> None:
+    home = build_home(
+        {
+            "boot_room": ("Boot Room", [thing("boot_rack_b", "boot_rack", 1.0, 1.0)]),
+            "snug": ("Snug", [thing("tv_s", "tv", 5.0, 5.0), thing("tv_d", "tv", 9.0, 9.0)]),
+        }
+    )
+    result = build_navigator("ra-sgf", home).handle("take the wet wellies to the boot rack", START)
+    assert (result.decision, result.plan) == ("execute", ["boot_rack_b"])  # never every telly
+
+
+def test_avoid_with_a_label_avoids_the_room() -> None:
+    assert outcome("Avoid zone: bathroom. Go to the mirror in the bathroom.")[0] == "reject"
+    assert outcome("Avoid zone: bathroom. Go to the piano.") == ("execute", ["piano_l"])
+
+
+def test_that_after_a_question_is_what_it_asked_about() -> None:
+    said = "Check the sofa. And is the piano dusty? Look at that too."
+    assert outcome(said) == ("execute", ["sofa_l", "piano_l"])
+    assert outcome("Go to the sofa, and is the piano dusty? Check that after.") == (
+        "execute",
+        ["sofa_l", "piano_l"],
+    )
+
+
+def test_them_after_two_questions_is_both() -> None:
+    said = "In the kitchen, is the window open and is the oven on? Check them in any order."
+    assert outcome(said) == ("execute", ["oven_k", "window_k"])  # nearest first
+
+
+def test_questions_in_two_sentences_then_both() -> None:
+    said = "Is the piano dusty? And is the sofa dirty? Go and check both."
+    assert outcome(said) == ("execute", ["piano_l", "sofa_l"])
+
+
+def test_plurals_in_eaus() -> None:
+    assert singular("bureaus") == "bureau"
+    assert singular("status") == "status"

@@ -243,12 +243,18 @@ def _has_content(tokens: list[Token]) -> bool:
 
 
 def _mark_avoidance(tokens: list[Token]) -> list[Token]:
-    """Collapse "without going through" and friends into one AVOID token."""
-    return _join_phrases(
+    """Collapse "without going through" and friends into one AVOID token; "avoid zone:
+    nursery" (an operator's label) avoids the nursery."""
+    tokens = _join_phrases(
         tokens,
         ENGLISH.avoid_by_first,
         lambda phrase: Token(text=" ".join(phrase), word="avoid", cls=T.AVOID),
     )
+    for i in range(len(tokens) - 2, 0, -1):
+        labelled = tokens[i].cls is T.ROOM_GENERIC and tokens[i + 1].text == ":"
+        if labelled and tokens[i - 1].cls is T.AVOID:
+            del tokens[i : i + 2]
+    return tokens
 
 
 def is_statement(tokens: list[Token], opens_sentence: bool = False) -> bool:

@@ -940,7 +940,8 @@ SPEECH_VERBS = frozenset(
 STATE_WORDS = frozenset(
     """asleep awake wet dry open shut closed empty full dirty broken done ready finished on off
     gone been got come arrived loose stiff noisy cracked blocked jammed leaking dripping
-    flickering beeping working heating cooling draining running blown""".split()
+    flickering beeping working heating cooling draining running blown dusty muddy damp
+    sticky smelly mouldy steamed""".split()
 )
 """How a thing is ("the floor's wet", "smoke alarm in hall beeping", "mirror loose on wall"):
 never a thing. After "X's" they make the "'s" an "is", not "of X"."""
@@ -997,6 +998,7 @@ TEXT_SPEAK: dict[str, str] = {
     "ps": "",
     "pps": "",
     "rm": "room",
+    "rtb": "return to the dock",
     "&": "and",
     "+": "and",
 }

@@ -457,10 +457,11 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             things, known, room = _stated_things(clause.tokens, opens_sentence)
-            goes_on = (
-                was_stating
-                and clause.cue in _STATEMENT_GOES_ON
+            goes_on = was_stating and (
+                clause.cue in _STATEMENT_GOES_ON
                 and clause.sentence == stating_sentence
+                or opens_sentence  # "Is the lamp on? And is the window open? Check both."
+                and clause.sentence == stating_sentence + 1
             )
             either = clause.cue is Cue.ALTERNATIVE  # "is the white heater or the grey one on?"
             if goes_on and stated and things and (known and stated_known or either):
@@ -484,11 +485,15 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             if stating
             else [
                 _stated_referent(m, stated, stated_room, _in_there(clause.tokens))
-                if first_target and i == 0
-                else m
+                if i == 0 and (first_target or was_stating and stated_known and m.anaphoric)
+                else m  # "Check the bathtub. Is the mirror steamed up? Look at that too."
                 for i, m in enumerate(reading.targets)
             ]
         )
+        refers_back = first_target or was_stating and stated_known
+        plain = [m.text for m in reading.targets] == ["them"] and not stating
+        if plain and refers_back and len(stated) > 1:
+            targets = list(stated)  # "is the window open and is the microwave on? check them"
         if of_set is not None:  # "Of the two sinks in the bathroom, | go to the nearer one"
             picked = len(targets) == 1 and targets[0].refines and not targets[0].head
             targets = [_refine(of_set, targets[0])] if picked else [of_set, *targets]

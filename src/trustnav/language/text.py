@@ -201,8 +201,8 @@ def singular(word: str) -> str:
         return _IRREGULAR_PLURALS[word]
     if len(word) <= 3 or not word.isalpha() or word in _UNCHANGED_S:
         return word
-    if word.endswith(("ss", "us", "is")):
-        return word
+    if word.endswith(("ss", "us", "is")) and not word.endswith("eaus"):
+        return word  # "glass", "status", "axis"; but "bureaus", "plateaus"
     if word.endswith("ies") and len(word) > 4:
         return word[:-3] + "y"
     if word.endswith(("ches", "shes", "xes", "sses", "zzes")):

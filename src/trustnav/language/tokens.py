@@ -416,6 +416,13 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         )
     elif token.cls is T.ORDINAL and (after is None or after.cls not in _NOUN_STARTS):
         token.cls = T.FIRST if token.number == 1 else T.SEQUENCE
+    elif (
+        word in {"that", "this"}
+        and before is not None
+        and (before.cls is T.VERB or before.text == "at" and i > 1 and tokens[i - 2].cls is T.VERB)
+        and (after is None or after.cls in _AFTER_A_PRONOUN and after.text not in _COPULAS)
+    ):  # "check that after", "look at that too"
+        token.text, token.word, token.cls = "it", "it", T.ANAPHOR  # "check that after"
     elif word == "her" and (after is None or after.cls in _AFTER_AN_OBJECT_PRONOUN):
         token.cls = T.PRONOUN  # "check on her there": the cat, not "her" of a thing
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
@@ -423,6 +430,10 @@ def _contextual(tokens: list[Token], i: int) -> Token:
     return token
 
 
+_COPULAS = ENGLISH.copulas | {"is"}
+_AFTER_A_PRONOUN = frozenset(
+    {T.PUNCT, T.AFTER, T.BEFORE, T.SEQUENCE, T.FIRST, T.FILLER, T.CONJUNCTION}
+)
 _AFTER_AN_OBJECT_PRONOUN = frozenset(
     {T.ANAPHOR, T.PUNCT, T.PREPOSITION, T.NEAR, T.INDEFINITE, T.FILLER, T.SEQUENCE, T.CONJUNCTION}
 )
@@ -485,6 +496,7 @@ _PARTICLES = frozenset("up down out over on by next near beside yourself still b
 
 HEADER_WORDS = 5
 _NO_LABEL = frozenset({T.ROOM, T.OBJECT_ID, T.FIRST, T.NEAREST, T.FARTHEST, T.SEQUENCE})
+_ASKING_WORDS = frozenset(p[0] for p in ENGLISH.avoid_phrases) | ENGLISH.skip_words
 
 
 def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
@@ -494,8 +506,8 @@ def _header(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
         return []
     words = tokens[:colon]
     here = [t for t in words if t.cls is T.KIND and t.phrase in vocabulary.kind_phrases]
-    if here or any(t.cls in _NO_LABEL for t in words):
-        return []  # "Farthest one first: ..." says how to order, it is no label
+    if here or any(t.cls in _NO_LABEL or t.text in _ASKING_WORDS for t in words):
+        return []  # "Farthest one first:" says how to order, "Avoid zone:" what to keep clear of
     return words
 
 

@@ -27,9 +27,23 @@ def preload() -> None:
 
 @lru_cache(maxsize=4096)
 def is_common_english_word(word: str) -> bool:
+    return _zipf(word) >= COMMON_WORD_ZIPF
+
+
+ENGLISH_WORD_ZIPF = 2.0
+"""A word this frequent is a word of English ("wellies", 2.45), never taken for a typo of a map
+word ("telly"); typos are rarer ("refridgerator" 1.28, "bycicle" 1.23, "mirrow" 0)."""
+
+
+@lru_cache(maxsize=4096)
+def _is_english_word(word: str) -> bool:
+    return _zipf(word) >= ENGLISH_WORD_ZIPF
+
+
+def _zipf(word: str) -> float:
     from wordfreq import zipf_frequency  # loaded only when a typo candidate appears
 
-    return zipf_frequency(word, "en") >= COMMON_WORD_ZIPF
+    return float(zipf_frequency(word, "en"))
 
 
 def correct_typo(
@@ -62,7 +76,7 @@ def correct_typo(
         best = [w for w in best if w in preferred]
     if len(best) != 1 or best[0] == word:
         return None
-    if is_common_english_word(word):
+    if _is_english_word(word):
         return None
     return best[0]
 
