@@ -448,24 +448,15 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round15_nicknames",
         "Check both sinks in the scullery and the back kitchen, in whatever order is quickest.",
     ): ("'both X in room A and room B' is read as both in room A (refused: only one there)"),
-    ("blind_round15_operator", "Go to target: armchair, blue."): (
-        "a property said after a comma ('armchair, blue') is not read as the armchair's"
-    ),
     (
         "blind_round15_operator",
         "Go to the white lamp in bedroom 1. Negative, not that one - the red lamp, same room.",
     ): ("'same room' after a comma is read as a room named 'same room'"),
-    ("blind_round15_operator", "Go to target: wardrobe, brown."): (
-        "a property said after a comma ('wardrobe, brown') is not read as the wardrobe's"
-    ),
     ("blind_round15_operator", "Reroute: skip the bathroom, proceed to the bedroom 2 wardrobe."): (
         "'skip the bathroom' (a room) is read as a thing to leave out, then asked about"
     ),
     ("blind_round15_operator", "Go to the fridge. Then the sink, same room."): (
         "'same room' after a comma is read as a room named 'same room'"
-    ),
-    ("blind_round15_operator", "Go to target: armchair, red."): (
-        "a property said after a comma is not read, so the armchair is asked about, not refused"
     ),
     ("blind_round15_questions", "Could you tell me if the back door is locked? Go and look."): (
         "'could you tell me if X is ...' (a question inside a request) is not read as naming X"

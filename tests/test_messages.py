@@ -1219,3 +1219,8 @@ def test_questions_in_two_sentences_then_both() -> None:
 def test_plurals_in_eaus() -> None:
     assert singular("bureaus") == "bureau"
     assert singular("status") == "status"
+
+
+def test_a_property_said_after_a_comma_describes_the_thing_before() -> None:
+    assert outcome("Go to target: armchair, blue.") == ("execute", ["armchair_l_1"])
+    assert outcome("Go to target: sofa, red.")[0] == "reject"  # the sofa is grey

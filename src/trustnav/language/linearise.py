@@ -320,6 +320,19 @@ def _names_a_set_to_pick_from(clause: Clause, targets: list[Mention]) -> bool:
     )
 
 
+def _ends_with_a_name(clause: Clause) -> bool:
+    """The clause ends with the name of a thing: what follows may describe it."""
+    return bool(clause.tokens) and clause.tokens[-1].cls in {T.KIND, T.OBJECT_ID}
+
+
+def _bare_values(tokens: list[Token]) -> tuple[str, ...]:
+    """A clause of property words alone, with no article ("armchair, blue"): what they say."""
+    said = [t for t in tokens if t.cls not in _SAYS_NOTHING]
+    if not said or any(t.cls is not T.ADJECTIVE for t in said):
+        return ()
+    return tuple(t.word for t in said)
+
+
 def _bare_room(tokens: list[Token]) -> bool:
     """A clause of a room's name alone ("lounge", "in the kitchen"): no verb, no thing."""
     said = [t for t in tokens if t.cls not in _SAYS_NOTHING]
@@ -505,6 +518,20 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         targets = _said_references(targets, said_last, visited_later)
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
+        described = _bare_values(clause.tokens)
+        if (
+            described
+            and not targets
+            and clause.cue is Cue.NONE
+            and runs
+            and runs[-1].sentence == clause.sentence
+            and runs[-1].targets[-1][-1].head
+            and at > 0
+            and _ends_with_a_name(clauses[at - 1])
+        ):  # "Go to target: armchair, blue.": the blue armchair; not "which is both red and blue"
+            previous = runs[-1].targets[-1][-1]
+            runs[-1].targets[-1][-1] = replace(previous, modifiers=previous.modifiers + described)
+            continue
         if (
             len(targets) == 1
             and targets[0].names_room_only
