@@ -145,6 +145,12 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round11_handover", "rbt - pls go to the filing cabinet, staff room"): (
         "a carer's shorthand for the robot ('rbt') is read as a thing"
     ),
+    (
+        "blind_round11_handover",
+        "Robot: key cabinet first, then front door last, the smoke alarm in between",
+    ): (
+        "'in between' is an order word no rule places, so the order is asked about (here first and last fix it)"
+    ),
     ("blind_round11_typos", "pls go to thesofa"): (
         "two words typed as one ('thesofa') are not split"
     ),
@@ -497,6 +503,205 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round15_questions", "Where's the nearest fire extinguisher? Take me there."): (
         "'where is the nearest X? take me there' is not read as naming X (asked, not refused)"
+    ),
+    ("blind_round16_contents", "Go to the drawer where the batteries are"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "Find the box of Christmas decorations please"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "go to the chest with the spare blankets in it"): (
+        "contents said of a kind that records none ('the chest with the spare blankets') are read as a thing the home lacks"
+    ),
+    ("blind_round16_contents", "the box with the camping gear in, go there"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "I need the basket with the dirty washing in, go to it"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "go to the cupboard where we keep the cleaning supplies"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "Head to the box with the tools in it in the garage"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "go to the basket of toys"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "the kitchen bin with the recycling in it please"): (
+        "contents said of a kind that records none are read as a thing the home lacks"
+    ),
+    (
+        "blind_round16_contents",
+        "Check the box of old photos and then the shelf with the photos on it",
+    ): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    (
+        "blind_round16_contents",
+        "Before you go to the fridge, check the drawer where the batteries are",
+    ): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    (
+        "blind_round16_contents",
+        "Go to the workbench, then the box of Christmas decorations, and finally the bicycle",
+    ): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "check the bins, farthest one first"): (
+        "'farthest one first' over three bins reads two ways, so the gate asks"
+    ),
+    (
+        "blind_round16_contents",
+        "Pop the post on the table with the fruit bowl, then check the front door",
+    ): (
+        "'the table with the fruit bowl' after a carrying verb is not read as the table whose contents record it"
+    ),
+    ("blind_round16_contents", "Go to the dog bed, after that the box with the camping gear"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "Go to the bin with the recycling in it."): (
+        "contents said of a kind that records none are read as a thing the home lacks (refused, not asked)"
+    ),
+    ("blind_round16_contents", "Go to the cupboard with the glasses in it."): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "go to the box of Christmas decorations in the study"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    ("blind_round16_contents", "Go to the shelf with the plants on in the study"): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    (
+        "blind_round16_contents",
+        "Without going into the garage, check the box with the tools in it",
+    ): (
+        "a thing picked by what it holds, said as 'where X are', 'of X' or 'with X in', is not read as its recorded contents"
+    ),
+    (
+        "blind_round16_groupchat",
+        "Priya: robot go to the blue lamp\nJo: the one in your room?\nPriya: yes",
+    ): (
+        "a question and its 'yes' in a chat ('the one in your room?' 'yes') are not read as a refinement"
+    ),
+    (
+        "blind_round16_groupchat",
+        "Jo: robot check the lamp in my room\nSam: the one on your desk?\nJo: yep",
+    ): ("'my room' said by a speaker is not read as the speaker's room"),
+    (
+        "blind_round16_groupchat",
+        "Sam: robot go to the sink\nJo: which one\nSam: the bathroom one, the tap's dripping",
+    ): (
+        "an answer in a later line of a chat ('the bathroom one') is not read as the answer to 'which one'"
+    ),
+    (
+        "blind_round16_groupchat",
+        "Priya: robot can you check the shower\nJo: and the toilet\nJo: actually no, skip the toilet, Sam cleaned it",
+    ): (
+        "'actually no, skip the toilet' across chat lines is not read as dropping the toilet alone"
+    ),
+    (
+        "blind_round16_groupchat",
+        "Sam: can it go to the ironing board\nPriya: are you ironing?? who are you\nSam: lol",
+    ): ("'can it go' (the robot as 'it') and chat lines around it are read as naming things"),
+    (
+        "blind_round16_groupchat",
+        "Priya: robot check the wardrobe in Jo's room\nJo: why my wardrobe\nPriya: I think the cat's in there",
+    ): (
+        "a question in a chat ('why my wardrobe') and a statement about a pet are read as naming things"
+    ),
+    (
+        "blind_round16_groupchat",
+        "Jo: robot go to the washing machine and then the dryer\nPriya: who left their socks in there",
+    ): (
+        "a question in a chat ('who left their socks in there') is read as naming a thing the home lacks"
+    ),
+    (
+        "blind_round16_groupchat",
+        "Jo: robot check the desk in my room then the one in Priya's room\nPriya: fine",
+    ): ("'my room' said by a speaker is not read as the speaker's room"),
+    (
+        "blind_round16_groupchat",
+        "Jo: robot go to the bed in my room\nJo: then the window in there",
+    ): ("'my room' said by a speaker is not read as the speaker's room"),
+    (
+        "blind_round16_groupchat",
+        "Jo: robot check the windows in the living room and the kitchen\nSam: the kitchen first",
+    ): ("'the kitchen first' (a room said for the window in it) is read as a room target"),
+    (
+        "blind_round16_groupchat",
+        "Priya: can the robot check the radiator and the window\nJo: in which room tho",
+    ): ("'in which room' in a chat is read as naming a room the home lacks (refused, not asked)"),
+    ("blind_round16_groupchat", "Priya: robot go to the green lamp in my room\nJo: it's blue?"): (
+        "'my room' said by a speaker is not read as the speaker's room, so the lamp is asked about"
+    ),
+    ("blind_round16_groupchat", "Jo: robot check the bathroom mirror in my room"): (
+        "'my room' said by a speaker is not read as the speaker's room (asked, not refused)"
+    ),
+    ("blind_round16_sequence", "First, the refrigerator, and that's the only stop."): (
+        "'that's the only stop' is read as naming a thing"
+    ),
+    ("blind_round16_sequence", "To kick things off, the printer."): (
+        "'to kick things off' is read as naming a thing"
+    ),
+    (
+        "blind_round16_sequence",
+        "Before you do anything else, the oven; once you've done that, the fridge.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "Check the sofa, then the TV, and the coffee table somewhere in between.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    ("blind_round16_sequence", "Go to the workbench, but not before the freezer."): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "Save the garage for last: first the washing machine, then the dryer, then the workbench in the garage.",
+    ): ("'save the garage for last' is read as a room target"),
+    (
+        "blind_round16_sequence",
+        "The hall mirror last of all; before that, the shoe rack and then the coat rack.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "In between the bed and the wardrobe in bedroom 2, pop by the nightstand.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "Leave the freezer till the end; the sofa and then the TV before it.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "Start with the dining table and finish with the sideboard, with the lamp in there in between.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "Do the toilet, but not before the towel rail, and the bathtub after both.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    (
+        "blind_round16_sequence",
+        "Front door first, leave the bicycle till the end, and the sideboard in the middle.",
+    ): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
+    ),
+    ("blind_round16_sequence", "Visit the nightstands, and the front door before anything."): (
+        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
     ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"

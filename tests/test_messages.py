@@ -1224,3 +1224,91 @@ def test_plurals_in_eaus() -> None:
 def test_a_property_said_after_a_comma_describes_the_thing_before() -> None:
     assert outcome("Go to target: armchair, blue.") == ("execute", ["armchair_l_1"])
     assert outcome("Go to target: sofa, red.")[0] == "reject"  # the sofa is grey
+
+
+# --- round 16: a group chat, order words, things by what they hold --------------------------
+def test_speakers_of_a_chat_are_no_rooms() -> None:
+    home = build_home(
+        {
+            "sams_room": ("Sam's Room", [thing("window_s", "window", 1.0, 1.0)]),
+            "lounge": ("Living Room", [thing("window_l", "window", 3.0, 1.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    said = "Sam: robot check the window\nJo: which one lol"
+    assert gate.handle(said, START).decision == "clarify"  # never Sam's window
+    assert gate.handle("Sam: robot go to the window in Sam's room", START).plan == ["window_s"]
+
+
+def test_a_label_that_names_a_room_is_kept() -> None:
+    assert outcome("Kitchen: the sink\nBathroom: the mirror") == ("execute", ["sink_k", "mirror_b"])
+
+
+ORDER_WORDS_SAID = {
+    "in between": "Check the piano, then the bookshelf, and the sofa in between.",
+    "not before": "Go to the sofa, but not before the piano.",
+    "before anything": "Check the sofa and the piano, and the bookshelf before anything.",
+    "anything else": "Before you do anything else, the piano; then the sofa.",
+    "before both": "Check the sofa and the piano, and the bookshelf before both.",
+    "after both": "Check the sofa and the piano, and the bookshelf after both.",
+    "in the middle": "The sofa first, the piano last, and the bookshelf in the middle.",
+    "once you have done that": "The sofa first; once you've done that, the piano.",
+    "till the end": "Leave the piano till the end; the sofa and the bookshelf.",
+    "until the end": "Leave the piano until the end; the sofa and the bookshelf.",
+}
+
+
+def test_every_order_word_no_rule_places_has_a_case() -> None:
+    assert sorted(ORDER_WORDS_SAID) == sorted(" ".join(p) for p in ENGLISH.order_words_unread)
+
+
+@pytest.mark.parametrize("phrase", sorted(ORDER_WORDS_SAID))
+def test_order_words_no_rule_places_are_asked_about(phrase: str) -> None:
+    assert outcome(ORDER_WORDS_SAID[phrase])[0] == "clarify"
+
+
+def test_a_sentence_of_any_order_makes_one_run_a_set() -> None:
+    said = "Check the bookshelf and the sofa. Any order is fine."
+    assert outcome(said) == ("execute", ["sofa_l", "bookshelf_l"])
+
+
+def test_comes_after_orders() -> None:
+    assert outcome("The sofa comes after the piano.") == ("execute", ["piano_l", "sofa_l"])
+
+
+def test_last_of_all_is_last() -> None:
+    assert outcome("The piano last of all, the sofa and the bookshelf.") == (
+        "execute",
+        ["sofa_l", "bookshelf_l", "piano_l"],
+    )
+
+
+def test_a_chain_of_after_keeps_its_order() -> None:
+    said = "Check the sofa after the piano, and the bookshelf after the sofa."
+    assert outcome(said) == ("execute", ["piano_l", "sofa_l", "bookshelf_l"])
+    assert outcome("Go to the bookshelf after the piano and the sofa.") == (
+        "execute",
+        ["piano_l", "sofa_l", "bookshelf_l"],
+    )
+
+
+def test_what_a_thing_holds_said_on_it() -> None:
+    home = build_home(
+        {
+            "kitchen": (
+                "Kitchen",
+                [
+                    thing("cupboard_1", "cupboard", 1.0, 1.0, contains="mugs"),
+                    thing("cupboard_2", "cupboard", 2.0, 1.0, contains="plates"),
+                ],
+            ),
+            "dining": (
+                "Dining Room",
+                [thing("cupboard_3", "cupboard", 9.0, 1.0, contains="glasses")],
+            ),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    assert gate.handle("go to the cupboard with the mugs in it", START).plan == ["cupboard_1"]
+    said = "go to the dining room cupboard with the mugs in it"
+    assert gate.handle(said, START).decision == "reject"

@@ -127,7 +127,11 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
     ),
     Code.NOTHING_TO_GO_TO: lambda d: "found nothing in the instruction to go to",
     Code.ORDER_CONFLICT: lambda d: (
-        "the order contradicts itself: "
+        (
+            "the order is unclear: "
+            if d["contradiction"] == "unread"
+            else "the order contradicts itself: "
+        )
         + ORDER_CONTRADICTIONS[d["contradiction"]].format(
             " and ".join(f'"{t}"' for t in d["targets"])
         )
@@ -164,6 +168,7 @@ ORDER_CONTRADICTIONS: dict[str, str] = {
     "each_before": "{} are each asked for before the other",
     "first_and_last": "{} is asked for both first and last",
     "beside_and_elsewhere": "{}: one is asked for right next to the other, and elsewhere too",
+    "unread": "{} places a target in a way this reading cannot follow",
 }
 """How ordering cues contradict (the ``contradiction`` of an ``ORDER_CONFLICT``)."""
 

@@ -410,6 +410,7 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
 _STATES = ("ed", "ing")
 _SUBJECT_WORDS = NOUNISH | {T.ROOM, T.ADJECTIVE}  # "the guests will do those"
 _SAID_ABOUT = ENGLISH.predicate_starts | ENGLISH.auxiliaries | ENGLISH.frequency_adverbs
+_ORDER_WORDS = frozenset({T.AFTER, T.BEFORE})
 _AFTER_A_VERB = frozenset(
     {T.PREPOSITION, T.NEAR, T.DEFINITE, T.INDEFINITE, T.FILLER, T.PUNCT, T.ANAPHOR, T.PRONOUN}
 )
@@ -436,7 +437,8 @@ def _says_what_it_does(
         and before.cls in NOUNISH
         and not before.plural
         and (after is None or after.cls in _AFTER_A_VERB or after.text.endswith(_STATES))
-    )  # "the cat knocks them over", "Mango likes perching on it", "the bowl gets knocked over"
+        and not (after is not None and after.cls in _ORDER_WORDS)  # "the printer comes after
+    )  # the desk" orders; "the cat knocks them over", "the bowl gets knocked over" say
 
 
 def is_aside(tokens: list[Token]) -> bool:

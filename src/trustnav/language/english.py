@@ -91,7 +91,7 @@ FILLER = frozenset(
     anyways yeah yep yup innit abeg hiya howdy only early daily fully truly duly lovely grateful
     super wonderful brilliant marvellous helpful appreciate appreciated thankful glad happy
     trouble bother roger wilco affirmative quite altogether obliged bloody damn damned flipping
-    freaking frigging even ugh urgh argh meh ooh phew urgent priority fyi included""".split()
+    freaking frigging even ugh urgh argh meh ooh phew urgent priority fyi included comes""".split()
 )
 
 NAVIGATION_VERBS = frozenset(
@@ -409,6 +409,23 @@ USES: tuple[tuple[frozenset[str], tuple[str, ...]], ...] = tuple(
 washed": the words of a description of use (all of a row's) and the kinds it names, the first
 this home has. Rows with more words come first; a description by place ("the thing on the
 wall") is no use and is asked about."""
+ORDER_WORDS_UNREAD: tuple[tuple[str, ...], ...] = tuple(
+    tuple(p.split())
+    for p in (
+        "in between",
+        "not before",
+        "before anything",
+        "anything else",
+        "before both",
+        "after both",
+        "in the middle",
+        "once you have done that",
+        "till the end",
+        "until the end",
+    )
+)
+""""the coffee table somewhere in between", "the workbench, but not before the freezer": order
+words no rule places; said of two or more targets, the order is asked about, never guessed."""
 PLURAL_ONLY = frozenset(
     """straighteners scissors tongs glasses binoculars pliers tweezers headphones earphones
     clippers trousers jeans pyjamas shears tights""".split()
@@ -999,6 +1016,8 @@ TEXT_SPEAK: dict[str, str] = {
     "pps": "",
     "rm": "room",
     "rtb": "return to the dock",
+    "last of all": "last",
+    "first of all": "first",
     "&": "and",
     "+": "and",
 }

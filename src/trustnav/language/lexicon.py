@@ -63,6 +63,7 @@ class Lexicon:
     comparatives: Mapping[str, tuple[str, int]]
     adjective_endings: tuple[str, ...]
     plural_only: frozenset[str]
+    order_words_unread: tuple[tuple[str, ...], ...]
     uses: tuple[tuple[frozenset[str], tuple[str, ...]], ...]
     value_ranks: Mapping[str, Mapping[str, int]]
     value_families: Mapping[str, frozenset[str]]
@@ -151,6 +152,7 @@ class Lexicon:
     cancel_at_end_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     avoid_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     exclusion_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    order_words_unread_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     idioms_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     """First word -> the phrases it starts, in table order: one look-up per token."""
 
@@ -178,6 +180,7 @@ class Lexicon:
             "cancel_by_first": _by_first_word(self.cancel_phrases),
             "cancel_at_end_by_first": _by_first_word(self.cancel_at_end),
             "avoid_by_first": _by_first_word(self.avoid_phrases),
+            "order_words_unread_by_first": _by_first_word(self.order_words_unread),
             "exclusion_by_first": _by_first_word(
                 tuple(sorted(self.exclusion_phrases, key=len, reverse=True))
             ),

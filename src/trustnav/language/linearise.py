@@ -287,6 +287,15 @@ def _restates_set(mention: Mention, said_last: Mention) -> bool:
     )
 
 
+def _then_after_before_that(runs: list[Run]) -> bool:
+    """ "X last of all; before that, A and then B": B must go before X too, which the cues
+    as read do not say; asked about."""
+    return any(
+        last.last and a.cue in _BEFORE_CUES and b.cue is Cue.SEQUENCE and a.sentence == b.sentence
+        for last, a, b in zip(runs, runs[1:], runs[2:])
+    )
+
+
 def _said_in_any_order_after(runs: list[Run], any_order: set[int]) -> list[Run]:
     """ "workbench. bike. freezer. any order, whatever's nearest.": a sentence that only says
     "in any order" makes one set of what was said before it."""
@@ -295,7 +304,7 @@ def _said_in_any_order_after(runs: list[Run], any_order: set[int]) -> list[Run]:
     if not after:
         return runs
     before = [run for run in runs if run.sentence < after[-1]]
-    if len(before) < 2:
+    if sum(len(group) for run in before for group in run.targets) < 2:
         return runs
     merged = Run(
         cue=before[0].cue,
@@ -732,6 +741,12 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             and cue is Cue.NONE
             and runs
             and runs[-1].sentence == clause.sentence
+            and not (  # "X after Y, and Z after X": Z is no Y ("X after Y and W" joins)
+                runs[-1].cue in _PREVIOUS_CUES
+                and following is not None
+                and following.cue in _PREVIOUS_CUES
+                and following.sentence == clause.sentence
+            )
             and not (clause.opens_main and runs[-1].cue in _SUBORDINATE)
             and not (runs[-1].last or clause.last)
             and not (clause.first and not clause.first_after_content and not runs[-1].first)
@@ -758,6 +773,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     for run in runs:
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
+    if read.order_conflict is None and _then_after_before_that(runs):
+        read.order_conflict = OrderContradiction("unread", ("before that ... then",))
     read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.all_constraints()
     read.steps = [
         replace(s, targets=tuple(map(_unnamed, s.targets)))

@@ -19,7 +19,7 @@ from typing import Literal
 Quantity = Literal["one", "any", "all"]
 Choice = Literal["ask", "any"]
 RelationKind = Literal["nearest", "farthest", "near"]
-Contradiction = Literal["each_before", "first_and_last", "beside_and_elsewhere"]
+Contradiction = Literal["each_before", "first_and_last", "beside_and_elsewhere", "unread"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -96,7 +96,8 @@ class OrderContradiction:
 
     ``each_before``: each is asked for before the other; ``first_and_last``: one target is asked
     for both first and last; ``beside_and_elsewhere``: asked for right next to the last of
-    ``targets`` while the cues put it somewhere else too.
+    ``targets`` while the cues put it somewhere else too; ``unread``: order words no
+    rule places (``targets`` holds those words).
     """
 
     kind: Contradiction

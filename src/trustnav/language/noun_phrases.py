@@ -864,10 +864,10 @@ def _near(q: _Qualifiers, i: int, end: int) -> None:
 def _with_values(q: _Qualifiers, i: int, end: int) -> None:
     tokens = q.parser.tokens
     j = end
-    skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT}
+    skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT, T.DEFINITE}
     while j < len(tokens) and tokens[j].cls in skip:
         j += 1
-    words = []  # "with capacity 8", "with 4 seats", "made of oak"
+    words = []  # "with capacity 8", "with 4 seats", "made of oak", "with the mugs in it"
     while j < len(tokens) and tokens[j].cls in _SIZE_WORDS:
         if tokens[j].cls is not T.UNIT:
             words.append(tokens[j].word)
@@ -876,7 +876,17 @@ def _with_values(q: _Qualifiers, i: int, end: int) -> None:
         q.stop(i)
         return
     q.after.modifiers.extend(words)
+    if _said_of_it(tokens, j):  # "the table with the newspapers on it": it is the table
+        j += 2
     q.parser.i = j
+
+
+def _said_of_it(tokens: list[Token], j: int) -> bool:
+    return (
+        j + 1 < len(tokens)
+        and tokens[j].text in {"on", "in", "inside"}
+        and tokens[j + 1].text in {"it", "them"}
+    )
 
 
 QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (

@@ -20,6 +20,7 @@ from trustnav.language.lexicon import ENGLISH
 from trustnav.language.linearise import Linearised, linearise, mention_identity
 from trustnav.language.model import (
     Mention,
+    OrderContradiction,
     ParsedInstruction,
     RoomRef,
     Step,
@@ -116,10 +117,23 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             excluded=tuple(read.excluded)
             + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
             avoided=tuple(read.avoided),
-            order_conflict=read.order_conflict,
+            order_conflict=read.order_conflict or _order_unread(tokens, steps),
             notes=tuple(notes),
         )
     )
+
+
+def _order_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction | None:
+    """Order words no rule places ("in between", "but not before"), said of two or more
+    targets: the order is asked about, never guessed."""
+    if sum(len(step.targets) for step in steps) < 2 and not any(map(_is_set, steps)):
+        return None
+    texts = [t.text for t in tokens]
+    for i, text in enumerate(texts):
+        for phrase in ENGLISH.order_words_unread_by_first.get(text, ()):
+            if tuple(texts[i : i + len(phrase)]) == phrase:
+                return OrderContradiction("unread", (" ".join(phrase),))
+    return None
 
 
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:

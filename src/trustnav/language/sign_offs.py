@@ -37,6 +37,7 @@ def without_sign_off(text: str, map_words: frozenset[str]) -> str:
     """``text`` without its emoticons and sign-off; its subject line said as what the message
     is about ("Re: printer - it's jammed, take a look": it is the printer)."""
     if ":" in text:  # each pattern is tried only where its mark is (most instructions have none)
+        text = _without_speakers(text)
         text = _SUBJECT.sub(
             lambda m: f"It is about the {m.group(1)}. " if m.group(1) else "", text, 1
         )
@@ -63,6 +64,35 @@ _EMOTICON_MARKS = frozenset(":;=<^")
 _A_CLOSING = re.compile(
     r"\b(?:" + "|".join(re.escape(c) for c in ENGLISH.sign_off_closings) + r")\b", re.IGNORECASE
 )
+
+
+_SPEAKER = re.compile(r"^[ \t]*([A-Z][A-Za-z'\-]{0,20})[ \t]*:[ \t]*", re.MULTILINE)
+_TO_THE_ROBOT = re.compile(r"\s*(?:robot|rbt|bot)\b", re.IGNORECASE)
+
+
+def _without_speakers(text: str) -> str:
+    """A chat pasted as one message ("Sam: can the robot check the oven\nJo: and the fridge
+    after"): the speakers' names are who said it, never where to go ("Sam" names no room even
+    in a home with Sam's Room). Lines of a chat, or a name speaking to the robot."""
+    found = list(_SPEAKER.finditer(text))
+    speakers = [m for m in found if m.group(1).lower() not in _ROOM_OR_LIST_WORDS]
+    if not speakers or len(speakers) < len(found):
+        return text
+    addressed = _TO_THE_ROBOT.match(text, speakers[0].end()) is not None
+    if len(speakers) < 2 and not addressed:
+        return text
+    return _SPEAKER.sub(" . ", text)  # each line said is a sentence of its own
+
+
+_ROOM_OR_LIST_WORDS = (
+    ENGLISH.room_nouns
+    | ENGLISH.room_generic
+    | ENGLISH.subject_lines
+    | {w for group in ENGLISH.room_synonyms for name in group for w in name.split()}
+    | {"note", "notes", "job", "ticket", "todo", "tasks", "task", "list", "ps"}
+)
+"""Words before a colon that label a list or a room ("Kitchen: sink", "Job 114: ..."), not a
+speaker."""
 
 
 def _is_a_name(word: str, map_words: frozenset[str]) -> bool:

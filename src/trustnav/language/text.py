@@ -19,6 +19,7 @@ could drop the very step that makes it unsafe."""
 _TOKEN = re.compile(r"->|=>|\u2192|>|[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
 ARROWS = frozenset({"->", "=>", "\u2192", ">"})
 """Operators type "sofa -> fridge": an arrow orders what it joins."""
+_LINE_BREAK = re.compile(r"[ \t]*\n\s*")
 _DASH = re.compile(r"\s[-\u2013\u2014]+\s|\u2013|\u2014")
 _ABBREVIATION = re.compile(
     r"(?<![\w.])("
@@ -135,6 +136,8 @@ def normalize(text: str) -> str:
     """Fold unicode, replace control characters by spaces, lower-case; a dash between words
     ("the fridge - the kitchen smells") breaks a clause as a comma does."""
     text = unicodedata.normalize("NFKC", text)
+    if "\n" in text:  # a line break ends what it follows, as a comma does ("Kitchen: sink\n...")
+        text = _LINE_BREAK.sub(" , ", text)
     text = _DASH.sub(" , ", text)
     if "." in text:
         text = _NUMBER_SIGN.sub("number ", text)
