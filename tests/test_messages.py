@@ -108,6 +108,11 @@ def test_a_sign_off_and_the_name_after_it_name_nothing(closing: str) -> None:
     )
 
 
+@pytest.mark.parametrize("closing", ENGLISH.sign_off_closings)
+def test_a_sign_off_in_capitals_is_one_too(closing: str) -> None:
+    assert outcome(f"go to the fridge please {closing.upper()} Priya") == ("execute", ["fridge_k"])
+
+
 @pytest.mark.parametrize("name", sorted(ENGLISH.family_words))
 def test_a_message_signed_by_family_names_nothing(name: str) -> None:
     assert outcome(f"Could you check the kettle? Love, {name.title()}") == ("execute", ["kettle_k"])

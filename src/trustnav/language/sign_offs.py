@@ -40,11 +40,11 @@ def without_sign_off(text: str, map_words: frozenset[str]) -> str:
         text = _SUBJECT.sub(
             lambda m: f"It is about the {m.group(1)}. " if m.group(1) else "", text, 1
         )
-    if _EMOTICON_MARKS.intersection(text):
+    if any(mark in text for mark in _EMOTICON_MARKS):
         text = _EMOTICON.sub(" . ", text)  # a smiley ends what it follows
     if "sent" in text.lower():
         text = _LINE.sub("", text)
-    patterns = (_CLOSING, _LAST_SENTENCE) if _A_CLOSING.search(text) else (_LAST_SENTENCE,)
+    patterns = (_CLOSING, _LAST_SENTENCE) if _may_close(text) else (_LAST_SENTENCE,)
     for pattern in patterns:
         found = pattern.search(text)
         if found is None:
@@ -59,10 +59,17 @@ def without_sign_off(text: str, map_words: frozenset[str]) -> str:
     return text
 
 
-_EMOTICON_MARKS = frozenset(":;=<^")
-_A_CLOSING = re.compile(
-    r"\b(?:" + "|".join(re.escape(c) for c in ENGLISH.sign_off_closings) + r")\b", re.IGNORECASE
-)
+_EMOTICON_MARKS = ":;=<^"
+_WORD = re.compile(r"\w+")
+_CLOSING_STARTS = frozenset(_WORD.findall(c.casefold())[0] for c in ENGLISH.sign_off_closings)
+"""The first word of each closing ("kind" of "kind regards")."""
+
+
+def _may_close(text: str) -> bool:
+    """Whether ``text`` has a word a closing starts with: one set look-up per word, where a
+    pattern of every closing would be tried at every position. (``casefold`` matches what
+    ``re.IGNORECASE`` does, so no closing that ``_CLOSING`` finds is missed.)"""
+    return not _CLOSING_STARTS.isdisjoint(_WORD.findall(text.casefold()))
 
 
 def _is_a_name(word: str, map_words: frozenset[str]) -> bool:
