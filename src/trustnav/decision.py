@@ -15,6 +15,9 @@ class RiskScores:
     semantic_conflict: float
 
     def __post_init__(self) -> None:
+        a, h, c = self.ambiguity, self.hallucination, self.semantic_conflict
+        if 0.0 <= a <= 1.0 and 0.0 <= h <= 1.0 and 0.0 <= c <= 1.0:
+            return  # the common case (NaN fails every comparison and is reported below)
         for name in ("ambiguity", "hallucination", "semantic_conflict"):
             value = getattr(self, name)
             if not 0.0 <= value <= 1.0:

@@ -14,7 +14,7 @@ from trustnav.map.index import MapIndex
 from trustnav.planning.base import Planner, PlannerOutput
 from trustnav.planning.verify import plan_problem
 from trustnav.results import Candidate, PlanResult, RiskReport
-from trustnav.risk.base import Flag, RiskAssessment, RiskAssessor
+from trustnav.risk.base import Flag, FlagKind, RiskAssessment, RiskAssessor
 
 log = logging.getLogger(__name__)
 
@@ -40,18 +40,19 @@ class Pipeline:
             log.exception("risk assessment failed for %r", instruction)
             assessment = fail_safe(f"{type(exc).__name__}: {exc}")
         decision, overall = decide(assessment.scores, self.decision)
+        texts = assessment.flag_texts()  # each flag is rendered once, for the report and answer
         risk = RiskReport(
             ambiguity=assessment.scores.ambiguity,
             hallucination=assessment.scores.hallucination,
             semantic_conflict=assessment.scores.semantic_conflict,
             overall=round(overall, 4),
-            flags=assessment.flag_texts(),
+            flags=texts,
         )
         usage = assessment.usage
         if decision == "clarify":
             return PlanResult(
                 decision="clarify",
-                answer=clarification_message(assessment, self.index),
+                answer=clarification_message(assessment, texts),
                 risk=risk,
                 candidates=candidates(assessment.candidates, self.index, start),
                 usage=usage,
@@ -60,7 +61,7 @@ class Pipeline:
         if decision == "reject":
             return PlanResult(
                 decision="reject",
-                answer=rejection_message(assessment),
+                answer=rejection_message(assessment, texts),
                 risk=risk,
                 usage=usage,
                 findings=assessment.flags,
@@ -122,8 +123,9 @@ def candidates(object_ids: tuple[str, ...], index: MapIndex, start: Point) -> li
     ]
 
 
-def clarification_message(assessment: RiskAssessment, index: MapIndex) -> str:
-    reasons = assessment.flag_texts("ambiguity") or assessment.flag_texts()
+def clarification_message(assessment: RiskAssessment, texts: list[str]) -> str:
+    """The question to ask; ``texts`` are the rendered flags of ``assessment``, in order."""
+    reasons = _texts_of(assessment, texts, "ambiguity") or texts
     text = "; ".join(reasons) if reasons else "the instruction is not clear enough to act on"
     text = text.rstrip("?. ")
     if assessment.candidates:
@@ -131,10 +133,15 @@ def clarification_message(assessment: RiskAssessment, index: MapIndex) -> str:
     return f"Please clarify: {text}."
 
 
-def rejection_message(assessment: RiskAssessment) -> str:
-    reasons = assessment.flag_texts("hallucination", "semantic_conflict") or assessment.flag_texts()
+def rejection_message(assessment: RiskAssessment, texts: list[str]) -> str:
+    """Why the instruction is refused; ``texts`` are the rendered flags of ``assessment``."""
+    reasons = _texts_of(assessment, texts, "hallucination", "semantic_conflict") or texts
     text = "; ".join(reasons) if reasons else "the grounding risk is too high"
     return f"I cannot do this: {text}."
+
+
+def _texts_of(assessment: RiskAssessment, texts: list[str], *kinds: FlagKind) -> list[str]:
+    return [text for flag, text in zip(assessment.flags, texts, strict=True) if flag.kind in kinds]
 
 
 def plan_refused(problem: str) -> Flag:

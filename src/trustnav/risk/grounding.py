@@ -51,10 +51,12 @@ def score(grounding: GroundedInstruction) -> RiskAssessment:
         if dimension is not None and mention.finding is not None:
             worst[dimension] = max(worst[dimension], severity(mention.finding))
             flags.append(Flag(dimension, mention.finding))
-        notes.extend(mention.notes)
-        flags.extend(Flag("note", note) for note in mention.notes)
-    notes.extend(grounding.notes)
-    flags.extend(Flag("note", note) for note in grounding.notes)
+        if mention.notes:  # most mentions have none
+            notes.extend(mention.notes)
+            flags.extend(Flag("note", note) for note in mention.notes)
+    if grounding.notes:
+        notes.extend(grounding.notes)
+        flags.extend(Flag("note", note) for note in grounding.notes)
     for code, (dimension, amount, counted) in ASSUMPTIONS.items() if notes else ():
         made = sum(note.code is code for note in notes)  # (with no note, nothing to count)
         worst[dimension] = max(worst[dimension], amount * min(made, counted))
@@ -63,11 +65,19 @@ def score(grounding: GroundedInstruction) -> RiskAssessment:
         flags.append(Flag("ambiguity", Finding(Code.NOTHING_TO_GO_TO, Status.UNRESOLVED)))
     first_ambiguous = grounding.first_with(Status.AMBIGUOUS, Status.UNRESOLVED)
     return RiskAssessment(
-        scores=RiskScores(**{k: round(min(1.0, v), 4) for k, v in worst.items()}),
+        scores=RiskScores(
+            ambiguity=_capped(worst["ambiguity"]),
+            hallucination=_capped(worst["hallucination"]),
+            semantic_conflict=_capped(worst["semantic_conflict"]),
+        ),
         flags=tuple(flags),
         candidates=first_ambiguous.candidates if first_ambiguous else (),
         grounding=grounding,
     )
+
+
+def _capped(worst: float) -> float:
+    return round(min(1.0, worst), 4)
 
 
 def too_long(instruction: str) -> RiskAssessment:
