@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import heapq
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import replace
+from itertools import chain
 
 from trustnav.findings import Code, Finding, Status
 from trustnav.geometry import Point
@@ -622,10 +623,7 @@ class _Grounder:
         kind_name = " ".join(mention.head[len(prefix) :])
 
         def everywhere() -> list[str]:
-            if listed is not None:
-                return listed
-            objects = self.vocabulary.kind_objects
-            return list(dict.fromkeys(i for key in sorted(keys) for i in objects[key]))
+            return listed if listed is not None else self.of_kinds(keys)
 
         if prefix:  # what kind of thing first ("shoe cabinet"), then where it is
             known = tuple(mention.head) in self.vocabulary.absent_phrases
@@ -725,7 +723,8 @@ class _Grounder:
         if len(candidates) == 1:
             return candidates
         if mention.quantity == "any":
-            nearest = min(candidates, key=lambda i: (self.distance(i, context.position), i))
+            distance = self.distances(candidates, context.position)
+            nearest = min(candidates, key=lambda i: (distance[i], i))
             notes.append(
                 _note(Code.CHOSE_NEAREST, mention=mention.text, object=nearest, objects=(nearest,))
             )
@@ -742,9 +741,13 @@ class _Grounder:
             return [
                 i for r in sorted(rooms) for i in by_room.get(r, ()) if any(i in m for m in members)
             ]
-        objects = vocabulary.kind_objects
-        found = dict.fromkeys(i for k in sorted(keys) for i in objects[k])
-        return [i for i in found if self.index.objects[i].room_id in rooms]
+        objects = self.index.objects
+        return [i for i in self.of_kinds(keys) if objects[i].room_id in rooms]
+
+    def of_kinds(self, keys: frozenset[str]) -> list[str]:
+        """The objects of the kinds ``keys``, kind by kind in key order, each once."""
+        objects = self.vocabulary.kind_objects
+        return list(dict.fromkeys(chain.from_iterable(objects[k] for k in sorted(keys))))
 
     def in_rooms_of(self, candidates: list[str], rooms: set[str]) -> list[str]:
         return [c for c in candidates if self.index.objects[c].room_id in rooms]
@@ -766,9 +769,8 @@ class _Grounder:
             ordered = narrowed or ordered
             count = len(ordered)
         else:
-            ordered = heapq.nsmallest(
-                OFFERED, candidates, key=lambda i: (self.distance(i, context.position), i)
-            )
+            distance = self.distances(candidates, context.position)
+            ordered = heapq.nsmallest(OFFERED, candidates, key=lambda i: (distance[i], i))
             count = len(candidates)
         raise _fail(
             Code.SEVERAL,
@@ -1077,9 +1079,9 @@ class _Grounder:
         if relation.kind == "near" and reference_id is not None:
             return self.near_one(mention, candidates, reference_id)
         origin = self.index.objects[reference_id].position if reference_id else context.position
-        ordered = self.by_distance(
-            [c for c in candidates if c != reference_id] or candidates, origin
-        )
+        pool = [c for c in candidates if c != reference_id] or candidates
+        distance = self.distances(pool, origin)
+        ordered = sorted(pool, key=lambda i: (distance[i], i))
         if relation.kind == "farthest":
             ordered.reverse()
         if relation.rank > 1:  # "the second closest chair"
@@ -1088,8 +1090,8 @@ class _Grounder:
                     Code.RANK_TOO_HIGH, Status.CONFLICT, mention=mention.text, found=len(ordered)
                 )
             ordered = ordered[relation.rank - 1 :]
-        best_distance = self.distance(ordered[0], origin)
-        tied = [c for c in ordered if abs(self.distance(c, origin) - best_distance) <= TIE_METRES]
+        best_distance = distance[ordered[0]]
+        tied = [c for c in ordered if abs(distance[c] - best_distance) <= TIE_METRES]
         if len(tied) > 1 and mention.quantity == "one":
             return self.disambiguate(mention, tied, context)
         return ordered[: mention.count or 1] if mention.quantity == "all" else ordered[:1]
@@ -1097,26 +1099,25 @@ class _Grounder:
     def near_one(self, mention: Mention, candidates: list[str], reference_id: str) -> list[str]:
         """Candidates next to one object: the nearest, if it is within reach and clearly nearest."""
         origin = self.index.objects[reference_id].position
-        ordered = self.by_distance(
-            [c for c in candidates if c != reference_id] or candidates, origin
-        )
-        near = [c for c in ordered if self.is_near(c, reference_id)]
+        pool = [c for c in candidates if c != reference_id] or candidates
+        distance = self.distances(pool, origin)
+        ordered = sorted(pool, key=lambda i: (distance[i], i))
+        near = [c for c in ordered if distance[c] <= NEAR_METRES]
         if not near:
             kind = self.vocabulary.kind_names[self.vocabulary.object_kind[ordered[0]]]
-            distance = self.distance(ordered[0], origin)
             raise _fail(
                 Code.NOT_NEAR,
                 Status.CONFLICT,
                 kind=kind,
                 reference=reference_id,
                 closest=ordered[0],
-                distance=distance,
+                distance=distance[ordered[0]],
                 objects=(reference_id, ordered[0]),
             )
         if mention.quantity == "all":
             return near
-        limit = self.distance(near[0], origin) * NEAR_CLEAR_RATIO + TIE_METRES
-        return [c for c in near if self.distance(c, origin) <= limit]  # one, or the close rivals
+        limit = distance[near[0]] * NEAR_CLEAR_RATIO + TIE_METRES
+        return [c for c in near if distance[c] <= limit]  # one, or the close rivals
 
     def near_any(
         self, mention: Mention, reference: Mention, candidates: list[str], context: Context
@@ -1184,11 +1185,15 @@ class _Grounder:
         a, b = self.index.objects[object_id], self.index.objects[reference_id]
         return a.position.distance_to(b.position) <= NEAR_METRES
 
-    def distance(self, object_id: str, origin: Point) -> float:
-        return self.index.objects[object_id].position.distance_to(origin)
+    def distances(self, object_ids: Iterable[str], origin: Point) -> dict[str, float]:
+        """How far each object is from ``origin``: measured once, then looked up by the sort,
+        the tie test and the reach test alike."""
+        objects = self.index.objects
+        return {i: objects[i].position.distance_to(origin) for i in object_ids}
 
     def by_distance(self, object_ids: Sequence[str], origin: Point) -> list[str]:
-        return sorted(object_ids, key=lambda i: (self.distance(i, origin), i))
+        distance = self.distances(object_ids, origin)
+        return sorted(object_ids, key=lambda i: (distance[i], i))
 
     def label(self, object_id: str) -> str:
         values = self.vocabulary.object_value_words.get(object_id, {})

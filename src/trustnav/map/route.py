@@ -11,11 +11,12 @@ from trustnav.map.index import MapIndex
 def nearest_first(index: MapIndex, object_ids: Sequence[str], origin: Point) -> list[str]:
     """The paper's greedy order: repeatedly the nearest unvisited target (ties by id)."""
     remaining = list(dict.fromkeys(object_ids))
+    points = {i: index.objects[i].position for i in remaining}
     ordered: list[str] = []
     position = origin
     while remaining:
-        nearest = min(remaining, key=lambda i: (index.objects[i].position.distance_to(position), i))
+        nearest = min(remaining, key=lambda i: (points[i].distance_to(position), i))
         ordered.append(nearest)
         remaining.remove(nearest)
-        position = index.objects[nearest].position
+        position = points[nearest]
     return ordered
