@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import heapq
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import replace
 from itertools import chain
 
@@ -723,8 +723,7 @@ class _Grounder:
         if len(candidates) == 1:
             return candidates
         if mention.quantity == "any":
-            distance = self.distances(candidates, context.position)
-            nearest = min(candidates, key=lambda i: (distance[i], i))
+            nearest = min(candidates, key=self.nearer_first(context.position))
             notes.append(
                 _note(Code.CHOSE_NEAREST, mention=mention.text, object=nearest, objects=(nearest,))
             )
@@ -747,6 +746,9 @@ class _Grounder:
     def of_kinds(self, keys: frozenset[str]) -> list[str]:
         """The objects of the kinds ``keys``, kind by kind in key order, each once."""
         objects = self.vocabulary.kind_objects
+        if len(keys) == 1:  # most heads name one kind: its objects as they are
+            (key,) = keys
+            return list(dict.fromkeys(objects[key]))
         return list(dict.fromkeys(chain.from_iterable(objects[k] for k in sorted(keys))))
 
     def in_rooms_of(self, candidates: list[str], rooms: set[str]) -> list[str]:
@@ -769,8 +771,7 @@ class _Grounder:
             ordered = narrowed or ordered
             count = len(ordered)
         else:
-            distance = self.distances(candidates, context.position)
-            ordered = heapq.nsmallest(OFFERED, candidates, key=lambda i: (distance[i], i))
+            ordered = heapq.nsmallest(OFFERED, candidates, key=self.nearer_first(context.position))
             count = len(candidates)
         raise _fail(
             Code.SEVERAL,
@@ -1186,14 +1187,18 @@ class _Grounder:
         return a.position.distance_to(b.position) <= NEAR_METRES
 
     def distances(self, object_ids: Iterable[str], origin: Point) -> dict[str, float]:
-        """How far each object is from ``origin``: measured once, then looked up by the sort,
-        the tie test and the reach test alike."""
+        """How far each object is from ``origin``, where the distances are read more than once
+        (the sort, then the tie or the reach test)."""
         objects = self.index.objects
         return {i: objects[i].position.distance_to(origin) for i in object_ids}
 
+    def nearer_first(self, origin: Point) -> Callable[[str], tuple[float, str]]:
+        """The sort key of objects by distance from ``origin``, ties by id."""
+        objects = self.index.objects
+        return lambda i: (objects[i].position.distance_to(origin), i)
+
     def by_distance(self, object_ids: Sequence[str], origin: Point) -> list[str]:
-        distance = self.distances(object_ids, origin)
-        return sorted(object_ids, key=lambda i: (distance[i], i))
+        return sorted(object_ids, key=self.nearer_first(origin))
 
     def label(self, object_id: str) -> str:
         values = self.vocabulary.object_value_words.get(object_id, {})
