@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import heapq
 import re
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import replace
 from itertools import chain
 
@@ -869,15 +869,11 @@ class _Grounder:
         word = lexicon.canonical_adjective(word)
         valued = set(self.matching(word, candidates))
         named_as = {word} | lexicon.synonym_words(word)  # "television stand" for a "tv_stand"
-        matched = [
-            c
-            for c in candidates
-            if c in valued
-            or named_as & set(vocabulary.object_kind[c].split())  # "double bed" for "bed_double"
-        ]
+        kind = vocabulary.object_kind  # "double bed" for "bed_double"
+        matched = [c for c in candidates if c in valued or not named_as.isdisjoint(kind[c].split())]
         if matched:
             return matched
-        room_ids = {r.id for r in vocabulary.rooms_named({word})} if word.isalpha() else set()
+        room_ids = vocabulary.rooms_with_word.get(word, frozenset()) if word.isalpha() else ()
         if room_ids:
             inside = [c for c in candidates if self.index.objects[c].room_id in room_ids]
             if not inside:
@@ -1047,7 +1043,9 @@ class _Grounder:
             matching = numbered
         return tuple(r.id for r in matching)
 
-    def room_conflict(self, kind_name: str, candidates: list[str], rooms: set[str]) -> _Failure:
+    def room_conflict(
+        self, kind_name: str, candidates: list[str], rooms: Collection[str]
+    ) -> _Failure:
         where: set[str] = set()
         for object_id in candidates:  # name a few rooms, not all of a huge map
             where.add(self.index.room_name_of(object_id))
