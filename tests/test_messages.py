@@ -1039,3 +1039,147 @@ def test_an_owner_who_names_a_room_is_no_person() -> None:
     )
     result = build_navigator("ra-sgf", home).handle(said, START)
     assert result.decision == "clarify"
+
+
+def test_how_long_a_thing_needs_is_no_wish_for_it() -> None:
+    assert outcome("The dough needs ten minutes, go check the oven.") == ("execute", ["oven_k"])
+    assert outcome("The oven needs a check.") == ("execute", ["oven_k"])
+
+
+@pytest.mark.parametrize("ending", ENGLISH.adjective_endings)
+def test_a_describing_word_no_table_knows_before_a_thing(ending: str) -> None:
+    word = {
+        "ed": "heated",
+        "en": "handwoven",
+        "ful": "beautiful",
+        "ous": "glorious",
+        "ive": "massive",
+        "ian": "victorian",
+        "ish": "reddish",
+        "less": "spotless",
+        "al": "original",
+        "ic": "ergonomic",
+    }[ending]
+    assert outcome(f"Go to the {word} piano.") == ("execute", ["piano_l"])
+
+
+# --- round 14: hazards, clipped speech, things described ------------------------------------
+def test_farthest_from_there_is_from_where_the_robot_then_is() -> None:
+    said = "Check the piano, then the window farthest from there."
+    assert outcome(said) == ("execute", ["piano_l", "window_kr"])
+
+
+@pytest.mark.parametrize("word", sorted(ENGLISH.plural_only))
+def test_a_thing_named_in_the_plural_is_one_thing(word: str) -> None:
+    home = build_home(
+        {
+            "bedroom_1": ("Bedroom", [thing("a_1", word, 1.0, 1.0)]),
+            "bedroom_2": ("Bedroom", [thing("a_2", word, 9.0, 9.0)]),
+        }
+    )
+    result = build_navigator("ra-sgf", home).handle(f"check the {word} please", START)
+    assert result.decision == "clarify"
+
+
+def test_a_question_over_alternatives_then_go_look_asks() -> None:
+    assert outcome("Is the blue armchair or the red one dusty? Go and look.")[0] == "clarify"
+
+
+def test_a_sentence_that_only_says_any_order_makes_a_set() -> None:
+    said = "The bookshelf. The sofa. The piano. Any order, whatever's nearest."
+    assert outcome(said) == ("execute", ["sofa_l", "piano_l", "bookshelf_l"])
+
+
+def test_a_thing_described_not_named_is_asked_about() -> None:
+    assert outcome("Go to the piano, then the thing on the wall.")[0] == "clarify"
+    assert outcome("Go to the piano, then where we keep it.")[0] == "clarify"
+    assert outcome("Go to the thing for the kettle.") == ("execute", ["kettle_k"])
+    assert outcome("One more thing, check the kettle.") == ("execute", ["kettle_k"])
+
+
+@pytest.mark.parametrize("said", ["what's it called", "whats it called"])
+def test_a_word_searched_for_names_nothing(said: str) -> None:
+    assert outcome(f"Go to the... {said}... the kettle.") == ("execute", ["kettle_k"])
+
+
+def test_no_with_a_full_stop_is_no_number_sign() -> None:
+    assert outcome("the dining room... no. the piano. just the piano.") == ("execute", ["piano_l"])
+
+
+def test_a_room_said_alone_in_the_next_sentence_places_the_target() -> None:
+    assert outcome("The sink. Utility.") == ("execute", ["sink_u"])
+    assert outcome("The piano. Kitchen.")[0] == "reject"
+
+
+USE_DESCRIPTIONS = {
+    "wash dish": "the machine that washes the dishes",
+    "wash hand": "the thing you wash your hands in",
+    "wash clothes": "the machine you wash clothes in",
+    "washed clothes": "where the clothes get washed",
+    "dry clothes": "the thing that dries the clothes",
+    "dried clothes": "where the clothes get dried",
+    "hang clothes": "the thing you hang clothes in",
+    "iron on": "the thing you iron shirts on",
+    "hot water": "the thing that makes the hot water",
+    "boil": "the thing you boil water in",
+    "toast": "the thing that makes toast",
+    "coffee": "the machine that makes coffee",
+    "time": "the thing that shows the time",
+    "coat": "the thing you hang your coat on",
+    "bath": "the thing you have a bath in",
+    "print": "the machine that prints letters",
+    "rubbish": "where the rubbish goes",
+    "book": "the thing you keep the books on",
+    "watch": "the box you watch the news on",
+    "programme": "the box that shows my programmes",
+    "music": "the thing you play music on",
+    "eat": "the thing we eat at",
+    "sleep": "the thing you sleep in",
+    "flush": "the thing you flush",
+}
+
+
+def _row(words: frozenset[str]) -> str:
+    return next(k for k in USE_DESCRIPTIONS if frozenset(k.split()) == words)
+
+
+USE_KINDS = sorted({kinds[0] for _, kinds in ENGLISH.uses})
+USE_GATE = build_navigator(
+    "ra-sgf",
+    build_home(
+        {
+            "hall": (
+                "Hallway",
+                [
+                    thing(k.replace(" ", "_"), k.replace(" ", "_"), float(n), 1.0)
+                    for n, k in enumerate(USE_KINDS)
+                ],
+            )
+        }
+    ),
+)
+
+
+def test_every_row_of_uses_has_a_description() -> None:
+    rows = [w for w, _ in ENGLISH.uses]
+    assert len(rows) == len(USE_DESCRIPTIONS)
+    assert set(rows) == {frozenset(k.split()) for k in USE_DESCRIPTIONS}
+
+
+@pytest.mark.parametrize(("words", "kinds"), ENGLISH.uses, ids=[_row(w) for w, _ in ENGLISH.uses])
+def test_a_description_of_use_names_its_kind(words: frozenset[str], kinds: tuple[str, ...]) -> None:
+    result = USE_GATE.handle(f"Go to {USE_DESCRIPTIONS[_row(words)]}.", START)
+    assert (result.decision, result.plan) == ("execute", [kinds[0].replace(" ", "_")])
+
+
+def test_a_use_the_home_has_nothing_for_is_refused() -> None:
+    assert outcome("Go to the thing you play music on.")[0] == "reject"
+
+
+def test_a_room_after_a_description_of_use_still_places_it() -> None:
+    assert outcome("Go to the thing you boil water in, in the bathroom.")[0] == "reject"
+    assert outcome("Go to the thing you boil water in the kitchen.") == ("execute", ["kettle_k"])
+
+
+def test_a_purpose_inside_a_description_is_no_use() -> None:
+    assert outcome("Go to the thing you sit on to boil the water.")[0] == "clarify"

@@ -362,6 +362,58 @@ ADJECTIVE_CANONICAL = {
     "metalic": "metal",
 }
 
+ADJECTIVE_ENDINGS: tuple[str, ...] = (
+    "ed",
+    "en",
+    "ful",
+    "ous",
+    "ive",
+    "ian",
+    "ish",
+    "less",
+    "al",
+    "ic",
+)
+""""heated", "handwoven", "original", "Victorian", "ergonomic": endings of English adjectives.
+A word no table knows with one of them, before a thing of the home, describes that thing."""
+USES: tuple[tuple[frozenset[str], tuple[str, ...]], ...] = tuple(
+    (frozenset(words.split()), tuple(kinds.split("|")))
+    for words, kinds in (
+        ("wash dish", "dishwasher"),
+        ("wash hand", "sink"),
+        ("wash clothes", "washing machine"),
+        ("washed clothes", "washing machine"),
+        ("dry clothes", "dryer"),
+        ("dried clothes", "dryer"),
+        ("hang clothes", "wardrobe"),
+        ("iron on", "ironing board"),
+        ("hot water", "boiler"),
+        ("boil", "kettle"),
+        ("toast", "toaster"),
+        ("coffee", "coffee machine"),
+        ("time", "clock"),
+        ("coat", "coat rack|coat hook|coat stand"),
+        ("bath", "bathtub"),
+        ("print", "printer"),
+        ("rubbish", "trash can"),
+        ("book", "bookshelf"),
+        ("watch", "tv"),
+        ("programme", "tv"),
+        ("music", "speaker|radio|stereo"),
+        ("eat", "dining table"),
+        ("sleep", "bed"),
+        ("flush", "toilet"),
+    )
+)
+""""the thing you boil water in", "the machine that makes coffee", "where the clothes get
+washed": the words of a description of use (all of a row's) and the kinds it names, the first
+this home has. Rows with more words come first; a description by place ("the thing on the
+wall") is no use and is asked about."""
+PLURAL_ONLY = frozenset(
+    """straighteners scissors tongs glasses binoculars pliers tweezers headphones earphones
+    clippers trousers jeans pyjamas shears tights""".split()
+)
+""""the straighteners", "the scissors": one thing named in the plural, not all of a kind."""
 COMPARATIVES: dict[str, tuple[str, int]] = {
     **{w: ("size", 1) for w in "bigger larger biggest largest".split()},
     **{w: ("size", -1) for w in "smaller smallest tinier tiniest".split()},
@@ -888,7 +940,7 @@ SPEECH_VERBS = frozenset(
 STATE_WORDS = frozenset(
     """asleep awake wet dry open shut closed empty full dirty broken done ready finished on off
     gone been got come arrived loose stiff noisy cracked blocked jammed leaking dripping
-    flickering beeping working heating cooling draining running""".split()
+    flickering beeping working heating cooling draining running blown""".split()
 )
 """How a thing is ("the floor's wet", "smoke alarm in hall beeping", "mirror loose on wall"):
 never a thing. After "X's" they make the "'s" an "is", not "of X"."""
@@ -903,7 +955,6 @@ ABBREVIATIONS: dict[str, str] = {
     "i.e.": "that is",
     "w/": "with",
     "etc.": "",
-    "no.": "number",
     "p.p.s.": "",
     "p.s.": "",
 }

@@ -112,6 +112,7 @@ def names_a_detail(mention: Mention) -> bool:
     )
 
 
+_PLACEHOLDERS = ENGLISH.placeholders
 _PART_WORDS = ENGLISH.parts_of_things | ENGLISH.building_parts | ENGLISH.defects
 _PARTS = ENGLISH.parts_of_things | ENGLISH.small_parts | ENGLISH.defects
 
@@ -266,8 +267,8 @@ class ClauseParser:
         ("change the sheets"), or after "for" once a target is named ("inspect the shower for
         limescale"). A thing nobody has heard of is still a hallucination."""
         head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
-        if not head or any(t.cls is not T.UNKNOWN for t in head):
-            return False
+        if not head or any(t.cls is not T.UNKNOWN or t.word in _PLACEHOLDERS for t in head):
+            return False  # a placeholder ("the thingy") stands for a thing: asked about
         back = start - 1
         while back > 0 and self.tokens[back].text in lexicon.CHORE_PARTICLES:
             back -= 1  # "iron out your route": the verb before the particle
@@ -429,6 +430,9 @@ class ClauseParser:
         if token.cls is T.ANAPHOR and token.text in {"it", "them"}:
             self.i += 1
             return Relation(kind=kind, reference_is_previous=True)
+        if token.text == "there" and kind != "near":
+            self.i += 1  # "the smoke alarm farthest from there": from where the robot then is
+            return Relation(kind=kind)
         if (
             token.text in ROBOT_WORDS
             or token.text in {"my", "your"}
@@ -646,7 +650,8 @@ def _room_word(w: _PhraseWords, i: int, end: int) -> None:
 def _head(w: _PhraseWords, i: int, end: int) -> None:
     token = w.tokens[i]
     w.head.extend(token.phrase or (token.word,))
-    w.plural = token.plural
+    # "the straighteners" are one pair, not every pair
+    w.plural = token.plural and token.text.split()[-1] not in ENGLISH.plural_only
 
 
 def _object_id(w: _PhraseWords, i: int, end: int) -> None:
