@@ -113,7 +113,7 @@ def ground(
                             mention,
                         )
                         continue
-                if grounder.is_bare_building_part(mention) and len(mentions) > 1:
+                if len(mentions) > 1 and grounder.is_bare_building_part(mention):
                     context.notes.append(_note(Code.PART_LEFT_OUT, mention=mention.text))
                     continue  # "the high chair in the corner"
                 context.position = step_start
@@ -820,20 +820,16 @@ class _Grounder:
         "coffee table" is a kind if the map has it; otherwise "table" is the kind and "coffee"
         must qualify it (a property value, a room) or the phrase names something absent.
         """
-        head = tuple(lexicon.canonical_adjective(w) for w in head)
+        head = tuple(map(lexicon.canonical_adjective, head))
         phrases = self.vocabulary.kind_phrases
-        joined = ("".join(head),)
-        if len(head) > 1 and head not in phrases and joined in phrases:  # "bird cage", "birdcage"
-            return phrases[joined], ()
+        if len(head) > 1 and head not in phrases and (joined := ("".join(head),)) in phrases:
+            return phrases[joined], ()  # "bird cage", "birdcage"
         for k in range(len(head)):
             suffix = head[k:]
             if suffix in phrases:  # the map's own name for a kind wins over compounds of it
-                same = (
-                    self.vocabulary.noun_first.get(suffix[0], frozenset())
-                    if len(suffix) == 1
-                    else frozenset()
-                )
-                return phrases[suffix] | same, head[:k]
+                keys = phrases[suffix]
+                same = self.vocabulary.noun_first.get(suffix[0]) if len(suffix) == 1 else None
+                return (keys | same if same else keys), head[:k]
         last = head[-1]
         if last in self.vocabulary.head_words:
             return self.vocabulary.head_words[last], head[:-1]
