@@ -292,7 +292,7 @@ def _then_after_before_that(runs: list[Run]) -> bool:
     as read do not say; asked about."""
     return any(
         last.last and a.cue in _BEFORE_CUES and b.cue is Cue.SEQUENCE and a.sentence == b.sentence
-        for last, a, b in zip(runs, runs[1:], runs[2:])
+        for last, a, b in zip(runs, runs[1:], runs[2:], strict=False)
     )
 
 
