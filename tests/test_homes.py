@@ -619,26 +619,12 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     (
         "blind_round16_groupchat",
-        "Jo: robot check the desk in my room then the one in Priya's room\nPriya: fine",
-    ): ("'my room' said by a speaker is not read as the speaker's room"),
-    (
-        "blind_round16_groupchat",
-        "Jo: robot go to the bed in my room\nJo: then the window in there",
-    ): ("'my room' said by a speaker is not read as the speaker's room"),
-    (
-        "blind_round16_groupchat",
         "Jo: robot check the windows in the living room and the kitchen\nSam: the kitchen first",
     ): ("'the kitchen first' (a room said for the window in it) is read as a room target"),
     (
         "blind_round16_groupchat",
         "Priya: can the robot check the radiator and the window\nJo: in which room tho",
     ): ("'in which room' in a chat is read as naming a room the home lacks (refused, not asked)"),
-    ("blind_round16_groupchat", "Priya: robot go to the green lamp in my room\nJo: it's blue?"): (
-        "'my room' said by a speaker is not read as the speaker's room, so the lamp is asked about"
-    ),
-    ("blind_round16_groupchat", "Jo: robot check the bathroom mirror in my room"): (
-        "'my room' said by a speaker is not read as the speaker's room (asked, not refused)"
-    ),
     ("blind_round16_sequence", "First, the refrigerator, and that's the only stop."): (
         "'that's the only stop' is read as naming a thing"
     ),

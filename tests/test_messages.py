@@ -1317,3 +1317,15 @@ def test_what_a_thing_holds_said_on_it() -> None:
     assert gate.handle("go to the cupboard with the mugs in it", START).plan == ["cupboard_1"]
     said = "go to the dining room cupboard with the mugs in it"
     assert gate.handle(said, START).decision == "reject"
+
+
+def test_my_room_in_a_chat_is_the_speakers_room() -> None:
+    home = build_home(
+        {
+            "jos_room": ("Jo's Room", [thing("bed_j", "bed", 1.0, 1.0)]),
+            "sams_room": ("Sam's Room", [thing("bed_s", "bed", 5.0, 5.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    said = "Jo: robot go to the bed in my room\nSam: ok"
+    assert gate.handle(said, START).plan == ["bed_j"]

@@ -74,6 +74,7 @@ def _may_close(text: str) -> bool:
 
 
 _SPEAKER = re.compile(r"^[ \t]*([A-Z][A-Za-z'\-]{0,20})[ \t]*:[ \t]*", re.MULTILINE)
+_MY_ROOM = re.compile(r"\bmy room\b", re.IGNORECASE)
 _TO_THE_ROBOT = re.compile(r"\s*(?:robot|rbt|bot)\b", re.IGNORECASE)
 
 
@@ -88,7 +89,15 @@ def _without_speakers(text: str) -> str:
     addressed = _TO_THE_ROBOT.match(text, speakers[0].end()) is not None
     if len(speakers) < 2 and not addressed:
         return text
-    return _SPEAKER.sub(" . ", text)  # each line said is a sentence of its own
+    lines = []
+    for line in text.split("\n"):
+        said = _SPEAKER.match(line)
+        if said is None:
+            lines.append(line)
+            continue
+        own = f"{said.group(1)}'s room"  # "Jo: check the lamp in my room": Jo's room
+        lines.append(" . " + _MY_ROOM.sub(own, line[said.end() :]))
+    return "\n".join(lines)  # each line said is a sentence of its own
 
 
 _ROOM_OR_LIST_WORDS = (
