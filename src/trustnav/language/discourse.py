@@ -8,11 +8,19 @@ or judge a clause (statements), from the phrase tables in :mod:`trustnav.languag
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from trustnav.language.lexicon import ENGLISH
-from trustnav.language.tokens import DETERMINERS, NAMED_THINGS, NOUNISH, VERBS, T, Token
+from trustnav.language.tokens import (
+    DETERMINERS,
+    NAMED_THINGS,
+    NOUNISH,
+    VERBS,
+    T,
+    Token,
+    join_phrases,
+    matches,
+)
 
 _QUIET = frozenset({T.PUNCT, T.FILLER, T.PRONOUN})
 """What may follow an end-only cancellation ("... Stop! Thanks.")."""
@@ -80,29 +88,7 @@ def _read_idioms(tokens: list[Token]) -> list[Token]:
         said = meaning or " ".join(phrase)
         return Token(text=said, word=said, cls=T.VERB if meaning else T.FILLER)
 
-    return _join_phrases(tokens, ENGLISH.idioms_by_first, as_one_word)
-
-
-def _join_phrases(
-    tokens: list[Token],
-    by_first: Mapping[str, tuple[tuple[str, ...], ...]],
-    joined: Callable[[tuple[str, ...]], Token],
-) -> list[Token]:
-    """Each phrase of a table (indexed by its first word) replaced by the one token it reads as."""
-    if all(t.text not in by_first for t in tokens):
-        return list(tokens)  # no phrase starts here (most instructions): one test per word
-    read: list[Token] = []
-    i = 0
-    while i < len(tokens):
-        starting = by_first.get(tokens[i].text)
-        phrase = next((p for p in starting if _matches(tokens, i, p)), None) if starting else None
-        if phrase is None:
-            read.append(tokens[i])
-            i += 1
-            continue
-        read.append(joined(phrase))
-        i += len(phrase)
-    return read
+    return join_phrases(tokens, ENGLISH.idioms_by_first, as_one_word)
 
 
 _NOT_TIME = frozenset({T.KIND, T.ROOM, T.OBJECT_ID})
@@ -178,14 +164,14 @@ def _cancel_at(tokens: list[Token], i: int) -> tuple[int, tuple[str, ...]] | Non
     first = tokens[i].text
     said_by_someone = i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU
     for phrase in ENGLISH.cancel_by_first.get(first, ()):
-        if _matches(tokens, i, phrase) and not said_by_someone:  # "I forget which one"
+        if matches(tokens, i, phrase) and not said_by_someone:  # "I forget which one"
             return i + len(phrase), phrase
     at_end = ENGLISH.cancel_at_end_by_first.get(first, ())
     if not at_end or (i > 0 and tokens[i - 1].text in _STATEMENT_SUBJECTS_OR_YOU):
         return None  # "if you don't mind"
     for phrase in at_end:
         end = i + len(phrase)
-        if _matches(tokens, i, phrase) and _nothing_asked_after(tokens[end:]):
+        if matches(tokens, i, phrase) and _nothing_asked_after(tokens[end:]):
             return end, phrase
     return None
 
@@ -230,10 +216,6 @@ def _named_object(tokens: list[Token], j: int) -> int | None:
     return None
 
 
-def _matches(tokens: list[Token], i: int, phrase: tuple[str, ...]) -> bool:
-    return tuple([t.text for t in tokens[i : i + len(phrase)]]) == phrase
-
-
 _BEFORE_A_NOUN = DETERMINERS | {T.ADJECTIVE, T.ALL}
 _CONTENT = NOUNISH | {T.ROOM, T.ANAPHOR}
 
@@ -245,7 +227,7 @@ def _has_content(tokens: list[Token]) -> bool:
 def _mark_avoidance(tokens: list[Token]) -> list[Token]:
     """Collapse "without going through" and friends into one AVOID token; "avoid zone:
     nursery" (an operator's label) avoids the nursery."""
-    tokens = _join_phrases(
+    tokens = join_phrases(
         tokens,
         ENGLISH.avoid_by_first,
         lambda phrase: Token(text=" ".join(phrase), word="avoid", cls=T.AVOID),
@@ -368,7 +350,9 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
     at = predicate_start(tokens, opens_sentence)
     if at is None:
         return False
-    wish = next((j for j in range(at, min(at + 2, len(tokens))) if tokens[j].text in _WISHES), None)
+    wish = next(
+        (j for j in range(at, min(at + 2, len(tokens))) if tokens[j].text in ENGLISH.wishes), None
+    )
     if wish is not None and not _a_time_follows(tokens, wish + 1):
         return False  # "both bikes in the garage need a look", "the washer might want checking"
     # "the sink should be checked", "the sofa is to be cleaned": a request in the passive
@@ -376,7 +360,6 @@ def _describes(tokens: list[Token], opens_sentence: bool) -> bool:
 
 
 _ASKED_PARTICIPLES = ENGLISH.participles_of_going | ENGLISH.participles_of_chores
-_WISHES = ENGLISH.wishes
 _HOW_LONG = frozenset({T.NUMBER, T.INDEFINITE, T.FILLER})
 
 

@@ -92,7 +92,7 @@ def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclus
     verb of its own; after a plain "not" only bare words go on ("not red, white or black")."""
     if clause.cue not in _LIST_CUES or clause.correction or not reading.targets:
         return False
-    if any(t.cls in {T.VERB, T.PURPOSE_VERB} or t.text in _ONLY for t in clause.tokens):
+    if any(t.cls in VERBS or t.text in _ONLY for t in clause.tokens):
         return False  # "skip the fridge, go to the oven", "forget the fridge, just the oven"
     if all(m.anaphoric for m in reading.targets) or is_statement(clause.tokens):
         return False  # "skip the dryer, it's fine"
@@ -102,6 +102,8 @@ def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclus
 
 
 _LIST_CUES = frozenset({Cue.NONE, Cue.ALTERNATIVE})
+"""How a list goes on, an exclusion's or a statement's: "and", "or", a comma ("she sleeps on the
+double bed or the single bed")."""
 _ONLY = frozenset({"just", "only"})
 _BEFORE_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.SUBORDINATE_BEFORE})
 _PREVIOUS_CUES = frozenset({Cue.BEFORE_PREVIOUS, Cue.AFTER_PREVIOUS})
@@ -138,8 +140,6 @@ def _qualify_previous(reading: ClauseReading, runs: list[Run], read: Linearised)
                 said.remove(negated)
 
 
-_STATEMENT_GOES_ON = frozenset({Cue.NONE, Cue.ALTERNATIVE})
-"""A statement goes on over "and" and "or" ("she sleeps on the double bed or the single bed")."""
 _SUBORDINATE = frozenset({Cue.SUBORDINATE_BEFORE, Cue.SUBORDINATE_AFTER, Cue.AFTER_SENTENCE})
 
 
@@ -325,7 +325,7 @@ def _names_a_set_to_pick_from(clause: Clause, targets: list[Mention]) -> bool:
         and said[0].text == "of"
         and len(targets) == 1
         and targets[0].quantity == "all"
-        and not any(t.cls in {T.VERB, T.PURPOSE_VERB} for t in said)
+        and not any(t.cls in VERBS for t in said)
     )
 
 
@@ -354,13 +354,13 @@ def _right_after(run: Run, clause: Clause, opens_sentence: bool, following: Clau
     """Said of the target before it: "the small rad, lounge, check the valve" (no article, no
     cue); or ending its sentence, right after it ("the steel sink. bathroom.", "the freezer...
     in the kitchen."). "In the hall, the door" and "Then the den: ..." scope what follows."""
+    same = clause.cue is Cue.NONE and run.sentence == clause.sentence
     bare = not any(
         t.cls is T.DEFINITE or t.text in ENGLISH.room_prepositions for t in clause.tokens
     )
-    if clause.cue is Cue.NONE and run.sentence == clause.sentence and bare:
+    if same and bare:
         return True
     ends = following is None or following.sentence != clause.sentence
-    same = clause.cue is Cue.NONE and run.sentence == clause.sentence
     next_one = opens_sentence and clause.cue in _NEXT_CUES and clause.sentence == run.sentence + 1
     return ends and (same or next_one)
 
@@ -473,14 +473,14 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         _qualify_previous(reading, runs, read)
         stating = is_statement(clause.tokens, opens_sentence) or (
             stating
-            and clause.cue in _STATEMENT_GOES_ON
+            and clause.cue in _LIST_CUES
             and not (clause.after_colon or correcting)  # "I change my opinion: the sink"
             and not opens_with_request_verb(clause.tokens)
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             things, known, room = _stated_things(clause.tokens, opens_sentence)
             goes_on = was_stating and (
-                clause.cue in _STATEMENT_GOES_ON
+                clause.cue in _LIST_CUES
                 and clause.sentence == stating_sentence
                 or opens_sentence  # "Is the lamp on? And is the window open? Check both."
                 and clause.sentence == stating_sentence + 1
@@ -502,17 +502,17 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         first_target = (bool(stated) or stated_room is not None) and all(
             m.names_room_only for r in runs for g in r.targets for m in g
         )
+        refers_back = first_target or was_stating and stated_known
         targets = (
             []
             if stating
             else [
                 _stated_referent(m, stated, stated_room, _in_there(clause.tokens))
-                if i == 0 and (first_target or was_stating and stated_known and m.anaphoric)
+                if i == 0 and refers_back and (first_target or m.anaphoric)
                 else m  # "Check the bathtub. Is the mirror steamed up? Look at that too."
                 for i, m in enumerate(reading.targets)
             ]
         )
-        refers_back = first_target or was_stating and stated_known
         plain = [m.text for m in reading.targets] == ["them"] and not stating
         if plain and refers_back and len(stated) > 1:
             targets = list(stated)  # "is the window open and is the microwave on? check them"

@@ -112,7 +112,6 @@ def names_a_detail(mention: Mention) -> bool:
     )
 
 
-_PLACEHOLDERS = ENGLISH.placeholders
 _PART_WORDS = ENGLISH.parts_of_things | ENGLISH.building_parts | ENGLISH.defects
 _PARTS = ENGLISH.parts_of_things | ENGLISH.small_parts | ENGLISH.defects
 
@@ -267,7 +266,7 @@ class ClauseParser:
         ("change the sheets"), or after "for" once a target is named ("inspect the shower for
         limescale"). A thing nobody has heard of is still a hallucination."""
         head = [t for t in self.tokens[start : self.i] if t.cls in NOUNISH]
-        if not head or any(t.cls is not T.UNKNOWN or t.word in _PLACEHOLDERS for t in head):
+        if not head or any(t.cls is not T.UNKNOWN or t.word in ENGLISH.placeholders for t in head):
             return False  # a placeholder ("the thingy") stands for a thing: asked about
         back = start - 1
         while back > 0 and self.tokens[back].text in lexicon.CHORE_PARTICLES:

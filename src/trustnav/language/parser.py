@@ -29,7 +29,7 @@ from trustnav.language.model import (
 from trustnav.language.noun_phrases import ClauseParser
 from trustnav.language.order_phrases import drop_order_phrases
 from trustnav.language.ordering import Constraint
-from trustnav.language.tokens import Token, tokenize
+from trustnav.language.tokens import Token, phrase_at, tokenize
 from trustnav.language.vocabulary import Vocabulary
 
 
@@ -128,11 +128,10 @@ def _order_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction 
     targets: the order is asked about, never guessed."""
     if sum(len(step.targets) for step in steps) < 2 and not any(map(_is_set, steps)):
         return None
-    texts = [t.text for t in tokens]
-    for i, text in enumerate(texts):
-        for phrase in ENGLISH.order_words_unread_by_first.get(text, ()):
-            if tuple(texts[i : i + len(phrase)]) == phrase:
-                return OrderContradiction("unread", (" ".join(phrase),))
+    for i in range(len(tokens)):
+        phrase = phrase_at(tokens, i, ENGLISH.order_words_unread_by_first)
+        if phrase is not None:
+            return OrderContradiction("unread", (" ".join(phrase),))
     return None
 
 

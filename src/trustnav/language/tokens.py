@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import itertools
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from enum import Enum
 
@@ -430,7 +430,7 @@ def _contextual(tokens: list[Token], i: int) -> Token:
     return token
 
 
-_COPULAS = ENGLISH.copulas | {"is"}
+_COPULAS = ENGLISH.copulas
 _AFTER_A_PRONOUN = frozenset(
     {T.PUNCT, T.AFTER, T.BEFORE, T.SEQUENCE, T.FIRST, T.FILLER, T.CONJUNCTION}
 )
@@ -590,8 +590,41 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
 
 
 def _idiom_at(tokens: list[Token], i: int) -> bool:
-    said = tuple(t.text for t in tokens[i : i + 6])
-    return any(said[: len(p)] == p for p in ENGLISH.idioms_by_first.get(tokens[i].text, ()))
+    return phrase_at(tokens, i, ENGLISH.idioms_by_first) is not None
+
+
+def matches(tokens: list[Token], i: int, phrase: tuple[str, ...]) -> bool:
+    """Whether the words of ``tokens`` from ``i`` are ``phrase``."""
+    return tuple([t.text for t in tokens[i : i + len(phrase)]]) == phrase
+
+
+def phrase_at(
+    tokens: list[Token], i: int, by_first: Mapping[str, tuple[Phrase, ...]]
+) -> Phrase | None:
+    """The first phrase of a table (indexed by its first word) that starts at ``i``, if any."""
+    starting = by_first.get(tokens[i].text)
+    return next((p for p in starting if matches(tokens, i, p)), None) if starting else None
+
+
+def join_phrases(
+    tokens: list[Token],
+    by_first: Mapping[str, tuple[Phrase, ...]],
+    joined: Callable[[Phrase], Token],
+) -> list[Token]:
+    """Each phrase of a table (indexed by its first word) replaced by the one token it reads as."""
+    if all(t.text not in by_first for t in tokens):
+        return list(tokens)  # no phrase starts here (most instructions): one test per word
+    read: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        phrase = phrase_at(tokens, i, by_first)
+        if phrase is None:
+            read.append(tokens[i])
+            i += 1
+            continue
+        read.append(joined(phrase))
+        i += len(phrase)
+    return read
 
 
 def _asks_after(tokens: list[Token], j: int) -> bool:
@@ -652,7 +685,7 @@ def _describing_words(tokens: list[Token], vocabulary: Vocabulary) -> None:
             token.cls is T.UNKNOWN
             and len(token.text) >= _DESCRIBING_LENGTH
             and token.text.endswith(ENGLISH.adjective_endings)
-            and token.word not in ENGLISH.noun_parts | ENGLISH.not_sub_kind_modifiers
+            and token.word not in _NO_DESCRIBING_WORDS
             and (after.cls is T.KIND and not after.absent or after.cls is T.ADJECTIVE)
             and not _records_free_values(after, vocabulary)
         ):
@@ -660,6 +693,7 @@ def _describing_words(tokens: list[Token], vocabulary: Vocabulary) -> None:
 
 
 _DESCRIBING_LENGTH = 6
+_NO_DESCRIBING_WORDS = ENGLISH.noun_parts | ENGLISH.not_sub_kind_modifiers
 
 
 def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
@@ -668,22 +702,20 @@ def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
     read = list(tokens)
     i = 0
     while (i := i + 1) < len(read) - 1:
-        tokens, token = read, read[i]
-        described = token.text in _THINGS and tokens[i - 1].cls is T.DEFINITE
-        where = token.text == "where" and (
-            tokens[i - 1].text in _TO_A_PLACE or tokens[i - 1].cls is T.SEQUENCE
-        )
-        if where or described and tokens[i + 1].text in _USE_STARTS:
-            end = _description_end(tokens, i + 1)
-            kind = _kind_of_use(tokens[i + 1 : end], vocabulary)
+        token, before, after = read[i], read[i - 1], read[i + 1]
+        described = token.text in _THINGS and before.cls is T.DEFINITE
+        where = token.text == "where" and (before.text in _TO_A_PLACE or before.cls is T.SEQUENCE)
+        if where or described and after.text in _USE_STARTS:
+            end = _description_end(read, i + 1)
+            kind = _kind_of_use(read[i + 1 : end], vocabulary)
             if kind is not None:  # "the thing you boil water in": the kettle
                 read[i:end] = [kind]  # the use said is no target, nor a break before a room
                 continue
         if (
             where
             or described
-            and tokens[i + 1].text in _DESCRIPTION_STARTS
-            and not _named_by_its_use(tokens, i + 1)
+            and after.text in _DESCRIPTION_STARTS
+            and not _named_by_its_use(read, i + 1)
         ):  # described, but by nothing the table of uses knows: asked about, never dropped
             token.cls, token.word, token.phrase = T.UNKNOWN, "thingy", ("thingy",)
     return read
@@ -737,7 +769,7 @@ def _named_by_its_use(tokens: list[Token], j: int) -> bool:
     if tokens[j].text != "for":
         return False
     for token in tokens[j + 1 :]:
-        if token.cls in {T.PUNCT, T.SEQUENCE, T.CONJUNCTION}:
+        if token.cls in _DESCRIPTION_ENDS:
             return False
         if token.cls is T.KIND and not token.absent:
             return True
@@ -790,28 +822,18 @@ def _merged_pairs(
 
 def _ruling_out(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
     """ "leave out the sofa", "don't bother with the sofa", "everything apart from the bike":
-    each phrase of the exclusion table becomes one skip or exception token."""
-    read: list[Token] = []
-    i = 0
-    while i < len(tokens):
-        said = tuple(t.text for t in tokens[i : i + 5])
-        phrase = next(
-            (p for p in ENGLISH.exclusion_by_first.get(tokens[i].text, ()) if said[: len(p)] == p),
-            None,
-        )
-        if phrase is None and tokens[i].text == "leave" and _left_alone(tokens, i + 1):
-            phrase = ("leave",)  # "Leave the plant.", "leave the sofa alone"
-        if phrase is None:
-            read.append(tokens[i])
-            i += 1
-            continue
-        skips = ENGLISH.exclusion_phrases.get(phrase, "skip") == "skip"
-        read.append(
-            Token(text=" ".join(phrase), word="skip", cls=T.SKIP)
-            if skips
-            else Token(text="except", word="except", cls=T.NEGATION)
-        )
-        i += len(phrase)
+    each phrase of the exclusion table becomes one skip or exception token; "Leave the plant."
+    (a thing left alone) skips it."""
+
+    def ruling(phrase: Phrase) -> Token:
+        if ENGLISH.exclusion_phrases[phrase] == "skip":
+            return Token(text=" ".join(phrase), word="skip", cls=T.SKIP)
+        return Token(text="except", word="except", cls=T.NEGATION)
+
+    read = join_phrases(tokens, ENGLISH.exclusion_by_first, ruling)
+    for i, token in enumerate(read):
+        if token.text == "leave" and _left_alone(read, i + 1):
+            read[i] = Token(text="leave", word="skip", cls=T.SKIP)
     return read
 
 

@@ -139,11 +139,8 @@ def expand_shortening(
     if len(found) != 1:
         return None
     full = found.pop()
-    if full.startswith(word) and full not in marked_words:
-        from wordfreq import zipf_frequency
-
-        if zipf_frequency(word, "en") >= CLIPPING_ZIPF:
-            return None
+    if full.startswith(word) and full not in marked_words and _zipf(word) >= CLIPPING_ZIPF:
+        return None
     return full
 
 
@@ -152,9 +149,9 @@ SKELETON_SHARE = 0.6
 
 
 def _shortens(word: str, full: str, skeleton: bool) -> bool:
-    if full.startswith(word) or not skeleton:
-        return full.startswith(word)
-    if word[0] != full[0]:
+    if full.startswith(word):
+        return True
+    if not skeleton or word[0] != full[0]:
         return False
     letters = iter(full)
     in_order = all(ch in letters for ch in word)  # the letters of word, in order, within full
