@@ -652,12 +652,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): ("'save the garage for last' is read as a room target"),
     (
         "blind_round16_sequence",
-        "The hall mirror last of all; before that, the shoe rack and then the coat rack.",
-    ): (
-        "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
-    ),
-    (
-        "blind_round16_sequence",
         "In between the bed and the wardrobe in bedroom 2, pop by the nightstand.",
     ): (
         "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"

@@ -1329,3 +1329,8 @@ def test_my_room_in_a_chat_is_the_speakers_room() -> None:
     gate = build_navigator("ra-sgf", home)
     said = "Jo: robot go to the bed in my room\nSam: ok"
     assert gate.handle(said, START).plan == ["bed_j"]
+
+
+def test_before_that_then_keeps_a_target_said_last_of_all_last() -> None:
+    said = "The piano last of all; before that, the sofa and then the bookshelf."
+    assert outcome(said) == ("execute", ["sofa_l", "bookshelf_l", "piano_l"])

@@ -287,15 +287,6 @@ def _restates_set(mention: Mention, said_last: Mention) -> bool:
     )
 
 
-def _then_after_before_that(runs: list[Run]) -> bool:
-    """ "X last of all; before that, A and then B": B must go before X too, which the cues
-    as read do not say; asked about."""
-    return any(
-        last.last and a.cue in _BEFORE_CUES and b.cue is Cue.SEQUENCE and a.sentence == b.sentence
-        for last, a, b in zip(runs, runs[1:], runs[2:], strict=False)
-    )
-
-
 def _said_in_any_order_after(runs: list[Run], any_order: set[int]) -> list[Run]:
     """ "workbench. bike. freezer. any order, whatever's nearest.": a sentence that only says
     "in any order" makes one set of what was said before it."""
@@ -773,8 +764,6 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     for run in runs:
         ordering.add(run)
     steps, read.order_conflict = ordering.steps()
-    if read.order_conflict is None and _then_after_before_that(runs):
-        read.order_conflict = OrderContradiction("unread", ("before that ... then",))
     read.steps, read.said, read.order = list(steps), ordering.mentions, ordering.all_constraints()
     read.steps = [
         replace(s, targets=tuple(map(_unnamed, s.targets)))
