@@ -1334,3 +1334,7 @@ def test_my_room_in_a_chat_is_the_speakers_room() -> None:
 def test_before_that_then_keeps_a_target_said_last_of_all_last() -> None:
     said = "The piano last of all; before that, the sofa and then the bookshelf."
     assert outcome(said) == ("execute", ["sofa_l", "bookshelf_l", "piano_l"])
+
+
+def test_shorthand_signs_stand_apart_from_each_other() -> None:
+    assert split_words(normalize("&&+")) == ["and", "and", "and"]

@@ -157,7 +157,7 @@ def _read_text_speak(text: str) -> str:
         text = _COUNT.sub(" ", text)
     if "its" in text:
         text = _ITS_OPENING.sub(r"\1it's", _ITS.sub("it's", text))
-    return _TEXT_SPEAK.sub(lambda m: ENGLISH.text_speak[m.group(0)], text)
+    return _TEXT_SPEAK.sub(lambda m: f" {ENGLISH.text_speak[m.group(0)]} ", text)
 
 
 def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str]:
