@@ -1317,6 +1317,41 @@ def test_what_a_thing_holds_said_on_it() -> None:
     assert gate.handle("go to the cupboard with the mugs in it", START).plan == ["cupboard_1"]
     said = "go to the dining room cupboard with the mugs in it"
     assert gate.handle(said, START).decision == "reject"
+    assert gate.handle("go to the cupboard where the plates are", START).plan == ["cupboard_2"]
+    assert gate.handle("the cupboard where we keep the glasses", START).plan == ["cupboard_3"]
+    assert gate.handle("go to the cupboard of glasses", START).plan == ["cupboard_3"]
+    assert gate.handle("the cupboard with the mugs on, please", START).plan == ["cupboard_1"]
+    # every cupboard records what it holds, and none holds cups
+    assert gate.handle("go to the cupboard with the cups in it", START).decision == "reject"
+
+
+def test_a_box_of_the_home_is_named_not_described() -> None:
+    home = build_home(
+        {
+            "garage": (
+                "Garage",
+                [
+                    thing("box_1", "box", 1.0, 1.0, contains="tools"),
+                    thing("box_2", "box", 3.0, 1.0, contains="camping gear"),
+                ],
+            ),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    assert gate.handle("the box with the camping gear in, go there", START).plan == ["box_2"]
+
+
+def test_what_a_thing_holds_cannot_decide_where_its_kind_records_none() -> None:
+    home = build_home(
+        {
+            "kitchen": ("Kitchen", [thing("bin_1", "bin", 1.0, 1.0)]),
+            "garage": ("Garage", [thing("bin_2", "bin", 9.0, 1.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    assert gate.handle("go to the bin with the recycling in it", START).decision == "clarify"
+    result = gate.handle("the kitchen bin with the recycling in it", START)
+    assert result.plan == ["bin_1"] and any("not checked" in f for f in result.risk.flags)
 
 
 def test_my_room_in_a_chat_is_the_speakers_room() -> None:

@@ -252,7 +252,35 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         },
     ),
     ("with, made of", "the table made of oak", {"head": ("table",), "modifiers": ("oak",)}),
+    ("of what it holds", "the plant of ferns", {"head": ("plant",), "holds": ("fern",)}),
+    (
+        "where it is kept",
+        "the wardrobe where we keep the blankets",
+        {"head": ("wardrobe",), "holds": ("blanket",)},
+    ),
 ]
+
+
+@pytest.mark.parametrize(
+    ("text", "mention"),
+    [
+        ("the table with the books on it", {"head": ("table",), "holds": ("book",)}),
+        ("the wardrobe with the coats in", {"head": ("wardrobe",), "holds": ("coat",)}),
+        (
+            "the wardrobe with the coats in in the kitchen",
+            {"head": ("wardrobe",), "holds": ("coat",), "room": {"words": ("kitchen",)}},
+        ),
+        ("the wardrobe where the coats are", {"head": ("wardrobe",), "holds": ("coat",)}),
+        ("the drawers of the oak desk", {"head": ("drawer",)}),
+    ],
+)
+def test_what_a_thing_holds_is_read_apart_from_its_properties(
+    vocabulary: Vocabulary, text: str, mention: dict[str, Any]
+) -> None:
+    found = noun_phrases.ClauseParser(tokenize(text, vocabulary)[0]).noun_phrase()
+    assert found is not None
+    plain = _plain(found)
+    assert {k: plain.get(k) for k in mention} == mention
 
 
 @pytest.fixture

@@ -593,7 +593,12 @@ class _Grounder:
             return self.candidates_of_kind(mention, context, notes, sub_kinds=False)
         except _Failure as failure:
             placed = mention.room is not None or bool(mention.not_rooms)
-            if failure.status is not Status.CONFLICT or not placed or mention.modifiers:
+            if (
+                failure.status is not Status.CONFLICT
+                or not placed
+                or mention.modifiers
+                or mention.holds
+            ):
                 raise
             try:  # "the lamp in the den" is the den's floor lamp if nothing of the plain kind fits
                 found = self.candidates_of_kind(mention, context, notes, sub_kinds=True)
@@ -658,6 +663,8 @@ class _Grounder:
             )
         for word in mention.modifiers:
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
+        if mention.holds:
+            candidates = self.holding(mention.holds, candidates, where, notes)
         for word in mention.not_modifiers:  # "the lamp that is not white"
             try:
                 having = set(self.apply_modifier(word, candidates, where, [], compound=False))
@@ -923,6 +930,27 @@ class _Grounder:
                 similar=similar,
             )
         notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
+        return candidates
+
+    def holding(
+        self, words: tuple[str, ...], candidates: list[str], kind_name: str, notes: list[Finding]
+    ) -> list[str]:
+        """ "the drawer where the batteries are": the candidates that record every word among
+        their values. None does: a conflict if the kind records what its objects hold (a
+        contents property), else the words cannot decide (unknown is not false)."""
+        said = " ".join(words)
+        held = [c for c in candidates if all(c in self.matching(w, [c]) for w in words)]
+        if held:
+            return held
+        if self.kind_records(candidates, "contents"):
+            raise _fail(
+                Code.VALUE_NOT_FOUND,
+                Status.CONFLICT,
+                kind=kind_name,
+                word=f"with {said}",
+                objects=tuple(candidates),
+            )
+        notes.append(_note(Code.UNCHECKED, word=said, kind=kind_name))
         return candidates
 
     def compare(

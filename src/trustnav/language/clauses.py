@@ -119,8 +119,9 @@ class _Splitter:
             self.current.cue = next_cue  # ". But before that, ...": the specific cue wins
 
     def verb_opens_main(self) -> bool:
-        """A verb after the clause named something, unless it follows "to" ("go to find")."""
-        return self.has_content() and not _after_to(self.current)
+        """A verb after the clause named something, unless it follows "to" ("go to find") or
+        "where we" ("the cupboard where we keep the glasses": what the cupboard holds)."""
+        return self.has_content() and not _after_to(self.current) and not _after_where(self.current)
 
     def after_a_target(self) -> bool:
         """Something was named before, in this clause or an earlier one ("the kettle | to
@@ -410,3 +411,8 @@ CLAUSE_MATCHER = Matcher(CLAUSE_RULES)
 
 def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
+
+
+def _after_where(clause: Clause) -> bool:
+    said = clause.tokens[-2:]
+    return len(said) == 2 and said[0].text == "where" and said[0].cls is said[1].cls is T.PRONOUN

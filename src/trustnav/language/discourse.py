@@ -386,6 +386,8 @@ def predicate_start(tokens: list[Token], opens_sentence: bool) -> int | None:
                 return i  # "is the back door locked", "is the shower dripping"
         if token.cls is T.VERB or token.cls is T.PUNCT:
             return None
+        if seen_noun and token.text == "where" and token.cls is T.PRONOUN:
+            return None  # "the cupboard where we keep the glasses": a thing, by what it holds
         seen_noun = seen_noun or token.cls in _SUBJECT_WORDS
     return None
 

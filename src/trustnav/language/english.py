@@ -524,6 +524,17 @@ PROPERTY_NAME_CLASSES = {
     "side": "position",
     "placement": "position",
     "age": "age",
+    "contains": "contents",
+    "contents": "contents",
+    "content": "contents",
+    "holds": "contents",
+    "holding": "contents",
+    "stores": "contents",
+    "storage": "contents",
+    "stored": "contents",
+    "items": "contents",
+    "inside": "contents",
+    "keeps": "contents",
 }
 
 
@@ -923,6 +934,11 @@ CARRYING_VERBS = frozenset(
 )
 """Verbs of carrying: with one, a thing this home lacks is what is carried and the known thing
 beside it is where to go ("put the post on the chair", "get the towels out of the cupboard")."""
+KEEPING_VERBS = frozenset(
+    "keep keeps kept put store stores stored leave left stash stashed hide hid hidden".split()
+)
+"""Verbs of keeping a thing somewhere: "the cupboard where we keep the cleaning supplies" picks
+the cupboard by what it holds."""
 PARTS_OF_THINGS = frozenset(
     """drawer drawers handle handles door lid top back side front leg legs knob knobs tap taps
     edge surface inside underneath bottom shelf shelves button buttons seal seals hinge hinges

@@ -117,6 +117,7 @@ class Lexicon:
     until_last: frozenset[str]
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
+    keeping_verbs: frozenset[str]
     parts_of_things: frozenset[str]
     state_words: frozenset[str]
     abbreviations: Mapping[str, str]

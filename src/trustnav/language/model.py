@@ -51,6 +51,8 @@ class Mention:
     """ "the armchair that is not in the den"."""
     not_modifiers: tuple[str, ...] = ()
     """ "the lamp that is not white"."""
+    holds: tuple[str, ...] = ()
+    """What it is said to hold: "the drawer where the batteries are", "the box of toys"."""
     relation: Relation | None = None
     quantity: Quantity = "one"
     """ "one": the (must be unique); "any": a/any (nearest will do); "all": every/plural."""
@@ -156,6 +158,7 @@ def _all_words(mention: Mention) -> Iterator[str]:
     yield from mention.head
     yield from mention.modifiers
     yield from mention.not_modifiers
+    yield from mention.holds
     rooms = (mention.room,) if mention.room else ()
     for room in (*rooms, *mention.other_rooms, *mention.not_rooms):
         yield from room.words
@@ -183,6 +186,7 @@ def _normal(mention: Mention) -> Mention:
         head=_words(mention.head),
         modifiers=_words(mention.modifiers),
         not_modifiers=_words(mention.not_modifiers),
+        holds=_words(mention.holds),
         room=mention.room and _room(mention.room),
         other_rooms=tuple(_room(r) for r in mention.other_rooms),
         not_rooms=tuple(_room(r) for r in mention.not_rooms),

@@ -82,6 +82,7 @@ class _After:
     modifiers: list[str] = field(default_factory=list)
     not_rooms: list[RoomRef] = field(default_factory=list)
     not_modifiers: list[str] = field(default_factory=list)
+    holds: list[str] = field(default_factory=list)
 
 
 _PLACE_ADVERBS = frozenset("down up over out back".split())
@@ -333,11 +334,12 @@ class ClauseParser:
         other_rooms: list[RoomRef] = []
         not_rooms: list[RoomRef] = []
         not_modifiers: list[str] = []
+        holds: list[str] = []
         if with_relations:
             after = self.post_modifiers(room, w.superlative)
             rooms, relation = after.rooms, after.relation
             modifiers.extend(after.modifiers)
-            not_rooms, not_modifiers = after.not_rooms, after.not_modifiers
+            not_rooms, not_modifiers, holds = after.not_rooms, after.not_modifiers, after.holds
             if not head and room is not None and len(rooms) > 1:
                 # "the sauna in the kitchen": a room word used for a thing inside a room
                 head = [word for word in room.words if word not in ENGLISH.room_generic]
@@ -360,6 +362,7 @@ class ClauseParser:
             other_rooms=tuple(other_rooms),
             not_rooms=tuple(not_rooms),
             not_modifiers=tuple(not_modifiers),
+            holds=tuple(holds),
             relation=relation,
             quantity=quantity,
             count=None if w.picks_one else w.count,
@@ -862,11 +865,15 @@ def _near(q: _Qualifiers, i: int, end: int) -> None:
 
 def _with_values(q: _Qualifiers, i: int, end: int) -> None:
     tokens = q.parser.tokens
-    j = end
-    skip = {T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT, T.DEFINITE}
-    while j < len(tokens) and tokens[j].cls in skip:
-        j += 1
-    words = []  # "with capacity 8", "with 4 seats", "made of oak", "with the mugs in it"
+    start = _skipped(tokens, end, _BEFORE_VALUES)
+    content = _content_words(tokens, start)
+    said_of_it = _said_of_it(tokens, content[1]) if content else ""
+    if content and said_of_it:  # "the box with the camping gear in it": what it holds
+        q.after.holds.extend(content[0])
+        q.parser.i = content[1] + _SAID_OF_IT_LENGTH[said_of_it]
+        return
+    j = start
+    words = []  # "with capacity 8", "with 4 seats", "made of oak", "with the newspapers"
     while j < len(tokens) and tokens[j].cls in _SIZE_WORDS:
         if tokens[j].cls is not T.UNIT:
             words.append(tokens[j].word)
@@ -875,17 +882,91 @@ def _with_values(q: _Qualifiers, i: int, end: int) -> None:
         q.stop(i)
         return
     q.after.modifiers.extend(words)
-    if _said_of_it(tokens, j):  # "the table with the newspapers on it": it is the table
-        j += 2
     q.parser.i = j
 
 
-def _said_of_it(tokens: list[Token], j: int) -> bool:
-    return (
-        j + 1 < len(tokens)
-        and tokens[j].text in {"on", "in", "inside"}
-        and tokens[j + 1].text in {"it", "them"}
-    )
+def _of_contents(q: _Qualifiers, i: int, end: int) -> None:
+    """ "the box of old photos", "the basket of toys": what it holds, recorded by the map;
+    words that go on to a noun ("the drawers of the oak desk") name another thing."""
+    words, j = _values_after_of(q.parser.tokens, end)
+    q.after.holds.extend(words)
+    q.parser.i = j
+
+
+def _values_after_of(tokens: list[Token], j: int) -> tuple[list[str], int]:
+    j = _skipped(tokens, j, frozenset({T.DEFINITE}))
+    words = []
+    while j < len(tokens) and tokens[j].cls is T.ADJECTIVE:
+        words.append(tokens[j].word)
+        j += 1
+    return words, j
+
+
+def _contents_follow_of(q: _Qualifiers) -> bool:
+    tokens = q.parser.tokens
+    words, j = _values_after_of(tokens, q.parser.i + 1)
+    return bool(words) and not (j < len(tokens) and tokens[j].cls in _NOUN_OR_ROOM_WORDS)
+
+
+def _where_it_is_kept(q: _Qualifiers, i: int, end: int) -> None:
+    """ "the drawer where the batteries are", "the cupboard where we keep the cleaning
+    supplies": what it holds. Said of a kind that records nothing, it cannot decide."""
+    tokens = q.parser.tokens
+    j = end
+    if j < len(tokens) and tokens[j].cls is T.PRONOUN:  # "where we keep ..."
+        if j + 1 >= len(tokens) or tokens[j + 1].text not in ENGLISH.keeping_verbs:
+            q.stop(i)
+            return
+        j += 2
+    content = _content_words(tokens, _skipped(tokens, j, _BEFORE_VALUES))
+    if content is None:
+        q.stop(i)
+        return
+    words, j = content
+    while j < len(tokens) and tokens[j].text in ENGLISH.keeping_verbs | _BEING:
+        j += 1  # "where the batteries are kept", "where the photos go"
+    q.after.holds.extend(words)
+    q.parser.i = j
+
+
+def _skipped(tokens: list[Token], j: int, skip: frozenset[T]) -> int:
+    while j < len(tokens) and tokens[j].cls in skip:
+        j += 1
+    return j
+
+
+def _content_words(tokens: list[Token], j: int) -> tuple[list[str], int] | None:
+    """The words of what a thing holds, from ``j``: values the map records, or nouns it does
+    not (the gate says they were not checked)."""
+    words = []
+    while j < len(tokens) and tokens[j].cls in _CONTENT_WORDS and tokens[j].text not in _BEING:
+        if tokens[j].cls is not T.UNIT:
+            words.append(tokens[j].word)
+        j += 1
+    return (words, j) if words else None
+
+
+def _said_of_it(tokens: list[Token], j: int) -> str:
+    """How "in it" / "on it" is said after what a thing holds, if it is: "with the mugs in it",
+    "with the plants on", "with the camping gear in, go there"; "" if it is not."""
+    if j >= len(tokens) or tokens[j].text not in {"on", "in", "inside"}:
+        return ""
+    nxt = tokens[j + 1] if j + 1 < len(tokens) else None
+    if nxt is not None and nxt.text in {"it", "them"}:
+        return "it"
+    if nxt is None or nxt.cls in _AFTER_A_BARE_IN:  # "with the plants on in the study"
+        return "bare"
+    return ""
+
+
+_SAID_OF_IT_LENGTH = {"it": 2, "bare": 1}
+_BEFORE_VALUES = frozenset({T.FILLER, T.PREPOSITION, T.INDEFINITE, T.UNIT, T.DEFINITE})
+_CONTENT_WORDS = _SIZE_WORDS | {T.UNKNOWN, T.KIND}
+_AFTER_A_BARE_IN = frozenset(
+    {T.PUNCT, T.PREPOSITION, T.SEQUENCE, T.CONJUNCTION, T.BUT, T.VERB, T.FILLER}
+)
+_NOUN_OR_ROOM_WORDS = _NOUNISH_OR_ROOM | _ROOM_WORDS
+_BEING = frozenset("are is go goes live lives belong belongs sit sits get gets".split())
 
 
 QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
@@ -922,6 +1003,12 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         when=_Qualifiers.no_room_after_in,
     ),
     Rule(
+        "of what it holds",  # "the box of old photos": values the map records
+        (words("of"),),
+        _of_contents,
+        when=_contents_follow_of,
+    ),
+    Rule(
         "a room after in or of",
         (Tok(texts=ROOM_PREPOSITIONS | {"of"}, classes=frozenset({T.PREPOSITION})),),
         _room_after_preposition,
@@ -948,6 +1035,7 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
     ),
     Rule("next to, near", (of(T.NEAR),), _near),
     Rule("with, made of", (words("with made"),), _with_values),
+    Rule("where it is kept", (words("where"),), _where_it_is_kept),
 )
 """What may follow a noun, in the order tried; a token no rule takes ends the phrase."""
 

@@ -703,7 +703,9 @@ def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
     i = 0
     while (i := i + 1) < len(read) - 1:
         token, before, after = read[i], read[i - 1], read[i + 1]
-        described = token.text in _THINGS and before.cls is T.DEFINITE
+        described = (  # "the box with the camping gear": a box where the home has boxes
+            token.text in _THINGS and before.cls is T.DEFINITE and not _of_the_map(token)
+        )
         where = token.text == "where" and (before.text in _TO_A_PLACE or before.cls is T.SEQUENCE)
         if where or described and after.text in _USE_STARTS:
             end = _description_end(read, i + 1)
@@ -719,6 +721,10 @@ def _thing_described(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
         ):  # described, but by nothing the table of uses knows: asked about, never dropped
             token.cls, token.word, token.phrase = T.UNKNOWN, "thingy", ("thingy",)
     return read
+
+
+def _of_the_map(token: Token) -> bool:
+    return token.cls is T.KIND and not token.absent
 
 
 def _description_end(tokens: list[Token], j: int) -> int:

@@ -50,6 +50,9 @@ class Mention(_Frozen):
         default=(), description='"the armchair that is not in the den"'
     )
     not_modifiers: tuple[str, ...] = Field(default=(), description='"the lamp that is not white"')
+    holds: tuple[str, ...] = Field(
+        default=(), description='what it holds: "the drawer where the batteries are": ("battery",)'
+    )
     relation: Relation | None = None
     quantity: model.Quantity = Field(
         "one",
@@ -141,6 +144,7 @@ def _mention(mention: Mention) -> model.Mention:
         other_rooms=tuple(_room(r) for r in mention.other_rooms),
         not_rooms=tuple(_room(r) for r in mention.not_rooms),
         not_modifiers=mention.not_modifiers,
+        holds=mention.holds,
         relation=None
         if relation is None
         else model.Relation(
