@@ -367,6 +367,7 @@ def test_every_answer_loop_ends() -> None:
         ("go to the sync in the kitchen", ["sink_k"]),
         ("go to the tool chess", ["tool_chest_g"]),
         ("go to the work bench", ["workbench_g"]),
+        ("go to the tool ch est", ["tool_chest_g"]),
     ],
 )
 def test_misheard_words_are_read_towards_the_map(instruction: str, plan: list[str]) -> None:

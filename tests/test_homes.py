@@ -147,9 +147,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round11_handover", "rbt - pls go to the filing cabinet, staff room"): (
         "a carer's shorthand for the robot ('rbt') is read as a thing"
     ),
-    ("blind_round11_typos", "any window thats not in teh kitchen or the study, the closest one"): (
-        "rooms ruled out with 'or' are read as one room phrase, so it asks"
-    ),
     ("blind_round11_typos", "can u go by the lamb in the study"): (
         "an autocorrect slip to another real word ('lamb' for lamp) is never read towards the map (on purpose: a real word is not taken for a typo)"
     ),
@@ -260,9 +257,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     ("blind_round13_except", "Everything in the garage apart from the bike."): (
         "'everything in the garage' (every object of a room) is not read (asked)"
-    ),
-    ("blind_round13_except", "Go to any chair that isn't in the dining room or the study."): (
-        "'or' cuts the sentence before 'the study', so the second room is not ruled out (asked)"
     ),
     (
         "blind_round13_except",
@@ -800,12 +794,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "Every lamp, every one, except the one in my room, bedroom one, I mean.",
     ): (
         "'my room' is asked about; the room named after it ('bedroom one, I mean') is not read as its correction"
-    ),
-    (
-        "blind_round7_vague",
-        "Go to the microwave, the, er, the micro... microwave, and then to the coffee machine, and the bin.",
-    ): (
-        "an ellipsis ('micro...') ends a sentence, so the false start is not joined to the word after it"
     ),
     ("blind_round7_vague", "Go to the thingy in the bathroom, the one you flush, you know."): (
         "a placeholder named by what is done with it ('the one you flush') needs knowledge of things the parser does not have"

@@ -12,6 +12,7 @@ from trustnav.language.lexicon import ENGLISH
 from trustnav.language.parser import parse_instruction
 from trustnav.language.text import normalize, singular, split_words
 from trustnav.language.vocabulary import Vocabulary
+from trustnav.navigator import Navigator
 
 ROOMS: Rooms = {
     "hallway": (
@@ -800,6 +801,15 @@ def test_after_a_plain_not_what_follows_is_the_one_meant(dash: str) -> None:
     assert outcome(said) == ("execute", ["sink_u"])
 
 
+def test_after_a_plain_not_or_adds_another_ruled_out() -> None:
+    said = "The other sink, not the kitchen one or the one in the utility."
+    assert outcome(said) == ("execute", ["sink_b"])
+    assert outcome("Go to a sink, not the kitchen one or the one in the utility.") == (
+        "execute",
+        ["sink_b"],
+    )
+
+
 def test_a_list_of_exceptions_goes_on_past_a_comma() -> None:
     said = "Check every sink except the ones in the kitchen, the bathroom."
     assert outcome(said) == ("execute", ["sink_u"])
@@ -1372,4 +1382,54 @@ def test_before_that_then_keeps_a_target_said_last_of_all_last() -> None:
 
 
 def test_shorthand_signs_stand_apart_from_each_other() -> None:
-    assert split_words(normalize("&&+")) == ["and", "and", "and"]
+    assert split_words(normalize("sofa&&+fridge")) == ["sofa", "and", "fridge"]  # said once
+
+
+# --- round 17: floors, disfluent speech, conditions, memory -------------------------------
+def _house_on_floors() -> Navigator:
+    home = build_home(
+        {
+            "hall": ("Ground Floor Hall", [thing("mirror_h", "mirror", 1.0, 1.0)]),
+            "wc": (
+                "Downstairs Toilet",
+                [thing("toilet_w", "toilet", 3.0, 1.0), thing("sink_w", "sink", 3.5, 1.0)],
+            ),
+            "landing": ("First Floor Landing", [thing("mirror_l", "mirror", 20.0, 1.0)]),
+            "bath": (
+                "Upstairs Bathroom",
+                [thing("mirror_b", "mirror", 22.0, 1.0), thing("sink_b", "sink", 23.0, 1.0)],
+            ),
+        }
+    )
+    return build_navigator("ra-sgf", home)
+
+
+def test_a_floor_names_every_room_whose_name_says_it() -> None:
+    gate = _house_on_floors()
+    assert gate.handle("go to the mirror upstairs", START).decision == "clarify"
+    every = gate.handle("check every mirror upstairs", START)
+    assert (every.decision, sorted(every.plan)) == ("execute", ["mirror_b", "mirror_l"])
+    assert gate.handle("the mirror in the first-floor bathroom", START).plan == ["mirror_b"]
+    assert gate.handle("the sink, then the one upstairs", START).decision == "clarify"
+    said = "the sink downstairs, then the one upstairs"
+    assert gate.handle(said, START).plan == ["sink_w", "sink_b"]
+    assert gate.handle("the mirror downstairs", START).plan == ["mirror_h"]
+
+
+def test_a_room_said_with_another_word_for_its_last_word() -> None:
+    gate = _house_on_floors()  # "loo" for the Downstairs Toilet; the toilet is not visited
+    assert gate.handle("look at the sink in the downstairs loo", START).plan == ["sink_w"]
+
+
+def test_do_not_go_keeps_a_floor_clear() -> None:
+    result = _house_on_floors().handle("check the mirrors upstairs but don't go upstairs", START)
+    assert result.decision == "reject"
+
+
+def test_a_target_moved_against_the_order_it_was_said_in_is_asked_about() -> None:
+    said = "Check the sofa, then the piano. After the piano, the sofa."
+    assert outcome(said)[0] == "clarify"
+    assert outcome("Check the sofa and the piano. After the piano, the sofa.") == (
+        "execute",
+        ["piano_l", "sofa_l"],
+    )

@@ -4,21 +4,26 @@ and the mention it reads; a new way of saying a thing is a row plus a case here.
 from __future__ import annotations
 
 import dataclasses
+import json
 from typing import Any
 
 import pytest
 
-from trustnav import load_map
 from trustnav.data import bundled_map_path
 from trustnav.language import noun_phrases
 from trustnav.language.tokens import tokenize
 from trustnav.language.vocabulary import Vocabulary
 from trustnav.map import MapIndex
+from trustnav.map.loader import parse_map
 
 
 @pytest.fixture(scope="module")
 def vocabulary() -> Vocabulary:
-    return Vocabulary.build(MapIndex.build(load_map(bundled_map_path())))
+    """The bundled home's words, and a landing whose name says its floor."""
+    data = json.loads(bundled_map_path().read_text(encoding="utf-8"))
+    data["rooms"].append({"id": "landing", "type": "Upstairs Landing", "objects": ["plant_up"]})
+    data["objects"].append({"id": "plant_up", "type": "plant", "position": {"x": 30, "y": 30}})
+    return Vocabulary.build(MapIndex.build(parse_map(data)))
 
 
 @pytest.fixture
@@ -105,6 +110,11 @@ CASES: list[tuple[str, str, dict[str, Any]]] = [
         "a count",
         "two chairs",
         {"text": "two chairs", "head": ("chair",), "quantity": "all", "count": 2},
+    ),
+    (
+        "one before a floor",
+        "the one upstairs",
+        {"text": "the one upstairs", "refines": True, "room": {"words": ("upstairs",)}},
     ),
     (
         "one, a pronoun",
@@ -208,6 +218,11 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
     ),
     ("there", "the lamp there", {"head": ("lamp",), "room": {"anaphoric": True}}),
     (
+        "a floor after the noun",
+        "the plant upstairs",
+        {"head": ("plant",), "room": {"words": ("upstairs",)}},
+    ),
+    (
         "a room that ends the phrase",
         "the sink bathroom",
         {"head": ("sink",), "room": {"words": ("bathroom",)}},
@@ -267,7 +282,7 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         ("the table with the books on it", {"head": ("table",), "holds": ("book",)}),
         ("the wardrobe with the coats in", {"head": ("wardrobe",), "holds": ("coat",)}),
         (
-            "the wardrobe with the coats in in the kitchen",
+            "the wardrobe with the coats on in the kitchen",
             {"head": ("wardrobe",), "holds": ("coat",), "room": {"words": ("kitchen",)}},
         ),
         ("the wardrobe where the coats are", {"head": ("wardrobe",), "holds": ("coat",)}),

@@ -538,6 +538,15 @@ PROPERTY_NAME_CLASSES = {
 }
 
 
+FLOOR_NAMES: dict[str, tuple[tuple[str, ...], ...]] = {
+    "upstairs": (("upstairs",), ("first", "floor"), ("top", "floor"), ("upper", "floor")),
+    "downstairs": (("downstairs",), ("ground", "floor"), ("lower", "floor")),
+}
+"""The floors of a house and how they are said. Only room names tell floors: a room whose name
+says one ("Upstairs Bathroom", "First Floor Landing") is on it, so "the mirror upstairs" may be
+any mirror on that floor; in a home whose room names say none, the words name no room."""
+
+
 POSITIONAL_NOUNS = frozenset("floor wall ceiling desk table bedside reading dining corner".split())
 
 
@@ -664,8 +673,11 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
     ("do", "not", "go", "through"),
     ("not", "through"),
     ("bypass",),
+    ("don't", "go"),  # "don't go upstairs": after the longer phrases, which say how
+    ("do", "not", "go"),
 )
-"""Phrases after which a room (or object) is to be kept clear of, not visited."""
+"""Phrases after which a room (or object) is to be kept clear of, not visited; the first that
+matches is read, so a longer phrase comes before a shorter one it starts with."""
 
 STATEMENT_SUBJECTS = frozenset(
     "i we it he she they someone somebody nobody noone anyone anybody everyone everybody".split()

@@ -118,6 +118,7 @@ class Lexicon:
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     keeping_verbs: frozenset[str]
+    floor_names: Mapping[str, tuple[tuple[str, ...], ...]]
     parts_of_things: frozenset[str]
     state_words: frozenset[str]
     abbreviations: Mapping[str, str]

@@ -89,7 +89,8 @@ def _exclusion_of(tokens: list[Token]) -> Exclusion | None:
 
 def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclusion) -> bool:
     """A list after an exclusion goes on ruling out: joined by "and", "or" or a comma, with no
-    verb of its own; after a plain "not" only bare words go on ("not red, white or black")."""
+    verb of its own; after a plain "not" only bare words go on ("not red, white or black"), or
+    what "or" adds ("not the kitchen one or the one in the utility room")."""
     if clause.cue not in _LIST_CUES or clause.correction or not reading.targets:
         return False
     if any(t.cls in VERBS or t.text in _ONLY for t in clause.tokens):
@@ -98,7 +99,9 @@ def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclus
         return False  # "skip the dryer, it's fine"
     if excluding is not Exclusion.NOT:
         return True
-    return not any(t.cls in {T.DEFINITE, T.INDEFINITE} for t in clause.tokens)
+    return clause.cue is Cue.ALTERNATIVE or not any(
+        t.cls in {T.DEFINITE, T.INDEFINITE} for t in clause.tokens
+    )
 
 
 _LIST_CUES = frozenset({Cue.NONE, Cue.ALTERNATIVE})
@@ -843,8 +846,11 @@ class _Ordering:
         self.waiting_anchor: Anchored | None = None
         self.deferred: list[tuple[int, ...]] = []
         self.opened: tuple[int, ...] = ()
+        self.sequenced: set[tuple[int, int]] = set()
+        """Pairs of mentions said one "then" the other in a sentence."""
 
     def add(self, run: Run) -> None:
+        sequenced = run.cue is Cue.SEQUENCE and run.sentence == self.sentence
         if run.sentence != self.sentence:
             self.sentence, self.in_sentence = run.sentence, []
         anchor = self.anchor(run)
@@ -857,9 +863,12 @@ class _Ordering:
             self.anchored(run, anchor)
             return
         if anchor is not None and self.waiting_anchor is not None and not run.last:
+            self.keep_said_order(anchor, self.waiting_anchor)
             self.place(run, (anchor,))  # "before the toilet, the bathtub": moved, not revisited
             return
         nodes = self.new_nodes(run)
+        if sequenced:  # "the sofa, then the armchair": said in this order, on purpose
+            self.sequenced.update((p, n) for p in self.previous for n in nodes)
         if run.last:
             self.lasts.update(nodes)
             self.constraints.extend(Last(n) for n in nodes)
@@ -867,6 +876,14 @@ class _Ordering:
             self.deferred.append(nodes)  # "before Y, X": Y right after X
         else:
             self.place(run, nodes)
+
+    def keep_said_order(self, moved: int, anchored: Anchored) -> None:
+        """A target moved to the other side of one it was said in order with ("the sofa, then
+        the armchair. After the armchair, the sofa."): both orders stand, so the solver finds
+        them contradicting and the gate asks."""
+        said = (moved, anchored.anchor) if anchored.after else (anchored.anchor, moved)
+        if said in self.sequenced:
+            self.constraints.append(Before(*said))
 
     def anchored(self, run: Run, anchor: int) -> None:
         """A run that names a target already placed is its anchor, not a second visit."""

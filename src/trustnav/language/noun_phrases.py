@@ -690,6 +690,12 @@ PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
     Rule("all, every, both", (of(T.ALL),), _every),
     Rule("one of", (words("one", T.NUMBER), words("of")), _one_of),
     Rule("two of", (of(T.NUMBER), words("of")), _count),  # "two of the chairs": which two?
+    Rule(
+        "one before a floor",  # "then the one upstairs": another of the kind, on that floor
+        (words("one", T.NUMBER),),
+        _one,
+        ahead=(Tok(texts=frozenset(ENGLISH.floor_names), classes=frozenset({T.ROOM})),),
+    ),
     Rule("a room's number", (of(T.NUMBER),), _room_number, when=_PhraseWords.room_without_head),
     Rule(
         "a count",  # "two chairs", "3 red chairs"
@@ -820,6 +826,11 @@ def _room_after_preposition(q: _Qualifiers, i: int, end: int) -> None:
 
 def _there(q: _Qualifiers, i: int, end: int) -> None:
     q.after.rooms.append(RoomRef(anaphoric=True))
+
+
+def _floor_after(q: _Qualifiers, i: int, end: int) -> None:
+    q.after.rooms.append(RoomRef(words=(q.parser.tokens[i].word,)))
+    q.parser.i = end
 
 
 def _room_at_end(q: _Qualifiers, i: int, end: int) -> None:
@@ -1014,6 +1025,12 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         _room_after_preposition,
     ),
     Rule("there", (words("there", T.ANAPHOR),), _there),
+    Rule(
+        "a floor after the noun",  # "the bed downstairs instead", "the one upstairs, then"
+        (Tok(texts=frozenset(ENGLISH.floor_names), classes=frozenset({T.ROOM})),),
+        _floor_after,
+        when=lambda q: not q.after.rooms,
+    ),
     Rule(
         "a room that ends the phrase",
         (of(T.ROOM),),

@@ -41,6 +41,27 @@ _NUMBER_SIGN = re.compile(r"\bno\.\s*(?=\d)", re.IGNORECASE)
 """"room no. 3": a number sign before a number only; "the study... no. the desk" says no."""
 _COUNT = re.compile(r"(?<![\w])x ?\d+\b")
 """"all sinks x4", "bulbs x3": how many, said in a ticket's shorthand; the words say which."""
+_PAUSE = r"(?:\.\.\.+|\u2026)?\s*(?:(?:um+|uh+|er+|erm+|hmm+)\s+)*"
+DISFLUENCIES: tuple[tuple[str, re.Pattern[str], str], ...] = (
+    ("a stutter", re.compile(r"\b([a-z]{1,3})(?:-\1)*-(?=\1)"), ""),  # "k-k-kitchen"
+    (
+        "a word cut off and said again",  # "the ward- the wardrobe", "tumble dry- dryer"
+        re.compile(r"\b([a-z]{2,})-\s+(?:(?:um+|uh+|er+|erm+)\s+)*(?=(?:(?:the|a|an)\s+)?\1)"),
+        "",
+    ),
+    (
+        "a false start before a pause",
+        re.compile(r"\b([a-z]{2,})(?:\.\.\.+|\u2026)\s*(?=\1[a-z])"),
+        "",
+    ),
+    (  # "in the in the office", "the front... the front door", "the the sink"
+        "words said again",
+        re.compile(r"\b((?:[a-z']+\s+){0,2}[a-z']+)\s*" + _PAUSE + r"\s*\1\b"),
+        r"\1",
+    ),
+)
+"""How speech is disfluent, as a recogniser writes it down: each row a name, where it is, and
+what it is read as. Words said again are read once, however often they were said."""
 _ORDINAL_SUFFIX = re.compile(r"^\d+(st|nd|rd|th)$")
 _LETTERS_DIGITS = re.compile(r"[a-z]+|[0-9]+")
 _SEPARATORS = re.compile(r"[_\-]+")
@@ -146,7 +167,16 @@ def normalize(text: str) -> str:
     if not text.isprintable():  # printable text has no character of a "C" category
         text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
-    return _read_text_speak(text.lower())
+    return _fluent(_read_text_speak(text.lower()))
+
+
+def _fluent(text: str) -> str:
+    """The words a person meant, without the stutters, restarts and repeats of speech."""
+    for _name, pattern, meant in DISFLUENCIES:
+        before = None
+        while before != text:  # "the the the sofa": repeats are read once however many
+            before, text = text, pattern.sub(meant, text)
+    return text
 
 
 def _read_text_speak(text: str) -> str:

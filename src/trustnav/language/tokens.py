@@ -170,13 +170,18 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     while i < len(words):
         word = words[i]
         after = words[i + 1] if i + 1 < len(words) else ""
+        floor = _FLOOR_PHRASES.get((word, after))
+        if floor is not None and floor in vocabulary.room_words:
+            heard.append(floor)  # "the first-floor bathroom" where the rooms say their floor
+            i += 2
+            continue
         if after:
             joined = word + after
             if (
                 (joined,) in kinds
                 and (word, after) not in kinds
                 and not ((word,) in kinds and (after,) in kinds)
-            ):
+            ) or _split_by_the_recogniser(word, after, joined, vocabulary):
                 notes.append(f'read "{word} {after}" as "{joined}"')
                 heard.append(joined)
                 i += 2
@@ -202,6 +207,26 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
         heard.append(word)
         i += 1
     return heard
+
+
+_FLOOR_PHRASES = {
+    phrase: floor
+    for floor, phrases in ENGLISH.floor_names.items()
+    for phrase in phrases
+    if len(phrase) == 2
+}
+
+
+def _split_by_the_recogniser(word: str, after: str, joined: str, vocabulary: Vocabulary) -> bool:
+    """ "the wash ing machine": a word of the map's names heard as a word and a piece that is
+    no word at all ("ing"); two words of their own ("book shelf") are the other rule's."""
+    return (
+        len(after) <= 3
+        and joined in vocabulary.own_words
+        and not _is_known(after)
+        and after not in vocabulary.known_words
+        and not after.isdigit()
+    )
 
 
 def _numbered_room_shortened(word: str, number: str, vocabulary: Vocabulary) -> str | None:

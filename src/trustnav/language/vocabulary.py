@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
+from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -179,11 +180,12 @@ class Vocabulary:
         )
         room_phrases = (
             frozenset(
-                phrase
+                said
                 for room in index.rooms.values()
                 for label in (room.id, room.type, room.name)
                 if len(phrase := tuple(w for w in phrase_of(label) if w.isalpha() and len(w) > 1))
                 > 1
+                for said in _said_with_synonyms(phrase)
             )
             | _ROOM_NAMES_OF_ANY_HOME
         )
@@ -284,6 +286,19 @@ def _rooms_by_word(rooms: tuple[RoomVocabulary, ...]) -> dict[str, frozenset[str
     return {word: frozenset(ids) for word, ids in found.items()}
 
 
+def _said_with_synonyms(phrase: Phrase) -> Iterator[Phrase]:
+    """A room's name, and the name with its last word said another way ("downstairs loo")."""
+    yield phrase
+    for synonym in ENGLISH.synonyms_of.get(phrase[-1], ()):
+        yield (*phrase[:-1], synonym)
+
+
+def _says(words: Phrase, phrase: Phrase) -> bool:
+    """Whether ``phrase`` is said in ``words``, its words in a row."""
+    n = len(phrase)
+    return any(words[i : i + n] == phrase for i in range(len(words) - n + 1))
+
+
 def _own_room_words(room: RoomEntry) -> Phrase:
     return phrase_of(room.id) + phrase_of(room.type) + phrase_of(room.name)
 
@@ -301,6 +316,13 @@ def _room_vocabulary(index: MapIndex, room_id: str, owned: set[str]) -> RoomVoca
         if type_phrase in phrases or id_phrase in phrases:
             for phrase in phrases:
                 words.update(w for w in phrase if w not in owned or w in own)
+    if len(type_phrase) > 1:  # "the downstairs loo" for a Downstairs Toilet
+        words.update(ENGLISH.synonyms_of.get(type_phrase[-1], ()))
+    words.update(
+        floor
+        for floor, phrases in ENGLISH.floor_names.items()
+        if any(_says(own, phrase) for phrase in phrases)
+    )
     return RoomVocabulary(
         id=room.id,
         words=frozenset(words),
