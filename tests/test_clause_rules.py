@@ -49,6 +49,7 @@ FLAGS = {
     "correction": "correction",
     "opens_main": "main",
     "after_colon": "colon",
+    "condition": "if",
 }
 
 
@@ -58,6 +59,11 @@ def _shape(clause: Clause) -> str:
 
 
 CASES: list[tuple[str, str, list[str]]] = [
+    (
+        "a condition",
+        "go to it if the back door is open",
+        ["none|go to it|", "none|the back door is open|if"],
+    ),
     (
         "I'm after: looking for",
         "i am after my coat in the wardrobe",
@@ -292,6 +298,12 @@ ORDER_CASES: list[tuple[str, str, str, set[int]]] = [
         "the sofa and the fridge, whichever is closer",
         "the sofa and the fridge ,",
         {0},
+    ),
+    (
+        "whichever, by what cannot be seen",
+        "the sofa or the fridge, whichever has the remote on it",
+        "the sofa or the fridge ,",
+        set(),
     ),
     (
         "in any order",

@@ -463,9 +463,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round15_questions", "Could you tell me if the back door is locked? Go and look."): (
         "'could you tell me if X is ...' (a question inside a request) is not read as naming X"
     ),
-    ("blind_round15_questions", "Could you tell me if the garage door is shut? Go and look."): (
-        "'could you tell me if X ...' is not read as naming X (asked, not refused)"
-    ),
     ("blind_round15_questions", "Do we still have the old armchair in the den? Go to it."): (
         "'do we still have X' (a question about the home) is not read as naming X for 'it'"
     ),

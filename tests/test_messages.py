@@ -1433,3 +1433,42 @@ def test_a_target_moved_against_the_order_it_was_said_in_is_asked_about() -> Non
         "execute",
         ["piano_l", "sofa_l"],
     )
+
+
+@pytest.mark.parametrize(
+    ("said", "expected"),
+    [
+        ("If the piano is open, go to it.", ("execute", ["piano_l"])),
+        ("In case the piano is out of tune, check it.", ("execute", ["piano_l"])),
+        ("Check the piano, and if it is open, the sofa too.", ("execute", ["piano_l", "sofa_l"])),
+        ("If it is going to rain later, go to the piano.", ("execute", ["piano_l"])),
+        (
+            "Please, if possible, the piano and after that the sofa.",
+            ("execute", ["piano_l", "sofa_l"]),
+        ),
+        ("Go to the sofa if the cat isn't on it.", ("execute", ["sofa_l"])),
+        ("If the sauna is on, go to the piano.", ("execute", ["piano_l"])),
+    ],
+)
+def test_a_condition_names_no_target_but_sets_the_scene(
+    said: str, expected: tuple[str, list[str]]
+) -> None:
+    assert outcome(said) == expected
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "If the piano is open go to it, otherwise go to the sofa.",
+        "If the piano is open, go to the sofa, if not, the bookshelf.",
+        "Depending on whether the tv is on, the sofa or the piano.",
+        "Go to the sofa or the piano, whichever has the remote on it.",
+    ],
+)
+def test_a_choice_made_by_a_condition_is_asked_about(said: str) -> None:
+    assert outcome(said)[0] == "clarify"
+
+
+def test_otherwise_said_last_chooses_nothing() -> None:
+    said = "Is the piano shut? Would you go and see, she won't settle otherwise."
+    assert outcome(said) == ("execute", ["piano_l"])

@@ -127,15 +127,13 @@ MESSAGES: dict[Code, Callable[[Data], str]] = {
     ),
     Code.NOTHING_TO_GO_TO: lambda d: "found nothing in the instruction to go to",
     Code.ORDER_CONFLICT: lambda d: (
-        (
-            "the order is unclear: "
-            if d["contradiction"] == "unread"
-            else "the order contradicts itself: "
-        )
+        ORDER_OPENINGS.get(d["contradiction"], "the order contradicts itself: ")
         + ORDER_CONTRADICTIONS[d["contradiction"]].format(
             " and ".join(f'"{t}"' for t in d["targets"])
         )
-        + "; please say the whole instruction again in the order you want"
+        + ORDER_CLOSINGS.get(
+            d["contradiction"], "; please say the whole instruction again in the order you want"
+        )
     ),
     Code.TOO_LONG: lambda d: (
         f"the instruction is {d['length']} characters long; "
@@ -169,7 +167,15 @@ ORDER_CONTRADICTIONS: dict[str, str] = {
     "first_and_last": "{} is asked for both first and last",
     "beside_and_elsewhere": "{}: one is asked for right next to the other, and elsewhere too",
     "unread": "{} places a target in a way this reading cannot follow",
+    "conditional": "{} makes the choice of target depend on something I cannot check",
 }
+ORDER_OPENINGS: dict[str, str] = {
+    "unread": "the order is unclear: ",
+    "conditional": "the plan is unclear: ",
+}
+"""How the message opens, where it is not "the order contradicts itself: "."""
+ORDER_CLOSINGS: dict[str, str] = {"conditional": "; please say which to go to"}
+"""How the message ends, where it is not "please say the whole instruction again ..."."""
 """How ordering cues contradict (the ``contradiction`` of an ``ORDER_CONFLICT``)."""
 
 CONTEXT_REASONS: dict[str, str] = {

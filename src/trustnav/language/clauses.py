@@ -44,6 +44,8 @@ class Clause:
     """Opened with "no", "sorry", "I mean": its targets replace the target just named."""
     after_colon: bool = False
     """Follows "kitchen:": the room before the colon qualifies these targets."""
+    condition: bool = False
+    """Opened by "if" / "in case": it names no target, but sets the scene as a statement does."""
     opens_main: bool = False
     """Cut by a comma or a verb: "Before A, go to B" / "Before A check B" starts the main clause."""
 
@@ -121,7 +123,12 @@ class _Splitter:
     def verb_opens_main(self) -> bool:
         """A verb after the clause named something, unless it follows "to" ("go to find") or
         "where we" ("the cupboard where we keep the glasses": what the cupboard holds)."""
-        return self.has_content() and not _after_to(self.current) and not _after_where(self.current)
+        return (
+            self.has_content()
+            and not _after_to(self.current)
+            and not _after_where(self.current)
+            and not (self.current.condition and _verb_of_the_condition(self.current))
+        )
 
     def after_a_target(self) -> bool:
         """Something was named before, in this clause or an earlier one ("the kettle | to
@@ -191,6 +198,12 @@ def _next_phrase(s: _Splitter, i: int, end: int) -> None:
     s.close(Cue.NONE)
     s.current.opens_main = True
     s.current.tokens.extend(s.tokens[i:end])
+
+
+def _condition(s: _Splitter, i: int, end: int) -> None:
+    """A condition is a clause of its own ("go to it if the back door is open")."""
+    s.close(Cue.NONE)
+    s.current.condition = True
 
 
 def _either(s: _Splitter, i: int, end: int) -> None:
@@ -290,6 +303,7 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
     Rule("comma or colon", (words(", :", T.PUNCT),), _comma),
     Rule("arrow", (Tok(texts=ARROWS, classes=frozenset({T.PUNCT})),), _closes(Cue.SEQUENCE)),
     Rule("bracket", (of(T.PUNCT),), _drop),
+    Rule("a condition", (of(T.CONDITION),), _condition),  # "if the back door is open, ..."
     # lists and alternatives
     Rule("or", (words("or", T.CONJUNCTION),), _closes(Cue.ALTERNATIVE)),
     Rule("and", (of(T.CONJUNCTION),), _closes(Cue.NONE)),
@@ -411,6 +425,17 @@ CLAUSE_MATCHER = Matcher(CLAUSE_RULES)
 
 def _after_to(clause: Clause) -> bool:
     return bool(clause.tokens) and clause.tokens[-1].text == "to"
+
+
+def _verb_of_the_condition(clause: Clause) -> bool:
+    """ "if you can't find the remote", "if it's going to rain": the verb is the condition's."""
+    return bool(clause.tokens) and clause.tokens[-1].text in _LEADS_TO_A_VERB
+
+
+_LEADS_TO_A_VERB = frozenset(
+    "can could will would should not do does did you we i they he she it is are was were am be "
+    "has have had".split()
+)
 
 
 def _after_where(clause: Clause) -> bool:

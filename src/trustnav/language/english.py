@@ -719,7 +719,33 @@ CHORE_PARTICLES = frozenset("in out off on away back down up".split())
 """Particles of phrasal verbs ("push in the chair", "sweep out the fireplace", "iron out"): an
 unknown word at the head of a clause before one is a verb, and what follows is its object."""
 
-SUBORDINATORS = frozenset("if whether until till unless while".split())
+SUBORDINATORS = frozenset("until till while".split())
+CONDITION_OPENERS: tuple[tuple[str, ...], ...] = (
+    ("if",),
+    ("unless",),
+    ("whether",),
+    ("just", "in", "case"),
+    ("in", "case"),
+    ("provided", "that"),
+    ("as", "long", "as"),
+)
+"""What opens a condition ("if the back door is open, go to it", "in case the bath is
+running"): it names no target, but like a statement it sets the scene ("it" is the back door)."""
+CONDITIONAL_CHOICES: tuple[tuple[str, ...], ...] = tuple(
+    tuple(p.split())
+    for p in (
+        "otherwise",
+        "or else",
+        "if not",
+        "failing that",
+        "depending on",
+        "depending",
+    )
+)
+"""Words that choose between targets by a condition the gate cannot check ("if the back door
+is open go to it, otherwise the front door", "depending on whether the laundry is dry, the
+dryer or the ironing board"): the person is asked which to go to, never guessed. Said last
+("she won't settle otherwise") they choose nothing."""
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
 
 PREDICATE_STARTS = frozenset(

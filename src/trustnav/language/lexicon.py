@@ -118,6 +118,8 @@ class Lexicon:
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     keeping_verbs: frozenset[str]
+    condition_openers: tuple[tuple[str, ...], ...]
+    conditional_choices: tuple[tuple[str, ...], ...]
     floor_names: Mapping[str, tuple[tuple[str, ...], ...]]
     parts_of_things: frozenset[str]
     state_words: frozenset[str]
@@ -153,6 +155,8 @@ class Lexicon:
     cancel_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     cancel_at_end_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     avoid_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    condition_openers_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    conditional_choices_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     exclusion_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     order_words_unread_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     idioms_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
@@ -182,6 +186,8 @@ class Lexicon:
             "cancel_by_first": _by_first_word(self.cancel_phrases),
             "cancel_at_end_by_first": _by_first_word(self.cancel_at_end),
             "avoid_by_first": _by_first_word(self.avoid_phrases),
+            "condition_openers_by_first": _by_first_word(self.condition_openers),
+            "conditional_choices_by_first": _by_first_word(self.conditional_choices),
             "order_words_unread_by_first": _by_first_word(self.order_words_unread),
             "exclusion_by_first": _by_first_word(
                 tuple(sorted(self.exclusion_phrases, key=len, reverse=True))

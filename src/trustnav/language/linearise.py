@@ -428,6 +428,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     read = Linearised()
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
+    conditional = False  # the clause before was a condition ("if the back door is open")
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
     stated_either = False  # what statements named were alternatives ("on A or B")
@@ -447,6 +448,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             said_last = runs[-1].targets[-1][-1] if runs[-1].targets[-1][-1].head else said_last
         opens_sentence, sentence = clause.sentence != sentence, clause.sentence
         reading = ClauseParser(clause.tokens).parse()
+        if clause.condition:  # "if the cat isn't on it": a condition rules nothing out
+            reading.excluded, reading.skipped = [], []
         vague.update(id(m) for m in reading.vague)
         after_not = excluding is Exclusion.NOT  # "not the red one, | the blue one"
         listed = ClauseParser(clause.tokens).parse(keep_headless=True) if excluding else reading
@@ -465,11 +468,16 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             )
             excluding = _exclusion_of(clause.tokens) if ruled_out else None
         _qualify_previous(reading, runs, read)
-        stating = is_statement(clause.tokens, opens_sentence) or (
-            stating
-            and clause.cue in _LIST_CUES
-            and not (clause.after_colon or correcting)  # "I change my opinion: the sink"
-            and not opens_with_request_verb(clause.tokens)
+        stating = (
+            clause.condition
+            or is_statement(clause.tokens, opens_sentence)
+            or (
+                stating
+                and not conditional  # "if possible, the bed ...": a condition ends at its break
+                and clause.cue in _LIST_CUES
+                and not (clause.after_colon or correcting)  # "I change my opinion: the sink"
+                and not opens_with_request_verb(clause.tokens)
+            )
         )
         if stating:  # a statement names no target, but "it" may refer to what it names
             things, known, room = _stated_things(clause.tokens, opens_sentence)
@@ -599,12 +607,14 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             and (
                 is_aside(clause.tokens)
                 or was_stating
+                and not conditional  # "and if it's sunny, the garden bench after": asked for
                 and clause.sentence == stating_sentence
                 or _subject_of(clause, following)
             )
         ):
             targets = []  # "go to the dresser, I left my earrings on it after the party"
         was_stating, stating_sentence = stating, clause.sentence
+        conditional = clause.condition
         if clause.either and clause.cue is not Cue.ALTERNATIVE and len(targets) == 1:
             targets = [_nearest_will_do(targets[0])]  # "check either freezer"
         cue = clause.cue if clause.cue is not Cue.NONE else carried

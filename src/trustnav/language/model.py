@@ -19,7 +19,9 @@ from typing import Literal
 Quantity = Literal["one", "any", "all"]
 Choice = Literal["ask", "any"]
 RelationKind = Literal["nearest", "farthest", "near"]
-Contradiction = Literal["each_before", "first_and_last", "beside_and_elsewhere", "unread"]
+Contradiction = Literal[
+    "each_before", "first_and_last", "beside_and_elsewhere", "unread", "conditional"
+]
 
 
 @dataclass(frozen=True, slots=True)

@@ -24,6 +24,7 @@ def drop_order_phrases(tokens: list[Token]) -> OrderPhrases:
     state = OrderPhrases(tokens)
     i = 0
     while i < len(tokens):
+        state.at = i
         found = ORDER_PHRASE_MATCHER.first_match(state, tokens, i)
         if found is None:
             state.kept.append(tokens[i])
@@ -46,6 +47,8 @@ class OrderPhrases:
     """Sentences with "whichever is closer (first)": the list it follows has no order."""
     sentence: int = 0
     farthest_first: bool = False
+    at: int = 0
+    """Where the rules are being tried."""
 
 
 def _count_sentence(s: OrderPhrases, i: int, end: int) -> None:
@@ -79,6 +82,30 @@ _WHERE_I_AM = frozenset("there here you me".split())
 
 
 _FARTHER = frozenset("farther farthest further furthest".split())
+
+
+def _by_distance(tokens: list[Token], at: int) -> bool:
+    """ "whichever is closer", "whichever you like": a choice by distance, or left to the
+    robot; "whichever has the ice cream in it" is neither."""
+    said = []
+    for token in tokens[at + 1 :]:
+        if token.cls in {T.PUNCT, T.FIRST}:
+            break
+        said.append(token.text)
+    return not said or any(w in _DISTANCE for w in said) or set(said) <= _LEFT_TO_THE_ROBOT
+
+
+_DISTANCE = frozenset(
+    "closer closest nearer nearest nearby near farther farthest further furthest quicker "
+    "quickest shorter shortest easier easiest handier handiest convenient".split()
+)
+_LEFT_TO_THE_ROBOT = frozenset(
+    "you like want prefer fancy choose pick one ones is are order sequence way works suits".split()
+)
+
+
+def _drop(s: OrderPhrases, i: int, end: int) -> None:
+    """The words are read by no rule: dropped."""
 
 
 def _no_order(s: OrderPhrases, i: int, end: int) -> None:
@@ -122,7 +149,17 @@ ORDER_PHRASE_RULES: tuple[Rule[OrderPhrases], ...] = (
         (words("whichever"), _UP_TO_A_BREAK, of(T.FIRST)),
         _whichever_first,
     ),
-    Rule("whichever is closer", (words("whichever"), _UP_TO_A_BREAK), _whichever_first),
+    Rule(
+        "whichever is closer",
+        (words("whichever"), _UP_TO_A_BREAK),
+        _whichever_first,
+        when=lambda s: _by_distance(s.tokens, s.at),
+    ),
+    Rule(  # "whichever has the ice cream in it", "whichever one is free": a choice the gate
+        "whichever, by what cannot be seen",  # cannot make; "A or B" is asked about
+        (words("whichever"), _UP_TO_A_BREAK),
+        _drop,
+    ),
     Rule("nearest first", (of(T.NEAREST), words("one ones", star=True), of(T.FIRST)), _no_order),
     Rule(
         "farthest first",

@@ -117,7 +117,9 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             excluded=tuple(read.excluded)
             + tuple(m for m in read.skipped if not _names_a_target(m, read.steps)),
             avoided=tuple(read.avoided),
-            order_conflict=read.order_conflict or _order_unread(tokens, steps),
+            order_conflict=read.order_conflict
+            or _order_unread(tokens, steps)
+            or _chosen_by_a_condition(tokens, steps),
             notes=tuple(notes),
         )
     )
@@ -133,6 +135,22 @@ def _order_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction 
         if phrase is not None:
             return OrderContradiction("unread", (" ".join(phrase),))
     return None
+
+
+def _chosen_by_a_condition(tokens: list[Token], steps: list[Step]) -> OrderContradiction | None:
+    """ "If the back door is open go to it, otherwise the front door": which targets are meant
+    depends on what the gate cannot see, so it asks."""
+    if not steps:
+        return None
+    for i in range(len(tokens)):
+        phrase = phrase_at(tokens, i, ENGLISH.conditional_choices_by_first)
+        after = i + len(phrase) if phrase else 0
+        if phrase is not None and after < len(tokens) and tokens[after].text not in _ENDS:
+            return OrderContradiction("conditional", (" ".join(phrase),))
+    return None
+
+
+_ENDS = frozenset(". ! ?".split())
 
 
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:

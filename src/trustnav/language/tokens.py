@@ -55,6 +55,7 @@ class T(Enum):
     BUT = "but"
     UNIT = "unit"  # "inch" in "42 inch TV"
     PURPOSE = "purpose"  # "so that", "in order to": what follows is why, not where
+    CONDITION = "condition"  # "if", "in case": what follows sets the scene, names no target
     FILLER = "filler"
     UNKNOWN = "unknown"
 
@@ -603,6 +604,12 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
         ):
             token.text = token.word = "please"  # "it'd be lovely if you checked the oven"
             token.cls = T.FILLER
+        elif token.text in {"if", "whether"} and before in ENGLISH.looking_verbs:
+            token.cls = T.PURPOSE  # "go to the bed and see if the bottle's in it": what to see
+        elif (opener := phrase_at(tokens, i, ENGLISH.condition_openers_by_first)) is not None:
+            token.cls = T.CONDITION  # "if the back door is open", "in case the bath is running"
+            for said in tokens[i + 1 : i + len(opener)]:
+                said.text = ""
         elif (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
@@ -1005,8 +1012,9 @@ _NEIGHBOUR_RULES = (
         "purpose openers, prior to",
         _purpose_openers,
         words=frozenset({w for w, _ in _PURPOSE_OPENERS} | {"because", "prior"})
-        | ENGLISH.subordinators,
-        creates=frozenset({T.PURPOSE, T.BEFORE}),
+        | ENGLISH.subordinators
+        | frozenset(ENGLISH.condition_openers_by_first),
+        creates=frozenset({T.PURPOSE, T.BEFORE, T.CONDITION}),
     ),
     _NeighbourRule(
         "a list's numbering",
