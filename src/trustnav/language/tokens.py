@@ -11,6 +11,7 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from enum import Enum
+from functools import lru_cache
 
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.sign_offs import without_sign_off
@@ -144,7 +145,9 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
                 form = fixed
         canonical.append(form)
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
-    tokens = [_contextual(tokens, i) for i in range(len(tokens))]
+    for i, token in enumerate(tokens):
+        if token.text in _CONTEXTUAL_WORDS or token.cls is T.ORDINAL:
+            _contextual(tokens, i)
     texts = {t.text for t in tokens}
     classes = {t.cls for t in tokens}
     for rule in _NEIGHBOUR_RULES:  # each runs only where its trigger occurs
@@ -161,38 +164,18 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     "toy chess" the toy chest; a word the map itself uses is never changed.
     """
     heard: list[str] = []
-    kinds, own_pair_words, homophones = (
-        vocabulary.kind_phrases,
-        vocabulary.own_pair_words,
-        ENGLISH.homophones,
-    )
+    homophones = ENGLISH.homophones
     i = 0
     while i < len(words):
         word = words[i]
         after = words[i + 1] if i + 1 < len(words) else ""
         if after:
-            joined = word + after
-            if (
-                (joined,) in kinds
-                and (word, after) not in kinds
-                and not ((word,) in kinds and (after,) in kinds)
-            ):
-                notes.append(f'read "{word} {after}" as "{joined}"')
-                heard.append(joined)
+            fixed = _misheard_pair(word, after, vocabulary)
+            if fixed is not None:
+                notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
+                heard.extend(fixed)
                 i += 2
                 continue
-            pair = (singular(word), singular(after))
-            if (
-                (pair[0] in own_pair_words or pair[1] in own_pair_words)
-                and pair not in kinds
-                and pair not in vocabulary.absent_phrases
-            ):
-                fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
-                if fixed is not None:
-                    notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
-                    heard.extend(fixed)
-                    i += 2
-                    continue
         if word in homophones:
             word = _homophone(word, heard[-1] if heard else "", after, vocabulary, notes)
         room = _numbered_room_shortened(word, after, vocabulary)
@@ -202,6 +185,28 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
         heard.append(word)
         i += 1
     return heard
+
+
+@lru_cache(maxsize=65536)
+def _misheard_pair(word: str, after: str, vocabulary: Vocabulary) -> tuple[str, ...] | None:
+    """The words of the map that two words heard stand for ("fire place": the fireplace,
+    "toy chess": the toy chest), or None; read once per pair of words and home."""
+    kinds = vocabulary.kind_phrases
+    joined = word + after
+    if (
+        (joined,) in kinds
+        and (word, after) not in kinds
+        and not ((word,) in kinds and (after,) in kinds)
+    ):
+        return (joined,)
+    pair = (singular(word), singular(after))
+    if (
+        (pair[0] in vocabulary.own_pair_words or pair[1] in vocabulary.own_pair_words)
+        and pair not in kinds
+        and pair not in vocabulary.absent_phrases
+    ):
+        return correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
+    return None
 
 
 def _numbered_room_shortened(word: str, number: str, vocabulary: Vocabulary) -> str | None:
@@ -310,9 +315,18 @@ def _group_phrases(
                 i += n
                 break
         else:
-            tokens.append(_classify(words[i], canonical[i], plurals[i], vocabulary))
+            k = _classified(words[i], canonical[i], plurals[i], vocabulary)
+            tokens.append(  # a copy: the neighbour rules change tokens in place
+                Token(k.text, k.word, k.cls, k.plural, k.number, k.phrase, k.absent)
+            )
             i += 1
     return tokens
+
+
+@lru_cache(maxsize=65536)
+def _classified(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:
+    """What :func:`_classify` reads a word as in one home, read once (never handed out)."""
+    return _classify(word, form, plural, vocabulary)
 
 
 def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:
@@ -397,7 +411,11 @@ _NOUN_WORDS = ENGLISH.noun_parts | ENGLISH.placeholders
 """Known words that stay nouns (of no kind this home has), built once: a union per word is slow."""
 
 
-def _contextual(tokens: list[Token], i: int) -> Token:
+_CONTEXTUAL_WORDS = frozenset("next close round around by at on that this her first".split())
+"""The words :func:`_contextual` reads by their neighbours (and the ordinals)."""
+
+
+def _contextual(tokens: list[Token], i: int) -> None:
     """Words whose role depends on their neighbours: next, close, first, second, by, at, on."""
     token = tokens[i]
     after = tokens[i + 1] if i + 1 < len(tokens) else None
@@ -427,7 +445,6 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         token.cls = T.PRONOUN  # "check on her there": the cat, not "her" of a thing
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
         token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
-    return token
 
 
 _COPULAS = ENGLISH.copulas

@@ -54,8 +54,11 @@ class RoomVocabulary:
     number: int | None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Vocabulary:
+    """The words of one map. Equal only to itself, so hashed by identity: the parser's caches
+    of what a word reads as in this home are keyed on it (it never changes once built)."""
+
     index: MapIndex
     kind_phrases: dict[Phrase, frozenset[str]]
     """A phrase (own name, synonym or alias) -> the kind keys it names."""
