@@ -11,7 +11,6 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from enum import Enum
-from functools import lru_cache
 
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.sign_offs import without_sign_off
@@ -164,13 +163,13 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     "toy chess" the toy chest; a word the map itself uses is never changed.
     """
     heard: list[str] = []
-    homophones = ENGLISH.homophones
+    homophones, misheard = ENGLISH.homophones, vocabulary.memo(_misheard_pair)
     i = 0
     while i < len(words):
         word = words[i]
         after = words[i + 1] if i + 1 < len(words) else ""
         if after:
-            fixed = _misheard_pair(word, after, vocabulary)
+            fixed = misheard(word, after)
             if fixed is not None:
                 notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
                 heard.extend(fixed)
@@ -187,10 +186,9 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     return heard
 
 
-@lru_cache(maxsize=65536)
 def _misheard_pair(word: str, after: str, vocabulary: Vocabulary) -> tuple[str, ...] | None:
     """The words of the map that two words heard stand for ("fire place": the fireplace,
-    "toy chess": the toy chest), or None; read once per pair of words and home."""
+    "toy chess": the toy chest), or None (read once per pair and home: see ``memo``)."""
     kinds = vocabulary.kind_phrases
     joined = word + after
     if (
@@ -290,6 +288,7 @@ def _group_phrases(
     canonical_adjectives = ENGLISH.adjective_canonical
     adjusted = [canonical_adjectives.get(w, w) for w in canonical]
     starts = vocabulary.phrase_starts
+    classified = vocabulary.memo(_classify)
     while i < len(words):
         may_start = canonical[i] in starts or adjusted[i] in starts
         for n in range(min(longest, len(words) - i) if may_start else 1, 1, -1):
@@ -315,18 +314,12 @@ def _group_phrases(
                 i += n
                 break
         else:
-            k = _classified(words[i], canonical[i], plurals[i], vocabulary)
-            tokens.append(  # a copy: the neighbour rules change tokens in place
+            k = classified(words[i], canonical[i], plurals[i])  # read once per home: a copy,
+            tokens.append(  # as the neighbour rules change tokens in place
                 Token(k.text, k.word, k.cls, k.plural, k.number, k.phrase, k.absent)
             )
             i += 1
     return tokens
-
-
-@lru_cache(maxsize=65536)
-def _classified(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:
-    """What :func:`_classify` reads a word as in one home, read once (never handed out)."""
-    return _classify(word, form, plural, vocabulary)
 
 
 def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Token:

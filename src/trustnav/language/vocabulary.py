@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
-from dataclasses import dataclass
-from functools import lru_cache
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import lru_cache, partial
+from typing import Any
 
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.text import words_of_label
@@ -54,11 +56,8 @@ class RoomVocabulary:
     number: int | None
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True)
 class Vocabulary:
-    """The words of one map. Equal only to itself, so hashed by identity: the parser's caches
-    of what a word reads as in this home are keyed on it (it never changes once built)."""
-
     index: MapIndex
     kind_phrases: dict[Phrase, frozenset[str]]
     """A phrase (own name, synonym or alias) -> the kind keys it names."""
@@ -106,6 +105,10 @@ class Vocabulary:
     words may be read as."""
     own_pair_words: frozenset[str]
     """The words of ``own_pairs``: a pair of words with neither is not misheard."""
+    memos: dict[Callable[..., Any], Callable[..., Any]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    """The caches of :meth:`memo`, kept with the vocabulary (and dropped with it)."""
 
     @classmethod
     def build(cls, index: MapIndex) -> Vocabulary:
@@ -250,15 +253,33 @@ class Vocabulary:
         """The object an id names; an id that reads as words ("fridge") names none."""
         return self.id_of_lower.get(lowered) if lowered in self.object_ids else None
 
+    def memo(self, function: Callable[..., Any]) -> Callable[..., Any]:
+        """``function`` with this vocabulary as its ``vocabulary`` argument, memoised: for pure
+        functions of the home's words, read once per home (what a word is, a pair misheard)."""
+        found = self.memos.get(function)
+        if found is None:
+            found = lru_cache(maxsize=MEMO_SIZE)(partial(function, vocabulary=self))
+            self.memos[function] = found
+        return found
+
     def rooms_named(self, words: set[str]) -> list[RoomVocabulary]:
         """Rooms that every one of ``words`` can name, in map order."""
-        found: frozenset[str] | None = None
-        for word in words:
-            ids = self.rooms_with_word.get(word, frozenset())
-            found = ids if found is None else found & ids
-        if not found:
-            return []
-        return sorted((self.room_by_id[i] for i in found), key=lambda r: self.room_order[r.id])
+        return list(self.memo(_rooms_named)(frozenset(words)))
+
+
+MEMO_SIZE = 65536
+"""Entries each of a vocabulary's memos keeps (the distinct words of what a home hears)."""
+
+
+def _rooms_named(words: frozenset[str], vocabulary: Vocabulary) -> tuple[RoomVocabulary, ...]:
+    found: frozenset[str] | None = None
+    for word in words:
+        ids = vocabulary.rooms_with_word.get(word, frozenset())
+        found = ids if found is None else found & ids
+    if not found:
+        return ()
+    rooms = (vocabulary.room_by_id[i] for i in found)
+    return tuple(sorted(rooms, key=lambda r: vocabulary.room_order[r.id]))
 
 
 def _kind_phrase(object_type: str) -> Phrase:
