@@ -129,10 +129,11 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
     plurals: list[bool] = []
+    unknown = vocabulary.memo(_is_unknown)
     for at, word in enumerate(words):
         form = singular(word)
         plurals.append(form != word)
-        if _is_unknown(word, form, vocabulary):
+        if unknown(word, form):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
             # "rad in kit.": a full stop marks shorthand for a room; not "the drum kit."
             stopped = at + 1 < len(words) and words[at + 1] == "."
@@ -647,19 +648,24 @@ def _asks_after(tokens: list[Token], j: int) -> bool:
 def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
     bracket_open = False
     for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
-        bracket_open = (bracket_open or number.text == "(") and number.text != ")"
+        if number.text in _BRACKETS:
+            bracket_open = number.text == "("
+        if mark.text not in _LIST_MARKS:
+            continue  # only a word before ")" or "." may number a list
         before = tokens[i - 1].cls if i else T.PUNCT
         opens = (
             before is T.PUNCT or before is T.KIND or mark.text == ")"
         )  # "3) ..." has no other use
         marker = number.cls is T.NUMBER or (len(number.text) == 1 and number.text in _LIST_LETTERS)
-        if marker and mark.text in {")", "."} and opens and not bracket_open:
+        if marker and opens and not bracket_open:
             number.cls = T.FILLER  # "1) kettle", "2. fridge", "a) the bath": a list's numbering
             if mark.text == ")":
                 mark.cls = T.SEQUENCE  # "1) the blue armchair 2) the red one": in that order
 
 
 _LIST_LETTERS = frozenset("abcdefgh")
+_LIST_MARKS = frozenset({")", "."})
+_BRACKETS = frozenset("()")
 
 
 def _shade_of_colour(tokens: list[Token], vocabulary: Vocabulary) -> None:
