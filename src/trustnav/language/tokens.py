@@ -130,10 +130,11 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
     words = _hear(words, vocabulary, notes)
     canonical: list[str] = []
     plurals: list[bool] = []
+    unknown = vocabulary.memo(_is_unknown)
     for at, word in enumerate(words):
         form = singular(word)
         plurals.append(form != word)
-        if _is_unknown(word, form, vocabulary):
+        if unknown(word, form):
             fixed = correct_typo(form, vocabulary.known_words, vocabulary.own_words)
             # "rad in kit.": a full stop marks shorthand for a room; not "the drum kit."
             stopped = at + 1 < len(words) and words[at + 1] == "."
@@ -145,7 +146,9 @@ def tokenize(text: str, vocabulary: Vocabulary) -> tuple[list[Token], list[str]]
                 form = fixed
         canonical.append(form)
     tokens = _group_phrases(words, canonical, plurals, vocabulary)
-    tokens = [_contextual(tokens, i) for i in range(len(tokens))]
+    for i, token in enumerate(tokens):
+        if token.text in _CONTEXTUAL_WORDS or token.cls is T.ORDINAL:
+            _contextual(tokens, i)
     texts = {t.text for t in tokens}
     classes = {t.cls for t in tokens}
     for rule in _NEIGHBOUR_RULES:  # each runs only where its trigger occurs
@@ -162,11 +165,7 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     "toy chess" the toy chest; a word the map itself uses is never changed.
     """
     heard: list[str] = []
-    kinds, own_pair_words, homophones = (
-        vocabulary.kind_phrases,
-        vocabulary.own_pair_words,
-        ENGLISH.homophones,
-    )
+    homophones, misheard = ENGLISH.homophones, vocabulary.memo(_misheard_pair)
     i = 0
     while i < len(words):
         word = words[i]
@@ -177,28 +176,12 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
             i += 2
             continue
         if after:
-            joined = word + after
-            if (
-                (joined,) in kinds
-                and (word, after) not in kinds
-                and not ((word,) in kinds and (after,) in kinds)
-            ) or _split_by_the_recogniser(word, after, joined, vocabulary):
-                notes.append(f'read "{word} {after}" as "{joined}"')
-                heard.append(joined)
+            fixed = misheard(word, after)
+            if fixed is not None:
+                notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
+                heard.extend(fixed)
                 i += 2
                 continue
-            pair = (singular(word), singular(after))
-            if (
-                (pair[0] in own_pair_words or pair[1] in own_pair_words)
-                and pair not in kinds
-                and pair not in vocabulary.absent_phrases
-            ):
-                fixed = correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
-                if fixed is not None:
-                    notes.append(f'read "{word} {after}" as "{" ".join(fixed)}"')
-                    heard.extend(fixed)
-                    i += 2
-                    continue
         if word in homophones:
             word = _homophone(word, heard[-1] if heard else "", after, vocabulary, notes)
         room = _numbered_room_shortened(word, after, vocabulary)
@@ -228,6 +211,27 @@ def _split_by_the_recogniser(word: str, after: str, joined: str, vocabulary: Voc
         and after not in vocabulary.known_words
         and not after.isdigit()
     )
+
+
+def _misheard_pair(word: str, after: str, vocabulary: Vocabulary) -> tuple[str, ...] | None:
+    """The words of the map that two words heard stand for ("fire place": the fireplace,
+    "toy chess": the toy chest), or None (read once per pair and home: see ``memo``)."""
+    kinds = vocabulary.kind_phrases
+    joined = word + after
+    if (
+        (joined,) in kinds
+        and (word, after) not in kinds
+        and not ((word,) in kinds and (after,) in kinds)
+    ) or _split_by_the_recogniser(word, after, joined, vocabulary):
+        return (joined,)
+    pair = (singular(word), singular(after))
+    if (
+        (pair[0] in vocabulary.own_pair_words or pair[1] in vocabulary.own_pair_words)
+        and pair not in kinds
+        and pair not in vocabulary.absent_phrases
+    ):
+        return correct_in_compound(*pair, vocabulary.own_pairs, _is_known)
+    return None
 
 
 def _numbered_room_shortened(word: str, number: str, vocabulary: Vocabulary) -> str | None:
@@ -311,6 +315,7 @@ def _group_phrases(
     canonical_adjectives = ENGLISH.adjective_canonical
     adjusted = [canonical_adjectives.get(w, w) for w in canonical]
     starts = vocabulary.phrase_starts
+    classified = vocabulary.memo(_classify)
     while i < len(words):
         may_start = canonical[i] in starts or adjusted[i] in starts
         for n in range(min(longest, len(words) - i) if may_start else 1, 1, -1):
@@ -336,7 +341,10 @@ def _group_phrases(
                 i += n
                 break
         else:
-            tokens.append(_classify(words[i], canonical[i], plurals[i], vocabulary))
+            k = classified(words[i], canonical[i], plurals[i])  # read once per home: a copy,
+            tokens.append(  # as the neighbour rules change tokens in place
+                Token(k.text, k.word, k.cls, k.plural, k.number, k.phrase, k.absent)
+            )
             i += 1
     return tokens
 
@@ -423,7 +431,11 @@ _NOUN_WORDS = ENGLISH.noun_parts | ENGLISH.placeholders
 """Known words that stay nouns (of no kind this home has), built once: a union per word is slow."""
 
 
-def _contextual(tokens: list[Token], i: int) -> Token:
+_CONTEXTUAL_WORDS = frozenset("next close round around by at on that this her first".split())
+"""The words :func:`_contextual` reads by their neighbours (and the ordinals)."""
+
+
+def _contextual(tokens: list[Token], i: int) -> None:
     """Words whose role depends on their neighbours: next, close, first, second, by, at, on."""
     token = tokens[i]
     after = tokens[i + 1] if i + 1 < len(tokens) else None
@@ -453,7 +465,6 @@ def _contextual(tokens: list[Token], i: int) -> Token:
         token.cls = T.PRONOUN  # "check on her there": the cat, not "her" of a thing
     elif word == "first" and (before is None or before.cls in _CUE_CONTEXT):
         token.cls = T.FIRST  # "sofa but first toilet": no article, so a cue, not "the first X"
-    return token
 
 
 _COPULAS = ENGLISH.copulas
@@ -669,19 +680,24 @@ def _asks_after(tokens: list[Token], j: int) -> bool:
 def _list_numbering(tokens: list[Token], vocabulary: Vocabulary) -> None:
     bracket_open = False
     for i, (number, mark) in enumerate(itertools.pairwise(tokens)):
-        bracket_open = (bracket_open or number.text == "(") and number.text != ")"
+        if number.text in _BRACKETS:
+            bracket_open = number.text == "("
+        if mark.text not in _LIST_MARKS:
+            continue  # only a word before ")" or "." may number a list
         before = tokens[i - 1].cls if i else T.PUNCT
         opens = (
             before is T.PUNCT or before is T.KIND or mark.text == ")"
         )  # "3) ..." has no other use
         marker = number.cls is T.NUMBER or (len(number.text) == 1 and number.text in _LIST_LETTERS)
-        if marker and mark.text in {")", "."} and opens and not bracket_open:
+        if marker and opens and not bracket_open:
             number.cls = T.FILLER  # "1) kettle", "2. fridge", "a) the bath": a list's numbering
             if mark.text == ")":
                 mark.cls = T.SEQUENCE  # "1) the blue armchair 2) the red one": in that order
 
 
 _LIST_LETTERS = frozenset("abcdefgh")
+_LIST_MARKS = frozenset({")", "."})
+_BRACKETS = frozenset("()")
 
 
 def _shade_of_colour(tokens: list[Token], vocabulary: Vocabulary) -> None:

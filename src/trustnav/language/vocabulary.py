@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
-from collections.abc import Iterator
-from dataclasses import dataclass
-from functools import lru_cache
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from functools import lru_cache, partial
+from typing import Any
 
 from trustnav.language.lexicon import ENGLISH
 from trustnav.language.text import words_of_label
@@ -104,6 +105,10 @@ class Vocabulary:
     words may be read as."""
     own_pair_words: frozenset[str]
     """The words of ``own_pairs``: a pair of words with neither is not misheard."""
+    memos: dict[Callable[..., Any], Callable[..., Any]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    """The caches of :meth:`memo`, kept with the vocabulary (and dropped with it)."""
 
     @classmethod
     def build(cls, index: MapIndex) -> Vocabulary:
@@ -249,15 +254,33 @@ class Vocabulary:
         """The object an id names; an id that reads as words ("fridge") names none."""
         return self.id_of_lower.get(lowered) if lowered in self.object_ids else None
 
+    def memo(self, function: Callable[..., Any]) -> Callable[..., Any]:
+        """``function`` with this vocabulary as its ``vocabulary`` argument, memoised: for pure
+        functions of the home's words, read once per home (what a word is, a pair misheard)."""
+        found = self.memos.get(function)
+        if found is None:
+            found = lru_cache(maxsize=MEMO_SIZE)(partial(function, vocabulary=self))
+            self.memos[function] = found
+        return found
+
     def rooms_named(self, words: set[str]) -> list[RoomVocabulary]:
         """Rooms that every one of ``words`` can name, in map order."""
-        found: frozenset[str] | None = None
-        for word in words:
-            ids = self.rooms_with_word.get(word, frozenset())
-            found = ids if found is None else found & ids
-        if not found:
-            return []
-        return sorted((self.room_by_id[i] for i in found), key=lambda r: self.room_order[r.id])
+        return list(self.memo(_rooms_named)(frozenset(words)))
+
+
+MEMO_SIZE = 65536
+"""Entries each of a vocabulary's memos keeps (the distinct words of what a home hears)."""
+
+
+def _rooms_named(words: frozenset[str], vocabulary: Vocabulary) -> tuple[RoomVocabulary, ...]:
+    found: frozenset[str] | None = None
+    for word in words:
+        ids = vocabulary.rooms_with_word.get(word, frozenset())
+        found = ids if found is None else found & ids
+    if not found:
+        return ()
+    rooms = (vocabulary.room_by_id[i] for i in found)
+    return tuple(sorted(rooms, key=lambda r: vocabulary.room_order[r.id]))
 
 
 def _kind_phrase(object_type: str) -> Phrase:
