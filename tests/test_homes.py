@@ -619,6 +619,129 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round16_sequence", "Visit the nightstands, and the front door before anything."): (
         "order words no rule places ('in between', 'not before', 'before anything', 'till the end', 'once you have done that', 'before that ... then' after a last): the order is asked about, never guessed"
     ),
+    (
+        "blind_round17_conditional",
+        "Check a mirror in case it's cracked, just not the hallway one, the bedroom 1 one or the bathroom one.",
+    ): (
+        "a list of exclusions after 'just not' that leaves nothing is read as an alternative (asked, not refused)"
+    ),
+    (
+        "blind_round17_conditional",
+        "Either the study desk or the living room bookshelf, depending on which is nearer.",
+    ): (
+        "'depending on which is nearer' (a choice by distance) is read as a condition the gate cannot check"
+    ),
+    (
+        "blind_round17_conditional",
+        "Go to the bed, depending on which one the dog is sleeping on.",
+    ): (
+        "a pet in a 'depending on' clause ('the dog') is read as a thing the home lacks (refused, not asked)"
+    ),
+    (
+        "blind_round17_conditional",
+        "Go to the fridge or the freezer, whichever has the ice cream in it.",
+    ): (
+        "'whichever has the ice cream in it' is asked about, not read as the one whose contents record it"
+    ),
+    (
+        "blind_round17_conditional",
+        "Go to the ironing board and then the wardrobe in bedroom 2 when the shirts are done.",
+    ): (
+        "a time clause with 'when' ('when the shirts are done') is read as naming a thing the home lacks"
+    ),
+    (
+        "blind_round17_conditional",
+        "Go to the red armchair, or the blue one if the red one's taken.",
+    ): (
+        "'or the blue one' after 'the red armchair' is read as one armchair both red and blue, not as an alternative"
+    ),
+    ("blind_round17_conditional", "Go to whichever is closer of the two bins."): (
+        "'whichever is closer of the two bins' (the set said after 'whichever') is not read as the nearer bin"
+    ),
+    ("blind_round17_conditional", "If the sauna's on, go to it."): (
+        "a thing the home lacks as the subject of a condition is not taken as what 'it' refers to (asked, not refused)"
+    ),
+    (
+        "blind_round17_conditional",
+        "If there's a plant in the kitchen, go to it, otherwise the one in the dining room.",
+    ): (
+        "a condition the map settles ('if there is a plant in the kitchen') is asked about like one it cannot"
+    ),
+    (
+        "blind_round17_conditional",
+        "If you can't find the remote on the sofa, try the coffee table.",
+    ): (
+        "'if you can't find X on the sofa' is not read as a look at the sofa first; the remote is read as a target"
+    ),
+    ("blind_round17_conditional", "Which is closer, the fridge or the oven? Go to that one."): (
+        "a question 'which is closer, A or B?' then 'that one' is not read as the nearer of the two"
+    ),
+    ("blind_round17_disfluent", "go to the window um the one farthest away"): (
+        "a hesitation ('um') before 'the one farthest away' is not read as the pause a comma makes"
+    ),
+    ("blind_round17_disfluent", "the t v... then the lamp"): (
+        "the lamp of the previous target's room is not chosen where 'lamp' covers several sub-kinds (the context only settles a room the person names)"
+    ),
+    ("blind_round17_disfluent", "um the windows in the living groom"): (
+        "a recogniser slip in a room's name ('living groom') is not read towards the room"
+    ),
+    ("blind_round17_floors", "Can you check the downstairs toilet? Someone said it's running."): (
+        "a room named for the one thing of its kind in it ('the downstairs toilet' in a Downstairs Toilet) is read as the room, not the toilet"
+    ),
+    ("blind_round17_floors", "Check the bed in the top bedroom. Then the lamp in there."): (
+        "'the top bedroom' is not read as the bedroom upstairs"
+    ),
+    ("blind_round17_floors", "Go to the bed in the top bedroom."): (
+        "'the top bedroom' is not read as the bedroom upstairs"
+    ),
+    (
+        "blind_round17_floors",
+        "Go to the wardrobe in the top bedroom, then the wardrobe downstairs.",
+    ): ("'the top bedroom' is not read as the bedroom upstairs"),
+    ("blind_round17_floors", "Open the cupboard under the stairs, please."): (
+        "'under the stairs' (a part of the building) is read as a relation no object meets"
+    ),
+    ("blind_round17_memory", "Check all the radiators, like every winter."): (
+        "'like every winter' (a time) is read as naming a thing the home lacks"
+    ),
+    (
+        "blind_round17_memory",
+        "Do the usual round: the front door, then the back door, then the oven.",
+    ): ("'do the usual round:' before a list is read as naming a 'round', not as a label"),
+    (
+        "blind_round17_memory",
+        "The desk, then the printer, then the lamp - like you did this morning.",
+    ): (
+        "the lamp of the previous target's room is not chosen where 'lamp' covers several sub-kinds"
+    ),
+    ("blind_round17_memory", "The lamp we bought last week, the one in the attic."): (
+        "a relative clause before 'the one in the attic' keeps the room the home lacks from being read"
+    ),
+    ("blind_round17_memory", "The lamp we bought last week, the one in the study."): (
+        "a relative clause ('we bought last week') before 'the one in the study' keeps the correction from narrowing the lamp"
+    ),
+    ("blind_round17_memory", "The nightstand on my side, like always."): (
+        "'on my side' is read as a relation to a thing the home lacks (refused, not asked)"
+    ),
+    (
+        "blind_round17_memory",
+        "The usual spot, the green armchair in the den, and then the TV in there.",
+    ): ("'the usual spot' (a word for a place, named after it) is read as a thing the home lacks"),
+    ("blind_round17_memory", "The usual spot, the green armchair in the den."): (
+        "'the usual spot' (a word for a place, named after it) is read as a thing the home lacks"
+    ),
+    ("blind_round17_memory", "The wardrobe, the one you tidied yesterday."): (
+        "a relative clause with a verb ('the one you tidied yesterday') is read as naming a thing"
+    ),
+    ("blind_round17_memory", "Where you went this morning - the back door - go there again."): (
+        "a thing said between dashes is dropped, so 'there' refers to nothing"
+    ),
+    ("blind_round17_memory", "You always forget the radiator in the bathroom. Go and check it."): (
+        "'you always forget X' (a statement) is read as 'forget X', dropping the radiator"
+    ),
+    ("blind_round17_memory", "the flour lamp in the den, the one that flickers"): (
+        "a relative clause with a verb ('the one that flickers') is read as naming a thing"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
