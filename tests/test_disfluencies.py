@@ -69,3 +69,34 @@ def test_disfluent_speech_reaches_the_object_meant() -> None:
     assert plain.decision == "execute"
     for said in ("g-go to the k-k-kitchen s-sink", "go to the the kit- kitchen sink"):
         assert gate.handle(said, start).plan == plain.plan
+
+
+@pytest.mark.parametrize(
+    ("said", "meant"),
+    [
+        ("go to the sofa comma then the fridge full stop", "go to the sofa , then the fridge ."),
+        ("the bed in bedroom number two period", "the bed in bedroom two ."),
+        ("number one the sofa number two the tv", "1) the sofa 2) the tv"),
+        ("the armchair open bracket the red one close bracket", "the armchair ( the red one )"),
+        ("new line kitchen colon sink", ", kitchen : sink"),
+        ("what she calls quote the big telly unquote", "what she calls the big telly"),
+    ],
+)
+def test_punctuation_said_to_dictation_is_read_as_its_marks(said: str, meant: str) -> None:
+    assert " ".join(normalize(said).split()) == meant
+
+
+def test_a_period_of_time_is_no_full_stop() -> None:
+    assert normalize("for a period of time") == "for a period of time"
+
+
+def test_a_word_spelt_out_is_read_where_it_spells_a_word_of_the_map() -> None:
+    index = MapIndex.build(load_map(bundled_map_path()))
+    gate = build_navigator("ra-sgf", index)
+    start = index.start or Point(0.0, 0.0)
+    for said, plain_words in (
+        ("go to the f r i d g e", "go to the fridge"),
+        ("the tee vee", "the tv"),
+    ):
+        spelt, plain = gate.handle(said, start), gate.handle(plain_words, start)
+        assert (spelt.decision, spelt.plan) == (plain.decision, plain.plan)

@@ -701,9 +701,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round17_floors", "Open the cupboard under the stairs, please."): (
         "'under the stairs' (a part of the building) is read as a relation no object meets"
     ),
-    ("blind_round17_memory", "Check all the radiators, like every winter."): (
-        "'like every winter' (a time) is read as naming a thing the home lacks"
-    ),
     (
         "blind_round17_memory",
         "Do the usual round: the front door, then the back door, then the oven.",

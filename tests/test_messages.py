@@ -1472,3 +1472,13 @@ def test_a_choice_made_by_a_condition_is_asked_about(said: str) -> None:
 def test_otherwise_said_last_chooses_nothing() -> None:
     said = "Is the piano shut? Would you go and see, she won't settle otherwise."
     assert outcome(said) == ("execute", ["piano_l"])
+
+
+def test_whichever_of_a_kind_picks_only_by_distance() -> None:
+    assert outcome("go to whichever chair has my jacket on it")[0] == "clarify"
+    nearest = outcome("go to the nearest chair")
+    assert outcome("go to whichever chair is closest") == nearest
+
+
+def test_no_i_said_replaces_the_target_just_named() -> None:
+    assert outcome("go to the sofa, no I said the piano.") == ("execute", ["piano_l"])

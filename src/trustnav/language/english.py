@@ -547,6 +547,62 @@ says one ("Upstairs Bathroom", "First Floor Landing") is on it, so "the mirror u
 any mirror on that floor; in a home whose room names say none, the words name no room."""
 
 
+DICTATED_MARKS: dict[str, str] = {
+    "full stop": ".",
+    "period": ".",
+    "comma": ",",
+    "question mark": "?",
+    "exclamation mark": "!",
+    "exclamation point": "!",
+    "new line": ",",
+    "new paragraph": ",",
+    "next line": ",",
+    "semicolon": ";",
+    "semi colon": ";",
+    "colon": ":",
+    "dash": ",",
+    "open bracket": "(",
+    "close bracket": ")",
+    "end bracket": ")",
+    "open paren": "(",
+    "close paren": ")",
+    "open parenthesis": "(",
+    "close parenthesis": ")",
+    "open quote": "",
+    "close quote": "",
+    "end quote": "",
+    "unquote": "",
+    "quote": "",
+}
+"""Punctuation said aloud to dictation software ("go to the sofa comma then the fridge full
+stop"), and the mark it stands for; a line break and a dash break a clause as a comma does."""
+LETTER_NAMES = {
+    "bee": "b",
+    "see": "c",
+    "cee": "c",
+    "dee": "d",
+    "eff": "f",
+    "gee": "g",
+    "aitch": "h",
+    "jay": "j",
+    "kay": "k",
+    "el": "l",
+    "em": "m",
+    "en": "n",
+    "pee": "p",
+    "cue": "q",
+    "ar": "r",
+    "ess": "s",
+    "tee": "t",
+    "vee": "v",
+    "ex": "x",
+    "zed": "z",
+    "zee": "z",
+}
+"""Letters said by name ("the tee vee", "the see dee player"): read as the letters only where
+they spell a word of the map."""
+
+
 POSITIONAL_NOUNS = frozenset("floor wall ceiling desk table bedside reading dining corner".split())
 
 
@@ -828,6 +884,8 @@ CORRECTION_PHRASES: tuple[tuple[str, ...], ...] = (
     ("i", "meant"),
     ("not", "that", "one"),
     ("not", "that"),
+    ("no", "i", "said"),
+    ("i", "said"),
 )
 """Phrases that take back the target just named and let the next one replace it ("the desk
 lamp, sorry, I mean the floor lamp"; "the floor lamp in the den, no, not that one, the one in
@@ -955,7 +1013,7 @@ TIME_NOUNS = frozenset(
     oclock
     time seconds secs
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
-    saturday saturdays sunday sundays""".split()
+    saturday saturdays sunday sundays winter winters summer summers autumn autumns""".split()
 )
 """Words of time: "at night", "this morning", "on Tuesday" say when, never what to go to."""
 TIME_LEAD_INS = frozenset(
@@ -1084,7 +1142,7 @@ TO_AFTER = frozenset("go come get next close up head walk move over back way run
 PLACEHOLDERS = frozenset(
     """thingy thingie thingummy thingamajig thingamabob thingumajig thingummyjig
     whatsit whatsitsname doodah doodad doohickey whatchamacallit
-    whatnot oojamaflip""".split()
+    whatnot oojamaflip spot""".split()
 )
 """"the thingy in the kitchen": a word said for a name that will not come; the name said
 next in the same sentence takes its place, and one never named is asked about."""

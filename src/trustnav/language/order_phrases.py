@@ -104,8 +104,11 @@ _LEFT_TO_THE_ROBOT = frozenset(
 )
 
 
-def _drop(s: OrderPhrases, i: int, end: int) -> None:
-    """The words are read by no rule: dropped."""
+def _undecided(s: OrderPhrases, i: int, end: int) -> None:
+    """ "whichever wardrobe has my jacket in it": the wardrobe, which one undecided (asked)."""
+    kind = s.tokens[i + 1] if i + 1 < end else None
+    if kind is not None and kind.cls is T.KIND:
+        s.kept.extend([Token(text="the", word="the", cls=T.DEFINITE), kind])
 
 
 def _no_order(s: OrderPhrases, i: int, end: int) -> None:
@@ -143,6 +146,7 @@ ORDER_PHRASE_RULES: tuple[Rule[OrderPhrases], ...] = (
         "whichever sink is closer",
         (words("whichever"), of(T.KIND), Tok(texts=_COMPARING, star=True)),
         _whichever_kind,
+        when=lambda s: _by_distance(s.tokens, s.at + 1),
     ),
     Rule(
         "whichever is closer first",
@@ -158,7 +162,7 @@ ORDER_PHRASE_RULES: tuple[Rule[OrderPhrases], ...] = (
     Rule(  # "whichever has the ice cream in it", "whichever one is free": a choice the gate
         "whichever, by what cannot be seen",  # cannot make; "A or B" is asked about
         (words("whichever"), _UP_TO_A_BREAK),
-        _drop,
+        _undecided,
     ),
     Rule("nearest first", (of(T.NEAREST), words("one ones", star=True), of(T.FIRST)), _no_order),
     Rule(

@@ -41,6 +41,14 @@ _NUMBER_SIGN = re.compile(r"\bno\.\s*(?=\d)", re.IGNORECASE)
 """"room no. 3": a number sign before a number only; "the study... no. the desk" says no."""
 _COUNT = re.compile(r"(?<![\w])x ?\d+\b")
 """"all sinks x4", "bulbs x3": how many, said in a ticket's shorthand; the words say which."""
+_DICTATED = re.compile(
+    r"\b("
+    + "|".join(re.escape(m) for m in sorted(ENGLISH.dictated_marks, key=len, reverse=True))
+    + r")\b"
+)
+_NUMBER_WORD = r"(?:\d+|" + "|".join(sorted(ENGLISH.number_words, key=len, reverse=True)) + ")"
+_NUMBERED_ITEM = re.compile(r"\bnumber (" + _NUMBER_WORD + r")\s+(?=(?:the|a|an|my|your)\b)")
+_NUMBER_SAID = re.compile(r"\bnumber (?=" + _NUMBER_WORD + r"\b)")
 _PAUSE = r"(?:\.\.\.+|\u2026)?\s*(?:(?:um+|uh+|er+|erm+|hmm+)\s+)*"
 DISFLUENCIES: tuple[tuple[str, re.Pattern[str], str], ...] = (
     ("a stutter", re.compile(r"\b([a-z]{1,3})(?:-\1)*-(?=\1)"), ""),  # "k-k-kitchen"
@@ -56,7 +64,7 @@ DISFLUENCIES: tuple[tuple[str, re.Pattern[str], str], ...] = (
     ),
     (  # "in the in the office", "the front... the front door", "the the sink"
         "words said again",
-        re.compile(r"\b((?:[a-z']+\s+){0,2}[a-z']+)\s*" + _PAUSE + r"\s*\1\b"),
+        re.compile(r"\b((?:[a-z']{2,}\s+){0,2}[a-z']{2,})\s*" + _PAUSE + r"\s*\1\b"),
         r"\1",
     ),
 )
@@ -167,7 +175,30 @@ def normalize(text: str) -> str:
     if not text.isprintable():  # printable text has no character of a "C" category
         text = "".join(" " if unicodedata.category(ch).startswith("C") else ch for ch in text)
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
-    return _fluent(_read_text_speak(text.lower()))
+    return _fluent(_read_dictation(_read_text_speak(text.lower())))
+
+
+def _item(found: re.Match[str]) -> str:
+    said = found.group(1)
+    return f"{ENGLISH.number_words.get(said, said)}) "
+
+
+def _read_dictation(text: str) -> str:
+    """Punctuation said aloud ("the sofa comma then the fridge full stop") as its marks, and
+    "number two" as the number ("bedroom number two"; "number one the sofa" is item 1)."""
+    if "number" in text:
+        text = _NUMBER_SAID.sub("", _NUMBERED_ITEM.sub(_item, text))
+    return _DICTATED.sub(_mark, text)
+
+
+def _mark(found: re.Match[str]) -> str:
+    said = found.group(1)
+    if said == "period" and _AFTER_A_DETERMINER.search(found.string, 0, found.start()):
+        return said  # "for a period of time"
+    return f" {ENGLISH.dictated_marks[said]} "
+
+
+_AFTER_A_DETERMINER = re.compile(r"\b(?:a|the|this|that)\s+$")
 
 
 def _fluent(text: str) -> str:

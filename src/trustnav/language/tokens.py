@@ -170,6 +170,12 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     while i < len(words):
         word = words[i]
         after = words[i + 1] if i + 1 < len(words) else ""
+        spelt = _spelt_out(words, i, vocabulary)
+        if spelt is not None:  # "the k e t t l e", "the tee vee"
+            notes.append(f'read "{" ".join(words[i : spelt[1]])}" as "{spelt[0]}"')
+            heard.append(spelt[0])
+            i = spelt[1]
+            continue
         floor = _FLOOR_PHRASES.get((word, after))
         if floor is not None and floor in vocabulary.room_words:
             heard.append(floor)  # "the first-floor bathroom" where the rooms say their floor
@@ -193,6 +199,25 @@ def _hear(words: list[str], vocabulary: Vocabulary, notes: list[str]) -> list[st
     return heard
 
 
+def _spelt_out(words: list[str], i: int, vocabulary: Vocabulary) -> tuple[str, int] | None:
+    """A word of the map spelt letter by letter, or by the letters' names, from ``i``: the word
+    and where the spelling ends; None if the letters spell no word of the map."""
+    letters = []
+    j = i
+    while j < len(words) and (len(words[j]) == 1 and words[j].isalpha() or words[j] in _NAMES):
+        letters.append(_NAMES.get(words[j], words[j]))
+        j += 1
+    spelt = "".join(letters)
+    if (
+        len(letters) < 2
+        or spelt not in vocabulary.own_words
+        and (spelt,) not in vocabulary.kind_phrases
+    ):
+        return None
+    return spelt, j
+
+
+_NAMES = ENGLISH.letter_names
 _FLOOR_PHRASES = {
     phrase: floor
     for floor, phrases in ENGLISH.floor_names.items()
