@@ -100,6 +100,16 @@ CASES: list[tuple[str, str, list[str]]] = [
         ["none|the desk lamp|", "none|the sofa|correction"],
     ),
     (
+        "correction: no i said",
+        "the desk lamp no i said the sofa",
+        ["none|the desk lamp|", "none|the sofa|correction"],
+    ),
+    (
+        "correction: i said",
+        "the desk lamp, i said the sofa",
+        ["none|the desk lamp|", "none|the sofa|correction,main"],
+    ),
+    (
         "correction: not that",
         "the desk lamp, not that, the sofa",
         ["none|the desk lamp|", "none|the sofa|correction,main"],

@@ -230,10 +230,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): (
         "'the smaller of A and B' (a comparison over two named things) is not read as a choice between them (asked)"
     ),
-    (
-        "blind_round13_compare",
-        "Go to the furthest lamp from here, and then the plant closest to that lamp.",
-    ): ("'that lamp' as a relation's reference is not tied to the lamp just chosen (asked)"),
     ("blind_round13_compare", "Visit the closer bed first, then the other one."): (
         "'the other one' after a superlative is not read as the rest of the kind (asked)"
     ),

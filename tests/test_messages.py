@@ -1482,3 +1482,60 @@ def test_whichever_of_a_kind_picks_only_by_distance() -> None:
 
 def test_no_i_said_replaces_the_target_just_named() -> None:
     assert outcome("go to the sofa, no I said the piano.") == ("execute", ["piano_l"])
+
+
+def _a_den_and_a_study() -> Navigator:
+    home = build_home(
+        {
+            "den": (
+                "Den",
+                [
+                    thing("sofa_d", "sofa", 1.0, 1.0),
+                    thing("lamp_d1", "lamp", 1.5, 1.0),
+                    thing("lamp_d2", "lamp", 3.0, 1.0),
+                    thing("tv_d", "tv", 5.0, 1.0),
+                ],
+            ),
+            "study": (
+                "Study",
+                [thing("desk_s", "desk", 20.0, 1.0), thing("chair_s", "chair", 21.0, 1.0)],
+            ),
+            "hall": ("Hallway", [thing("chair_h", "chair", 10.0, 1.0)]),
+        }
+    )
+    return build_navigator("ra-sgf", home)
+
+
+@pytest.mark.parametrize(
+    ("said", "decision", "plan"),
+    [
+        ("go to the lamp behind the sofa", "clarify", []),  # the map records no sides
+        ("go to the chair opposite the desk", "execute", ["chair_s"]),  # the desk's room
+        ("go to the tv opposite the sofa", "execute", ["tv_d"]),
+        ("go to the lamp on the left of the sofa", "clarify", []),
+        ("go to the lamp behind the piano", "reject", []),
+    ],
+)
+def test_a_side_of_a_thing_narrows_only_to_its_room(
+    said: str, decision: str, plan: list[str]
+) -> None:
+    result = _a_den_and_a_study().handle(said, START)
+    assert (result.decision, result.plan) == (decision, plan)
+
+
+def test_the_nearest_is_chosen_before_it_is_checked_against_what_to_avoid() -> None:
+    said = "go to the nearest chair, but stay out of the hallway"
+    assert _a_den_and_a_study().handle(said, START).decision == "reject"
+    said = "go to a chair, but stay out of the hallway"
+    assert _a_den_and_a_study().handle(said, START).plan == ["chair_s"]
+
+
+def test_that_chair_is_the_chair_just_visited() -> None:
+    said = "go to the chair next to the desk, then the lamp closest to that chair"
+    assert _a_den_and_a_study().handle(said, START).plan == ["chair_s", "lamp_d2"]
+
+
+def test_an_app_tag_names_nothing() -> None:
+    assert outcome("[Reminder] Check the piano.") == ("execute", ["piano_l"])
+    assert outcome("[Alert] piano lid open - go check") == ("execute", ["piano_l"])
+    assert outcome("at 9pm check the piano") == ("execute", ["piano_l"])

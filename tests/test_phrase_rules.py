@@ -259,6 +259,17 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         },
     ),
     (
+        "on the left of",
+        "the lamp on the left of the sofa",
+        {
+            "head": ("lamp",),
+            "relation": {
+                "kind": "direction",
+                "reference": {"text": "the sofa", "head": ("sofa",)},
+            },
+        },
+    ),
+    (
         "next to, near",
         "the lamp next to the sofa",
         {

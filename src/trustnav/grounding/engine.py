@@ -229,6 +229,13 @@ def _first(favoured: list[str], candidates: list[str]) -> list[str]:
     return list(dict.fromkeys(favoured + candidates))
 
 
+def _names_one_by_relation(mention: Mention) -> bool:
+    relation = mention.relation
+    return relation is not None and (
+        relation.reference is not None or relation.kind in {"nearest", "farthest"}
+    )
+
+
 def _check_values(mention: Mention) -> None:
     """Two values that cannot describe one object ("the red blue chair") contradict."""
     if len(mention.modifiers) < 2:
@@ -469,10 +476,11 @@ class _Grounder:
             candidates = [c for c in candidates if c not in self.excluded]
             if not candidates:
                 raise _fail(Code.NOTHING_LEFT, Status.CONFLICT, mention=mention.text)
-            # "the sink nearest the bathtub, but stay out of the bathroom" names one sink, and
-            # it is in the bathroom: chosen first, then checked; "a sink, but avoid the
-            # bathroom" is one elsewhere
-            if mention.relation is not None and mention.relation.reference is not None:
+            # "the sink nearest the bathtub, but stay out of the bathroom" and "the nearest
+            # window, but stay out of the living room" name one thing each, and it may be in
+            # the room to avoid: chosen first, then checked; "a sink, but avoid the bathroom"
+            # is one elsewhere
+            if _names_one_by_relation(mention):
                 candidates = self.in_context(mention, candidates, context, notes)
                 chosen = self.keep_clear(mention, self.choose(mention, candidates, context, notes))
             else:
@@ -1090,6 +1098,8 @@ class _Grounder:
     ) -> list[str]:
         relation = mention.relation
         assert relation is not None
+        if relation.kind == "direction":
+            return self.on_a_side(mention, candidates, context)
         reference_id: str | None = None
         if relation.reference_is_previous:
             if context.previous is None:
@@ -1118,6 +1128,23 @@ class _Grounder:
         if len(tied) > 1 and mention.quantity == "one":
             return self.disambiguate(mention, tied, context)
         return ordered[: mention.count or 1] if mention.quantity == "all" else ordered[:1]
+
+    def on_a_side(self, mention: Mention, candidates: list[str], context: Context) -> list[str]:
+        """ "the lamp behind the sofa": the map records no side, so only the room of the thing
+        named narrows (one candidate goes, with a flag; several ask); that thing must still be
+        in the home."""
+        reference = mention.relation.reference if mention.relation else None
+        context.notes.append(_note(Code.UNCHECKED, word=mention.text, kind="the sides of things"))
+        if reference is None or not reference.head:
+            return candidates
+        try:
+            reference_id = self.reference(reference, mention, context)
+        except _Failure as failure:
+            if failure.status is Status.HALLUCINATION:
+                raise
+            return candidates
+        room = self.index.objects[reference_id].room_id  # a side of a thing is in its room
+        return [c for c in candidates if self.index.objects[c].room_id == room] or candidates
 
     def near_one(self, mention: Mention, candidates: list[str], reference_id: str) -> list[str]:
         """Candidates next to one object: the nearest, if it is within reach and clearly nearest."""

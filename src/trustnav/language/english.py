@@ -122,8 +122,12 @@ ANY_ORDER_WORDS = frozenset("order sequence".split())
 # --- spatial relations -------------------------------------------------------------------
 NEAREST_WORDS = frozenset("nearest closest nearer closer".split())
 FARTHEST_WORDS = frozenset("farthest furthest farther further".split())
+DIRECTION_WORDS = frozenset("behind opposite across left right".split())
+"""Sides of a thing ("the lamp behind the sofa", "the chair opposite the desk", "on the left"):
+a map records no orientation, so they cannot tell candidates apart."""
 NEAR_WORDS = frozenset(
-    "near beside by next close adjacent alongside at behind under beneath on opposite around".split()
+    "near beside by next close adjacent alongside at behind under beneath on opposite around "
+    "across".split()
 )
 
 # --- synonyms: the first phrase of each group is its canonical name ------------------------
@@ -1009,11 +1013,11 @@ TIME_NOUNS = frozenset(
     """morning mornings afternoon afternoons evening evenings night nights tomorrow
     yesterday dusk dawn sunrise sunset noon midday midnight lunchtime bedtime teatime weekend
     nap breakfast brunch lunch dinner supper sometime christmas easter birthday holidays
-    weekends week weeks month months year years minute minutes min mins hour hours hr hrs moment
+    weekends day days week weeks month months year years minute minutes min mins hour hours hr hrs moment
     oclock
     time seconds secs
     monday mondays tuesday tuesdays wednesday wednesdays thursday thursdays friday fridays
-    saturday saturdays sunday sundays winter winters summer summers autumn autumns""".split()
+    saturday saturdays sunday sundays winter winters summer summers autumn autumns pm""".split()
 )
 """Words of time: "at night", "this morning", "on Tuesday" say when, never what to go to."""
 TIME_LEAD_INS = frozenset(
@@ -1142,7 +1146,7 @@ TO_AFTER = frozenset("go come get next close up head walk move over back way run
 PLACEHOLDERS = frozenset(
     """thingy thingie thingummy thingamajig thingamabob thingumajig thingummyjig
     whatsit whatsitsname doodah doodad doohickey whatchamacallit
-    whatnot oojamaflip spot""".split()
+    whatnot oojamaflip""".split()
 )
 """"the thingy in the kitchen": a word said for a name that will not come; the name said
 next in the same sentence takes its place, and one never named is asked about."""

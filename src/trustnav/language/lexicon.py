@@ -118,6 +118,7 @@ class Lexicon:
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     keeping_verbs: frozenset[str]
+    direction_words: frozenset[str]
     dictated_marks: Mapping[str, str]
     letter_names: Mapping[str, str]
     condition_openers: tuple[tuple[str, ...], ...]

@@ -236,11 +236,36 @@ def _said_references(
             mention = replace(
                 mention, relation=replace(relation, reference=before, reference_is_previous=False)
             )
+        if (
+            not visited_later
+            and read == []
+            and before is not None
+            and relation is not None
+            and _points_back_to(relation.reference, before)
+        ):  # "the chair next to the desk, then the window next to that chair": that one
+            mention = replace(
+                mention, relation=replace(relation, reference=None, reference_is_previous=True)
+            )
         if visited_later and before is not None and mention.room is not None:
             if mention.room.anaphoric and before.room is not None and not before.room.anaphoric:
                 mention = replace(mention, room=before.room)  # "the desk and the shelf in there"
         read.append(mention)
     return read
+
+
+def _points_back_to(reference: Mention | None, said: Mention) -> bool:
+    """ "that chair", "this chair", "the same chair" after a chair was the target just said."""
+    words = reference.text.split() if reference is not None else []
+    return (
+        reference is not None
+        and bool(said.head)
+        and reference.head == said.head
+        and bool(words)
+        and (words[0] in _DEMONSTRATIVES or words[:2] == ["the", "same"])
+    )
+
+
+_DEMONSTRATIVES = frozenset({"that", "this"})
 
 
 def _both_of_one(group: list[Mention]) -> bool:

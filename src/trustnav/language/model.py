@@ -18,7 +18,9 @@ from typing import Literal
 
 Quantity = Literal["one", "any", "all"]
 Choice = Literal["ask", "any"]
-RelationKind = Literal["nearest", "farthest", "near"]
+RelationKind = Literal["nearest", "farthest", "near", "direction"]
+"""``direction``: "behind", "opposite", "on the left of": a side the map cannot tell (it
+records no orientation), so it narrows nothing."""
 Contradiction = Literal[
     "each_before", "first_and_last", "beside_and_elsewhere", "unread", "conditional"
 ]

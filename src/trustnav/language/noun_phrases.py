@@ -864,6 +864,9 @@ def _reference(q: _Qualifiers, i: int, end: int) -> None:
 
 def _near(q: _Qualifiers, i: int, end: int) -> None:
     parser = q.parser
+    if parser.tokens[i].text in ENGLISH.direction_words:
+        _side(q, i, end)
+        return
     if (nxt := parser.peek()) is not None and nxt.text in {"to", "by", "of"}:
         parser.i += 1
     parsed = parser.room_phrase(parser.i)
@@ -872,6 +875,17 @@ def _near(q: _Qualifiers, i: int, end: int) -> None:
         parser.i = parsed[1]
         return
     q.after.relation = parser.reference("near", skip_preposition=False) or q.after.relation
+
+
+def _side(q: _Qualifiers, i: int, end: int) -> None:
+    """ "behind the sofa", "opposite the desk", "on the left (of the tv)": a side, with the
+    thing it is the side of, if one is said."""
+    parser = q.parser
+    if (nxt := parser.peek()) is not None and nxt.text in {"from", "of", "to"}:
+        parser.i += 1  # "across from the bed", "to the left of the tv"
+    q.after.relation = parser.reference("direction", skip_preposition=False) or Relation(
+        kind="direction"
+    )
 
 
 def _with_values(q: _Qualifiers, i: int, end: int) -> None:
@@ -1049,6 +1063,11 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         (words("to from"),),
         _reference,
         when=_Qualifiers.relation_pending,
+    ),
+    Rule(
+        "on the left of",  # "the chair on the left", "the plant to the right of the tv"
+        (words("on to", T.NEAR, T.PREPOSITION), words("the"), words("left right")),
+        _side,
     ),
     Rule("next to, near", (of(T.NEAR),), _near),
     Rule("with, made of", (words("with made"),), _with_values),

@@ -37,6 +37,8 @@ _TEXTED_TO = re.compile(
 _ITS = re.compile(r"\bits(?=\s+(?:" + "|".join(sorted(ENGLISH.its_before)) + r")\b)")
 _ITS_OPENING = re.compile(r"(^|[,.;:!?]\s*|\b(?:and|but|so|because|cause|cos)\s+)its\b")
 """"..., its yucky in there": "its" opening a clause is "it's" (a possessive opens none)."""
+_TAG = re.compile(r"\[[^\]\n]{0,40}\]")
+""""[Reminder] water the plant", "[Alert] freezer door open": an app's tag names nothing."""
 _NUMBER_SIGN = re.compile(r"\bno\.\s*(?=\d)", re.IGNORECASE)
 """"room no. 3": a number sign before a number only; "the study... no. the desk" says no."""
 _COUNT = re.compile(r"(?<![\w])x ?\d+\b")
@@ -168,6 +170,8 @@ def normalize(text: str) -> str:
     if "\n" in text:  # a line break ends what it follows, as a comma does ("Kitchen: sink\n...")
         text = _LINE_BREAK.sub(" , ", text)
     text = _DASH.sub(" , ", text)
+    if "[" in text:
+        text = _TAG.sub(" , ", text)
     if "." in text:
         text = _NUMBER_SIGN.sub("number ", text)
     if "." in text or "/" in text or "incl" in text or "approx" in text:

@@ -8,7 +8,6 @@ answer is converted once, here, and then normalised like the rule parser's outpu
 from __future__ import annotations
 
 from dataclasses import asdict
-from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -69,7 +68,7 @@ class Mention(_Frozen):
 class Relation(_Frozen):
     """A spatial relation: nearest / farthest (to a reference, or to the robot), or near X."""
 
-    kind: Literal["nearest", "farthest", "near"]
+    kind: model.RelationKind
     reference: Mention | None = Field(
         None, description="the reference object; None means the robot's current position"
     )
