@@ -1539,3 +1539,71 @@ def test_an_app_tag_names_nothing() -> None:
     assert outcome("[Reminder] Check the piano.") == ("execute", ["piano_l"])
     assert outcome("[Alert] piano lid open - go check") == ("execute", ["piano_l"])
     assert outcome("at 9pm check the piano") == ("execute", ["piano_l"])
+
+
+def _a_bedroom_of_drawers() -> Navigator:
+    home = build_home(
+        {
+            "b1": (
+                "Bedroom",
+                [
+                    thing("chest_1", "chest_of_drawers", 1.0, 1.0, drawers=4),
+                    thing("desk_1", "desk", 2.0, 1.0, width_m=1.2),
+                    thing("lamp_1", "lamp", 3.0, 1.0, wattage=60),
+                ],
+            ),
+            "b2": (
+                "Study",
+                [
+                    thing("chest_2", "chest_of_drawers", 9.0, 1.0, drawers=6),
+                    thing("desk_2", "desk", 10.0, 1.0, width_m=1.6),
+                    thing("lamp_2", "lamp", 11.0, 1.0, wattage=40),
+                ],
+            ),
+        }
+    )
+    return build_navigator("ra-sgf", home)
+
+
+@pytest.mark.parametrize(
+    ("said", "decision", "plan"),
+    [
+        ("go to the chest of drawers", "clarify", []),  # one chest, not every drawer
+        ("go to the chest of drawers with four drawers", "execute", ["chest_1"]),
+        ("go to the chest of drawers with five drawers", "reject", []),
+        ("go to the 1.6 m desk", "execute", ["desk_2"]),
+        ("go to the 2 metre desk", "reject", []),  # no desk is 1.2 read as "1" and "2"
+        ("go to every lamp over 50 watts", "clarify", []),  # a threshold is asked about
+        ("check both chests of drawers", "execute", ["chest_1", "chest_2"]),
+    ],
+)
+def test_numbers_and_measures_are_read_whole(said: str, decision: str, plan: list[str]) -> None:
+    result = _a_bedroom_of_drawers().handle(said, START)
+    assert (result.decision, result.plan) == (decision, plan)
+
+
+def test_where_a_thing_is_now_places_it() -> None:
+    gate = _a_den_and_a_study()
+    assert gate.handle("the chair, it's in the study now", START).plan == ["chair_s"]
+    assert gate.handle("the chair, we moved it to the den", START).decision == "reject"
+    assert gate.handle("the desk, it's in the playroom now. Go to it.", START).decision == "reject"
+
+
+def test_where_a_thing_used_to_be_is_a_statement() -> None:
+    said = "The sofa used to be by the tv. Go and check the sofa."
+    assert _a_den_and_a_study().handle(said, START).plan == ["sofa_d"]
+
+
+def test_one_of_a_set_said_last_goes_last() -> None:
+    said = "check all the lamps, and the one nearest the tv last"
+    assert _a_den_and_a_study().handle(said, START).plan == ["lamp_d1", "lamp_d2"]
+
+
+def test_whichever_after_a_set_asks() -> None:
+    said = "check the two lamps - whichever has the remote on it"
+    assert _a_den_and_a_study().handle(said, START).decision == "clarify"
+
+
+def test_a_room_said_by_a_part_of_it_places_the_thing() -> None:
+    said = "go to the chair in the corner of the study"
+    assert _a_den_and_a_study().handle(said, START).plan == ["chair_s"]

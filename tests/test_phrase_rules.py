@@ -212,6 +212,11 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         },
     ),
     (
+        "in the corner of a room",
+        "the sofa in the corner of the kitchen",
+        {"head": ("sofa",), "room": {"words": ("kitchen",)}},
+    ),
+    (
         "a room after in or of",
         "the sofa in the kitchen",
         {"head": ("sofa",), "room": {"words": ("kitchen",)}},
@@ -277,6 +282,7 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
             "relation": {"kind": "near", "reference": {"text": "the sofa", "head": ("sofa",)}},
         },
     ),
+    ("over 50 watts", "the lamp over 50 watts", {"head": ("lamp",)}),
     ("with, made of", "the table made of oak", {"head": ("table",), "modifiers": ("oak",)}),
     ("of what it holds", "the plant of ferns", {"head": ("plant",), "holds": ("fern",)}),
     (

@@ -168,13 +168,18 @@ ORDER_CONTRADICTIONS: dict[str, str] = {
     "beside_and_elsewhere": "{}: one is asked for right next to the other, and elsewhere too",
     "unread": "{} places a target in a way this reading cannot follow",
     "conditional": "{} makes the choice of target depend on something I cannot check",
+    "measure": "{} compares a measure that I cannot check",
 }
 ORDER_OPENINGS: dict[str, str] = {
     "unread": "the order is unclear: ",
     "conditional": "the plan is unclear: ",
+    "measure": "the request is unclear: ",
 }
 """How the message opens, where it is not "the order contradicts itself: "."""
-ORDER_CLOSINGS: dict[str, str] = {"conditional": "; please say which to go to"}
+ORDER_CLOSINGS: dict[str, str] = {
+    "conditional": "; please say which to go to",
+    "measure": "; please say which one you mean",
+}
 """How the message ends, where it is not "please say the whole instruction again ..."."""
 """How ordering cues contradict (the ``contradiction`` of an ``ORDER_CONFLICT``)."""
 

@@ -229,6 +229,10 @@ def _first(favoured: list[str], candidates: list[str]) -> list[str]:
     return list(dict.fromkeys(favoured + candidates))
 
 
+def _is_measure(word: str) -> bool:
+    return word.replace(".", "", 1).isdigit()
+
+
 def _names_one_by_relation(mention: Mention) -> bool:
     relation = mention.relation
     return relation is not None and (
@@ -921,7 +925,7 @@ class _Grounder:
             # unknown is not false: no object of this kind records it, so it cannot decide
             notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
             return candidates
-        if word in vocabulary.value_objects or word.isdigit():  # a known value, or a measure
+        if word in vocabulary.value_objects or _is_measure(word):  # a known value, a measure
             raise _fail(
                 Code.VALUE_NOT_FOUND,
                 Status.CONFLICT,

@@ -791,6 +791,32 @@ CONDITION_OPENERS: tuple[tuple[str, ...], ...] = (
 )
 """What opens a condition ("if the back door is open, go to it", "in case the bath is
 running"): it names no target, but like a statement it sets the scene ("it" is the back door)."""
+MEASURE_COMPARISONS: tuple[tuple[str, ...], ...] = tuple(
+    tuple(p.split())
+    for p in (
+        "more than",
+        "less than",
+        "bigger than",
+        "smaller than",
+        "larger than",
+        "greater than",
+        "higher than",
+        "lower than",
+        "taller than",
+        "shorter than",
+        "wider than",
+        "longer than",
+        "at least",
+        "at most",
+        "up to",
+        "over",
+        "under",
+        "above",
+        "below",
+    )
+)
+"""Comparisons with a number ("every lamp over 50 watts", "the tv bigger than 50 inches"): a
+threshold this reading does not apply, so the gate asks rather than visit every one."""
 CONDITIONAL_CHOICES: tuple[tuple[str, ...], ...] = tuple(
     tuple(p.split())
     for p in (
@@ -809,7 +835,7 @@ dryer or the ironing board"): the person is asked which to go to, never guessed.
 """"... I want to see if the tap is dripping": what follows is a condition, not a target."""
 
 PREDICATE_STARTS = frozenset(
-    "is are was were will would needs need keeps keep has have had been seems looks".split()
+    "is are was were will would needs need keeps keep has have had been seems looks used".split()
 )
 """After a target, a verb of being or a modal starts what is said about it ("check the window
 is shut"), not another target; at the head of a clause they make a statement ("the match is on")."""

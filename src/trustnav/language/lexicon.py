@@ -118,6 +118,7 @@ class Lexicon:
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     keeping_verbs: frozenset[str]
+    measure_comparisons: tuple[tuple[str, ...], ...]
     direction_words: frozenset[str]
     dictated_marks: Mapping[str, str]
     letter_names: Mapping[str, str]
@@ -160,6 +161,7 @@ class Lexicon:
     avoid_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     condition_openers_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     conditional_choices_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
+    measure_comparisons_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     exclusion_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     order_words_unread_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
     idioms_by_first: Mapping[str, tuple[Phrase, ...]] = field(init=False)
@@ -191,6 +193,7 @@ class Lexicon:
             "avoid_by_first": _by_first_word(self.avoid_phrases),
             "condition_openers_by_first": _by_first_word(self.condition_openers),
             "conditional_choices_by_first": _by_first_word(self.conditional_choices),
+            "measure_comparisons_by_first": _by_first_word(self.measure_comparisons),
             "order_words_unread_by_first": _by_first_word(self.order_words_unread),
             "exclusion_by_first": _by_first_word(
                 tuple(sorted(self.exclusion_phrases, key=len, reverse=True))

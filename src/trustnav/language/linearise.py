@@ -253,6 +253,41 @@ def _said_references(
     return read
 
 
+def _says_where_it_is(tokens: list[Token]) -> bool:
+    """ "it's in the den now", "we moved it into the den": where the thing just named is."""
+    return any(t.text == "it" for t in tokens[:3])
+
+
+def _place_said_last(runs: list[Run], room: RoomRef) -> None:
+    """The target said last is in ``room``; a room it was named with must agree ("the armchair
+    in the den, we moved it to the study" contradicts itself and is refused)."""
+    if not runs or not runs[-1].targets or not runs[-1].targets[-1]:
+        return
+    group = runs[-1].targets[-1]
+    said = group[-1]
+    if not said.head or room.anaphoric:
+        return
+    if said.room is None:
+        group[-1] = replace(said, room=room)
+    elif said.room != room:
+        group[-1] = replace(said, other_rooms=(*said.other_rooms, room))
+
+
+def _names_its_own_target(clause: Clause, following: Clause | None) -> bool:
+    """ "Go | and check the sofa": the look asked for goes on in the next clause, to a thing of
+    its own."""
+    return (
+        following is not None
+        and following.sentence == clause.sentence
+        and following.cue is Cue.NONE
+        and all(t.cls in _JUST_A_VERB for t in clause.tokens)
+        and any(t.cls is T.KIND and not t.absent for t in following.tokens)
+    )
+
+
+_JUST_A_VERB = VERBS | {T.FILLER}
+
+
 def _points_back_to(reference: Mention | None, said: Mention) -> bool:
     """ "that chair", "this chair", "the same chair" after a chair was the target just said."""
     words = reference.text.split() if reference is not None else []
@@ -522,6 +557,8 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             if things and (known or not stated_known or either):  # "the stove is | making"
                 stated, stated_known = things, known
             stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
+            if room is not None and not things and _says_where_it_is(clause.tokens):
+                _place_said_last(runs, room)  # "the armchair, it's in the den now"
         read.avoided.extend(  # "she's asleep in the nursery, so stay out of there"
             _stated_referent(m, [], stated_room) for m in reading.avoided
         )
@@ -589,7 +626,14 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             and all(_restates_set(m, said_last) for m in targets)
         ):
             targets = []  # "check the sinks - all of them": the same set
-        if not targets and not stating and stated and first_target and _asks(clause.tokens):
+        if (
+            not targets
+            and not stating
+            and stated
+            and first_target
+            and _asks(clause.tokens)
+            and not _names_its_own_target(clause, following)  # "go and check the sofa"
+        ):
             there = any(t.text == "there" for t in clause.tokens)
             inside = _in_there(clause.tokens) or len(stated) != 1
             if stated_room is not None and there and inside:  # "the kids were in
@@ -700,8 +744,9 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             continue
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
-            one_of_them_first = clause.first and previous.quantity == "all" and len(targets) == 1
-            if one_of_them_first:  # "check the desks, the white one first": it, then the rest
+            placed_apart = clause.first or clause.last
+            one_of_them = placed_apart and previous.quantity == "all" and len(targets) == 1
+            if one_of_them:  # "check the desks, the white one first (last)": it, and the rest
                 targets = [_another(previous, targets[0])]
             elif (
                 (cue is Cue.NONE and clause.opens_main or after_not)

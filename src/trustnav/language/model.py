@@ -22,7 +22,7 @@ RelationKind = Literal["nearest", "farthest", "near", "direction"]
 """``direction``: "behind", "opposite", "on the left of": a side the map cannot tell (it
 records no orientation), so it narrows nothing."""
 Contradiction = Literal[
-    "each_before", "first_and_last", "beside_and_elsewhere", "unread", "conditional"
+    "each_before", "first_and_last", "beside_and_elsewhere", "unread", "conditional", "measure"
 ]
 
 

@@ -815,6 +815,10 @@ def _in_front_of(q: _Qualifiers, i: int, end: int) -> None:
     q.after.relation = q.parser.reference("near") or q.after.relation
 
 
+def _room_of_a_part(q: _Qualifiers, i: int, end: int) -> None:
+    _room_after_preposition(q, end - 1, end)
+
+
 def _room_after_preposition(q: _Qualifiers, i: int, end: int) -> None:
     parsed = q.parser.room_phrase(end)
     if parsed is None:
@@ -888,6 +892,13 @@ def _side(q: _Qualifiers, i: int, end: int) -> None:
     )
 
 
+def _nothing_more(q: _Qualifiers, i: int, end: int) -> None:
+    q.parser.i = end
+
+
+_THRESHOLD_STARTS = frozenset(p[0] for p in ENGLISH.measure_comparisons)
+
+
 def _with_values(q: _Qualifiers, i: int, end: int) -> None:
     tokens = q.parser.tokens
     start = _skipped(tokens, end, _BEFORE_VALUES)
@@ -900,7 +911,9 @@ def _with_values(q: _Qualifiers, i: int, end: int) -> None:
     j = start
     words = []  # "with capacity 8", "with 4 seats", "made of oak", "with the newspapers"
     while j < len(tokens) and tokens[j].cls in _SIZE_WORDS:
-        if tokens[j].cls is not T.UNIT:
+        if tokens[j].cls is T.NUMBER and tokens[j].number is not None:
+            words.append(str(tokens[j].number))  # "with four drawers": 4, as a map records it
+        elif tokens[j].cls is not T.UNIT:
             words.append(tokens[j].word)
         j += 1
     if not words:
@@ -1022,6 +1035,16 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         when=_Qualifiers.room_follows_adverb,
     ),
     Rule(
+        "over 50 watts",  # a threshold, asked about (the parser marks it): no target of its own
+        (
+            Tok(texts=_THRESHOLD_STARTS),
+            words("than least most to", star=True),
+            of(T.NUMBER),
+            of(T.UNIT, T.UNKNOWN, T.ADJECTIVE, star=True),
+        ),
+        _nothing_more,
+    ),
+    Rule(
         "in front of",
         (words("in", T.PREPOSITION), words("front"), words("of")),
         _in_front_of,
@@ -1032,6 +1055,16 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         (words("of"),),
         _of_contents,
         when=_contents_follow_of,
+    ),
+    Rule(
+        "in the corner of a room",  # "the bin in the corner of the office": the office's bin
+        (
+            words("in at", T.PREPOSITION, T.NEAR),
+            words("the"),
+            Tok(texts=ENGLISH.building_parts),
+            words("of"),
+        ),
+        _room_of_a_part,
     ),
     Rule(
         "a room after in or of",

@@ -47,6 +47,8 @@ class OrderPhrases:
     """Sentences with "whichever is closer (first)": the list it follows has no order."""
     sentence: int = 0
     farthest_first: bool = False
+    undecided: bool = False
+    """ "whichever has the remote on it": a choice the gate cannot make."""
     at: int = 0
     """Where the rules are being tried."""
 
@@ -99,16 +101,23 @@ _DISTANCE = frozenset(
     "closer closest nearer nearest nearby near farther farthest further furthest quicker "
     "quickest shorter shortest easier easiest handier handiest convenient".split()
 )
-_LEFT_TO_THE_ROBOT = frozenset(
-    "you like want prefer fancy choose pick one ones is are order sequence way works suits".split()
+_LEFT_TO_THE_ROBOT = (
+    frozenset(
+        "you like want prefer fancy choose pick think one ones is are it that this most order "
+        "sequence way works suits".split()
+    )
+    | _ANY_ORDER_TRIGGERS
 )
 
 
 def _undecided(s: OrderPhrases, i: int, end: int) -> None:
-    """ "whichever wardrobe has my jacket in it": the wardrobe, which one undecided (asked)."""
+    """ "whichever wardrobe has my jacket in it": the wardrobe, which one undecided (asked);
+    after a list or a set, which of them is asked."""
     kind = s.tokens[i + 1] if i + 1 < end else None
     if kind is not None and kind.cls is T.KIND:
         s.kept.extend([Token(text="the", word="the", cls=T.DEFINITE), kind])
+    else:  # "the two bookshelves - whichever has the remote on it": which of them is asked
+        s.undecided = True
 
 
 def _no_order(s: OrderPhrases, i: int, end: int) -> None:

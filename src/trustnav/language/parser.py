@@ -119,7 +119,8 @@ def parse_instruction(text: str, vocabulary: Vocabulary) -> ParsedInstruction:
             avoided=tuple(read.avoided),
             order_conflict=read.order_conflict
             or _order_unread(tokens, steps)
-            or _chosen_by_a_condition(tokens, steps),
+            or _chosen_by_a_condition(tokens, steps)
+            or _measure_unread(tokens, steps),
             notes=tuple(notes),
         )
     )
@@ -151,6 +152,23 @@ def _chosen_by_a_condition(tokens: list[Token], steps: list[Step]) -> OrderContr
 
 
 _ENDS = frozenset(". ! ?".split())
+
+
+def _measure_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction | None:
+    """ "every lamp over 50 watts": a threshold on a measure, which this reading does not apply;
+    asked about, never every one visited."""
+    if not steps:
+        return None
+    for i in range(len(tokens)):
+        phrase = phrase_at(tokens, i, ENGLISH.measure_comparisons_by_first)
+        after = i + len(phrase) if phrase else 0
+        if phrase is not None and after < len(tokens) and _is_number(tokens[after]):
+            return OrderContradiction("measure", (" ".join(t.text for t in tokens[i : after + 1]),))
+    return None
+
+
+def _is_number(token: Token) -> bool:
+    return token.text.isdigit() or token.text in ENGLISH.number_words
 
 
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:
@@ -193,6 +211,8 @@ def _read(tokens: list[Token]) -> Linearised:
     phrases = drop_order_phrases(tokens)
     read = linearise(split_clauses(phrases.kept), phrases.any_order, phrases.whichever)
     read.farthest_first = phrases.farthest_first
+    if phrases.undecided and read.order_conflict is None:
+        read.order_conflict = OrderContradiction("conditional", ("whichever",))
     return read
 
 

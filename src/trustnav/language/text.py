@@ -16,7 +16,8 @@ MAX_INSTRUCTION_CHARS = 2000
 """Longer input is refused rather than parsed: no real instruction is longer, and cutting it
 could drop the very step that makes it unsafe."""
 
-_TOKEN = re.compile(r"->|=>|\u2192|>|[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
+_TOKEN = re.compile(r"->|=>|\u2192|>|\d+\.\d+|[a-z0-9_\-]+(?:'[a-z]+)?|[.,;:!?()]")
+_DECIMAL = re.compile(r"\d+\.\d+")
 ARROWS = frozenset({"->", "=>", "\u2192", ">"})
 """Operators type "sofa -> fridge": an arrow orders what it joins."""
 _LINE_BREAK = re.compile(r"[ \t]*\n\s*")
@@ -230,7 +231,7 @@ def split_words(text: str, object_ids: frozenset[str] = frozenset()) -> list[str
     words: list[str] = []
     raws = _TOKEN.findall(text)
     for at, raw in enumerate(raws):
-        if raw in object_ids or raw in ".,;:!?()" or raw in ARROWS:
+        if raw in object_ids or raw in ".,;:!?()" or raw in ARROWS or _DECIMAL.fullmatch(raw):
             words.append(raw)
             continue
         if raw in CONTRACTIONS:  # "i'll iron my shirts later" is a statement, not a request

@@ -330,6 +330,17 @@ def _is_word(word: str, vocabulary: Vocabulary) -> bool:
     )
 
 
+def _is_decimal(word: str) -> bool:
+    whole, dot, fraction = word.partition(".")
+    return bool(dot) and whole.isdigit() and fraction.isdigit()
+
+
+def _head_at(phrase: Phrase) -> int:
+    """Where a kind's head word is: the last, or the one before "of" ("chest of drawers" is one
+    chest, "chests of drawers" several)."""
+    return phrase.index("of") - 1 if "of" in phrase[1:] else len(phrase) - 1
+
+
 def _group_phrases(
     words: list[str], canonical: list[str], plurals: list[bool], vocabulary: Vocabulary
 ) -> list[Token]:
@@ -358,7 +369,7 @@ def _group_phrases(
                         text=" ".join(words[i : i + n]),
                         word=" ".join(phrase),
                         cls=T.KIND,
-                        plural=plurals[i + n - 1],
+                        plural=plurals[i + _head_at(phrase)],
                         phrase=phrase,
                         absent=phrase not in vocabulary.kind_phrases,
                     )
@@ -387,6 +398,8 @@ def _classify(word: str, form: str, plural: bool, vocabulary: Vocabulary) -> Tok
         return token(T.OBJECT_ID)
     if word.isdigit():
         return Token(text=word, word=form, cls=T.NUMBER, number=int(word))
+    if _is_decimal(word):  # "the 1.6 m desk": a measure, compared with what the map records
+        return Token(text=word, word=f"{float(word):g}", cls=T.ADJECTIVE)
     if word in ENGLISH.ordinal_words:
         return Token(text=word, word=form, cls=T.ORDINAL, number=ENGLISH.ordinal_words[word])
     if word in ENGLISH.number_words:
@@ -613,7 +626,12 @@ def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for number, unit in itertools.pairwise(tokens):
         is_unit = unit.cls is T.UNIT or unit.text in ENGLISH.units
         if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
-            number.cls, number.word = T.ADJECTIVE, number.text  # "42 inch TV": the 42 qualifies
+            number.cls, number.word = (
+                T.ADJECTIVE,
+                str(  # "42 inch TV", "four drawers": the
+                    ENGLISH.number_words.get(number.text, number.text)  # number qualifies
+                ),
+            )
             unit.cls = T.UNIT
 
 

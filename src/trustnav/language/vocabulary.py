@@ -164,7 +164,7 @@ class Vocabulary:
             for name, value in entry.properties:
                 if isinstance(value, bool):
                     continue
-                words = phrase_of(str(value))
+                words = _value_words(value)
                 if not words:
                     continue
                 attribute = _attribute_of(name, words)
@@ -281,6 +281,17 @@ def _rooms_named(words: frozenset[str], vocabulary: Vocabulary) -> tuple[RoomVoc
         return ()
     rooms = (vocabulary.room_by_id[i] for i in found)
     return tuple(sorted(rooms, key=lambda r: vocabulary.room_order[r.id]))
+
+
+def _value_words(value: object) -> Phrase:
+    """The words of a property value; a number is one word ("1.2", not "1" and "2", so that
+    "the 2 metre desk" is no desk 1.2 m wide)."""
+    said = str(value).strip()
+    try:
+        number = float(said)
+    except ValueError:
+        return phrase_of(said)
+    return (f"{number:g}",) if said else ()
 
 
 def _kind_phrase(object_type: str) -> Phrase:
