@@ -60,6 +60,16 @@ def _shape(clause: Clause) -> str:
 
 CASES: list[tuple[str, str, list[str]]] = [
     (
+        "the one after that is",
+        "go to the tv, the one after that is the sofa",
+        ["none|go to the tv|", "sequence|the sofa|main"],
+    ),
+    (
+        "the one before that is",
+        "go to the tv, and the one before that should be the sofa",
+        ["none|go to the tv|", "before_previous|the sofa|main"],
+    ),
+    (
         "a condition",
         "go to it if the back door is open",
         ["none|go to it|", "none|the back door is open|if"],

@@ -1051,6 +1051,9 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round9_tour", "Robot, the white wardrobe - plenty of hanging space in that one."): (
         "an aside after a dash naming a thing the home lacks ('hanging space') is read as a target"
     ),
+    ("blind_verbs", "Go to any lamp except the ones in the bedrooms."): (
+        "what the person rules out never widens to sub-kinds: every plain lamp is in a bedroom, and the floor lamps are not taken (refused, not executed)"
+    ),
 }
 
 

@@ -1607,3 +1607,27 @@ def test_whichever_after_a_set_asks() -> None:
 def test_a_room_said_by_a_part_of_it_places_the_thing() -> None:
     said = "go to the chair in the corner of the study"
     assert _a_den_and_a_study().handle(said, START).plan == ["chair_s"]
+
+
+def test_a_statement_over_a_or_b_said_in_two_clauses_asks_which() -> None:
+    said = "The sink in the kitchen or the one in the utility is dripping, check which."
+    assert outcome(said)[0] == "clarify"
+
+
+def test_a_question_said_again_for_another_thing_asks_about_it_too() -> None:
+    assert outcome("Is the piano shut? And the sofa? Check them.") == (
+        "execute",
+        ["piano_l", "sofa_l"],
+    )
+
+
+def test_the_one_after_that_is_orders() -> None:
+    assert outcome("Go to the piano first; the one after that is the sofa.") == (
+        "execute",
+        ["piano_l", "sofa_l"],
+    )
+
+
+def test_what_follows_a_thing_placed_now_is_a_target_again() -> None:
+    said = "the chair, it's in the study now, and the lamp nearest the tv after it"
+    assert _a_den_and_a_study().handle(said, START).plan == ["chair_s", "lamp_d2"]

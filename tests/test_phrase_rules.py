@@ -188,6 +188,7 @@ QUALIFIER_CASES: list[tuple[str, str, dict[str, Any]]] = [
         "the armchair not in the kitchen",
         {"head": ("armchair",), "not_rooms": ({"words": ("kitchen",)},)},
     ),
+    ("that used to be", "the rug that used to be under the sofa", {"head": ("rug",)}),
     (
         "that is, located",
         "the sofa located in the kitchen",

@@ -604,7 +604,7 @@ class _Grounder:
         try:
             return self.candidates_of_kind(mention, context, notes, sub_kinds=False)
         except _Failure as failure:
-            placed = mention.room is not None or bool(mention.not_rooms)
+            placed = mention.room is not None  # what the person rules out never widens
             if (
                 failure.status is not Status.CONFLICT
                 or not placed

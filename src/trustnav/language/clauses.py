@@ -44,6 +44,8 @@ class Clause:
     """Opened with "no", "sorry", "I mean": its targets replace the target just named."""
     after_colon: bool = False
     """Follows "kitchen:": the room before the colon qualifies these targets."""
+    asked: bool = False
+    """Ends with a question mark: "And the kettle?" goes on asking what the question before did."""
     condition: bool = False
     """Opened by "if" / "in case": it names no target, but sets the scene as a statement does."""
     opens_main: bool = False
@@ -183,6 +185,7 @@ def _corrects_the_one_before(s: _Splitter, i: int, end: int) -> None:
 
 
 def _end_sentence(s: _Splitter, i: int, end: int) -> None:
+    s.current.asked = s.tokens[i].text == "?"
     s.sentence += 1
     s.close(Cue.SEQUENCE)
     s.current.sentence = s.sentence
@@ -327,6 +330,24 @@ CLAUSE_RULES: tuple[Rule[_Splitter], ...] = (
         when=_Splitter.has_content,
     ),
     # ordering cues
+    *(
+        Rule(  # "Go to the tv first; the one after that is the sofa"
+            f"the one {which} that is",
+            (
+                words("the"),
+                words("one"),
+                of(cls),
+                words("that this it"),
+                words("is should will must would", star=True),
+                words("be", star=True),
+            ),
+            _closes(cue),
+        )
+        for which, cls, cue in (
+            ("after", T.AFTER, Cue.SEQUENCE),
+            ("before", T.BEFORE, Cue.BEFORE_PREVIOUS),
+        )
+    ),
     Rule("at last (finally)", (words("at"), words("last")), _closes(Cue.SEQUENCE)),
     Rule("last", (words("last"),), _last, ahead=(of(*_LAST_FOLLOWERS, end_ok=True),)),
     Rule("then", (of(T.SEQUENCE),), _closes(Cue.SEQUENCE)),

@@ -253,6 +253,23 @@ def _said_references(
     return read
 
 
+def _subject_said_before(runs: list[Run], clauses: list[Clause], at: int) -> Mention | None:
+    """The one target of the clause just before, when it has no verb and this statement goes
+    on from it with "or": it is the statement's subject too, no target (taken out of ``runs``)."""
+    before = clauses[at - 1] if at > 0 else None
+    if (
+        before is None
+        or before.sentence != clauses[at].sentence
+        or any(t.cls in VERBS for t in before.tokens)
+        or not runs
+        or runs[-1].sentence != before.sentence
+        or len(runs[-1].targets) != 1
+        or len(runs[-1].targets[0]) != 1
+    ):
+        return None
+    return runs.pop().targets[0][0]
+
+
 def _says_where_it_is(tokens: list[Token]) -> bool:
     """ "it's in the den now", "we moved it into the den": where the thing just named is."""
     return any(t.text == "it" for t in tokens[:3])
@@ -489,6 +506,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     carried, carried_first, correcting = Cue.NONE, False, False
     stating = False  # inside a statement ("I'm out of milk and eggs"): no targets
     conditional = False  # the clause before was a condition ("if the back door is open")
+    placed_it = False  # the clause before said where the target said last is now
     stated: list[Mention] = []  # what statements named: "I think the kettle is ..., check it"
     stated_known = False  # whether that is a thing this home has
     stated_either = False  # what statements named were alternatives ("on A or B")
@@ -503,6 +521,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
     sentence = -1
     addressed = _addressed_at(clauses)
     for at, clause in enumerate(clauses):
+        placed_before, placed_it = placed_it, False
         following = clauses[at + 1] if at + 1 < len(clauses) else None
         if runs and runs[-1].targets and runs[-1].targets[-1]:
             said_last = runs[-1].targets[-1][-1] if runs[-1].targets[-1][-1].head else said_last
@@ -531,9 +550,13 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         stating = (
             clause.condition
             or is_statement(clause.tokens, opens_sentence)
+            or was_stating
+            and clause.asked
+            and _no_verb(clause.tokens)  # "... ? And the kettle?"
             or (
                 stating
                 and not conditional  # "if possible, the bed ...": a condition ends at its break
+                and not placed_before  # "the armchair, it's in the den now, and the blue one"
                 and clause.cue in _LIST_CUES
                 and not (clause.after_colon or correcting)  # "I change my opinion: the sink"
                 and not opens_with_request_verb(clause.tokens)
@@ -548,16 +571,22 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
                 and clause.sentence == stating_sentence + 1
             )
             either = clause.cue is Cue.ALTERNATIVE  # "is the white heater or the grey one on?"
-            if goes_on and stated and things and (known and stated_known or either):
+            subject = (
+                _subject_said_before(runs, clauses, at) if either and not was_stating else None
+            )
+            if subject is not None:  # "the radiator in the hall or the one in the lounge is
+                things = [subject, *things]  # making a noise": both are what it is about
+                known = True
+            joined = goes_on and stated and things and (known and stated_known or either)
+            if joined:
                 things = stated + things  # "Lily drew on the mirror in the parents' room and
-                stated_either = stated_either or either  # the one in the bathroom"
-            elif things:
-                stated_either = False
-            things = _others_of_kind(things)
+            things = _others_of_kind(things)  # the one in the bathroom"
             if things and (known or not stated_known or either):  # "the stove is | making"
+                stated_either = bool(joined and (stated_either or either)) or subject is not None
                 stated, stated_known = things, known
             stated_room = room or stated_room  # "It's freezing in the study. ... in there?"
             if room is not None and not things and _says_where_it_is(clause.tokens):
+                placed_it = True
                 _place_said_last(runs, room)  # "the armchair, it's in the den now"
         read.avoided.extend(  # "she's asleep in the nursery, so stay out of there"
             _stated_referent(m, [], stated_room) for m in reading.avoided

@@ -892,6 +892,11 @@ def _side(q: _Qualifiers, i: int, end: int) -> None:
     )
 
 
+def _the_rest_is_past(q: _Qualifiers, i: int, end: int) -> None:
+    q.parser.i = len(q.parser.tokens)
+    q.done = True
+
+
 def _nothing_more(q: _Qualifiers, i: int, end: int) -> None:
     q.parser.i = end
 
@@ -1009,6 +1014,11 @@ _BEING = frozenset("are is go goes live lives belong belongs sit sits get gets".
 
 QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
     Rule("not in the den, not white", (of(T.NEGATION),), _negated),
+    Rule(
+        "that used to be",  # "the rug that used to be under the table": the past, no qualifier
+        (words("that which"), words("used"), words("to")),
+        _the_rest_is_past,
+    ),
     Rule("that is, located", (Tok(texts=_LINKERS),), _linker),
     Rule(
         "an adjective after a linker",
