@@ -735,6 +735,254 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round17_memory", "the flour lamp in the den, the one that flickers"): (
         "a relative clause with a verb ('the one that flickers') is read as naming a thing"
     ),
+    ("blind_round18_assistant", "Hey Robo, check the window in bedroom for"): (
+        "'bedroom for' (4) is read as 'bedroom' and a word for, not as a bedroom the home lacks"
+    ),
+    (
+        "blind_round18_assistant",
+        "Hey Robo, the cat sleeps on the red armchair, check on her there",
+    ): (
+        "after a wake word, 'the cat sleeps on ...' is not read as a statement ('cat sleep' as a thing)"
+    ),
+    (
+        "blind_round18_assistant",
+        "Routine 'Goodnight': check front door; check back door; lights off",
+    ): ("a chore on a thing the home lacks ('lights off') is read as a target"),
+    (
+        "blind_round18_assistant",
+        "[Notification] Washing cycle finished. Go check the washing machine.",
+    ): ("a report of a thing the home lacks ('washing cycle finished') is read as a target"),
+    ("blind_round18_assistant", "yes send it to the kitchen sink"): (
+        "'send it to X' (the robot as 'it') is read as a reference to nothing"
+    ),
+    (
+        "blind_round18_dictation",
+        "check the cupboard with the glasses in it comma then the one with the mugs",
+    ): ("'glasses' is read as the material glass, not as what the cupboard holds"),
+    (
+        "blind_round18_dictation",
+        "go to the quote comfy thing unquote in the living room full stop",
+    ): (
+        "'the comfy thing' (a thing described by a quality) is read as a thing the home lacks, not asked about"
+    ),
+    (
+        "blind_round18_dictation",
+        "open bracket a close bracket the bath open bracket b close bracket the mirror",
+    ): ("a lettered list written '(a) ... (b) ...' is not read as list items"),
+    (
+        "blind_round18_spatial",
+        "Check the plant beside the TV and the lamp by the sofa, but the lamp first.",
+    ): (
+        "'beside the TV' with two TVs keeps every plant near either TV; the one near one TV alone is not chosen"
+    ),
+    ("blind_round18_spatial", "Check the plant beside the TV."): (
+        "'beside the TV' with two TVs keeps every plant near either TV; the one near one TV alone is not chosen"
+    ),
+    ("blind_round18_spatial", "Go to the dining room chair nearest the window."): (
+        "the reference of a relation ('the window') is not narrowed by the room of the thing it picks"
+    ),
+    ("blind_round18_spatial", "Go to the lamp between the sofa and the armchair."): (
+        "'between A and B' is not read (asked about)"
+    ),
+    ("blind_round18_spatial", "Go to the lamp by the sofa, then the plant beside the TV."): (
+        "'beside the TV' with two TVs keeps every plant near either TV; the one near one TV alone is not chosen"
+    ),
+    (
+        "blind_round18_spatial",
+        "Of the windows in bedroom 2, go to the one farthest from the bed.",
+    ): (
+        "the reference of a relation ('the bed') is not narrowed by the room of the set it picks from"
+    ),
+    ("blind_round19_measures", "1) the 2 seater 2) the 60 watt lamp 3) the 200 litre freezer"): (
+        "'the 2 seater' (a kind left unsaid, named by a measure) is read as anything that records a 2"
+    ),
+    ("blind_round19_measures", "Both freezers, the bigger one last."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    ("blind_round19_measures", "Check the 1 metre window."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Check the 100 litre water butt in the garden."): (
+        "'the 100 litre' before a thing the home lacks is read as anything recording 100"
+    ),
+    ("blind_round19_measures", "Check the 3 foot plant."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Check the 5 foot bathtub."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Check the bookcase that's about 2 metres tall."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Check the smaller freezer."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    (
+        "blind_round19_measures",
+        "Check the widest desk and the 180 cm bookcase, then the printer.",
+    ): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Go to every lamp over 50 watts."): (
+        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the 1.7 litre kettle."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Go to the 120 cm desk."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Go to the 2 seater."): (
+        "'the 2 seater' (a kind left unsaid, named by a measure) is read as anything that records a 2"
+    ),
+    ("blind_round19_measures", "Go to the 6 foot wardrobe."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Go to the chest of drawers with the most drawers."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the desk that's wider than 1.1 metres."): (
+        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the king-size bed. Then the 2 metre wardrobe."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Go to the smallest tv."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the taller wardrobe."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the tv bigger than 50 inches."): (
+        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the tv bigger than 60 inches, then the red armchair."): (
+        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the tv bigger than 60 inches."): (
+        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
+    ),
+    ("blind_round19_measures", "Go to the widest desk."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    ("blind_round19_measures", "Have a look at the 60cm oven."): (
+        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
+    ),
+    ("blind_round19_measures", "Visit the smallest tv, then the biggest tv."): (
+        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
+    ),
+    (
+        "blind_round19_rearranged",
+        "Check the armchair that's in the den now, then the mirror we moved to the bathroom.",
+    ): (
+        "'we moved it to X' / 'went into X' said inside the noun phrase ('the bookcase we moved to the study') is not read as where it is now"
+    ),
+    ("blind_round19_rearranged", "Check the bookcase we moved to the kitchen."): (
+        "'we moved it to X' / 'went into X' said inside the noun phrase ('the bookcase we moved to the study') is not read as where it is now"
+    ),
+    ("blind_round19_rearranged", "Check the bookcase we moved to the study."): (
+        "'we moved it to X' / 'went into X' said inside the noun phrase ('the bookcase we moved to the study') is not read as where it is now"
+    ),
+    (
+        "blind_round19_rearranged",
+        "Go to the bookcase in the study, then the one that stayed in the living room.",
+    ): (
+        "'the one that stayed in the living room' (a verb in the relative clause) is not read as the one in the living room"
+    ),
+    ("blind_round19_rearranged", "Go to the den armchair. No wait, the red one instead."): (
+        "a correction 'the red one' keeps the room of the target it replaces ('den armchair')"
+    ),
+    ("blind_round19_rearranged", "Go to the lamp we moved into bedroom 2."): (
+        "'we moved it to X' / 'went into X' said inside the noun phrase ('the bookcase we moved to the study') is not read as where it is now"
+    ),
+    ("blind_round19_rearranged", "Go to the red armchair, the one that used to be in the den."): (
+        "'the one that used to be in the den' after a target is read as another armchair"
+    ),
+    (
+        "blind_round19_rearranged",
+        "Go to the tv in the den, the one that used to be in the living room.",
+    ): ("'the one that used to be in the living room' after a target is read as another tv"),
+    (
+        "blind_round19_rearranged",
+        "The mirror from the hall, it's in the bathroom now, have a look at it.",
+    ): (
+        "'the mirror from the hall' (where it came from) is read as its room, contradicting where it is now"
+    ),
+    (
+        "blind_round19_rearranged",
+        "The mirror from the hall, now in the bathroom, then the one in bedroom 1.",
+    ): (
+        "'the mirror from the hall' (where it came from) is read as its room, contradicting where it is now"
+    ),
+    ("blind_round19_rearranged", "The new lamp went into the study. Go and look."): (
+        "'we moved it to X' / 'went into X' said inside the noun phrase ('the bookcase we moved to the study') is not read as where it is now"
+    ),
+    ("blind_round19_references", "Check the kitchen sink first and then the remaining ones."): (
+        "'the remaining ones' is not read as the others of the kind"
+    ),
+    (
+        "blind_round19_references",
+        "Check the plants. Do the one in the dining room first, then the rest.",
+    ): ("'then the rest' after one of a set is not read as the others of the set"),
+    (
+        "blind_round19_references",
+        "Check the radiators in the office and bedroom 1, the one in bedroom 1 first.",
+    ): (
+        "one of a set said first ('the one in bedroom 1 first') after a set over two rooms is not read"
+    ),
+    (
+        "blind_round19_references",
+        "Check the sink in the laundry room and the cupboard next to it, the latter first.",
+    ): ("'the former' / 'the latter' are not read as references"),
+    ("blind_round19_references", "Check the sofa and the tv, the former after the latter."): (
+        "'the former' / 'the latter' are not read as references"
+    ),
+    (
+        "blind_round19_references",
+        "Check the white chair in the dining room, then the other two in there.",
+    ): ("'the other two' is not read as the rest of the kind in that room"),
+    (
+        "blind_round19_references",
+        "Go to the bathtub, and then to the mirror in the room it's in.",
+    ): ("'the room it's in' is not read as the room of the target just said"),
+    ("blind_round19_references", "Go to the blue armchair, no sorry, the other one."): (
+        "'the other one' is not read as the other of two"
+    ),
+    (
+        "blind_round19_references",
+        "Go to the dryer and then the ironing board in the same room, and after both of them, the washing machine.",
+    ): ("'after both of them' is not read as after the two targets said"),
+    ("blind_round19_references", "Go to the kettle and the toaster, the latter first."): (
+        "'the former' / 'the latter' are not read as references"
+    ),
+    (
+        "blind_round19_references",
+        "Go to the lawnmower and the bike in the garage, the bike first, and after them, the freezer.",
+    ): ("'after them' is not read as after the targets said"),
+    ("blind_round19_references", "Go to the mirror in the same room as the bathtub."): (
+        "'in the same room as X' is not read as X's room"
+    ),
+    ("blind_round19_references", "Go to the sink in the room the washing machine is in."): (
+        "'the room the washing machine is in' is not read as the washing machine's room"
+    ),
+    (
+        "blind_round19_references",
+        "Go to the two bookshelves; start with the oak one, then the other one.",
+    ): ("'the other one' is not read as the other of two"),
+    (
+        "blind_round19_references",
+        "Not the kitchen sink and not the one in the laundry room, the other one.",
+    ): ("'the other one' after exclusions is not read as the one left"),
+    (
+        "blind_round19_references",
+        "There are two armchairs in the living room; don't go to either of them, go to the sofa instead.",
+    ): (
+        "'don't go to either of them' after a statement is read as avoiding what the statement named, and the sofa is lost"
+    ),
+    (
+        "blind_round19_references",
+        "There's a red armchair and a blue one in the living room; go to the latter.",
+    ): ("'the former' / 'the latter' are not read as references"),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
