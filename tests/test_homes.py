@@ -941,10 +941,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round19_references",
         "Check the white chair in the dining room, then the other two in there.",
     ): ("'the other two' is not read as the rest of the kind in that room"),
-    (
-        "blind_round19_references",
-        "Go to the bathtub, and then to the mirror in the room it's in.",
-    ): ("'the room it's in' is not read as the room of the target just said"),
     ("blind_round19_references", "Go to the blue armchair, no sorry, the other one."): (
         "'the other one' is not read as the other of two"
     ),
@@ -952,19 +948,10 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
         "blind_round19_references",
         "Go to the dryer and then the ironing board in the same room, and after both of them, the washing machine.",
     ): ("'after both of them' is not read as after the two targets said"),
-    ("blind_round19_references", "Go to the kettle and the toaster, the latter first."): (
-        "'the former' / 'the latter' are not read as references"
-    ),
     (
         "blind_round19_references",
         "Go to the lawnmower and the bike in the garage, the bike first, and after them, the freezer.",
     ): ("'after them' is not read as after the targets said"),
-    ("blind_round19_references", "Go to the mirror in the same room as the bathtub."): (
-        "'in the same room as X' is not read as X's room"
-    ),
-    ("blind_round19_references", "Go to the sink in the room the washing machine is in."): (
-        "'the room the washing machine is in' is not read as the washing machine's room"
-    ),
     (
         "blind_round19_references",
         "Go to the two bookshelves; start with the oak one, then the other one.",
@@ -979,10 +966,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): (
         "'don't go to either of them' after a statement is read as avoiding what the statement named, and the sofa is lost"
     ),
-    (
-        "blind_round19_references",
-        "There's a red armchair and a blue one in the living room; go to the latter.",
-    ): ("'the former' / 'the latter' are not read as references"),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),

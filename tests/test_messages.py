@@ -1631,3 +1631,31 @@ def test_the_one_after_that_is_orders() -> None:
 def test_what_follows_a_thing_placed_now_is_a_target_again() -> None:
     said = "the chair, it's in the study now, and the lamp nearest the tv after it"
     assert _a_den_and_a_study().handle(said, START).plan == ["chair_s", "lamp_d2"]
+
+
+@pytest.mark.parametrize(
+    ("said", "plan"),
+    [
+        ("go to the sofa in the same room as the tv", ["sofa_d"]),
+        ("go to the chair in the room the desk is in", ["chair_s"]),
+        ("go to the desk, and then to the chair in the room it's in", ["desk_s", "chair_s"]),
+    ],
+)
+def test_a_room_named_by_a_thing_in_it(said: str, plan: list[str]) -> None:
+    assert _a_den_and_a_study().handle(said, START).plan == plan
+    lamps = _a_den_and_a_study().handle("go to the lamp in the same room as the tv", START)
+    assert lamps.decision == "clarify"  # the den has two
+
+
+def test_the_former_and_the_latter_are_the_last_two_said() -> None:
+    assert outcome("Go to the piano and the sofa, the latter first.") == (
+        "execute",
+        ["sofa_l", "piano_l"],
+    )
+
+
+def test_a_target_said_again_after_a_comma_is_moved() -> None:
+    assert outcome("Check the sofa and the piano, the sofa after the piano.") == (
+        "execute",
+        ["piano_l", "sofa_l"],
+    )

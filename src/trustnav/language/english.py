@@ -551,6 +551,8 @@ says one ("Upstairs Bathroom", "First Floor Landing") is on it, so "the mirror u
 any mirror on that floor; in a home whose room names say none, the words name no room."""
 
 
+PAIR_REFERENCES = {"former": 0, "latter": 1}
+""""the former", "the latter": which of the last two things said."""
 DICTATED_MARKS: dict[str, str] = {
     "full stop": ".",
     "period": ".",

@@ -118,6 +118,7 @@ class Lexicon:
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     keeping_verbs: frozenset[str]
+    pair_references: Mapping[str, int]
     measure_comparisons: tuple[tuple[str, ...], ...]
     direction_words: frozenset[str]
     dictated_marks: Mapping[str, str]

@@ -290,6 +290,18 @@ def _place_said_last(runs: list[Run], room: RoomRef) -> None:
         group[-1] = replace(said, other_rooms=(*said.other_rooms, room))
 
 
+def _one_of_the_pair(mention: Mention, runs: list[Run], stated: list[Mention]) -> Mention:
+    """ "the former" / "the latter": the first or the second of the last two things said (the
+    targets, else what a statement named); with no two said, it stays and is asked about."""
+    which = ENGLISH.pair_references.get(mention.head[0]) if len(mention.head) == 1 else None
+    if which is None:
+        return mention
+    said = [m for run in runs for group in run.targets for m in group if m.head] or [
+        m for m in stated if m.head
+    ]
+    return said[-2:][which] if len(said) >= 2 else mention
+
+
 def _names_its_own_target(clause: Clause, following: Clause | None) -> bool:
     """ "Go | and check the sofa": the look asked for goes on in the next clause, to a thing of
     its own."""
@@ -617,6 +629,7 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
             of_set, targets = replace(targets[0], quantity="one", count=None), []
             continue
         visited_later = clause.cue in _BEFORE_CUES or clause.first
+        targets = [_one_of_the_pair(m, runs, stated) for m in targets]  # "the latter first"
         targets = _said_references(targets, said_last, visited_later)
         if said_last and all(_restates_room(m, said_last) for m in targets) and targets:
             targets = []  # "the sink in bathroom two, the second bathroom, yes"
@@ -1004,6 +1017,13 @@ class _Ordering:
         elif run.cue is Cue.AFTER_PREVIOUS and self.previous and anchor not in self.previous:
             moved = self.named_before(self.previous)  # "X after the bathtub"
             self.constraints.append(Anchored(moved, anchor))
+        elif run.cue is Cue.AFTER_PREVIOUS and self.previous and self.previous[-1] != anchor:
+            said_last = self.previous[-1:]  # "the sofa and the tv, the sofa after the tv":
+            moved = self.named_before(said_last)  # the sofa named again is moved
+            if moved != said_last:
+                self.constraints.append(Anchored(moved, anchor))
+            else:
+                self.waiting_anchor = Anchored((), anchor, True)
         else:  # "before the bathtub, X" / "after the bathtub, X": X is placed next
             after = run.cue is not Cue.SUBORDINATE_BEFORE
             self.waiting_anchor = Anchored((), anchor, after)

@@ -504,6 +504,15 @@ class ClauseParser:
         nxt = self.tokens[k] if k < len(self.tokens) else None
         if nxt is not None and nxt.cls in _KIND_OR_UNKNOWN:
             return None  # "in the kitchen sink": a kind follows, this is not a room phrase
+        generic = all(w in ENGLISH.room_generic for w in words)
+        if anaphoric and nxt is not None and nxt.text == "as":  # "the same room as the bathtub"
+            found = self.containing_object(k + 1)
+            if found is not None and generic:
+                return RoomRef(words=tuple(words), containing=found[0]), found[1]
+        if generic and not anaphoric and nxt is not None:  # "the room the washer is in"
+            placed = self.room_it_is_in(k)
+            if placed is not None:
+                return placed
         if anaphoric and all(w in {"room", "area", "space"} for w in words):
             return RoomRef(anaphoric=True), k
         if anaphoric:  # "the sink of the same bathroom": the room just named, which is one
@@ -515,6 +524,25 @@ class ClauseParser:
                 # "the room with the printer", "the bedroom with the single bed"
                 return RoomRef(words=tuple(words), number=number, containing=found[0]), found[1]
         return RoomRef(words=tuple(words), number=number), k
+
+    def room_it_is_in(self, k: int) -> tuple[RoomRef, int] | None:
+        """ "the room the washing machine is in", "the room it's in": the room of that thing."""
+        token = self.tokens[k]
+        if token.cls is T.ANAPHOR and token.text == "it":
+            end = k + 1
+            room: RoomRef | None = RoomRef(anaphoric=True)
+        elif token.cls in DETERMINERS:
+            found = self.containing_object(k)
+            if found is None:
+                return None
+            end, room = found[1], RoomRef(words=("room",), containing=found[0])
+        else:
+            return None
+        while end < len(self.tokens) and self.tokens[end].text in {"is", "are", "stands"}:
+            end += 1
+        if end < len(self.tokens) and self.tokens[end].text == "in" and room is not None:
+            return room, end + 1
+        return None
 
     def room_containing(self, room: RoomRef) -> RoomRef:
         """A room named by what it holds, read on from here: "the room with the piano"."""

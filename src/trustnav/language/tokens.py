@@ -664,6 +664,8 @@ def _purpose_openers(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]
             token.cls = T.CONDITION  # "if the back door is open", "in case the bath is running"
             for said in tokens[i + 1 : i + len(opener)]:
                 said.text = ""
+        elif token.text == "as" and any(t.text == "same" for t in tokens[max(0, i - 3) : i]):
+            token.cls = T.PREPOSITION  # "in the same room as the bathtub": the bathtub's room
         elif (
             (token.text, following) in _PURPOSE_OPENERS
             or token.text == "because"
