@@ -12,6 +12,7 @@ first") becomes one step, visited nearest-first, and so does every plural ("all 
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 
 from trustnav.language.clauses import split_clauses
@@ -131,27 +132,22 @@ def _order_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction 
     targets: the order is asked about, never guessed."""
     if sum(len(step.targets) for step in steps) < 2 and not any(map(_is_set, steps)):
         return None
-    for i in range(len(tokens)):
-        phrase = phrase_at(tokens, i, ENGLISH.order_words_unread_by_first)
-        if phrase is not None:
-            return OrderContradiction("unread", (" ".join(phrase),))
-    return None
+    said = _said(tokens, ENGLISH.order_words_unread_by_first, lambda _: True)
+    return OrderContradiction("unread", said) if said else None
 
 
 def _chosen_by_a_condition(tokens: list[Token], steps: list[Step]) -> OrderContradiction | None:
     """ "If the back door is open go to it, otherwise the front door": which targets are meant
-    depends on what the gate cannot see, so it asks."""
+    depends on what the gate cannot see, so it asks ("she won't settle otherwise" chooses
+    nothing: nothing follows it)."""
     if not steps:
         return None
-    for i in range(len(tokens)):
-        phrase = phrase_at(tokens, i, ENGLISH.conditional_choices_by_first)
-        after = i + len(phrase) if phrase else 0
-        if phrase is not None and after < len(tokens) and tokens[after].text not in _ENDS:
-            return OrderContradiction("conditional", (" ".join(phrase),))
-    return None
-
-
-_ENDS = frozenset(". ! ?".split())
+    said = _said(
+        tokens,
+        ENGLISH.conditional_choices_by_first,
+        lambda t: t is not None and t.text not in _ENDS,
+    )
+    return OrderContradiction("conditional", said) if said else None
 
 
 def _measure_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction | None:
@@ -159,16 +155,33 @@ def _measure_unread(tokens: list[Token], steps: list[Step]) -> OrderContradictio
     asked about, never every one visited."""
     if not steps:
         return None
+    said = _said(tokens, ENGLISH.measure_comparisons_by_first, _is_number, with_next=True)
+    return OrderContradiction("measure", said) if said else None
+
+
+def _said(
+    tokens: list[Token],
+    by_first: Mapping[str, tuple[tuple[str, ...], ...]],
+    then: Callable[[Token | None], bool],
+    with_next: bool = False,
+) -> tuple[str, ...]:
+    """The words of the first phrase of a table said in ``tokens`` whose next token (None at
+    the end) passes ``then``, or ()."""
     for i in range(len(tokens)):
-        phrase = phrase_at(tokens, i, ENGLISH.measure_comparisons_by_first)
-        after = i + len(phrase) if phrase else 0
-        if phrase is not None and after < len(tokens) and _is_number(tokens[after]):
-            return OrderContradiction("measure", (" ".join(t.text for t in tokens[i : after + 1]),))
-    return None
+        phrase = phrase_at(tokens, i, by_first)
+        if phrase is None:
+            continue
+        after = i + len(phrase)
+        if then(tokens[after] if after < len(tokens) else None):
+            return (" ".join(t.text for t in tokens[i : after + (1 if with_next else 0)]),)
+    return ()
 
 
-def _is_number(token: Token) -> bool:
-    return token.text.isdigit() or token.text in ENGLISH.number_words
+_ENDS = frozenset(". ! ?".split())
+
+
+def _is_number(token: Token | None) -> bool:
+    return token is not None and (token.text.isdigit() or token.text in ENGLISH.number_words)
 
 
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:

@@ -188,6 +188,12 @@ def _item(found: re.Match[str]) -> str:
     return f"{ENGLISH.number_words.get(said, said)}) "
 
 
+def _repeats(text: str) -> bool:
+    """Whether a word comes again within the next three, as in every repeat the table reads."""
+    words = text.split()
+    return any(w in words[i + 1 : i + 4] for i, w in enumerate(words) if len(w) > 1)
+
+
 def _read_dictation(text: str) -> str:
     """Punctuation said aloud ("the sofa comma then the fridge full stop") as its marks, and
     "number two" as the number ("bedroom number two"; "number one the sofa" is item 1)."""
@@ -208,6 +214,8 @@ _AFTER_A_DETERMINER = re.compile(r"\b(?:a|the|this|that)\s+$")
 
 def _fluent(text: str) -> str:
     """The words a person meant, without the stutters, restarts and repeats of speech."""
+    if "-" not in text and "." not in text and "\u2026" not in text and not _repeats(text):
+        return text  # most instructions: nothing to read again
     for _name, pattern, meant in DISFLUENCIES:
         before = None
         while before != text:  # "the the the sofa": repeats are read once however many
