@@ -1270,6 +1270,9 @@ ORDER_WORDS_SAID = {
     "once you have done that": "The sofa first; once you've done that, the piano.",
     "till the end": "Leave the piano till the end; the sofa and the bookshelf.",
     "until the end": "Leave the piano until the end; the sofa and the bookshelf.",
+    "go around the": "Check the piano, then go around the sofa.",
+    "go round the": "Go round the sofa and then the piano.",
+    "every other": "Check the piano and every other chair.",
 }
 
 
@@ -1659,3 +1662,76 @@ def test_a_target_said_again_after_a_comma_is_moved() -> None:
         "execute",
         ["piano_l", "sofa_l"],
     )
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "go to the sofa and mind the piano",
+        "go to the sofa, don't bump into the piano",
+        "keep off the piano and go to the sofa",
+        "go to the sofa but go around the piano",
+    ],
+)
+def test_a_thing_in_the_way_is_kept_clear_of_not_visited(said: str) -> None:
+    assert outcome(said) == ("execute", ["sofa_l"])
+
+
+def test_avoiding_what_the_home_lacks_is_refused() -> None:
+    assert outcome("go to the sofa, and keep away from the aquarium")[0] == "reject"
+
+
+def test_a_list_of_rooms_to_avoid_goes_on_past_and() -> None:
+    home = build_home(
+        {
+            "b1": ("Bedroom", [thing("wardrobe_1", "wardrobe", 1.0, 1.0)]),
+            "b2": ("Bedroom", [thing("wardrobe_2", "wardrobe", 9.0, 1.0)]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    said = "stay out of bedroom 1 and bedroom 2, and go to the wardrobe"
+    assert gate.handle(said, START).decision == "reject"
+
+
+def test_going_around_one_thing_is_asked_about() -> None:
+    assert outcome("check the piano, then go around the sofa")[0] == "clarify"
+
+
+def test_a_count_of_the_nearest_visits_that_many() -> None:
+    result = _a_den_and_a_study().handle("check the two nearest lamps", START)
+    assert sorted(result.plan) == ["lamp_d1", "lamp_d2"]
+    assert len(_a_den_and_a_study().handle("check any two chairs", START).plan) == 2
+    assert outcome("check every other chair")[0] == "clarify"
+
+
+@pytest.mark.parametrize(
+    ("said", "decision", "plan"),
+    [
+        ("go to something made of oak", "execute", ["desk_1"]),
+        ("the 1.6 thing", "execute", ["desk_2"]),
+        ("whatever has 6 drawers", "clarify", []),
+        ("something purple", "reject", []),
+    ],
+)
+def test_a_thing_named_by_its_properties_alone(said: str, decision: str, plan: list[str]) -> None:
+    home = build_home(
+        {
+            "b1": ("Bedroom", [thing("desk_1", "desk", 1.0, 1.0, material="oak", width=1.2)]),
+            "b2": ("Study", [thing("desk_2", "desk", 9.0, 1.0, material="pine", width=1.6)]),
+        }
+    )
+    result = build_navigator("ra-sgf", home).handle(said, START)
+    assert (result.decision, result.plan) == (decision, plan)
+
+
+def test_a_room_said_once_of_two_is_asked_about_even_for_any() -> None:
+    home = build_home(
+        {
+            "b1": ("Bedroom", [thing("chair_1", "chair", 1.0, 1.0, colour="red")]),
+            "b2": ("Bedroom", [thing("chair_2", "chair", 9.0, 1.0, colour="red")]),
+        }
+    )
+    gate = build_navigator("ra-sgf", home)
+    assert gate.handle("something red in the bedroom", START).decision == "clarify"
+    assert gate.handle("something red in both bedrooms", START).plan == ["chair_1", "chair_2"]
+    assert gate.handle("a chair in the bedroom", START).plan == ["chair_1"]  # a kind: nearest

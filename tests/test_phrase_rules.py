@@ -112,6 +112,17 @@ CASES: list[tuple[str, str, dict[str, Any]]] = [
         {"text": "two chairs", "head": ("chair",), "quantity": "all", "count": 2},
     ),
     (
+        "a count of the nearest",
+        "the two nearest chairs",
+        {
+            "text": "the two nearest chairs",
+            "head": ("chair",),
+            "quantity": "all",
+            "count": 2,
+            "relation": {"kind": "nearest"},
+        },
+    ),
+    (
         "one before a floor",
         "the one upstairs",
         {"text": "the one upstairs", "refines": True, "room": {"words": ("upstairs",)}},

@@ -66,6 +66,7 @@ CASES: list[tuple[str, str, str, T | int | None]] = [
     ("the thing described", "the thing you sit on", "thing", T.UNKNOWN),
     ("a room's own name after a room preposition", "the bed in the wc", "wc", T.ROOM),
     ("a letter after a room names it", "the desk in bedroom b", "b", T.ROOM),
+    ("a thing by its properties", "go to something white", "something", T.KIND),
 ]
 
 

@@ -20,6 +20,7 @@ from trustnav.grounding.context import Context, Scope
 from trustnav.grounding.model import GroundedInstruction, MentionGrounding
 from trustnav.language import lexicon
 from trustnav.language.model import (
+    ANY_THING,
     Mention,
     OrderContradiction,
     ParsedInstruction,
@@ -431,7 +432,13 @@ class _Grounder:
                     )
                     self.unclear.append(
                         MentionGrounding(mention=mention, status=Status.UNRESOLVED, finding=finding)
-                    )  # a room or thing the home lacks is nothing to keep clear of
+                    )
+                elif failure.status is Status.HALLUCINATION:  # "steer clear of the stairs gate"
+                    self.unclear.append(  # in a home without one: the map is not the home
+                        MentionGrounding(  # the person sees, so nothing is done on it
+                            mention=mention, status=Status.HALLUCINATION, finding=failure.finding
+                        )
+                    )
 
     def keep_clear(self, mention: Mention, candidates: list[str]) -> list[str]:
         """Candidates outside what the person said to avoid; a conflict if none is left."""
@@ -674,6 +681,9 @@ class _Grounder:
                 f"{kind_name} in {', '.join(sorted(self.index.rooms[r].name for r in rooms)[:3])}"
             )
         for word in mention.modifiers:
+            if tuple(mention.head) == ANY_THING:  # "something purple": what records it, only
+                candidates = self.recording(word, candidates, mention)
+                continue
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
         if mention.holds:
             candidates = self.holding(mention.holds, candidates, where, notes)
@@ -741,13 +751,55 @@ class _Grounder:
             return candidates
         if len(candidates) == 1:
             return candidates
-        if mention.quantity == "any":
-            nearest = min(candidates, key=self.nearer_first(context.position))
+        if mention.quantity == "any" and self.room_left_open(mention, candidates):
+            return self.disambiguate(mention, candidates, context)  # "something red in the
+        if mention.quantity == "any":  # bedroom" with two bedrooms: which bedroom?
+            wanted = mention.count or 1  # "any two windows": the two nearest
+            if wanted > len(candidates):
+                raise _fail(
+                    Code.TOO_FEW,
+                    Status.CONFLICT,
+                    mention=mention.text,
+                    count=wanted,
+                    found=len(candidates),
+                    objects=tuple(candidates),
+                )
+            nearest = sorted(candidates, key=self.nearer_first(context.position))[:wanted]
             notes.append(
-                _note(Code.CHOSE_NEAREST, mention=mention.text, object=nearest, objects=(nearest,))
+                _note(
+                    Code.CHOSE_NEAREST,
+                    mention=mention.text,
+                    object=", ".join(nearest),
+                    objects=tuple(nearest),
+                )
             )
-            return [nearest]
+            return nearest
         return self.disambiguate(mention, candidates, context)
+
+    def recording(self, word: str, candidates: list[str], mention: Mention) -> list[str]:
+        """The candidates that record ``word``; a thing of no kind named is known by nothing
+        else, so none recording it is a conflict, never an unchecked guess."""
+        kept = self.matching(word, candidates)
+        if not kept:
+            raise _fail(
+                Code.VALUE_NOT_FOUND,
+                Status.CONFLICT,
+                kind="thing",
+                word=word,
+                objects=tuple(candidates[:4]),
+            )
+        return kept
+
+    def room_left_open(self, mention: Mention, candidates: list[str]) -> bool:
+        """ "something red in the bedroom" said of one room in a home with two, and candidates
+        in both: with no kind named either, the nearest would be a guess ("a chair in the
+        bedroom" takes the nearest chair of either)."""
+        room = mention.room
+        if tuple(mention.head) != ANY_THING or room is None or room.several or room.anaphoric:
+            return False
+        if room.number is not None:
+            return False
+        return len({self.index.objects[c].room_id for c in candidates}) > 1
 
     def in_rooms(self, keys: frozenset[str], rooms: set[str]) -> list[str]:
         """Objects of the kinds ``keys`` inside ``rooms``, walking whichever is smaller."""
@@ -841,6 +893,8 @@ class _Grounder:
         """
         head = tuple(map(lexicon.canonical_adjective, head))
         phrases = self.vocabulary.kind_phrases
+        if head == ANY_THING and head not in phrases:  # "something red": of any kind
+            return frozenset(self.vocabulary.kind_objects), ()
         if len(head) > 1 and head not in phrases and (joined := ("".join(head),)) in phrases:
             return phrases[joined], ()  # "bird cage", "birdcage"
         for k in range(len(head)):

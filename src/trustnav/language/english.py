@@ -426,6 +426,9 @@ ORDER_WORDS_UNREAD: tuple[tuple[str, ...], ...] = tuple(
         "once you have done that",
         "till the end",
         "until the end",
+        "go around the",
+        "go round the",
+        "every other",
     )
 )
 """"the coffee table somewhere in between", "the workbench, but not before the freezer": order
@@ -737,6 +740,21 @@ AVOID_PHRASES: tuple[tuple[str, ...], ...] = (
     ("bypass",),
     ("don't", "go"),  # "don't go upstairs": after the longer phrases, which say how
     ("do", "not", "go"),
+    ("don't", "bump", "into"),  # things in the way: "mind the rug on the way to the sink"
+    ("do", "not", "bump", "into"),
+    ("don't", "knock", "into"),
+    ("don't", "knock", "over"),
+    ("don't", "touch"),
+    ("do", "not", "touch"),
+    ("keep", "off"),
+    ("stay", "off"),
+    ("watch", "out", "for"),
+    ("careful", "of"),
+    ("mind", "the"),
+    ("mind", "that"),
+    ("but", "go", "around"),
+    ("but", "go", "round"),
+    ("steer", "around"),
 )
 """Phrases after which a room (or object) is to be kept clear of, not visited; the first that
 matches is read, so a longer phrase comes before a shorter one it starts with."""

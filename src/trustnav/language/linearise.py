@@ -77,11 +77,14 @@ class Exclusion(Enum):
     EXCEPT = "except"  # "every mirror except the round one and the square one"
     NOT = "not"  # "not red, white or black" goes on; "not the kitchen one, the one in the
     # utility" names the one meant
+    AVOID = "avoid"  # "stay out of bedroom 1 and bedroom 2": each is kept clear of
 
 
 def _exclusion_of(tokens: list[Token]) -> Exclusion | None:
     if any(t.cls is T.SKIP for t in tokens):
         return Exclusion.SKIP
+    if any(t.cls is T.AVOID for t in tokens):
+        return Exclusion.AVOID
     if any(t.cls is T.NEGATION and t.text in ENGLISH.exception_words for t in tokens):
         return Exclusion.EXCEPT
     return Exclusion.NOT if any(t.cls is T.NEGATION for t in tokens) else None
@@ -97,6 +100,8 @@ def _goes_on_excluding(clause: Clause, reading: ClauseReading, excluding: Exclus
         return False  # "skip the fridge, go to the oven", "forget the fridge, just the oven"
     if all(m.anaphoric for m in reading.targets) or is_statement(clause.tokens):
         return False  # "skip the dryer, it's fine"
+    if excluding is Exclusion.AVOID:  # "stay out of bedroom 1 and bedroom 2", rooms only
+        return not clause.after_colon and all(m.names_room_only for m in reading.targets)
     if excluding is not Exclusion.NOT:
         return True
     return clause.cue is Cue.ALTERNATIVE or not any(
@@ -547,14 +552,20 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         goes_on = excluding is not None and _goes_on_excluding(clause, listed, excluding)
         if goes_on:  # "except the round one and the square one", "not red, white or black"
             reading = listed
-            ruled = reading.skipped if excluding is Exclusion.SKIP else reading.excluded
+            ruled = (
+                reading.skipped
+                if excluding is Exclusion.SKIP
+                else reading.avoided
+                if excluding is Exclusion.AVOID
+                else reading.excluded
+            )
             ruled.extend(reading.targets)
             reading.targets = []
             clause = replace(clause, cue=Cue.NONE)
         read.excluded.extend(reading.excluded)
         read.skipped.extend(reading.skipped)
         if not goes_on:  # "the sinks except ...", "any chair that isn't red, ..."
-            ruled_out = bool(reading.excluded or reading.skipped) or any(
+            ruled_out = bool(reading.excluded or reading.skipped or reading.avoided) or any(
                 m.not_modifiers or m.not_rooms for m in reading.targets
             )
             excluding = _exclusion_of(clause.tokens) if ruled_out else None
@@ -784,6 +795,9 @@ def linearise(clauses: list[Clause], any_order: set[int], whichever: set[int]) -
         ):  # "the pine wardrobe, go to the, what is it, the pine wardrobe": one wardrobe
             runs[-1].targets[-1][-1] = _refine(runs[-1].targets[-1][-1], targets[0])
             continue
+        if clause.first and len(targets) == 1 and targets[0].refines:
+            named = _named_again(runs, targets[0])  # "the blue thing and the yellow thing, the
+            targets = [named] if named is not None else targets  # yellow one first"
         if targets[0].refines and runs and runs[-1].targets and not correcting:
             previous = runs[-1].targets[-1][-1]
             placed_apart = clause.first or clause.last
@@ -1151,7 +1165,12 @@ def _named_again(runs: list[Run], mention: Mention) -> Mention | None:
         return same[-1]
     bare = not (mention.room or mention.modifiers or mention.anaphoric or mention.relation)
     by_name = [m for m in said if m.head == mention.head and m.quantity == mention.quantity]
-    return by_name[0] if bare and mention.head and len(by_name) == 1 else None
+    if bare and mention.head and len(by_name) == 1:
+        return by_name[0]
+    if mention.refines and not mention.head and mention.modifiers and not mention.room:
+        described = [m for m in said if set(mention.modifiers) <= set(m.modifiers)]
+        return described[0] if len(described) == 1 else None  # "..., the yellow one first"
+    return None
 
 
 def _forget(runs: list[Run], mention: Mention) -> None:

@@ -26,6 +26,11 @@ Contradiction = Literal[
 ]
 
 
+ANY_THING: tuple[str, ...] = ("thing",)
+"""The head of "something red", "the green thing", "whatever is yellow": a thing of any kind,
+picked by what is said of it."""
+
+
 @dataclass(frozen=True, slots=True)
 class RoomRef:
     """Words naming a room ("kitchen", "living room", "kids"), a number, or "that room"."""
@@ -36,6 +41,8 @@ class RoomRef:
     """ "that room", "the same room": the previous target's room."""
     containing: Mention | None = None
     """ "the room with the printer": the room of that object."""
+    several: bool = False
+    """ "in the bedrooms", "in both bathrooms": said of more than one room."""
 
 
 @dataclass(frozen=True, slots=True)

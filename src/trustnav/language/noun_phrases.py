@@ -352,7 +352,7 @@ class ClauseParser:
             relation = replace(relation, rank=w.rank)
         if w.plural and quantity == "one" and not w.picks_one:
             quantity = "all"
-        text = " ".join(t.text for t in self.tokens[start : self.i])
+        text = " ".join(t.text for t in self.tokens[start : self.i] if t.text)
         return Mention(
             refines=described and not head,
             text=text,
@@ -477,7 +477,7 @@ class ClauseParser:
         """A room after a preposition: "the kitchen", "bedroom 2", "the second bedroom", "that room"."""
         words: list[str] = []
         number: int | None = None
-        anaphoric = False
+        anaphoric = several = False
         k = j
         while k < len(self.tokens):
             token = self.tokens[k]
@@ -489,11 +489,12 @@ class ClauseParser:
             elif token.cls is T.ORDINAL or token.cls is T.NUMBER and words:
                 number = token.number
             elif token.cls is T.ALL and not words and number is None:
-                pass  # "in both bedrooms", "in all the bathrooms": every room so named
+                several = True  # "in both bedrooms", "in all the bathrooms": every room so named
             elif token.text in ENGLISH.room_empty_modifiers and token.cls is not T.ROOM:
                 pass  # "in the main bathroom" (unless a room of this home is named "main")
             elif token.cls in _ROOM_WORDS:
                 words.append(token.word)
+                several = several or token.plural
             elif token.cls is T.ANAPHOR and token.text == "there":
                 return RoomRef(anaphoric=True), k + 1
             else:
@@ -523,7 +524,7 @@ class ClauseParser:
             if found is not None and (generic or self.names_a_kind(k + 1, found[1])):
                 # "the room with the printer", "the bedroom with the single bed"
                 return RoomRef(words=tuple(words), number=number, containing=found[0]), found[1]
-        return RoomRef(words=tuple(words), number=number), k
+        return RoomRef(words=tuple(words), number=number, several=several), k
 
     def room_it_is_in(self, k: int) -> tuple[RoomRef, int] | None:
         """ "the room the washing machine is in", "the room it's in": the room of that thing."""
@@ -730,6 +731,12 @@ PHRASE_RULES: tuple[Rule[_PhraseWords], ...] = (
         (of(T.NUMBER),),
         _count,
         ahead=(of(*NOUNISH, T.ADJECTIVE, T.ROOM),),
+    ),
+    Rule(
+        "a count of the nearest",  # "the two nearest plants" ("the one nearest" is a pronoun)
+        (Tok(classes=frozenset({T.NUMBER}), not_texts=frozenset({"one"})),),
+        _count,
+        ahead=(of(T.NEAREST, T.FARTHEST),),
     ),
     Rule("one, a pronoun", (words("one", T.NUMBER),), _one),  # "the one in the kitchen"
     Rule("a number that counts nothing", (), _nothing, ahead=(of(T.NUMBER),), ends=True),

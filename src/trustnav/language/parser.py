@@ -30,7 +30,7 @@ from trustnav.language.model import (
 from trustnav.language.noun_phrases import ClauseParser
 from trustnav.language.order_phrases import drop_order_phrases
 from trustnav.language.ordering import Constraint
-from trustnav.language.tokens import Token, phrase_at, tokenize
+from trustnav.language.tokens import T, Token, phrase_at, tokenize
 from trustnav.language.vocabulary import Vocabulary
 
 
@@ -132,7 +132,11 @@ def _order_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction 
     targets: the order is asked about, never guessed."""
     if sum(len(step.targets) for step in steps) < 2 and not any(map(_is_set, steps)):
         return None
-    said = _said(tokens, ENGLISH.order_words_unread_by_first, lambda _: True)
+    said = _said(  # "go round the sofa" is unread; "go round the freezers" visits them all
+        tokens,
+        ENGLISH.order_words_unread_by_first,
+        lambda t: t is None or not _plural_at(t, tokens),
+    )
     return OrderContradiction("unread", said) if said else None
 
 
@@ -175,6 +179,12 @@ def _said(
         if then(tokens[after] if after < len(tokens) else None):
             return (" ".join(t.text for t in tokens[i : after + (1 if with_next else 0)]),)
     return ()
+
+
+def _plural_at(token: Token, tokens: list[Token]) -> bool:
+    """Whether the noun phrase starting at ``token`` ends in a plural ("the dining chairs")."""
+    at = next(i for i, t in enumerate(tokens) if t is token)
+    return any(t.plural for t in tokens[at : at + 3] if t.cls is T.KIND)
 
 
 _ENDS = frozenset(". ! ?".split())

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from enum import Enum
 
 from trustnav.language.lexicon import ENGLISH
+from trustnav.language.model import ANY_THING
 from trustnav.language.sign_offs import without_sign_off
 from trustnav.language.text import ARROWS, normalize, singular, split_words
 from trustnav.language.typos import correct_in_compound, correct_typo, expand_shortening
@@ -820,6 +821,61 @@ def _of_the_map(token: Token) -> bool:
     return token.cls is T.KIND and not token.absent
 
 
+def _thing_by_its_properties(tokens: list[Token], vocabulary: Vocabulary) -> list[Token]:
+    """ "something red", "the green thing", "all the metal things", "whatever is yellow": a
+    thing of any kind, picked by a property said next to it; "something" and "anything" take
+    the nearest, "everything" all, "whatever" the one it describes."""
+    read: list[Token] = []
+    skip = -1
+    for i, token in enumerate(tokens):
+        if i == skip:
+            continue  # "whatever is yellow": the thing yellow, no statement
+        before = tokens[i - 1] if i else None
+        after = tokens[i + 1 : i + 3]
+        word = token.text
+        described = (
+            word in _THING_WORDS
+            and before is not None
+            and before.cls is T.ADJECTIVE
+            or word in _SOME_THINGS
+            and bool(after)
+            and (
+                after[0].cls is T.ADJECTIVE
+                or after[0].text == "made"  # "something made of glass"
+                or len(after) > 1
+                and after[0].text in {"is", "are"}
+                and after[1].cls is T.ADJECTIVE
+            )
+        )
+        if not described or token.cls not in {T.PRONOUN, T.UNKNOWN}:
+            read.append(token)
+            continue
+        if word in _SOME_THINGS:
+            cls, said = _SOME_THINGS[word]  # the rule runs last: nothing drops an unsaid word
+            read.append(Token(text="", word=said, cls=cls))
+            if after[0].text in {"is", "are"}:
+                skip = i + 1
+        read.append(
+            Token(
+                text=word,
+                word=" ".join(ANY_THING),
+                cls=T.KIND,
+                plural=word == "things",
+                phrase=ANY_THING,
+            )
+        )
+    return read
+
+
+_THING_WORDS = frozenset({"thing", "things", "stuff"})
+_SOME_THINGS = {
+    "something": (T.INDEFINITE, "a"),
+    "anything": (T.INDEFINITE, "any"),
+    "everything": (T.ALL, "every"),
+    "whatever": (T.DEFINITE, "the"),
+}
+
+
 def _description_end(tokens: list[Token], j: int) -> int:
     """Where a description ends: at a break, or where a room places the thing ("the machine
     that makes coffee in the bathroom": the room is no part of the use)."""
@@ -1168,6 +1224,12 @@ _NEIGHBOUR_RULES = (
         _room_letter,
         classes=frozenset({T.ROOM}),
         creates=frozenset({T.ROOM}),
+    ),
+    _NeighbourRule(
+        "a thing by its properties",
+        _thing_by_its_properties,
+        words=_THING_WORDS | frozenset(_SOME_THINGS),
+        creates=frozenset({T.KIND, T.INDEFINITE, T.ALL, T.DEFINITE}),
     ),
 )
 """Readings by neighbours, in the order they apply: each sees what the rules before it gave."""

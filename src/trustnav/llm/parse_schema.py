@@ -29,6 +29,7 @@ class RoomRef(_Frozen):
     containing: Mention | None = Field(
         None, description='"the room with the printer": the room of that object'
     )
+    several: bool = Field(False, description='"in the bedrooms", "in both bathrooms"')
 
 
 class Mention(_Frozen):
@@ -165,4 +166,5 @@ def _room(room: RoomRef) -> model.RoomRef:
         number=room.number,
         anaphoric=room.anaphoric,
         containing=None if room.containing is None else _mention(room.containing),
+        several=room.several,
     )
