@@ -169,6 +169,14 @@ def home_callables(
     return calls, [entry["query"] for entry in data["dataset"]]
 
 
+def generated_homes(directory: Path, queries: int, seed: int) -> list[tuple[Path, Path]]:
+    """Write a generated suite of about `queries` instructions (100 a home) under `directory`;
+    its (map, dataset) paths, one pair a home."""
+    per_home = 100
+    write_suite(directory, math.ceil(queries / per_home), per_home, seed=seed)
+    return [(m, d) for _, m, d in read_suite_index(directory)]
+
+
 def compare(homes: list[tuple[Path, Path]], repeats: int) -> dict[str, tuple[float, float, int]]:
     """Per method: median and p99 (µs) per instruction, and the number of calls timed.
 
@@ -284,9 +292,7 @@ def main() -> None:
     args = parser.parse_args()
     preload()  # the word list for typo checks loads once per process (about 0.3 s); not a map cost
     with tempfile.TemporaryDirectory() as tmp:
-        per_home = 100
-        write_suite(Path(tmp) / "suite", math.ceil(args.generated / per_home), per_home, seed=1)
-        generated = [(m, d) for _, m, d in read_suite_index(Path(tmp) / "suite")]
+        generated = generated_homes(Path(tmp) / "suite", args.generated, seed=1)
         suites = [
             ("bundled TRUST-NAV", [(bundled_map_path(), bundled_dataset_path())]),
             ("generated", generated),
