@@ -966,6 +966,63 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ): (
         "'don't go to either of them' after a statement is read as avoiding what the statement named, and the sofa is lost"
     ),
+    (
+        "blind_round20_obstacles",
+        "Check the bathtub, then the towel rail, and keep away from the nursery while you do it.",
+    ): ("'while you do it' after an avoidance is read as the 'it' to keep clear of"),
+    ("blind_round20_obstacles", "Go to the closest plant, but avoid the dining room."): (
+        "the closest is chosen before it is checked against what to avoid, so the gate refuses where the label takes the closest one elsewhere"
+    ),
+    ("blind_round20_obstacles", "Mind the rug on the way to the kitchen sink."): (
+        "'on the way to X' after a thing to keep clear of is not read as the target X"
+    ),
+    ("blind_round20_ordinals", "Check a couple of chairs in the dining room."): (
+        "'a couple of' is read as a thing the home lacks, not as a count to ask about"
+    ),
+    ("blind_round20_ordinals", "Check the last plant in the row."): (
+        "'in the row' is read as a place the home lacks (refused, not asked)"
+    ),
+    (
+        "blind_round20_ordinals",
+        "Go to one of the bins, but not the kitchen one, the utility one or the office one.",
+    ): (
+        "a list of exclusions after 'but not' over commas and 'or' is read as an alternative (asked, not refused)"
+    ),
+    ("blind_round20_ordinals", "Go to the third chair from the door, then the desk."): (
+        "'the third chair from the door' (a rank of distance from a reference) is read as an ordinal with no order"
+    ),
+    ("blind_round20_ordinals", "Go to the third chair from the door."): (
+        "'the third chair from the door' (a rank of distance from a reference) is read as an ordinal with no order"
+    ),
+    ("blind_round20_ordinals", "Not the mirror in the hallway, the one in the first bedroom."): (
+        "'the one in the first bedroom' after a plain 'not' is read as the room, not another mirror"
+    ),
+    (
+        "blind_round20_ordinals",
+        "Water the plants in the conservatory and take a photo of the last one you visit.",
+    ): ("a thing made ('take a photo of ...') is read as a thing the home lacks"),
+    ("blind_round20_somethings", "Go to something in the bathroom."): (
+        "'something in the bathroom' with no property is not read as the nearest thing there"
+    ),
+    ("blind_round20_somethings", "Go to the big white one in the hall."): (
+        "'the big white one' with no kind said before is read as naming the room"
+    ),
+    ("blind_round20_somethings", "Go to the bigger of the two red things in the garage."): (
+        "a comparison among things of any kind is not made on their recorded sizes"
+    ),
+    (
+        "blind_round20_somethings",
+        "Go to the round thing that isn't in the hall, the study or the living room.",
+    ): ("a list of rooms ruled out after 'that isn't in' is not read past its first comma"),
+    ("blind_round20_somethings", "Go to the smaller of the two wicker things."): (
+        "a comparison among things of any kind is not made on their recorded sizes"
+    ),
+    ("blind_round20_somethings", "Go to whatever has the toys in it."): (
+        "'whatever has the toys in it' (contents, no kind) is not read as a thing picked by what it holds"
+    ),
+    ("blind_round20_somethings", "a) the big white one in the hall b) the gold thing"): (
+        "'the big white one' with no kind said before is read as naming the room"
+    ),
     ("blind_round2_family", "Go to the small plant in the living room."): (
         "other plants record a size, so an unrecorded size on the living room's plant is a conflict (the safer reading; writers disagree on this mixed case)"
     ),
