@@ -757,10 +757,6 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ),
     (
         "blind_round18_dictation",
-        "check the cupboard with the glasses in it comma then the one with the mugs",
-    ): ("'glasses' is read as the material glass, not as what the cupboard holds"),
-    (
-        "blind_round18_dictation",
         "go to the quote comfy thing unquote in the living room full stop",
     ): (
         "'the comfy thing' (a thing described by a quality) is read as a thing the home lacks, not asked about"
@@ -796,80 +792,26 @@ KNOWN_WRONG: dict[tuple[str, str], str] = {
     ("blind_round19_measures", "1) the 2 seater 2) the 60 watt lamp 3) the 200 litre freezer"): (
         "'the 2 seater' (a kind left unsaid, named by a measure) is read as anything that records a 2"
     ),
-    ("blind_round19_measures", "Both freezers, the bigger one last."): (
-        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
-    ),
-    ("blind_round19_measures", "Check the 1 metre window."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
     ("blind_round19_measures", "Check the 100 litre water butt in the garden."): (
         "'the 100 litre' before a thing the home lacks is read as anything recording 100"
     ),
-    ("blind_round19_measures", "Check the 3 foot plant."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
-    ("blind_round19_measures", "Check the 5 foot bathtub."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
     ("blind_round19_measures", "Check the bookcase that's about 2 metres tall."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
-    ("blind_round19_measures", "Check the smaller freezer."): (
-        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
-    ),
-    (
-        "blind_round19_measures",
-        "Check the widest desk and the 180 cm bookcase, then the printer.",
-    ): (
         "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
     ),
     ("blind_round19_measures", "Go to every lamp over 50 watts."): (
         "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
     ),
-    ("blind_round19_measures", "Go to the 1.7 litre kettle."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
-    ("blind_round19_measures", "Go to the 120 cm desk."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
     ("blind_round19_measures", "Go to the 2 seater."): (
         "'the 2 seater' (a kind left unsaid, named by a measure) is read as anything that records a 2"
     ),
-    ("blind_round19_measures", "Go to the 6 foot wardrobe."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
     ("blind_round19_measures", "Go to the chest of drawers with the most drawers."): (
         "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
-    ),
-    ("blind_round19_measures", "Go to the desk that's wider than 1.1 metres."): (
-        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
-    ),
-    ("blind_round19_measures", "Go to the king-size bed. Then the 2 metre wardrobe."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
-    ("blind_round19_measures", "Go to the smallest tv."): (
-        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
-    ),
-    ("blind_round19_measures", "Go to the taller wardrobe."): (
-        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
-    ),
-    ("blind_round19_measures", "Go to the tv bigger than 50 inches."): (
-        "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
     ),
     ("blind_round19_measures", "Go to the tv bigger than 60 inches, then the red armchair."): (
         "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
     ),
     ("blind_round19_measures", "Go to the tv bigger than 60 inches."): (
         "a threshold on a measure ('bigger than 60 inches') is asked about, not applied to the recorded values"
-    ),
-    ("blind_round19_measures", "Go to the widest desk."): (
-        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
-    ),
-    ("blind_round19_measures", "Have a look at the 60cm oven."): (
-        "a measure in a unit the map does not record ('cm', 'foot', 'litre' against a value in other units) is read as a value no object has"
-    ),
-    ("blind_round19_measures", "Visit the smallest tv, then the biggest tv."): (
-        "a superlative or comparison of a measure ('the smallest tv', 'the widest desk', 'the bigger one') is measured as a distance or not at all, not on the recorded values"
     ),
     (
         "blind_round19_rearranged",

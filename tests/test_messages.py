@@ -1735,3 +1735,21 @@ def test_a_room_said_once_of_two_is_asked_about_even_for_any() -> None:
     assert gate.handle("something red in the bedroom", START).decision == "clarify"
     assert gate.handle("something red in both bedrooms", START).plan == ["chair_1", "chair_2"]
     assert gate.handle("a chair in the bedroom", START).plan == ["chair_1"]  # a kind: nearest
+
+
+@pytest.mark.parametrize(
+    ("said", "decision", "plan"),
+    [
+        ("go to the 120 cm desk", "execute", ["desk_1"]),  # width_m 1.2, said in cm
+        ("go to the 160 centimetre desk", "execute", ["desk_2"]),
+        ("go to the 60 watt lamp", "execute", ["lamp_1"]),
+        ("go to the 100 watt lamp", "reject", []),  # both record watts, neither is 100
+        ("go to the 3 kilo chest of drawers", "clarify", []),  # neither records a weight
+        ("go to the widest desk", "execute", ["desk_2"]),  # on the measure both record
+        ("go to the narrower desk", "execute", ["desk_1"]),
+        ("go to the heavier chest of drawers", "clarify", []),  # neither records a weight
+    ],
+)
+def test_a_measure_is_compared_in_any_unit(said: str, decision: str, plan: list[str]) -> None:
+    result = _a_bedroom_of_drawers().handle(said, START)
+    assert (result.decision, result.plan) == (decision, plan)

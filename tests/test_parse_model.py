@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 from pydantic import ValidationError
 
 from trustnav import open_map
 from trustnav.bench.dataset import load_dataset
 from trustnav.data import bundled_dataset_path
+from trustnav.language import model
 from trustnav.language.model import Mention, ParsedInstruction, RoomRef, Step, normalised
 from trustnav.language.parser import parse_instruction
 from trustnav.language.vocabulary import Vocabulary
+from trustnav.llm import parse_schema
 from trustnav.llm.parse_schema import LlmParse, from_parsed, to_parsed
 
 INDEX = open_map()
@@ -63,3 +67,14 @@ def test_an_llm_answer_that_breaks_the_schema_is_refused() -> None:
         LlmParse.model_validate({"steps": [{"targets": [{"text": "x", "relation": relation}]}]})
     with pytest.raises(ValidationError):
         LlmParse.model_validate({"steps": [], "order_conflict": "made up"})
+
+
+def test_the_llm_schema_carries_every_field_of_the_parsed_form() -> None:
+    """A field added to the parsed form and not to the LLM's schema makes every LLM answer
+    invalid (the rule reading then decides alone), so the two are kept equal."""
+    for ours, theirs in (
+        (model.Mention, parse_schema.Mention),
+        (model.RoomRef, parse_schema.RoomRef),
+        (model.Relation, parse_schema.Relation),
+    ):
+        assert {f.name for f in dataclasses.fields(ours)} == set(theirs.model_fields), ours

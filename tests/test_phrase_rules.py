@@ -174,7 +174,11 @@ CASES: list[tuple[str, str, dict[str, Any]]] = [
         "the kids room desk",
         {"text": "the kids room desk", "head": ("desk",), "room": {"words": ("kid", "room")}},
     ),
-    ("unit", "the 42 inch tv", {"text": "the 42 inch tv", "head": ("tv",), "modifiers": ("42",)}),
+    (
+        "unit",
+        "the 42 inch tv",
+        {"text": "the 42 inch tv", "head": ("tv",), "measures": (("42", "inch"),)},
+    ),
     ("kind", "the coffee table", {"text": "the coffee table", "head": ("coffee", "table")}),
     ("object id", "mirror_eh_1 please", {"text": "mirror_eh_1", "head": ("mirror_eh_1",)}),
 ]

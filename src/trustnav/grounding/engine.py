@@ -230,6 +230,12 @@ def _first(favoured: list[str], candidates: list[str]) -> list[str]:
     return list(dict.fromkeys(favoured + candidates))
 
 
+def _unit_of(property_name: str) -> str | None:
+    """The unit a property records in: the last word of its name that is one."""
+    words = [w for w in re.split(r"[^a-z]+", property_name.lower()) if w]
+    return next((w for w in reversed(words) if w in lexicon.ENGLISH.unit_scales), None)
+
+
 def _is_measure(word: str) -> bool:
     return word.replace(".", "", 1).isdigit()
 
@@ -687,6 +693,8 @@ class _Grounder:
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
         if mention.holds:
             candidates = self.holding(mention.holds, candidates, where, notes)
+        for value, unit in mention.measures:  # "the 120 cm desk"
+            candidates = self.measured(float(value), unit, candidates, where, notes)
         for word in mention.not_modifiers:  # "the lamp that is not white"
             try:
                 having = set(self.apply_modifier(word, candidates, where, [], compound=False))
@@ -998,6 +1006,50 @@ class _Grounder:
         notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
         return candidates
 
+    def measured(
+        self, value: float, unit: str, candidates: list[str], kind_name: str, notes: list[Finding]
+    ) -> list[str]:
+        """ "the 120 cm desk", "the 6 foot wardrobe": the candidates with a recorded measure of
+        that dimension within the tolerance, whatever unit the map uses. None recording the
+        dimension: it cannot decide (unknown is not false); recorded, but none close: a conflict."""
+        dimension, scale = lexicon.ENGLISH.unit_scales[unit]
+        said = value * scale
+        recorded = {c: self.measures_of(c, dimension) for c in candidates}
+        close = [
+            c
+            for c in candidates
+            if any(abs(m - said) <= lexicon.ENGLISH.measure_tolerance * said for m in recorded[c])
+        ]
+        if close:
+            return close
+        words = f"{value:g} {unit}"
+        if any(recorded.values()):
+            raise _fail(
+                Code.VALUE_NOT_FOUND,
+                Status.CONFLICT,
+                kind=kind_name,
+                word=words,
+                objects=tuple(candidates),
+            )
+        notes.append(_note(Code.UNCHECKED, word=words, kind=kind_name))
+        return candidates
+
+    def measures_of(self, object_id: str, dimension: str) -> list[float]:
+        """The object's recorded measures of a dimension, in its base unit."""
+        found = []
+        for name, value in self.index.objects[object_id].properties:
+            unit = _unit_of(name)
+            if unit is None or isinstance(value, bool):
+                continue
+            unit_dimension, scale = lexicon.ENGLISH.unit_scales[unit]
+            try:
+                number = float(value)
+            except (TypeError, ValueError):
+                continue
+            if unit_dimension == dimension:
+                found.append(number * scale)
+        return found
+
     def holding(
         self, words: tuple[str, ...], candidates: list[str], kind_name: str, notes: list[Finding]
     ) -> list[str]:
@@ -1026,12 +1078,15 @@ class _Grounder:
         candidate records one and one ranks alone; otherwise the word cannot decide."""
         attribute, direction = lexicon.COMPARATIVES[word]
         ranks = lexicon.VALUE_RANKS.get(attribute, {})
-        ranked: dict[str, int] = {}
+        ranked: dict[str, float] = {}
         for c in candidates:
             values = self.vocabulary.object_value_words.get(c, {}).get(attribute, frozenset())
             known = [ranks[v] for v in values if v in ranks]
             if known:
                 ranked[c] = direction * max(known)
+        if len(ranked) < len(candidates):  # "the widest desk": on a measure each records
+            measured = self.compared_measure(attribute, candidates)
+            ranked = {c: direction * v for c, v in measured.items()}
         if len(candidates) > 1 and len(ranked) == len(candidates):
             best = max(ranked.values())
             first = [c for c in candidates if ranked[c] == best]
@@ -1039,6 +1094,26 @@ class _Grounder:
                 return first
         notes.append(_note(Code.UNCHECKED, word=word, kind=kind_name))
         return candidates
+
+    def compared_measure(self, attribute: str, candidates: list[str]) -> dict[str, float]:
+        """The one numeric property every candidate records that an attribute compares: one
+        named for it ("height_cm" for taller, "width_m" for wider), or, for size, the only one
+        they all record ("screen_inches", "capacity_l"); {} if there is no such one."""
+        named: dict[str, dict[str, float]] = {}
+        for c in candidates:
+            for name, value in self.index.objects[c].properties:
+                if isinstance(value, bool):
+                    continue
+                try:
+                    number = float(value)
+                except (TypeError, ValueError):
+                    continue
+                unit = _unit_of(name)
+                scale = lexicon.ENGLISH.unit_scales[unit][1] if unit else 1.0
+                named.setdefault(name.lower(), {})[c] = number * scale
+        shared = [n for n, values in named.items() if len(values) == len(candidates)]
+        fitting = [n for n in shared if attribute in n] or (shared if attribute == "size" else [])
+        return named[fitting[0]] if len(fitting) == 1 else {}
 
     def kind_records(self, candidates: list[str], attribute: str) -> bool:
         """Whether any object of the candidates' kinds, anywhere, records ``attribute``."""

@@ -48,9 +48,28 @@ UNITS = frozenset(
     """inch inches cm centimeter centimeters centimetre centimetres mm meter meters metre metres
     ft foot feet seat seats seater seaters kg kilo kilos kilogram kilograms liter liters litre
     litres watt watts burner burners drawer drawers door doors person people shelf shelves degree
-    degrees percent""".split()
+    degrees percent ml kw lb lbs pound pounds""".split()
 )
 """Units after a number ("42 inch TV", "3-seater sofa"): the number is a property value."""
+UNIT_SCALES: dict[str, tuple[str, float]] = {
+    **dict.fromkeys(("mm", "millimetre", "millimetres", "millimeter", "millimeters"), ("m", 0.001)),
+    **dict.fromkeys(("cm", "centimetre", "centimetres", "centimeter", "centimeters"), ("m", 0.01)),
+    **dict.fromkeys(("m", "metre", "metres", "meter", "meters"), ("m", 1.0)),
+    **dict.fromkeys(("in", "inch", "inches"), ("m", 0.0254)),
+    **dict.fromkeys(("ft", "foot", "feet"), ("m", 0.3048)),
+    **dict.fromkeys(("ml", "millilitre", "millilitres"), ("l", 0.001)),
+    **dict.fromkeys(("l", "litre", "litres", "liter", "liters"), ("l", 1.0)),
+    **dict.fromkeys(("w", "watt", "watts", "wattage"), ("w", 1.0)),
+    "kw": ("w", 1000.0),
+    **dict.fromkeys(("kg", "kilo", "kilos", "kilogram", "kilograms"), ("kg", 1.0)),
+    **dict.fromkeys(("lb", "lbs", "pound", "pounds"), ("kg", 0.4536)),
+}
+"""Units of measure, each as its dimension and its size in that dimension's base: "the 120 cm
+desk" is the desk whose ``width_m`` is 1.2, "the 6 foot wardrobe" the one 180 cm tall. A
+property's unit is the last word of its name that is one ("height_cm", "screen_inches",
+"wattage")."""
+MEASURE_TOLERANCE = 0.05
+"""How close a measure said must be to one recorded (people round: 6 ft is 183 cm)."""
 
 PREPOSITIONS = frozenset(
     "to in into inside within at on of from by near beside behind under over above below "

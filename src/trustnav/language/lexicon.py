@@ -118,6 +118,8 @@ class Lexicon:
     times_when_bare: frozenset[str]
     carrying_verbs: frozenset[str]
     keeping_verbs: frozenset[str]
+    unit_scales: Mapping[str, tuple[str, float]]
+    measure_tolerance: float
     pair_references: Mapping[str, int]
     measure_comparisons: tuple[tuple[str, ...], ...]
     direction_words: frozenset[str]

@@ -205,7 +205,9 @@ def _others_of_kind(things: list[Mention]) -> list[Mention]:
 
 def _another_one(mention: Mention) -> bool:
     """ "the one in the bathroom": another of the kind just named."""
-    return mention.refines and bool(mention.room or mention.modifiers or mention.relation)
+    return mention.refines and bool(
+        mention.room or mention.modifiers or mention.relation or mention.measures
+    )
 
 
 def _subject_of(clause: Clause, following: Clause | None) -> bool:
@@ -1201,6 +1203,8 @@ def _another(mention: Mention, detail: Mention) -> Mention:
         room=detail.room,
         relation=detail.relation,
         modifiers=modifiers,
+        holds=detail.holds,
+        measures=detail.measures,
         quantity="one",
         count=None,
     )
@@ -1214,6 +1218,8 @@ def _corrected(mention: Mention, detail: Mention) -> Mention:
         room=detail.room or mention.room,
         relation=detail.relation or mention.relation,
         modifiers=detail.modifiers or mention.modifiers,
+        measures=detail.measures or mention.measures,
+        holds=detail.holds or mention.holds,
     )
 
 
@@ -1226,4 +1232,6 @@ def _refine(mention: Mention, detail: Mention) -> Mention:
         modifiers=mention.modifiers + detail.modifiers,
         not_rooms=mention.not_rooms + detail.not_rooms,
         not_modifiers=mention.not_modifiers + detail.not_modifiers,
+        holds=mention.holds + detail.holds,
+        measures=mention.measures + detail.measures,
     )

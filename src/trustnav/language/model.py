@@ -64,6 +64,8 @@ class Mention:
     """ "the lamp that is not white"."""
     holds: tuple[str, ...] = ()
     """What it is said to hold: "the drawer where the batteries are", "the box of toys"."""
+    measures: tuple[tuple[str, str], ...] = ()
+    """Numbers said with a unit: "the 120 cm desk" is (("120", "cm"),)."""
     relation: Relation | None = None
     quantity: Quantity = "one"
     """ "one": the (must be unique); "any": a/any (nearest will do); "all": every/plural."""

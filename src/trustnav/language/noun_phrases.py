@@ -363,6 +363,7 @@ class ClauseParser:
             not_rooms=tuple(not_rooms),
             not_modifiers=tuple(not_modifiers),
             holds=tuple(holds),
+            measures=tuple(w.measures),
             relation=relation,
             quantity=quantity,
             count=None if w.picks_one else w.count,
@@ -588,6 +589,7 @@ class _PhraseWords:
     quantity: Quantity = "one"
     count: int | None = None
     modifiers: list[str] = field(default_factory=list)
+    measures: list[tuple[str, str]] = field(default_factory=list)
     room_words: list[str] = field(default_factory=list)
     room_number: int | None = None
     ordinal: int | None = None
@@ -665,7 +667,12 @@ def _one_that_is(w: _PhraseWords, i: int, end: int) -> None:
 
 
 def _modifier(w: _PhraseWords, i: int, end: int) -> None:
-    w.modifiers.append(w.tokens[i].word)
+    word, after = w.tokens[i].word, w.tokens[i + 1] if i + 1 < len(w.tokens) else None
+    if after is not None and after.cls is T.UNIT and after.word in ENGLISH.unit_scales:
+        if word.replace(".", "", 1).isdigit():  # "the 120 cm desk": a measure, in its unit
+            w.measures.append((word, after.word))
+            return
+    w.modifiers.append(word)
 
 
 def _room_word(w: _PhraseWords, i: int, end: int) -> None:
@@ -1084,7 +1091,7 @@ QUALIFIER_RULES: tuple[Rule[_Qualifiers], ...] = (
         (
             Tok(texts=_THRESHOLD_STARTS),
             words("than least most to", star=True),
-            of(T.NUMBER),
+            of(T.NUMBER, T.ADJECTIVE),
             of(T.UNIT, T.UNKNOWN, T.ADJECTIVE, star=True),
         ),
         _nothing_more,
@@ -1163,5 +1170,7 @@ def _room_ref(words: list[str], number: int | None) -> RoomRef | None:
 
 
 def _is_target(mention: Mention) -> bool:
-    described = mention.refines and bool(mention.modifiers or mention.relation)  # "the white one"
+    described = mention.refines and bool(  # "the white one", "the 300 litre one"
+        mention.modifiers or mention.relation or mention.measures or mention.holds
+    )
     return bool(mention.head) or mention.room is not None or mention.anaphoric or described

@@ -191,7 +191,9 @@ _ENDS = frozenset(". ! ?".split())
 
 
 def _is_number(token: Token | None) -> bool:
-    return token is not None and (token.text.isdigit() or token.text in ENGLISH.number_words)
+    return token is not None and (
+        token.text.replace(".", "", 1).isdigit() or token.text in ENGLISH.number_words
+    )
 
 
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:

@@ -626,7 +626,8 @@ def _after_noun(tokens: list[Token], i: int) -> bool:
 def _number_before_unit(tokens: list[Token], vocabulary: Vocabulary) -> None:
     for number, unit in itertools.pairwise(tokens):
         is_unit = unit.cls is T.UNIT or unit.text in ENGLISH.units
-        if number.cls is T.NUMBER and is_unit and unit is not tokens[-1]:
+        measured = number.cls is T.NUMBER or _is_decimal(number.text)  # "1.7 litre kettle"
+        if measured and is_unit and unit is not tokens[-1]:
             number.cls, number.word = (
                 T.ADJECTIVE,
                 str(  # "42 inch TV", "four drawers": the
@@ -1120,9 +1121,8 @@ class _NeighbourRule:
 
 _NEIGHBOUR_RULES = (
     _NeighbourRule(
-        "a number before a unit qualifies",
-        _number_before_unit,
-        classes=frozenset({T.NUMBER}),
+        "a number before a unit qualifies",  # a whole number or a decimal ("1.7 litre"):
+        _number_before_unit,  # no single trigger word or class, so it always runs
         creates=frozenset({T.ADJECTIVE, T.UNIT}),
     ),
     _NeighbourRule(

@@ -53,6 +53,9 @@ class Mention(_Frozen):
     holds: tuple[str, ...] = Field(
         default=(), description='what it holds: "the drawer where the batteries are": ("battery",)'
     )
+    measures: tuple[tuple[str, str], ...] = Field(
+        default=(), description='numbers said with a unit: "the 120 cm desk": (("120", "cm"),)'
+    )
     relation: Relation | None = None
     quantity: model.Quantity = Field(
         "one",
@@ -145,6 +148,7 @@ def _mention(mention: Mention) -> model.Mention:
         not_rooms=tuple(_room(r) for r in mention.not_rooms),
         not_modifiers=mention.not_modifiers,
         holds=mention.holds,
+        measures=mention.measures,
         relation=None
         if relation is None
         else model.Relation(
