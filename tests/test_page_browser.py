@@ -132,7 +132,7 @@ def open_page(browser: Any, server: Server, viewport: dict[str, int] = DESKTOP) 
     errors: list[str] = []
     page.on("pageerror", lambda error: errors.append(str(error)))
     page.errors = errors
-    page.goto(server.url + "/")
+    page.goto(server.url + "/", wait_until="networkidle")  # the page's script is attached
     page.fill("#token", TOKEN)
     page.click("#token-form button")
     page.wait_for_selector("#objects .object")

@@ -230,6 +230,28 @@ def _first(favoured: list[str], candidates: list[str]) -> list[str]:
     return list(dict.fromkeys(favoured + candidates))
 
 
+def _unmatched(
+    recorded: bool,
+    said: str,
+    unchecked: str,
+    candidates: list[str],
+    kind_name: str,
+    notes: list[Finding],
+) -> list[str]:
+    """No candidate matches what was said of it: a conflict where the map records that kind of
+    thing for them, else it cannot decide (unknown is not false) and the candidates stay."""
+    if recorded:
+        raise _fail(
+            Code.VALUE_NOT_FOUND,
+            Status.CONFLICT,
+            kind=kind_name,
+            word=said,
+            objects=tuple(candidates),
+        )
+    notes.append(_note(Code.UNCHECKED, word=unchecked, kind=kind_name))
+    return candidates
+
+
 def _unit_of(property_name: str) -> str | None:
     """The unit a property records in: the last word of its name that is one."""
     words = [w for w in re.split(r"[^a-z]+", property_name.lower()) if w]
@@ -1023,16 +1045,7 @@ class _Grounder:
         if close:
             return close
         words = f"{value:g} {unit}"
-        if any(recorded.values()):
-            raise _fail(
-                Code.VALUE_NOT_FOUND,
-                Status.CONFLICT,
-                kind=kind_name,
-                word=words,
-                objects=tuple(candidates),
-            )
-        notes.append(_note(Code.UNCHECKED, word=words, kind=kind_name))
-        return candidates
+        return _unmatched(any(recorded.values()), words, words, candidates, kind_name, notes)
 
     def measures_of(self, object_id: str, dimension: str) -> list[float]:
         """The object's recorded measures of a dimension, in its base unit."""
@@ -1060,16 +1073,8 @@ class _Grounder:
         held = [c for c in candidates if all(c in self.matching(w, [c]) for w in words)]
         if held:
             return held
-        if self.kind_records(candidates, "contents"):
-            raise _fail(
-                Code.VALUE_NOT_FOUND,
-                Status.CONFLICT,
-                kind=kind_name,
-                word=f"with {said}",
-                objects=tuple(candidates),
-            )
-        notes.append(_note(Code.UNCHECKED, word=said, kind=kind_name))
-        return candidates
+        recorded = self.kind_records(candidates, "contents")
+        return _unmatched(recorded, f"with {said}", said, candidates, kind_name, notes)
 
     def compare(
         self, word: str, candidates: list[str], kind_name: str, notes: list[Finding]
