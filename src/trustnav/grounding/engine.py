@@ -252,12 +252,6 @@ def _unmatched(
     return candidates
 
 
-def _unit_of(property_name: str) -> str | None:
-    """The unit a property records in: the last word of its name that is one."""
-    words = [w for w in re.split(r"[^a-z]+", property_name.lower()) if w]
-    return next((w for w in reversed(words) if w in lexicon.ENGLISH.unit_scales), None)
-
-
 def _is_measure(word: str) -> bool:
     return word.replace(".", "", 1).isdigit()
 
@@ -710,7 +704,7 @@ class _Grounder:
             )
         for word in mention.modifiers:
             if tuple(mention.head) == ANY_THING:  # "something purple": what records it, only
-                candidates = self.recording(word, candidates, mention)
+                candidates = self.recording(word, candidates)
                 continue
             candidates = self.apply_modifier(word, candidates, where, notes, compound=False)
         if mention.holds:
@@ -806,30 +800,24 @@ class _Grounder:
             return nearest
         return self.disambiguate(mention, candidates, context)
 
-    def recording(self, word: str, candidates: list[str], mention: Mention) -> list[str]:
+    def recording(self, word: str, candidates: list[str]) -> list[str]:
         """The candidates that record ``word``; a thing of no kind named is known by nothing
         else, so none recording it is a conflict, never an unchecked guess."""
-        kept = self.matching(word, candidates)
-        if not kept:
-            raise _fail(
-                Code.VALUE_NOT_FOUND,
-                Status.CONFLICT,
-                kind="thing",
-                word=word,
-                objects=tuple(candidates[:4]),
-            )
-        return kept
+        return self.matching(word, candidates) or _unmatched(
+            True, word, word, candidates, "thing", []
+        )
 
     def room_left_open(self, mention: Mention, candidates: list[str]) -> bool:
         """ "something red in the bedroom" said of one room in a home with two, and candidates
         in both: with no kind named either, the nearest would be a guess ("a chair in the
         bedroom" takes the nearest chair of either)."""
         room = mention.room
-        if tuple(mention.head) != ANY_THING or room is None or room.several or room.anaphoric:
-            return False
-        if room.number is not None:
-            return False
-        return len({self.index.objects[c].room_id for c in candidates}) > 1
+        return (
+            tuple(mention.head) == ANY_THING
+            and room is not None
+            and not (room.several or room.anaphoric or room.number is not None)
+            and len({self.index.objects[c].room_id for c in candidates}) > 1
+        )
 
     def in_rooms(self, keys: frozenset[str], rooms: set[str]) -> list[str]:
         """Objects of the kinds ``keys`` inside ``rooms``, walking whichever is smaller."""
@@ -1049,19 +1037,8 @@ class _Grounder:
 
     def measures_of(self, object_id: str, dimension: str) -> list[float]:
         """The object's recorded measures of a dimension, in its base unit."""
-        found = []
-        for name, value in self.index.objects[object_id].properties:
-            unit = _unit_of(name)
-            if unit is None or isinstance(value, bool):
-                continue
-            unit_dimension, scale = lexicon.ENGLISH.unit_scales[unit]
-            try:
-                number = float(value)
-            except (TypeError, ValueError):
-                continue
-            if unit_dimension == dimension:
-                found.append(number * scale)
-        return found
+        numbers = self.vocabulary.object_numbers[object_id]
+        return [m.value for m in numbers if m.dimension and m.dimension == dimension]
 
     def holding(
         self, words: tuple[str, ...], candidates: list[str], kind_name: str, notes: list[Finding]
@@ -1070,7 +1047,9 @@ class _Grounder:
         their values. None does: a conflict if the kind records what its objects hold (a
         contents property), else the words cannot decide (unknown is not false)."""
         said = " ".join(words)
-        held = [c for c in candidates if all(c in self.matching(w, [c]) for w in words)]
+        held = candidates
+        for word in words:
+            held = self.matching(word, held)
         if held:
             return held
         recorded = self.kind_records(candidates, "contents")
@@ -1106,16 +1085,8 @@ class _Grounder:
         they all record ("screen_inches", "capacity_l"); {} if there is no such one."""
         named: dict[str, dict[str, float]] = {}
         for c in candidates:
-            for name, value in self.index.objects[c].properties:
-                if isinstance(value, bool):
-                    continue
-                try:
-                    number = float(value)
-                except (TypeError, ValueError):
-                    continue
-                unit = _unit_of(name)
-                scale = lexicon.ENGLISH.unit_scales[unit][1] if unit else 1.0
-                named.setdefault(name.lower(), {})[c] = number * scale
+            for measure in self.vocabulary.object_numbers[c]:
+                named.setdefault(measure.name, {})[c] = measure.value
         shared = [n for n, values in named.items() if len(values) == len(candidates)]
         fitting = [n for n in shared if attribute in n] or (shared if attribute == "size" else [])
         return named[fitting[0]] if len(fitting) == 1 else {}

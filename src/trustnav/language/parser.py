@@ -135,7 +135,7 @@ def _order_unread(tokens: list[Token], steps: list[Step]) -> OrderContradiction 
     said = _said(  # "go round the sofa" is unread; "go round the freezers" visits them all
         tokens,
         ENGLISH.order_words_unread_by_first,
-        lambda t: t is None or not _plural_at(t, tokens),
+        lambda at: not _plural_at(tokens, at),
     )
     return OrderContradiction("unread", said) if said else None
 
@@ -149,7 +149,7 @@ def _chosen_by_a_condition(tokens: list[Token], steps: list[Step]) -> OrderContr
     said = _said(
         tokens,
         ENGLISH.conditional_choices_by_first,
-        lambda t: t is not None and t.text not in _ENDS,
+        lambda at: at < len(tokens) and tokens[at].text not in _ENDS,
     )
     return OrderContradiction("conditional", said) if said else None
 
@@ -159,41 +159,43 @@ def _measure_unread(tokens: list[Token], steps: list[Step]) -> OrderContradictio
     asked about, never every one visited."""
     if not steps:
         return None
-    said = _said(tokens, ENGLISH.measure_comparisons_by_first, _is_number, with_next=True)
+    said = _said(
+        tokens,
+        ENGLISH.measure_comparisons_by_first,
+        lambda at: at < len(tokens) and _is_number(tokens[at]),
+        with_next=True,
+    )
     return OrderContradiction("measure", said) if said else None
 
 
 def _said(
     tokens: list[Token],
     by_first: Mapping[str, tuple[tuple[str, ...], ...]],
-    then: Callable[[Token | None], bool],
+    then: Callable[[int], bool],
     with_next: bool = False,
 ) -> tuple[str, ...]:
-    """The words of the first phrase of a table said in ``tokens`` whose next token (None at
-    the end) passes ``then``, or ()."""
+    """The words of the first phrase of a table said in ``tokens`` where ``then`` accepts the
+    index right after it (``len(tokens)`` at the end), or ()."""
     for i in range(len(tokens)):
         phrase = phrase_at(tokens, i, by_first)
         if phrase is None:
             continue
         after = i + len(phrase)
-        if then(tokens[after] if after < len(tokens) else None):
+        if then(after):
             return (" ".join(t.text for t in tokens[i : after + (1 if with_next else 0)]),)
     return ()
 
 
-def _plural_at(token: Token, tokens: list[Token]) -> bool:
-    """Whether the noun phrase starting at ``token`` ends in a plural ("the dining chairs")."""
-    at = next(i for i, t in enumerate(tokens) if t is token)
+def _plural_at(tokens: list[Token], at: int) -> bool:
+    """Whether the noun phrase starting at ``at`` ends in a plural ("the dining chairs")."""
     return any(t.plural for t in tokens[at : at + 3] if t.cls is T.KIND)
 
 
 _ENDS = frozenset(". ! ?".split())
 
 
-def _is_number(token: Token | None) -> bool:
-    return token is not None and (
-        token.text.replace(".", "", 1).isdigit() or token.text in ENGLISH.number_words
-    )
+def _is_number(token: Token) -> bool:
+    return token.text.replace(".", "", 1).isdigit() or token.text in ENGLISH.number_words
 
 
 def _list_items_dropped(tokens: list[Token]) -> tuple[list[Token], list[int]]:

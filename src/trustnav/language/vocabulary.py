@@ -85,6 +85,8 @@ class Vocabulary:
     property_words: frozenset[str]
     """Words of property names ("capacity", "screen inches"): they say which value follows."""
     object_value_words: dict[str, dict[str, frozenset[str]]]
+    object_numbers: dict[str, tuple[Measure, ...]]
+    """Object id -> its numeric properties, each in its unit's base ("width_m" 1.2 -> 1.2 m)."""
     """Object id -> attribute class (color, material, ... or the property name) -> value words."""
     object_ids: frozenset[str]
     """Lower-case object ids, so that an instruction may name an object directly."""
@@ -159,7 +161,9 @@ class Vocabulary:
 
         value_objects: dict[str, set[str]] = defaultdict(set)
         object_value_words: dict[str, dict[str, frozenset[str]]] = {}
+        object_numbers: dict[str, tuple[Measure, ...]] = {}
         for entry in index.objects.values():
+            object_numbers[entry.id] = tuple(_measures(entry.properties))
             by_class: dict[str, set[str]] = defaultdict(set)
             for name, value in entry.properties:
                 if isinstance(value, bool):
@@ -214,6 +218,7 @@ class Vocabulary:
             value_objects={w: frozenset(v) for w, v in value_objects.items()},
             object_kind=object_kind,
             object_value_words=object_value_words,
+            object_numbers=object_numbers,
             property_words=frozenset(
                 w
                 for entry in index.objects.values()
@@ -281,6 +286,35 @@ def _rooms_named(words: frozenset[str], vocabulary: Vocabulary) -> tuple[RoomVoc
         return ()
     rooms = (vocabulary.room_by_id[i] for i in found)
     return tuple(sorted(rooms, key=lambda r: vocabulary.room_order[r.id]))
+
+
+@dataclass(frozen=True, slots=True)
+class Measure:
+    """A numeric property of an object: its name, the dimension its unit measures ("" for a
+    count such as "seats"), and the value in that dimension's base unit."""
+
+    name: str
+    dimension: str
+    value: float
+
+
+def _measures(properties: tuple[tuple[str, object], ...]) -> Iterator[Measure]:
+    for name, value in properties:
+        if isinstance(value, bool):
+            continue
+        try:
+            number = float(str(value))
+        except ValueError:
+            continue
+        unit = _unit_of(name)
+        dimension, scale = ENGLISH.unit_scales[unit] if unit else ("", 1.0)
+        yield Measure(name.strip().lower(), dimension, number * scale)
+
+
+def _unit_of(property_name: str) -> str | None:
+    """The unit a property records in: the last word of its name that is one."""
+    words = [w for w in re.split(r"[^a-z]+", property_name.lower()) if w]
+    return next((w for w in reversed(words) if w in ENGLISH.unit_scales), None)
 
 
 def _value_words(value: object) -> Phrase:
