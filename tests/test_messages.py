@@ -1590,6 +1590,8 @@ def test_where_a_thing_is_now_places_it() -> None:
     assert gate.handle("the chair, it's in the study now", START).plan == ["chair_s"]
     assert gate.handle("the chair, we moved it to the den", START).decision == "reject"
     assert gate.handle("the desk, it's in the playroom now. Go to it.", START).decision == "reject"
+    said = "go to the sofa. It's chilly in the study."  # a statement that places nothing
+    assert gate.handle(said, START).plan == ["sofa_d"]
 
 
 def test_where_a_thing_used_to_be_is_a_statement() -> None:

@@ -278,8 +278,23 @@ def _subject_said_before(runs: list[Run], clauses: list[Clause], at: int) -> Men
 
 
 def _says_where_it_is(tokens: list[Token]) -> bool:
-    """ "it's in the den now", "we moved it into the den": where the thing just named is."""
-    return any(t.text == "it" for t in tokens[:3])
+    """ "it's in the den now", "it is now in the den", "we moved it into the den": where the
+    thing just named is; "it's chilly in the study" says nothing of where anything is."""
+    words = [t.text for t in tokens]
+    if "it" not in words:
+        return False
+    at = words.index("it")
+    if any(w in _MOVED for w in words[:at]):
+        return True  # "we moved it to the den", "mum put it in the study"
+    rest = words[at + 1 :]
+    while rest and rest[0] in _BEING_NOW:
+        rest = rest[1:]
+    return bool(rest) and rest[0] in _PLACED_IN
+
+
+_MOVED = frozenset("moved put took carried brought shifted".split())
+_BEING_NOW = frozenset("is was has been now still".split())
+_PLACED_IN = frozenset("in into inside".split())
 
 
 def _place_said_last(runs: list[Run], room: RoomRef) -> None:
